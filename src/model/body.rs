@@ -1,0 +1,245 @@
+//! The seated stick figure (thesis Fig. 2, MODEL.md §1) and its forward kinematics (eq. 1–2).
+//!
+//! The figure is seen from its right side, facing +x. The hip joint is at `hip`; the thigh lies
+//! along +x and does not move. Three segments move: torso (hip → shoulder), upper arm
+//! (shoulder → elbow) and forearm with hand (elbow → fingertip).
+
+use glam::DVec2;
+
+use super::InputError;
+
+/// Number of joints (and of moving segments) of the figure: hip, shoulder, elbow.
+pub const JOINT_COUNT: usize = 3;
+
+/// The joints' names, in posture order.
+pub const JOINT_NAMES: [&str; JOINT_COUNT] = ["hip", "shoulder", "elbow"];
+
+/// The moving segments' names, in posture order.
+pub const SEGMENT_NAMES: [&str; JOINT_COUNT] = ["torso", "upper arm", "forearm"];
+
+/// Default segment lengths in cm: torso, upper arm, forearm + hand (MODEL.md §1).
+pub const DEFAULT_SEGMENTS: [f64; JOINT_COUNT] = [50.0, 33.0, 45.0];
+
+/// Default joint ranges in degrees, `[low, high]` for hip, shoulder, elbow (MODEL.md §1).
+pub const DEFAULT_LIMITS: [[f64; 2]; JOINT_COUNT] = [[30.0, 110.0], [120.0, 360.0], [0.0, 150.0]];
+
+/// Default start posture: upright, upper arm hanging, forearm forward (MODEL.md §1).
+pub const DEFAULT_START: Posture = Posture([90.0, 180.0, 90.0]);
+
+/// Length of the thigh drawn as scenery along +x from the hip (cm). The thesis gives none; the
+/// thigh never moves and takes no part in the model, so this only sets the picture.
+pub const THIGH_LENGTH: f64 = 45.0;
+
+/// Length of the shank drawn as scenery, hanging straight down from the knee (cm).
+pub const SHANK_LENGTH: f64 = 45.0;
+
+/// A posture P = (θ1, θ2, θ3) in degrees: hip, shoulder, elbow. Each angle is the
+/// counter-clockwise rotation of a segment from the extension of the segment before it; θ1 is
+/// measured from the thigh, i.e. from +x (MODEL.md §1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Posture(pub [f64; JOINT_COUNT]);
+
+/// The positions of the hip, shoulder, elbow and fingertip (cm), in that order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Joints(pub [DVec2; JOINT_COUNT + 1]);
+
+impl Joints {
+    /// The hip joint.
+    pub fn hip(&self) -> DVec2 {
+        self.0[0]
+    }
+
+    /// The fingertip, the distal end of the forearm + hand.
+    pub fn fingertip(&self) -> DVec2 {
+        self.0[JOINT_COUNT]
+    }
+
+    /// The moving segments as (proximal, distal) joint pairs: torso, upper arm, forearm.
+    pub fn segments(&self) -> [(DVec2, DVec2); JOINT_COUNT] {
+        std::array::from_fn(|k| (self.0[k], self.0[k + 1]))
+    }
+}
+
+/// The body: segment lengths, joint ranges and the hip's position. Built only through
+/// [`Body::new`], so every `Body` is valid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    segments: [f64; JOINT_COUNT],
+    limits: [[f64; 2]; JOINT_COUNT],
+    hip: DVec2,
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Self {
+            segments: DEFAULT_SEGMENTS,
+            limits: DEFAULT_LIMITS,
+            hip: DVec2::ZERO,
+        }
+    }
+}
+
+impl Body {
+    /// A body with the given segment lengths (cm), joint ranges (degrees, `[low, high]`) and hip
+    /// position (cm). Lengths must be finite and positive; each range finite with low < high.
+    pub fn new(
+        segments: [f64; JOINT_COUNT],
+        limits: [[f64; 2]; JOINT_COUNT],
+        hip: [f64; 2],
+    ) -> Result<Self, InputError> {
+        for (k, &length) in segments.iter().enumerate() {
+            if !(length.is_finite() && length > 0.0) {
+                return Err(InputError::new(
+                    format!("body.segments[{k}]"),
+                    format!(
+                        "the {} length must be a finite number of cm greater than 0, got {length}",
+                        SEGMENT_NAMES[k]
+                    ),
+                ));
+            }
+        }
+        for (k, &[low, high]) in limits.iter().enumerate() {
+            if !(low.is_finite() && high.is_finite() && low < high) {
+                return Err(InputError::new(
+                    format!("body.limits[{k}]"),
+                    format!(
+                        "the {} range must be two finite angles [low, high] in degrees with \
+                         low < high, got [{low}, {high}]",
+                        JOINT_NAMES[k]
+                    ),
+                ));
+            }
+        }
+        if !(hip[0].is_finite() && hip[1].is_finite()) {
+            return Err(InputError::new(
+                "body.hip",
+                format!("the hip position must be two finite numbers of cm, got {hip:?}"),
+            ));
+        }
+        Ok(Self {
+            segments,
+            limits,
+            hip: DVec2::from_array(hip),
+        })
+    }
+
+    /// Segment lengths (cm): torso, upper arm, forearm + hand.
+    pub fn segments(&self) -> [f64; JOINT_COUNT] {
+        self.segments
+    }
+
+    /// Joint ranges (degrees), `[low, high]` for hip, shoulder, elbow.
+    pub fn limits(&self) -> [[f64; 2]; JOINT_COUNT] {
+        self.limits
+    }
+
+    /// The hip joint's position (cm).
+    pub fn hip(&self) -> DVec2 {
+        self.hip
+    }
+
+    /// The sum of the segment lengths: no contact point on the figure is farther from the hip.
+    pub fn reach(&self) -> f64 {
+        self.segments.iter().sum()
+    }
+
+    /// Checks that `posture` is finite and within the joint ranges; `field` names it in the error.
+    pub fn check_posture(&self, posture: &Posture, field: &str) -> Result<(), InputError> {
+        for (k, (&angle, &[low, high])) in posture.0.iter().zip(&self.limits).enumerate() {
+            if !(angle.is_finite() && (low..=high).contains(&angle)) {
+                return Err(InputError::new(
+                    format!("{field}[{k}]"),
+                    format!(
+                        "the {} angle must be a finite number of degrees within [{low}, {high}], \
+                         got {angle}",
+                        JOINT_NAMES[k]
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Forward kinematics (eq. 1–2): joint k+1 = joint k + ℓk (cos φk, sin φk), where the
+    /// absolute direction of segment k is φk = θ1 + … + θk.
+    pub fn joints(&self, posture: &Posture) -> Joints {
+        let mut points = [self.hip; JOINT_COUNT + 1];
+        let mut direction = 0.0_f64;
+        for k in 0..JOINT_COUNT {
+            direction += posture.0[k];
+            let (sin, cos) = direction.to_radians().sin_cos();
+            points[k + 1] = points[k] + self.segments[k] * DVec2::new(cos, sin);
+        }
+        Joints(points)
+    }
+
+    /// The fixed scenery: hip, knee and foot, the thigh along +x and the shank hanging down.
+    pub fn scenery(&self) -> [DVec2; 3] {
+        let knee = self.hip + DVec2::new(THIGH_LENGTH, 0.0);
+        [self.hip, knee, knee - DVec2::new(0.0, SHANK_LENGTH)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_posture_puts_the_fingertip_at_45_17() {
+        let tip = Body::default().joints(&DEFAULT_START).fingertip();
+        assert!((tip - DVec2::new(45.0, 17.0)).length() < 1e-12, "{tip}");
+    }
+
+    #[test]
+    fn an_upright_straight_arm_overhead_reaches_the_full_length_above_the_hip() {
+        let tip = Body::default().joints(&Posture([90.0, 360.0, 0.0])).fingertip();
+        assert!((tip - DVec2::new(0.0, 128.0)).length() < 1e-12, "{tip}");
+    }
+
+    #[test]
+    fn a_straight_arm_forward_from_an_upright_torso_is_horizontal_at_shoulder_height() {
+        let j = Body::default().joints(&Posture([90.0, 270.0, 0.0]));
+        assert!((j.0[1] - DVec2::new(0.0, 50.0)).length() < 1e-12);
+        assert!((j.fingertip() - DVec2::new(78.0, 50.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn the_hip_position_shifts_every_joint() {
+        let body = Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [10.0, -5.0]).unwrap();
+        let tip = body.joints(&DEFAULT_START).fingertip();
+        assert!((tip - DVec2::new(55.0, 12.0)).length() < 1e-12, "{tip}");
+    }
+
+    #[test]
+    fn bad_lengths_ranges_and_hips_name_their_field() {
+        let bad_length = Body::new([50.0, -1.0, 45.0], DEFAULT_LIMITS, [0.0, 0.0]).unwrap_err();
+        assert_eq!(bad_length.field, "body.segments[1]");
+        let nan_length = Body::new([f64::NAN, 33.0, 45.0], DEFAULT_LIMITS, [0.0, 0.0]);
+        assert_eq!(nan_length.unwrap_err().field, "body.segments[0]");
+        let mut reversed = DEFAULT_LIMITS;
+        reversed[2] = [150.0, 0.0];
+        let err = Body::new(DEFAULT_SEGMENTS, reversed, [0.0, 0.0]).unwrap_err();
+        assert_eq!(err.field, "body.limits[2]");
+        let mut empty = DEFAULT_LIMITS;
+        empty[0] = [90.0, 90.0];
+        let err = Body::new(DEFAULT_SEGMENTS, empty, [0.0, 0.0]).unwrap_err();
+        assert_eq!(err.field, "body.limits[0]");
+        let err = Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [0.0, f64::INFINITY]).unwrap_err();
+        assert_eq!(err.field, "body.hip");
+    }
+
+    #[test]
+    fn postures_outside_the_ranges_are_rejected() {
+        let body = Body::default();
+        assert!(body.check_posture(&DEFAULT_START, "start").is_ok());
+        let err = body
+            .check_posture(&Posture([90.0, 100.0, 90.0]), "start")
+            .unwrap_err();
+        assert_eq!(err.field, "start[1]");
+        assert!(err.problem.contains("[120, 360]"), "{}", err.problem);
+        let err = body
+            .check_posture(&Posture([90.0, 180.0, f64::NAN]), "start")
+            .unwrap_err();
+        assert_eq!(err.field, "start[2]");
+    }
+}

@@ -1,0 +1,128 @@
+//! Native offscreen render test: the figure drawn into a texture (software Vulkan where there is
+//! no GPU) has its colours where forward kinematics, worked here independently, puts its segments.
+
+use glam::DVec2;
+use reach::model::{Body, Posture};
+use reach::render::offscreen::{Image, headless_device, render_image};
+use reach::render::{Color, Scene, View, scene};
+
+/// Joint positions for the default body, computed from eq. 1–2 without the library.
+fn expected_joints(posture: [f64; 3]) -> [DVec2; 4] {
+    let lengths = [50.0, 33.0, 45.0];
+    let mut points = [DVec2::ZERO; 4];
+    let mut direction = 0.0;
+    for k in 0..3 {
+        direction += posture[k];
+        let rad = f64::to_radians(direction);
+        points[k + 1] = points[k] + lengths[k] * DVec2::new(rad.cos(), rad.sin());
+    }
+    points
+}
+
+fn close(found: [u8; 4], wanted: Color) -> bool {
+    found.iter().zip(wanted.0).all(|(&f, w)| f.abs_diff(w) <= 2)
+}
+
+fn pixel_at(image: &Image, view: &View, world: DVec2) -> [u8; 4] {
+    let p = view.to_px(world);
+    image.pixel(p.x.floor() as u32, p.y.floor() as u32)
+}
+
+fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = if ab.length_squared() > 0.0 {
+        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + t * ab)).length()
+}
+
+/// What the test expects at a world point: the colour of the topmost shape that covers it with
+/// room to spare, the background where no shape comes near, or nothing (`None`) on an edge.
+fn expected_colour(shapes: &[(DVec2, DVec2, f64, Color)], p: DVec2, edge: f64) -> Option<Color> {
+    let mut colour = Some(scene::BACKGROUND);
+    for &(a, b, radius, c) in shapes {
+        let d = distance_to_segment(p, a, b);
+        if d < radius - edge {
+            colour = Some(c);
+        } else if d <= radius + edge {
+            colour = None;
+        }
+    }
+    colour
+}
+
+fn check_posture(device: &wgpu::Device, queue: &wgpu::Queue, posture: [f64; 3]) {
+    let body = Body::default();
+    let drawn = Scene::figure(&body, &Posture(posture));
+    let (min, max) = Scene::workspace(&body);
+    let view = View::fit(min, max, [480, 360], 8.0);
+    let image = render_image(device, queue, &drawn, &view).expect("offscreen render");
+
+    let j = expected_joints(posture);
+    let (hip, knee, foot) = (DVec2::ZERO, DVec2::new(45.0, 0.0), DVec2::new(45.0, -45.0));
+    let mut shapes = vec![
+        (hip, knee, scene::LIMB_RADIUS, scene::SCENERY),
+        (knee, foot, scene::LIMB_RADIUS, scene::SCENERY),
+    ];
+    shapes.extend((0..3).map(|k| (j[k], j[k + 1], scene::LIMB_RADIUS, scene::LIMB)));
+    shapes.extend((0..3).map(|k| (j[k], j[k], scene::JOINT_RADIUS, scene::JOINT)));
+    shapes.push((j[3], j[3], scene::FINGERTIP_RADIUS, scene::FINGERTIP));
+    let edge = 1.5 / view.scale;
+
+    let check = |world: DVec2, what: &str| -> Option<Color> {
+        let wanted = expected_colour(&shapes, world, edge)?;
+        let found = pixel_at(&image, &view, world);
+        assert!(
+            close(found, wanted),
+            "posture {posture:?}: {what} at {world}: found {found:?}, expected {wanted:?}"
+        );
+        Some(wanted)
+    };
+
+    let mut on_limbs = 0;
+    for k in 0..3 {
+        for i in 0..=40 {
+            let t = f64::from(i) / 40.0;
+            if check(j[k].lerp(j[k + 1], t), "segment") == Some(scene::LIMB) {
+                on_limbs += 1;
+            }
+        }
+    }
+    assert!(
+        on_limbs > 40,
+        "only {on_limbs} samples showed the limb colour"
+    );
+    for (k, &joint) in j.iter().enumerate() {
+        assert!(check(joint, "joint").is_some(), "joint {k} is on an edge");
+    }
+    for t in [0.3, 0.6] {
+        assert_eq!(check(hip.lerp(knee, t), "thigh"), Some(scene::SCENERY));
+        assert_eq!(check(knee.lerp(foot, t), "shank"), Some(scene::SCENERY));
+    }
+
+    let mut background = 0;
+    for y in (0..image.height).step_by(5) {
+        for x in (0..image.width).step_by(5) {
+            let world = view.to_world(DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5));
+            if check(world, "grid") == Some(scene::BACKGROUND) {
+                background += 1;
+            }
+        }
+    }
+    assert!(background > 5000, "only {background} background samples");
+}
+
+#[test]
+fn the_figure_is_drawn_where_forward_kinematics_puts_it() {
+    let (device, queue, info) = headless_device().unwrap_or_else(|e| panic!("{e}"));
+    eprintln!("rendering on {} ({:?})", info.name, info.backend);
+    for posture in [
+        [90.0, 180.0, 90.0],
+        [60.0, 250.0, 40.0],
+        [105.0, 330.0, 120.0],
+    ] {
+        check_posture(&device, &queue, posture);
+    }
+}
