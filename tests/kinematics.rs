@@ -1,4 +1,5 @@
 //! Forward kinematics (thesis eq. 1–2, Fig. 2) over random bodies and postures.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use reach::model::{Body, Posture};
@@ -36,4 +37,13 @@ proptest! {
             prop_assert!((d - expected).length() < 1e-9, "segment {}: {} vs {}", k, d, expected);
         }
     }
+}
+
+#[test]
+fn forward_kinematics_matches_the_digits_the_browser_test_expects() {
+    let tip = Body::default()
+        .joints(&Posture([61.25, 247.5, 38.75]))
+        .fingertip();
+    let expected = glam::DVec2::new(88.63823334844031, 8.360367216095652);
+    assert!((tip - expected).length() < 1e-12, "{:?} {:?}", tip.x, tip.y);
 }

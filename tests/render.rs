@@ -1,5 +1,6 @@
 //! Native offscreen render test: the figure drawn into a texture (software Vulkan where there is
 //! no GPU) has its colours where forward kinematics, worked here independently, puts its segments.
+#![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
 use reach::model::{Body, Posture};

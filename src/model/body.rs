@@ -192,7 +192,9 @@ mod tests {
 
     #[test]
     fn an_upright_straight_arm_overhead_reaches_the_full_length_above_the_hip() {
-        let tip = Body::default().joints(&Posture([90.0, 360.0, 0.0])).fingertip();
+        let tip = Body::default()
+            .joints(&Posture([90.0, 360.0, 0.0]))
+            .fingertip();
         assert!((tip - DVec2::new(0.0, 128.0)).length() < 1e-12, "{tip}");
     }
 

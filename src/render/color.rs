@@ -24,7 +24,12 @@ impl Color {
             };
             value * alpha
         };
-        [channel(self.0[0]), channel(self.0[1]), channel(self.0[2]), alpha]
+        [
+            channel(self.0[0]),
+            channel(self.0[1]),
+            channel(self.0[2]),
+            alpha,
+        ]
     }
 }
 

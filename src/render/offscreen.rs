@@ -1,8 +1,6 @@
 //! Drawing without a window: a scene rendered into a texture and read back as RGBA pixels, for
 //! native render tests (on software Vulkan where there is no GPU) and image output.
 
-use super::{Renderer, Scene, View};
-
 /// The texture format of offscreen images: 8-bit sRGB, as a PNG or a browser canvas stores it.
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
@@ -18,7 +16,12 @@ impl Image {
     /// The pixel at column `x`, row `y` (from the top-left corner).
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = 4 * (y as usize * self.width as usize + x as usize);
-        [self.rgba[i], self.rgba[i + 1], self.rgba[i + 2], self.rgba[i + 3]]
+        [
+            self.rgba[i],
+            self.rgba[i + 1],
+            self.rgba[i + 2],
+            self.rgba[i + 3],
+        ]
     }
 }
 
@@ -39,7 +42,8 @@ pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo
     let info = adapter.get_info();
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
         label: Some("reach offscreen"),
-        required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+        required_limits:
+            wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
         ..Default::default()
     }))
     .map_err(|e| format!("the adapter {} gave no device: {e}", info.name))?;
@@ -51,8 +55,8 @@ pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo
 pub fn render_image(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
-    scene: &Scene,
-    view: &View,
+    scene: &super::Scene,
+    view: &super::View,
 ) -> Result<Image, String> {
     let [width, height] = view.size_px;
     let texture = device.create_texture(&wgpu::TextureDescriptor {
@@ -70,10 +74,11 @@ pub fn render_image(
         view_formats: &[],
     });
     let target = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    Renderer::new(device, FORMAT).draw(device, queue, &target, scene, view);
+    super::Renderer::new(device, FORMAT).draw(device, queue, &target, scene, view);
 
     let row = 4 * width;
-    let padded_row = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let padded_row =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("reach readback"),
         size: u64::from(padded_row) * u64::from(height),

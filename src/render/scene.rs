@@ -107,7 +107,9 @@ mod tests {
         let colours: Vec<Color> = scene.capsules.iter().map(|c| c.color).collect();
         assert_eq!(
             colours,
-            [SCENERY, SCENERY, LIMB, LIMB, LIMB, JOINT, JOINT, JOINT, FINGERTIP]
+            [
+                SCENERY, SCENERY, LIMB, LIMB, LIMB, JOINT, JOINT, JOINT, FINGERTIP
+            ]
         );
         let tip = scene.capsules.last().unwrap();
         assert_eq!(tip.a, body.joints(&DEFAULT_START).fingertip());

@@ -61,7 +61,12 @@ mod tests {
 
     #[test]
     fn fit_shows_the_box_whole_and_centred() {
-        let view = View::fit(DVec2::new(-10.0, 0.0), DVec2::new(30.0, 20.0), [400, 400], 0.0);
+        let view = View::fit(
+            DVec2::new(-10.0, 0.0),
+            DVec2::new(30.0, 20.0),
+            [400, 400],
+            0.0,
+        );
         assert_eq!(view.scale, 10.0);
         assert_eq!(view.to_px(DVec2::new(-10.0, 10.0)), DVec2::new(0.0, 200.0));
         assert_eq!(view.to_px(DVec2::new(30.0, 10.0)), DVec2::new(400.0, 200.0));
@@ -70,7 +75,12 @@ mod tests {
 
     #[test]
     fn to_world_inverts_to_px() {
-        let view = View::fit(DVec2::new(-40.0, -50.0), DVec2::new(130.0, 130.0), [640, 480], 12.0);
+        let view = View::fit(
+            DVec2::new(-40.0, -50.0),
+            DVec2::new(130.0, 130.0),
+            [640, 480],
+            12.0,
+        );
         let p = DVec2::new(12.5, -7.25);
         assert!((view.to_world(view.to_px(p)) - p).length() < 1e-12);
     }

@@ -1,0 +1,110 @@
+# Shared by scripts/serve and scripts/test: installs what Reach needs on a Debian machine, each
+# piece only when it is missing, and builds the web page. Source it; do not run it.
+#
+# Everything comes from Debian's packages, crates.io and the npm registry; nothing is fetched
+# at run time or at test time.
+
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$REPO"
+
+say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+fail() {
+  printf '\033[1;31mFAILED: %s\033[0m\n' "$*" >&2
+  exit 1
+}
+
+# Runs a command as root: directly when we are root, else through sudo.
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then
+    "$@"
+  elif command -v sudo >/dev/null; then
+    sudo "$@"
+  else
+    fail "installing system packages needs root or sudo: $*"
+  fi
+}
+
+APT_UPDATED=0
+# apt_install PACKAGE... : installs the Debian packages that are not installed yet.
+apt_install() {
+  local missing=()
+  for package in "$@"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q 'install ok installed' ||
+      missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  say "installing Debian packages: ${missing[*]}"
+  if [ "$APT_UPDATED" -eq 0 ]; then
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    APT_UPDATED=1
+  fi
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+}
+
+ensure_rust() {
+  if ! command -v cargo >/dev/null && [ -f "$HOME/.cargo/env" ]; then
+    # shellcheck disable=SC1091
+    . "$HOME/.cargo/env"
+  fi
+  if ! command -v cargo >/dev/null; then
+    apt_install curl ca-certificates build-essential
+    say "installing Rust with rustup"
+    curl --proto '=https' --tlsv1.2 -sSf https://sh.rustup.rs | sh -s -- -y --profile minimal ||
+      fail "Rust is not installed and rustup could not be fetched; install it from https://rustup.rs"
+    # shellcheck disable=SC1091
+    . "$HOME/.cargo/env"
+  fi
+  local installed
+  installed="$(rustup component list --installed 2>/dev/null || true)"
+  for component in rustfmt clippy; do
+    grep -q "^$component" <<<"$installed" || rustup component add "$component"
+  done
+  rustup target list --installed | grep -q '^wasm32-unknown-unknown$' ||
+    rustup target add wasm32-unknown-unknown
+}
+
+# The wasm-bindgen version that Cargo.lock pins: the CLI must match it exactly.
+wasm_bindgen_version() {
+  awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' Cargo.lock
+}
+
+ensure_wasm_tools() {
+  ensure_rust
+  apt_install pkg-config libssl-dev
+  if ! command -v wasm-pack >/dev/null; then
+    say "installing wasm-pack (about 2 minutes)"
+    cargo install wasm-pack --locked
+  fi
+  local wanted
+  wanted="$(wasm_bindgen_version)"
+  [ -n "$wanted" ] || fail "Cargo.lock names no wasm-bindgen version"
+  if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $wanted" ]; then
+    say "installing wasm-bindgen-cli $wanted (about 4 minutes)"
+    # Not --locked: a dependency version it locks is missing from the registry (TOOLCHAIN.md).
+    cargo install wasm-bindgen-cli --version "=$wanted" --force
+  fi
+}
+
+ensure_browser() {
+  apt_install chromium chromium-driver
+}
+
+ensure_node() {
+  command -v node >/dev/null && command -v npm >/dev/null || apt_install nodejs npm
+}
+
+# Builds the release page into dist/: index.html, web/ and pkg/, with relative paths only, so
+# the folder can be uploaded to any static web host as it is.
+build_site() {
+  ensure_wasm_tools
+  say "building the release wasm bundle"
+  rm -rf dist
+  wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
+    >/dev/null
+  rm -f dist/pkg/.gitignore
+  cp index.html dist/
+  cp -r web dist/web
+}

@@ -1,0 +1,206 @@
+// Helpers for the end-to-end tests: a static server for dist/, Debian's Chromium launched
+// headless the way TOOLCHAIN.md found to work, PNG decoding, and the figure's geometry worked
+// out independently of the wasm code (thesis eq. 1-2, MODEL.md §1).
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+export const REPO = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+export const DIST = join(REPO, 'dist');
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.png': 'image/png',
+  '.json': 'application/json',
+};
+
+/** Serves the built page from dist/ on a free local port; resolves to { url, close }. */
+export async function serveDist() {
+  const server = createServer(async (request, response) => {
+    const path = decodeURIComponent(new URL(request.url, 'http://x').pathname);
+    const file = normalize(join(DIST, path.endsWith('/') ? `${path}index.html` : path));
+    if (!file.startsWith(DIST)) {
+      response.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = await readFile(file);
+      response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+      response.end(body);
+    } catch {
+      response.writeHead(404).end();
+    }
+  });
+  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+  return {
+    url: `http://127.0.0.1:${server.address().port}/`,
+    close: () => new Promise((ok) => server.close(ok)),
+  };
+}
+
+/**
+ * Debian's Chromium, headless, with the flags TOOLCHAIN.md lists and any `extra` ones. Playwright
+ * gives each launch a new, empty profile of its own.
+ */
+export async function launchChromium(extra = []) {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--disable-gpu-sandbox',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--disable-quic',
+      '--enable-unsafe-swiftshader',
+      ...extra,
+    ],
+  });
+}
+
+/** Opens `url` in a new page and waits until the canvas reports at least one drawn frame. */
+export async function openPage(browser, url, options = {}) {
+  const page = await browser.newPage(options);
+  const problems = [];
+  page.on('pageerror', (error) => problems.push(String(error)));
+  await page.goto(url);
+  return { page, problems };
+}
+
+export async function waitForFrames(page, atLeast = 1) {
+  await page.waitForFunction(
+    (n) => Number(document.getElementById('scene')?.dataset.frames ?? 0) >= n,
+    atLeast,
+    { timeout: 30_000 },
+  );
+}
+
+/** Decodes a PNG buffer into { width, height, pixel(x, y) -> [r, g, b, a] }. */
+export function decodePng(buffer) {
+  const png = PNG.sync.read(buffer);
+  return {
+    width: png.width,
+    height: png.height,
+    pixel(x, y) {
+      const i = 4 * (y * png.width + x);
+      return [...png.data.subarray(i, i + 4)];
+    },
+  };
+}
+
+/** The colours the scene uses (src/render/scene.rs), as sRGB bytes. */
+export const COLOURS = {
+  background: [0xf8, 0xf6, 0xf1],
+  scenery: [0xb8, 0xb2, 0xa7],
+  limb: [0x2b, 0x4c, 0x7e],
+  joint: [0x14, 0x21, 0x3d],
+  fingertip: [0xe6, 0x39, 0x46],
+};
+export const RADII = { limb: 2.0, joint: 3.0, fingertip: 2.2 };
+
+/** Hip, shoulder, elbow and fingertip (cm) of the default body at `posture` (eq. 1-2). */
+export function joints(posture = [90, 180, 90], lengths = [50, 33, 45]) {
+  const points = [[0, 0]];
+  let direction = 0;
+  for (let k = 0; k < 3; k++) {
+    direction += (posture[k] * Math.PI) / 180;
+    const [x, y] = points[k];
+    points.push([x + lengths[k] * Math.cos(direction), y + lengths[k] * Math.sin(direction)]);
+  }
+  return points;
+}
+
+/** The figure's shapes in drawing order, as [a, b, radius, colour]. */
+export function figureShapes(posture) {
+  const j = joints(posture);
+  const knee = [45, 0];
+  const foot = [45, -45];
+  return [
+    [j[0], knee, RADII.limb, COLOURS.scenery],
+    [knee, foot, RADII.limb, COLOURS.scenery],
+    ...[0, 1, 2].map((k) => [j[k], j[k + 1], RADII.limb, COLOURS.limb]),
+    ...[0, 1, 2].map((k) => [j[k], j[k], RADII.joint, COLOURS.joint]),
+    [j[3], j[3], RADII.fingertip, COLOURS.fingertip],
+  ];
+}
+
+function distanceToSegment([px, py], [ax, ay], [bx, by]) {
+  const [dx, dy] = [bx - ax, by - ay];
+  const len2 = dx * dx + dy * dy;
+  const t = len2 > 0 ? Math.min(1, Math.max(0, ((px - ax) * dx + (py - ay) * dy) / len2)) : 0;
+  return Math.hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+/**
+ * The colour expected at a world point: the topmost shape's that covers it with `edge` cm to
+ * spare, the background where no shape comes within `edge`, or null on an edge.
+ */
+export function expectedColour(shapes, point, edge) {
+  let colour = COLOURS.background;
+  for (const [a, b, radius, c] of shapes) {
+    const d = distanceToSegment(point, a, b);
+    if (d < radius - edge) colour = c;
+    else if (d <= radius + edge) colour = null;
+  }
+  return colour;
+}
+
+export function sameColour(found, wanted, tolerance = 3) {
+  return wanted.every((w, i) => Math.abs(found[i] - w) <= tolerance);
+}
+
+/**
+ * Checks a screenshot of the canvas against the figure at `posture`, using the world-to-pixel
+ * map the page publishes in the canvas's data-view attribute: every segment's centre line has
+ * the colour of the topmost shape there, and every grid point away from the figure is the
+ * background. Returns counts of what was checked; throws on the first wrong pixel.
+ */
+export function checkFigure(image, view, posture = [90, 180, 90]) {
+  const shapes = figureShapes(posture);
+  const edge = 2.0 / view.scale;
+  const toPx = ([x, y]) => [view.originX + x * view.scale, view.originY - y * view.scale];
+  const toWorld = ([px, py]) => [(px - view.originX) / view.scale, (view.originY - py) / view.scale];
+  const check = (world, what) => {
+    const wanted = expectedColour(shapes, world, edge);
+    if (wanted === null) return null;
+    const [px, py] = toPx(world).map(Math.floor);
+    const found = image.pixel(px, py);
+    if (!sameColour(found, wanted)) {
+      throw new Error(`${what} at (${world.map((v) => v.toFixed(2))}) cm, pixel (${px}, ${py}): found ${found}, expected ${wanted}`);
+    }
+    return wanted;
+  };
+  const j = joints(posture);
+  let limb = 0;
+  for (let k = 0; k < 3; k++) {
+    for (let i = 0; i <= 40; i++) {
+      const t = i / 40;
+      const p = [j[k][0] + t * (j[k + 1][0] - j[k][0]), j[k][1] + t * (j[k + 1][1] - j[k][1])];
+      if (check(p, `segment ${k}`) === COLOURS.limb) limb++;
+    }
+  }
+  for (const p of j) check(p, 'joint');
+  let background = 0;
+  for (let y = 0; y < image.height; y += 6) {
+    for (let x = 0; x < image.width; x += 6) {
+      if (check(toWorld([x + 0.5, y + 0.5]), 'grid point') === COLOURS.background) background++;
+    }
+  }
+  if (limb < 40) throw new Error(`only ${limb} samples on the limbs had the limb colour`);
+  return { limb, background };
+}
+
+/** Screenshots the canvas and checks the figure in it; returns what checkFigure counted. */
+export async function checkCanvas(page, posture) {
+  const view = JSON.parse(await page.getAttribute('#scene', 'data-view'));
+  const image = decodePng(await page.locator('#scene').screenshot());
+  return checkFigure(image, view, posture);
+}

@@ -1,0 +1,27 @@
+// Loads the wasm module and starts Reach. Everything else happens in Rust (src/web/); this file
+// only reports what Rust cannot: a module that fails to load, or a browser without WebAssembly.
+import init, { start } from '../pkg/reach.js';
+
+const status = document.getElementById('status');
+
+function showError(message) {
+  status.textContent = message;
+  status.classList.add('error');
+}
+
+async function main() {
+  if (typeof WebAssembly !== 'object') {
+    showError('Reach needs a browser with WebAssembly; try a current Chrome, Edge, Firefox or Safari.');
+    return;
+  }
+  try {
+    await init();
+  } catch (error) {
+    showError(`Reach could not load its WebAssembly module: ${error}`);
+    return;
+  }
+  // start() shows its own errors in the status line; the rejection is kept for the console.
+  await start('scene', 'status').catch((error) => console.error(error));
+}
+
+main();
