@@ -1,10 +1,219 @@
-//! The `reach` command-line tool. Its subcommands come with the model's planning (issue 3).
+//! `reach`: the Knowledge Model from the command line. Plans reaches from scenario files,
+//! prints knowledge bases, and runs the learning experiments of the thesis's Fig. 5 and 6.
+//! Bad input exits with status 2 and one line naming the field and the problem.
 
-fn main() {
-    let body = reach::model::Body::default();
-    let tip = body.joints(&reach::model::body::DEFAULT_START).fingertip();
-    println!(
-        "reach: fingertip at the default start posture: ({}, {})",
-        tip.x, tip.y
+use std::io::{Read, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use glam::DVec2;
+use indicatif::{ProgressBar, ProgressStyle};
+use reach::model::learning::{LearningExperiment, PosturesExperiment};
+use reach::model::report::{KnowledgeReport, PlanReport};
+use reach::model::{InputError, Scenario};
+
+#[derive(Parser)]
+#[command(
+    name = "reach",
+    version,
+    about = "The Knowledge Model of human reaching (Rosenbaum et al. 1993; Loukopoulos 1994)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan a reach: prints the target posture, the correction cycles and the movement as JSON.
+    Plan {
+        /// The scenario file (JSON), or - for standard input.
+        file: String,
+        /// Also print every stored posture's weight in the adopted cycle.
+        #[arg(long)]
+        weights: bool,
+    },
+    /// Print a scenario's knowledge base: each stored posture and where it puts the contact point.
+    Kb {
+        /// The scenario file (JSON), or - for standard input.
+        file: String,
+        #[arg(long, value_enum, default_value_t = Format::Json)]
+        format: Format,
+    },
+    /// Run a learning experiment and print its data as CSV.
+    Experiment {
+        #[command(subcommand)]
+        experiment: Experiment,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Format {
+    Json,
+    Csv,
+}
+
+#[derive(Subcommand)]
+enum Experiment {
+    /// Fig. 5: mean correction cycles and first-cycle error against the number of stored postures.
+    Postures {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Reachable targets in front of the body.
+        #[arg(long, default_value_t = 100)]
+        targets: usize,
+        /// Knowledge bases of each size, averaged over.
+        #[arg(long, default_value_t = 3)]
+        trials: usize,
+        /// Knowledge-base sizes, comma-separated.
+        #[arg(long, value_delimiter = ',', default_values_t = [50, 200, 600, 2000])]
+        counts: Vec<usize>,
+    },
+    /// Fig. 6: practice at one target; the share of stored hand locations near it and the
+    /// first-cycle error there, every few presentations.
+    Learning {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Probe targets near the practised one over which the error is measured.
+        #[arg(long, default_value_t = 50)]
+        targets: usize,
+        /// Presentations of the practised target.
+        #[arg(long, default_value_t = 600)]
+        trials: usize,
+        /// Measure every this many presentations.
+        #[arg(long, default_value_t = 50)]
+        every: usize,
+        /// The practised target, x,y in cm.
+        #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [78.0, 50.0])]
+        target: Vec<f64>,
+        /// Print the stored hand locations before and after practice instead (phase,x,y).
+        #[arg(long)]
+        locations: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(output) => {
+            // A reader that stops early (`| head`) is not an error worth a message.
+            let _ = std::io::stdout().write_all(output.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Err(error) => {
+            eprintln!("reach: {error}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<String, InputError> {
+    match cli.command {
+        Command::Plan { file, weights } => {
+            let task = read_scenario(&file)?.to_task()?;
+            let outcome = task.plan(weights)?;
+            Ok(PlanReport::new(&task, &outcome).to_json() + "\n")
+        }
+        Command::Kb { file, format } => {
+            let task = read_scenario(&file)?.to_task()?;
+            let report = KnowledgeReport::new(&task.body, &task.knowledge, &task.contact);
+            Ok(match format {
+                Format::Json => serde_json::to_string_pretty(&report).expect("serialises") + "\n",
+                Format::Csv => report.to_csv(),
+            })
+        }
+        Command::Experiment { experiment } => run_experiment(experiment),
+    }
+}
+
+fn read_scenario(file: &str) -> Result<Scenario, InputError> {
+    let text = if file == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| InputError::new("-", format!("standard input could not be read: {e}")))?;
+        text
+    } else {
+        std::fs::read_to_string(file)
+            .map_err(|e| InputError::new(file, format!("the file could not be read: {e}")))?
+    };
+    Scenario::from_json(&text)
+}
+
+fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
+    let bar = ProgressBar::new(0).with_style(
+        ProgressStyle::with_template("{msg} {bar:40} {pos}/{len} ({eta})")
+            .expect("a valid template"),
     );
+    let progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let csv = match experiment {
+        Experiment::Postures {
+            seed,
+            targets,
+            trials,
+            counts,
+        } => {
+            bar.set_message("planning");
+            let rows = PosturesExperiment {
+                counts,
+                targets,
+                trials,
+                seed,
+            }
+            .run(progress)?;
+            let mut csv =
+                String::from("count,mean_cycles,mean_first_error,not_within_tolerance,plans\n");
+            for r in rows {
+                csv += &format!(
+                    "{},{},{},{},{}\n",
+                    r.count, r.mean_cycles, r.mean_first_error, r.not_within_tolerance, r.plans
+                );
+            }
+            csv
+        }
+        Experiment::Learning {
+            seed,
+            targets,
+            trials,
+            every,
+            target,
+            locations,
+        } => {
+            bar.set_message("practising");
+            let result = LearningExperiment {
+                target: DVec2::new(target[0], target[1]),
+                presentations: trials,
+                probes: targets,
+                every,
+                seed,
+                ..LearningExperiment::default()
+            }
+            .run(progress)?;
+            if locations {
+                let mut csv = String::from("phase,x,y\n");
+                for (phase, points) in [
+                    ("before", &result.locations_before),
+                    ("after", &result.locations_after),
+                ] {
+                    for p in points {
+                        csv += &format!("{phase},{},{}\n", p.x, p.y);
+                    }
+                }
+                csv
+            } else {
+                let mut csv = String::from("presentation,share_near,mean_first_error\n");
+                for r in result.rows {
+                    csv += &format!(
+                        "{},{},{}\n",
+                        r.presentation, r.share_near, r.mean_first_error
+                    );
+                }
+                csv
+            }
+        }
+    };
+    bar.finish_and_clear();
+    Ok(csv)
 }

@@ -39,6 +39,23 @@ pub const SHANK_LENGTH: f64 = 45.0;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Posture(pub [f64; JOINT_COUNT]);
 
+/// The point of the body (or of a hand-held tool) that the task brings to the target
+/// (MODEL.md §1, the thesis's "contact point"). Forward kinematics is computed for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum ContactPoint {
+    /// The fingertip, the distal end of the forearm + hand (the default).
+    #[default]
+    Fingertip,
+    /// A point on a moving segment (0 torso, 1 upper arm, 2 forearm), `fraction` of the way
+    /// from its proximal joint (0) to its distal one (1).
+    OnSegment { segment: usize, fraction: f64 },
+    /// The tip of a hand-held tool `length` cm long that extends the forearm.
+    Tool { length: f64 },
+}
+
+/// The longest hand-held tool accepted (cm).
+pub const MAX_TOOL_LENGTH: f64 = 1000.0;
+
 /// The positions of the hip, shoulder, elbow and fingertip (cm), in that order.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joints(pub [DVec2; JOINT_COUNT + 1]);
@@ -160,6 +177,71 @@ impl Body {
         Ok(())
     }
 
+    /// Checks that `contact` names a point of this body: a segment that exists and a fraction
+    /// from 0 to 1, or a tool of finite, non-negative length.
+    pub fn check_contact(&self, contact: &ContactPoint) -> Result<(), InputError> {
+        match *contact {
+            ContactPoint::Fingertip => Ok(()),
+            ContactPoint::OnSegment { segment, fraction } => {
+                if segment >= JOINT_COUNT {
+                    return Err(InputError::new(
+                        "contact.segment",
+                        format!(
+                            "the segment must be 0 (torso), 1 (upper arm) or 2 (forearm), got {segment}"
+                        ),
+                    ));
+                }
+                if !(fraction.is_finite() && (0.0..=1.0).contains(&fraction)) {
+                    return Err(InputError::new(
+                        "contact.fraction",
+                        format!("the fraction of the segment must be from 0 to 1, got {fraction}"),
+                    ));
+                }
+                Ok(())
+            }
+            ContactPoint::Tool { length } => {
+                if !(length.is_finite() && (0.0..=MAX_TOOL_LENGTH).contains(&length)) {
+                    return Err(InputError::new(
+                        "contact.tool",
+                        format!(
+                            "the tool length must be from 0 to {MAX_TOOL_LENGTH} cm, got {length}"
+                        ),
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Where `contact` is when the body's joints are at `joints`.
+    pub fn contact_location(&self, joints: &Joints, contact: &ContactPoint) -> DVec2 {
+        match *contact {
+            ContactPoint::Fingertip => joints.fingertip(),
+            ContactPoint::OnSegment { segment, fraction } => {
+                joints.0[segment].lerp(joints.0[segment + 1], fraction)
+            }
+            ContactPoint::Tool { length } => {
+                let (elbow, tip) = joints.segments()[JOINT_COUNT - 1];
+                tip + (tip - elbow) * (length / self.segments[JOINT_COUNT - 1])
+            }
+        }
+    }
+
+    /// Forward kinematics of the contact point alone (eq. 1–2).
+    pub fn contact(&self, posture: &Posture, contact: &ContactPoint) -> DVec2 {
+        self.contact_location(&self.joints(posture), contact)
+    }
+
+    /// For each joint, the farthest any point of the body (tool included) lies from it: a
+    /// rotation of that joint by δ radians moves no point farther than this times δ.
+    pub fn lever_arms(&self, contact: &ContactPoint) -> [f64; JOINT_COUNT] {
+        let tool = match *contact {
+            ContactPoint::Tool { length } => length,
+            _ => 0.0,
+        };
+        std::array::from_fn(|k| self.segments[k..].iter().sum::<f64>() + tool)
+    }
+
     /// Forward kinematics (eq. 1–2): joint k+1 = joint k + ℓk (cos φk, sin φk), where the
     /// absolute direction of segment k is φk = θ1 + … + θk.
     pub fn joints(&self, posture: &Posture) -> Joints {
@@ -228,6 +310,44 @@ mod tests {
         assert_eq!(err.field, "body.limits[0]");
         let err = Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [0.0, f64::INFINITY]).unwrap_err();
         assert_eq!(err.field, "body.hip");
+    }
+
+    #[test]
+    fn contact_points_on_segments_and_tools() {
+        let body = Body::default();
+        let on_upper_arm = ContactPoint::OnSegment {
+            segment: 1,
+            fraction: 0.5,
+        };
+        let p = body.contact(&DEFAULT_START, &on_upper_arm);
+        assert!((p - DVec2::new(0.0, 33.5)).length() < 1e-12, "{p}");
+        let tool = ContactPoint::Tool { length: 20.0 };
+        let p = body.contact(&DEFAULT_START, &tool);
+        assert!((p - DVec2::new(65.0, 17.0)).length() < 1e-12, "{p}");
+        let tip = body.contact(&DEFAULT_START, &ContactPoint::Fingertip);
+        assert!((tip - DVec2::new(45.0, 17.0)).length() < 1e-12);
+        assert_eq!(body.lever_arms(&tool), [148.0, 98.0, 65.0]);
+    }
+
+    #[test]
+    fn bad_contact_points_name_their_field() {
+        let body = Body::default();
+        let err = |c| body.check_contact(&c).unwrap_err().field;
+        assert_eq!(
+            err(ContactPoint::OnSegment {
+                segment: 3,
+                fraction: 0.5
+            }),
+            "contact.segment"
+        );
+        assert_eq!(
+            err(ContactPoint::OnSegment {
+                segment: 0,
+                fraction: 1.5
+            }),
+            "contact.fraction"
+        );
+        assert_eq!(err(ContactPoint::Tool { length: -1.0 }), "contact.tool");
     }
 
     #[test]

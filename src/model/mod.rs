@@ -1,8 +1,20 @@
 //! The model, pure and deterministic: everything a figure needs is computed here and returned
 //! as plain data. Units everywhere: centimetres, degrees, milliseconds (MODEL.md).
 
+pub mod blend;
 pub mod body;
+pub mod cost;
 pub mod error;
+pub mod knowledge;
+pub mod learning;
+pub mod movement;
+pub mod planning;
+pub mod report;
+pub mod scenario;
+pub mod task;
 
-pub use body::{Body, Joints, Posture};
+pub use body::{Body, ContactPoint, Joints, Posture};
 pub use error::InputError;
+pub use knowledge::KnowledgeBase;
+pub use scenario::Scenario;
+pub use task::Task;

@@ -1,0 +1,362 @@
+//! Learning (thesis Fig. 5 and 6, MODEL.md §6): how the number of stored postures changes
+//! planning time and accuracy, and how the strength-and-replacement process makes stored
+//! postures migrate toward a practised target.
+//!
+//! Eq. 13 as printed, S(t) = S(t−1) + (1−λ) g(t) with S starting at ω, can never fall below ω,
+//! so no posture would ever be replaced. This module implements the project's reading, a
+//! **guessed correction** of the thesis: the moving average S(t) = λ S(t−1) + (1−λ) g(t), new
+//! postures starting at ω, and after each task every posture with S < ω replaced by a new
+//! random one. g is the weight from the cycle that produced the adopted target posture.
+
+use glam::DVec2;
+
+use super::body::{ContactPoint, DEFAULT_START};
+use super::cost::CostParams;
+use super::knowledge::PostureSource;
+use super::planning::{Correction, Planner, Status};
+use super::{Body, InputError, KnowledgeBase, Posture};
+
+/// Default λ of eq. 13.
+pub const DEFAULT_LAMBDA: f64 = 0.9;
+/// Radius around the practised target within which stored hand locations count as "near" (cm).
+pub const NEAR_RADIUS: f64 = 15.0;
+/// Radius of the disc around the practised target from which probe targets are drawn (cm).
+pub const PROBE_RADIUS: f64 = 5.0;
+/// The most targets, trials or presentations an experiment accepts.
+pub const MAX_RUNS: usize = 100_000;
+
+/// How planning time and accuracy depend on the number of stored postures (Fig. 5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PosturesExperiment {
+    /// The knowledge-base sizes m to compare.
+    pub counts: Vec<usize>,
+    /// Reachable targets planned for with each knowledge base.
+    pub targets: usize,
+    /// Independent knowledge bases of each size, averaged over.
+    pub trials: usize,
+    pub seed: u64,
+}
+
+impl Default for PosturesExperiment {
+    fn default() -> Self {
+        Self {
+            counts: vec![50, 200, 600, 2000],
+            targets: 100,
+            trials: 3,
+            seed: 1,
+        }
+    }
+}
+
+/// One line of Fig. 5: means over every target and trial for one knowledge-base size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosturesRow {
+    pub count: usize,
+    /// Mean number of target postures computed (Fig. 5A); a target never brought within A
+    /// counts `max_cycles`.
+    pub mean_cycles: f64,
+    /// Mean spatial error after the first cycle, before any correction (Fig. 5B), cm.
+    pub mean_first_error: f64,
+    /// How many of the plans never came within A.
+    pub not_within_tolerance: usize,
+    /// Plans made (targets × trials).
+    pub plans: usize,
+}
+
+fn check_runs(value: usize, field: &str) -> Result<(), InputError> {
+    if (1..=MAX_RUNS).contains(&value) {
+        Ok(())
+    } else {
+        Err(InputError::new(
+            field,
+            format!("must be from 1 to {MAX_RUNS}, got {value}"),
+        ))
+    }
+}
+
+/// Reachable targets in front of the body: the fingertips of random postures that land at
+/// least 10 cm in front of the hip, so that every target can be reached exactly.
+pub fn reachable_targets(body: &Body, count: usize, seed: u64) -> Vec<DVec2> {
+    let mut source = PostureSource::new(seed ^ 0x5eed_7a46_e75f_0000);
+    let mut targets = Vec::with_capacity(count);
+    while targets.len() < count {
+        let tip = body.contact(&source.draw(body), &ContactPoint::Fingertip);
+        if tip.x >= body.hip().x + 10.0 {
+            targets.push(tip);
+        }
+    }
+    targets
+}
+
+impl PosturesExperiment {
+    /// Runs the experiment for the default body, start posture, costs and correction; calls
+    /// `progress(done, total)` after each plan.
+    pub fn run(
+        &self,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<Vec<PosturesRow>, InputError> {
+        check_runs(self.targets, "targets")?;
+        check_runs(self.trials, "trials")?;
+        if self.counts.is_empty() {
+            return Err(InputError::new(
+                "counts",
+                "name at least one knowledge-base size",
+            ));
+        }
+        let body = Body::default();
+        let params = CostParams::default();
+        let correction = Correction::default();
+        let targets = reachable_targets(&body, self.targets, self.seed);
+        let total = self.counts.len() * self.trials * targets.len();
+        let mut done = 0;
+        let mut rows = Vec::with_capacity(self.counts.len());
+        for &count in &self.counts {
+            let mut row = PosturesRow {
+                count,
+                mean_cycles: 0.0,
+                mean_first_error: 0.0,
+                not_within_tolerance: 0,
+                plans: 0,
+            };
+            for trial in 0..self.trials {
+                let seed = self
+                    .seed
+                    .wrapping_add((count as u64) << 20)
+                    .wrapping_add(trial as u64);
+                let kb = KnowledgeBase::random(&body, count, &mut PostureSource::new(seed))?;
+                let mut planner =
+                    Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
+                for &target in &targets {
+                    let plan = planner.plan(target, &correction);
+                    row.mean_cycles += f64::from(plan.cycles());
+                    row.mean_first_error += plan.history[0].error;
+                    row.not_within_tolerance +=
+                        usize::from(plan.status == Status::NotWithinTolerance);
+                    row.plans += 1;
+                    done += 1;
+                    progress(done, total);
+                }
+            }
+            row.mean_cycles /= row.plans as f64;
+            row.mean_first_error /= row.plans as f64;
+            rows.push(row);
+        }
+        Ok(rows)
+    }
+}
+
+/// Practice at one target, with strengths and replacement (Fig. 6).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearningExperiment {
+    /// The practised target (cm); by default at arm's length in front of the shoulder, at
+    /// shoulder height.
+    pub target: DVec2,
+    /// How many times the target is presented.
+    pub presentations: usize,
+    /// Probe targets near the practised one over which the first-cycle error is measured.
+    pub probes: usize,
+    /// Measure every this many presentations.
+    pub every: usize,
+    /// Stored postures m.
+    pub count: usize,
+    /// λ of eq. 13, 0 ≤ λ ≤ 1.
+    pub lambda: f64,
+    pub seed: u64,
+}
+
+impl Default for LearningExperiment {
+    fn default() -> Self {
+        Self {
+            target: DVec2::new(78.0, 50.0),
+            presentations: 600,
+            probes: 50,
+            every: 50,
+            count: 600,
+            lambda: DEFAULT_LAMBDA,
+            seed: 1,
+        }
+    }
+}
+
+/// One measurement during practice.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LearningRow {
+    /// Presentations so far.
+    pub presentation: usize,
+    /// Share of stored hand locations within [`NEAR_RADIUS`] of the practised target.
+    pub share_near: f64,
+    /// Mean first-cycle spatial error over the probe targets (cm).
+    pub mean_first_error: f64,
+}
+
+/// What practice did: the measurements, and the stored hand locations before and after.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearningResult {
+    pub rows: Vec<LearningRow>,
+    pub locations_before: Vec<DVec2>,
+    pub locations_after: Vec<DVec2>,
+}
+
+/// The knowledge base being trained, with each stored posture's strength S (eq. 13).
+pub struct Practice {
+    body: Body,
+    knowledge: KnowledgeBase,
+    strength: Vec<f64>,
+    source: PostureSource,
+    lambda: f64,
+    params: CostParams,
+    correction: Correction,
+}
+
+impl Practice {
+    /// A random knowledge base of `count` postures, every strength at ω = 1/m.
+    pub fn new(count: usize, lambda: f64, seed: u64) -> Result<Self, InputError> {
+        if !(lambda.is_finite() && (0.0..=1.0).contains(&lambda)) {
+            return Err(InputError::new(
+                "lambda",
+                format!("λ must be a number from 0 to 1, got {lambda}"),
+            ));
+        }
+        let body = Body::default();
+        let mut source = PostureSource::new(seed);
+        let knowledge = KnowledgeBase::random(&body, count, &mut source)?;
+        Ok(Self {
+            strength: vec![1.0 / count as f64; count],
+            body,
+            knowledge,
+            source,
+            lambda,
+            params: CostParams::default(),
+            correction: Correction::default(),
+        })
+    }
+
+    /// ω, the threshold below which a posture is replaced: 1/m.
+    pub fn threshold(&self) -> f64 {
+        1.0 / self.knowledge.len() as f64
+    }
+
+    /// The stored postures now.
+    pub fn knowledge(&self) -> &KnowledgeBase {
+        &self.knowledge
+    }
+
+    /// One task at `target`: plan, strengthen by the adopted cycle's weights, replace the weak.
+    /// Returns how many postures were replaced.
+    pub fn present(&mut self, target: DVec2) -> usize {
+        let weights = {
+            let mut planner = Planner::new(
+                &self.body,
+                &self.knowledge,
+                &DEFAULT_START,
+                ContactPoint::Fingertip,
+                &self.params,
+            );
+            planner.plan(target, &self.correction);
+            planner.weights()
+        };
+        let omega = self.threshold();
+        let mut replaced = 0;
+        for (i, (s, g)) in self.strength.iter_mut().zip(weights).enumerate() {
+            *s = self.lambda * *s + (1.0 - self.lambda) * g;
+            if *s < omega {
+                self.knowledge.replace(i, self.source.draw(&self.body));
+                *s = omega;
+                replaced += 1;
+            }
+        }
+        replaced
+    }
+
+    /// Where each stored posture puts the fingertip.
+    pub fn hand_locations(&self) -> Vec<DVec2> {
+        hand_locations(&self.body, self.knowledge.postures())
+    }
+
+    /// The mean first-cycle error over `probes` without changing anything.
+    pub fn first_cycle_error(&self, probes: &[DVec2]) -> f64 {
+        let mut planner = Planner::new(
+            &self.body,
+            &self.knowledge,
+            &DEFAULT_START,
+            ContactPoint::Fingertip,
+            &self.params,
+        );
+        let once = Correction {
+            max_cycles: 1,
+            ..self.correction
+        };
+        probes
+            .iter()
+            .map(|&p| planner.plan(p, &once).history[0].error)
+            .sum::<f64>()
+            / probes.len() as f64
+    }
+}
+
+/// Where each of `postures` puts the fingertip.
+pub fn hand_locations(body: &Body, postures: &[Posture]) -> Vec<DVec2> {
+    postures
+        .iter()
+        .map(|p| body.contact(p, &ContactPoint::Fingertip))
+        .collect()
+}
+
+fn share_near(locations: &[DVec2], target: DVec2) -> f64 {
+    let near = locations
+        .iter()
+        .filter(|l| l.distance(target) <= NEAR_RADIUS)
+        .count();
+    near as f64 / locations.len() as f64
+}
+
+/// Points spread evenly over the disc of [`PROBE_RADIUS`] around `centre` (a sunflower
+/// pattern), so that every run probes the same places.
+fn probes_around(centre: DVec2, count: usize) -> Vec<DVec2> {
+    let golden = std::f64::consts::PI * (3.0 - 5.0_f64.sqrt());
+    (0..count)
+        .map(|i| {
+            let r = PROBE_RADIUS * ((i as f64 + 0.5) / count as f64).sqrt();
+            centre + r * DVec2::from_angle(golden * i as f64)
+        })
+        .collect()
+}
+
+impl LearningExperiment {
+    /// Runs the practice; calls `progress(done, total)` after each presentation.
+    pub fn run(
+        &self,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<LearningResult, InputError> {
+        check_runs(self.presentations, "trials")?;
+        check_runs(self.probes, "targets")?;
+        check_runs(self.every, "every")?;
+        if !(self.target.is_finite()) {
+            return Err(InputError::new(
+                "target",
+                "the target must be two finite numbers of cm",
+            ));
+        }
+        let mut practice = Practice::new(self.count, self.lambda, self.seed)?;
+        let probes = probes_around(self.target, self.probes);
+        let measure = |practice: &Practice, presentation| LearningRow {
+            presentation,
+            share_near: share_near(&practice.hand_locations(), self.target),
+            mean_first_error: practice.first_cycle_error(&probes),
+        };
+        let locations_before = practice.hand_locations();
+        let mut rows = vec![measure(&practice, 0)];
+        for done in 1..=self.presentations {
+            practice.present(self.target);
+            if done % self.every == 0 || done == self.presentations {
+                rows.push(measure(&practice, done));
+            }
+            progress(done, self.presentations);
+        }
+        Ok(LearningResult {
+            rows,
+            locations_before,
+            locations_after: practice.hand_locations(),
+        })
+    }
+}

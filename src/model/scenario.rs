@@ -1,0 +1,303 @@
+//! The scenario file (JSON): every field optional, with MODEL.md's defaults; unknown fields are
+//! errors. `reach plan` reads it, the page exports and imports it. The field names are part of
+//! the interface: scripts written against them keep working.
+//!
+//! ```json
+//! {
+//!   "body": { "segments": [50, 33, 45], "limits": [[30, 110], [120, 360], [0, 150]], "hip": [0, 0] },
+//!   "start": [90, 180, 90],
+//!   "target": [60, 45],
+//!   "contact": { "segment": 2, "fraction": 1.0 },
+//!   "knowledge": { "count": 600, "seed": 1 },
+//!   "params": { "w_d": 0.79, "expense": [207.2, 135.1, 196.9], "acceptable_distance": 1.14,
+//!               "beta": 0.5, "max_cycles": 20, "movement_time": null, "mode": "covert" }
+//! }
+//! ```
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START, JOINT_COUNT};
+use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
+use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
+use super::planning::{Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES};
+use super::task::{Mode, Task};
+use super::{Body, InputError, KnowledgeBase, Posture};
+
+/// The target when a scenario names none (cm): comfortably within reach, in front of the chest.
+pub const DEFAULT_TARGET: [f64; 2] = [60.0, 45.0];
+
+/// A whole scenario as written in the file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    pub body: BodySpec,
+    /// Start posture (degrees).
+    pub start: [f64; JOINT_COUNT],
+    /// Target location (cm).
+    pub target: [f64; 2],
+    pub contact: ContactSpec,
+    pub knowledge: KnowledgeSpec,
+    pub params: ParamsSpec,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self {
+            body: BodySpec::default(),
+            start: DEFAULT_START.0,
+            target: DEFAULT_TARGET,
+            contact: ContactSpec::default(),
+            knowledge: KnowledgeSpec::default(),
+            params: ParamsSpec::default(),
+        }
+    }
+}
+
+/// `body`: segment lengths (cm), joint ranges (degrees) and the hip's position (cm).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BodySpec {
+    pub segments: [f64; JOINT_COUNT],
+    pub limits: [[f64; 2]; JOINT_COUNT],
+    pub hip: [f64; 2],
+}
+
+impl Default for BodySpec {
+    fn default() -> Self {
+        Self {
+            segments: DEFAULT_SEGMENTS,
+            limits: DEFAULT_LIMITS,
+            hip: [0.0, 0.0],
+        }
+    }
+}
+
+/// `contact`: absent or `{}` for the fingertip; `{"segment": k, "fraction": f}` for the point
+/// `f` of the way along segment `k` (0 torso, 1 upper arm, 2 forearm; `fraction` defaults to 1);
+/// `{"tool": length}` for the tip of a hand-held tool extending the forearm.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ContactSpec {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub segment: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tool: Option<f64>,
+}
+
+/// `knowledge`: `{"count": m, "seed": s}` for m random postures (defaults 600 and 1), or
+/// `{"postures": [[h, s, e], …]}` for an explicit list.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct KnowledgeSpec {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub count: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub postures: Option<Vec<[f64; JOINT_COUNT]>>,
+}
+
+/// `params`: the cost weights and factors (eq. 4–8), feedforward correction (eq. 12), an
+/// optional external movement time, and covert or overt correction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ParamsSpec {
+    pub w_d: f64,
+    pub expense: [f64; JOINT_COUNT],
+    pub acceptable_distance: f64,
+    pub beta: f64,
+    pub max_cycles: u32,
+    pub movement_time: Option<f64>,
+    pub mode: ModeSpec,
+}
+
+impl Default for ParamsSpec {
+    fn default() -> Self {
+        Self {
+            w_d: DEFAULT_W_D,
+            expense: DEFAULT_EXPENSE,
+            acceptable_distance: DEFAULT_ACCEPTABLE_DISTANCE,
+            beta: DEFAULT_BETA,
+            max_cycles: DEFAULT_MAX_CYCLES,
+            movement_time: None,
+            mode: ModeSpec::Covert,
+        }
+    }
+}
+
+/// `params.mode`: `"covert"` or `"overt"`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModeSpec {
+    #[default]
+    Covert,
+    Overt,
+}
+
+impl Scenario {
+    /// Reads a scenario from JSON text; the error names the field (e.g. `params.w_d`).
+    pub fn from_json(text: &str) -> Result<Self, InputError> {
+        let mut deserializer = serde_json::Deserializer::from_str(text);
+        serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." {
+                "scenario".to_owned()
+            } else {
+                path
+            };
+            InputError::new(field, e.into_inner().to_string())
+        })
+    }
+
+    /// The scenario as pretty JSON, in the same format [`Scenario::from_json`] reads.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// The checked task this scenario describes.
+    pub fn to_task(&self) -> Result<Task, InputError> {
+        let body = Body::new(self.body.segments, self.body.limits, self.body.hip)?;
+        let contact = self.contact.to_contact()?;
+        let knowledge = self.knowledge.build(&body)?;
+        let p = &self.params;
+        let task = Task {
+            start: Posture(self.start),
+            target: DVec2::from_array(self.target),
+            contact,
+            knowledge,
+            params: CostParams {
+                w_d: p.w_d,
+                expense: p.expense,
+                movement_time: p.movement_time,
+            },
+            correction: Correction {
+                acceptable_distance: p.acceptable_distance,
+                beta: p.beta,
+                max_cycles: p.max_cycles,
+            },
+            mode: match p.mode {
+                ModeSpec::Covert => Mode::Covert,
+                ModeSpec::Overt => Mode::Overt,
+            },
+            body,
+        };
+        task.validate()?;
+        Ok(task)
+    }
+}
+
+impl ContactSpec {
+    fn to_contact(&self) -> Result<ContactPoint, InputError> {
+        match (self.segment, self.fraction, self.tool) {
+            (None, None, None) => Ok(ContactPoint::Fingertip),
+            (None, None, Some(length)) => Ok(ContactPoint::Tool { length }),
+            (Some(segment), fraction, None) => Ok(ContactPoint::OnSegment {
+                segment,
+                fraction: fraction.unwrap_or(1.0),
+            }),
+            (None, Some(_), None) => Err(InputError::new(
+                "contact.fraction",
+                "a fraction needs the segment it lies on: add \"segment\": 0, 1 or 2",
+            )),
+            _ => Err(InputError::new(
+                "contact.tool",
+                "give either a point on a segment or a tool, not both",
+            )),
+        }
+    }
+}
+
+impl KnowledgeSpec {
+    fn build(&self, body: &Body) -> Result<KnowledgeBase, InputError> {
+        match &self.postures {
+            Some(_) if self.count.is_some() || self.seed.is_some() => Err(InputError::new(
+                "knowledge",
+                "give either \"count\" and \"seed\" or \"postures\", not both",
+            )),
+            Some(list) => {
+                KnowledgeBase::from_postures(body, list.iter().map(|&p| Posture(p)).collect())
+            }
+            None => KnowledgeBase::random(
+                body,
+                self.count.unwrap_or(DEFAULT_COUNT),
+                &mut PostureSource::new(self.seed.unwrap_or(DEFAULT_SEED)),
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_file_is_the_default_scenario() {
+        assert_eq!(Scenario::from_json("{}").unwrap(), Scenario::default());
+        let task = Scenario::default().to_task().unwrap();
+        assert_eq!(task.knowledge.len(), DEFAULT_COUNT);
+        assert_eq!(task.start, DEFAULT_START);
+    }
+
+    #[test]
+    fn exported_json_reads_back_the_same() {
+        let mut scenario = Scenario::default();
+        scenario.params.mode = ModeSpec::Overt;
+        scenario.params.movement_time = Some(900.0);
+        scenario.contact.tool = Some(12.5);
+        assert_eq!(Scenario::from_json(&scenario.to_json()).unwrap(), scenario);
+    }
+
+    #[test]
+    fn errors_name_the_field_by_its_path() {
+        let field = |text: &str| Scenario::from_json(text).unwrap_err().field;
+        assert_eq!(field(r#"{"params": {"w_d": "high"}}"#), "params.w_d");
+        assert_eq!(
+            field(r#"{"body": {"segments": [50, 33]}}"#),
+            "body.segments"
+        );
+        assert_eq!(field(r#"{"params": {"wd": 0.5}}"#), "params.wd");
+        assert_eq!(field(r#"{"obstacle": 1}"#), "obstacle");
+        assert_eq!(field("3"), "scenario");
+        let err = Scenario::from_json(r#"{"params": {"wd": 0.5}}"#).unwrap_err();
+        assert!(
+            err.problem.contains("unknown field `wd`"),
+            "{}",
+            err.problem
+        );
+    }
+
+    #[test]
+    fn out_of_range_values_name_the_field_when_the_task_is_built() {
+        let field = |text: &str| {
+            Scenario::from_json(text)
+                .unwrap()
+                .to_task()
+                .unwrap_err()
+                .field
+        };
+        assert_eq!(
+            field(r#"{"body": {"segments": [50, -33, 45]}}"#),
+            "body.segments[1]"
+        );
+        assert_eq!(field(r#"{"start": [90, 400, 90]}"#), "start[1]");
+        assert_eq!(field(r#"{"params": {"w_d": 1.2}}"#), "params.w_d");
+        assert_eq!(field(r#"{"knowledge": {"count": 0}}"#), "knowledge.count");
+        assert_eq!(
+            field(r#"{"knowledge": {"postures": [[90, 180, 200]]}}"#),
+            "knowledge.postures[0][2]"
+        );
+        assert_eq!(
+            field(r#"{"knowledge": {"postures": [[90, 180, 90]], "count": 5}}"#),
+            "knowledge"
+        );
+        assert_eq!(field(r#"{"contact": {"segment": 4}}"#), "contact.segment");
+        assert_eq!(
+            field(r#"{"params": {"max_cycles": 0}}"#),
+            "params.max_cycles"
+        );
+        assert_eq!(field(r#"{"target": [1e9, 0]}"#), "target");
+    }
+}
