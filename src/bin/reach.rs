@@ -69,15 +69,19 @@ enum Experiment {
         #[arg(long, value_delimiter = ',', default_values_t = [50, 200, 600, 2000])]
         counts: Vec<usize>,
     },
-    /// Fig. 6: practice at one target; the share of stored hand locations near it and the
-    /// first-cycle error there, every few presentations.
+    /// Fig. 6: practice at one location; the share of stored hand locations within 15 cm of
+    /// it and the first-cycle error there, every few presentations.
     Learning {
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Probe targets near the practised one over which the error is measured.
-        #[arg(long, default_value_t = 50)]
+        /// Practice targets presented in turn: 1 is the location itself; more are spread
+        /// evenly over a disc of radius --spread around it.
+        #[arg(long, default_value_t = 1)]
         targets: usize,
-        /// Presentations of the practised target.
+        /// Radius of the disc of practice targets (cm).
+        #[arg(long, default_value_t = 5.0)]
+        spread: f64,
+        /// Presentations in all.
         #[arg(long, default_value_t = 600)]
         trials: usize,
         /// Measure every this many presentations.
@@ -176,6 +180,7 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
         Experiment::Learning {
             seed,
             targets,
+            spread,
             trials,
             every,
             target,
@@ -185,7 +190,8 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
             let result = LearningExperiment {
                 target: DVec2::new(target[0], target[1]),
                 presentations: trials,
-                probes: targets,
+                targets,
+                spread,
                 every,
                 seed,
                 ..LearningExperiment::default()
@@ -203,12 +209,9 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
                 }
                 csv
             } else {
-                let mut csv = String::from("presentation,share_near,mean_first_error\n");
+                let mut csv = String::from("presentation,share_near,first_error\n");
                 for r in result.rows {
-                    csv += &format!(
-                        "{},{},{}\n",
-                        r.presentation, r.share_near, r.mean_first_error
-                    );
+                    csv += &format!("{},{},{}\n", r.presentation, r.share_near, r.first_error);
                 }
                 csv
             }

@@ -14,14 +14,15 @@ use super::body::{ContactPoint, DEFAULT_START};
 use super::cost::CostParams;
 use super::knowledge::PostureSource;
 use super::planning::{Correction, Planner, Status};
+use super::task::MAX_TARGET_DISTANCE;
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// Default λ of eq. 13.
 pub const DEFAULT_LAMBDA: f64 = 0.9;
 /// Radius around the practised target within which stored hand locations count as "near" (cm).
 pub const NEAR_RADIUS: f64 = 15.0;
-/// Radius of the disc around the practised target from which probe targets are drawn (cm).
-pub const PROBE_RADIUS: f64 = 5.0;
+/// Default radius of the disc over which several practice targets are spread (cm).
+pub const DEFAULT_SPREAD: f64 = 5.0;
 /// The most targets, trials or presentations an experiment accepts.
 pub const MAX_RUNS: usize = 100_000;
 
@@ -75,13 +76,14 @@ fn check_runs(value: usize, field: &str) -> Result<(), InputError> {
 }
 
 /// Reachable targets in front of the body: the fingertips of random postures that land at
-/// least 10 cm in front of the hip, so that every target can be reached exactly.
+/// least 10 cm in front of the hip and not below it (not in the lap), so that every target can
+/// be reached exactly.
 pub fn reachable_targets(body: &Body, count: usize, seed: u64) -> Vec<DVec2> {
     let mut source = PostureSource::new(seed ^ 0x5eed_7a46_e75f_0000);
     let mut targets = Vec::with_capacity(count);
     while targets.len() < count {
         let tip = body.contact(&source.draw(body), &ContactPoint::Fingertip);
-        if tip.x >= body.hip().x + 10.0 {
+        if tip.x >= body.hip().x + 10.0 && tip.y >= body.hip().y {
             targets.push(tip);
         }
     }
@@ -145,16 +147,19 @@ impl PosturesExperiment {
     }
 }
 
-/// Practice at one target, with strengths and replacement (Fig. 6).
+/// Practice at one location, with strengths and replacement (Fig. 6).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LearningExperiment {
-    /// The practised target (cm); by default at arm's length in front of the shoulder, at
-    /// shoulder height.
+    /// The practised location (cm); by default at arm's length (upper arm + forearm) in front
+    /// of the upright shoulder, at shoulder height.
     pub target: DVec2,
-    /// How many times the target is presented.
+    /// How many targets are presented in all.
     pub presentations: usize,
-    /// Probe targets near the practised one over which the first-cycle error is measured.
-    pub probes: usize,
+    /// How many practice targets, presented in turn: 1 is the location itself (the thesis's
+    /// Fig. 6); more are spread evenly over a disc of radius `spread` around it.
+    pub targets: usize,
+    /// Radius of that disc (cm).
+    pub spread: f64,
     /// Measure every this many presentations.
     pub every: usize,
     /// Stored postures m.
@@ -169,7 +174,8 @@ impl Default for LearningExperiment {
         Self {
             target: DVec2::new(78.0, 50.0),
             presentations: 600,
-            probes: 50,
+            targets: 1,
+            spread: DEFAULT_SPREAD,
             every: 50,
             count: 600,
             lambda: DEFAULT_LAMBDA,
@@ -185,8 +191,8 @@ pub struct LearningRow {
     pub presentation: usize,
     /// Share of stored hand locations within [`NEAR_RADIUS`] of the practised target.
     pub share_near: f64,
-    /// Mean first-cycle spatial error over the probe targets (cm).
-    pub mean_first_error: f64,
+    /// The first-cycle spatial error at the practised location (cm).
+    pub first_error: f64,
 }
 
 /// What practice did: the measurements, and the stored hand locations before and after.
@@ -273,8 +279,9 @@ impl Practice {
         hand_locations(&self.body, self.knowledge.postures())
     }
 
-    /// The mean first-cycle error over `probes` without changing anything.
-    pub fn first_cycle_error(&self, probes: &[DVec2]) -> f64 {
+    /// The spatial error of the first cycle's target posture for `target` (no correction),
+    /// without changing anything.
+    pub fn first_cycle_error(&self, target: DVec2) -> f64 {
         let mut planner = Planner::new(
             &self.body,
             &self.knowledge,
@@ -286,11 +293,7 @@ impl Practice {
             max_cycles: 1,
             ..self.correction
         };
-        probes
-            .iter()
-            .map(|&p| planner.plan(p, &once).history[0].error)
-            .sum::<f64>()
-            / probes.len() as f64
+        planner.plan(target, &once).history[0].error
     }
 }
 
@@ -310,13 +313,16 @@ fn share_near(locations: &[DVec2], target: DVec2) -> f64 {
     near as f64 / locations.len() as f64
 }
 
-/// Points spread evenly over the disc of [`PROBE_RADIUS`] around `centre` (a sunflower
-/// pattern), so that every run probes the same places.
-fn probes_around(centre: DVec2, count: usize) -> Vec<DVec2> {
+/// `count` points spread evenly over the disc of `radius` around `centre` (a sunflower
+/// pattern); one point is the centre itself.
+fn spread_around(centre: DVec2, count: usize, radius: f64) -> Vec<DVec2> {
+    if count == 1 {
+        return vec![centre];
+    }
     let golden = std::f64::consts::PI * (3.0 - 5.0_f64.sqrt());
     (0..count)
         .map(|i| {
-            let r = PROBE_RADIUS * ((i as f64 + 0.5) / count as f64).sqrt();
+            let r = radius * ((i as f64 + 0.5) / count as f64).sqrt();
             centre + r * DVec2::from_angle(golden * i as f64)
         })
         .collect()
@@ -329,25 +335,33 @@ impl LearningExperiment {
         mut progress: impl FnMut(usize, usize),
     ) -> Result<LearningResult, InputError> {
         check_runs(self.presentations, "trials")?;
-        check_runs(self.probes, "targets")?;
+        check_runs(self.targets, "targets")?;
         check_runs(self.every, "every")?;
-        if !(self.target.is_finite()) {
+        if !self.target.is_finite() || self.target.length() > MAX_TARGET_DISTANCE {
             return Err(InputError::new(
                 "target",
-                "the target must be two finite numbers of cm",
+                format!(
+                    "the target must be two finite numbers of cm within {MAX_TARGET_DISTANCE} cm"
+                ),
+            ));
+        }
+        if !(self.spread.is_finite() && self.spread >= 0.0) {
+            return Err(InputError::new(
+                "spread",
+                format!("the spread must be a number of cm ≥ 0, got {}", self.spread),
             ));
         }
         let mut practice = Practice::new(self.count, self.lambda, self.seed)?;
-        let probes = probes_around(self.target, self.probes);
+        let targets = spread_around(self.target, self.targets, self.spread);
         let measure = |practice: &Practice, presentation| LearningRow {
             presentation,
             share_near: share_near(&practice.hand_locations(), self.target),
-            mean_first_error: practice.first_cycle_error(&probes),
+            first_error: practice.first_cycle_error(self.target),
         };
         let locations_before = practice.hand_locations();
         let mut rows = vec![measure(&practice, 0)];
         for done in 1..=self.presentations {
-            practice.present(self.target);
+            practice.present(targets[(done - 1) % targets.len()]);
             if done % self.every == 0 || done == self.presentations {
                 rows.push(measure(&practice, done));
             }
