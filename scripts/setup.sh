@@ -103,7 +103,7 @@ build_site() {
   say "building the release wasm bundle"
   rm -rf dist
   wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
-    >/dev/null
+    -- --no-default-features >/dev/null
   rm -f dist/pkg/.gitignore
   cp index.html dist/
   cp -r web dist/web

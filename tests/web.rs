@@ -34,3 +34,22 @@ fn the_view_fits_the_workspace_in_the_browser() {
     assert!(corner.x >= 9.999 && corner.y >= 9.999, "{corner}");
     assert!((view.to_world(view.to_px(max)) - max).length() < 1e-9);
 }
+
+#[path = "support/golden.rs"]
+mod golden;
+
+#[wasm_bindgen_test]
+fn the_browser_reproduces_the_native_golden_plan_to_within_1e_9() {
+    use reach::model::Scenario;
+    use reach::model::report::PlanReport;
+    let task = Scenario::from_json(golden::SCENARIO)
+        .unwrap()
+        .to_task()
+        .unwrap();
+    let report = PlanReport::new(&task, &task.plan(true).unwrap());
+    let found = serde_json::to_value(&report).unwrap();
+    let expected: serde_json::Value = serde_json::from_str(golden::PLAN).unwrap();
+    if let Some(difference) = golden::first_difference(&found, &expected, 1e-9, "plan") {
+        panic!("{difference}");
+    }
+}

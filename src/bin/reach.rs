@@ -97,7 +97,22 @@ enum Experiment {
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if e.use_stderr() => {
+            // One line, like every other bad input; `reach help` has the rest.
+            let text = e.to_string();
+            let problem = text.split("\n\n").next().unwrap_or_default();
+            let problem = problem.split_whitespace().collect::<Vec<_>>().join(" ");
+            eprintln!(
+                "reach: arguments: {}",
+                problem.trim_start_matches("error: ")
+            );
+            return ExitCode::from(2);
+        }
+        Err(e) => e.exit(),
+    };
+    match run(cli) {
         Ok(output) => {
             // A reader that stops early (`| head`) is not an error worth a message.
             let _ = std::io::stdout().write_all(output.as_bytes());
