@@ -75,8 +75,10 @@ fn all_joints_start_and_stop_together_on_a_straight_line_in_joint_space() {
 
 #[test]
 fn overt_correction_moves_through_each_cycles_posture_in_turn() {
-    let mut scenario = Scenario::default();
-    scenario.target = [30.0, 44.0];
+    let mut scenario = Scenario {
+        target: [30.0, 44.0],
+        ..Scenario::default()
+    };
     scenario.params.mode = ModeSpec::Overt;
     let (_, overt) = plan(&scenario);
     assert!(
@@ -135,8 +137,7 @@ proptest! {
         tool in prop::option::of(0.0..60.0f64),
         overt in any::<bool>(),
     ) {
-        let mut scenario = Scenario::default();
-        scenario.target = target;
+        let mut scenario = Scenario { target, ..Scenario::default() };
         scenario.body.segments = segments;
         scenario.knowledge.count = Some(100);
         scenario.knowledge.seed = Some(seed);

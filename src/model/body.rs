@@ -39,6 +39,16 @@ pub const SHANK_LENGTH: f64 = 45.0;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Posture(pub [f64; JOINT_COUNT]);
 
+/// Each joint's rotation (cos θj, sin θj): all that forward kinematics needs of a posture.
+pub type Rotations = [DVec2; JOINT_COUNT];
+
+impl Posture {
+    /// The joints' rotations (cos θj, sin θj).
+    pub fn rotations(&self) -> Rotations {
+        self.0.map(|angle| DVec2::from_angle(angle.to_radians()))
+    }
+}
+
 /// The point of the body (or of a hand-held tool) that the task brings to the target
 /// (MODEL.md §1, the thesis's "contact point"). Forward kinematics is computed for it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -245,12 +255,19 @@ impl Body {
     /// Forward kinematics (eq. 1–2): joint k+1 = joint k + ℓk (cos φk, sin φk), where the
     /// absolute direction of segment k is φk = θ1 + … + θk.
     pub fn joints(&self, posture: &Posture) -> Joints {
+        self.joints_from(&posture.rotations())
+    }
+
+    /// Forward kinematics from the joints' rotations (cos θj, sin θj): the direction
+    /// (cos φk, sin φk) is the product of the rotations up to joint k, as complex numbers, which
+    /// is eq. 1–2 with the angle sums taken by rotating. Knowledge bases keep their postures'
+    /// rotations, so that planning needs no trigonometry per posture.
+    pub fn joints_from(&self, rotations: &Rotations) -> Joints {
         let mut points = [self.hip; JOINT_COUNT + 1];
-        let mut direction = 0.0_f64;
+        let mut direction = DVec2::X;
         for k in 0..JOINT_COUNT {
-            direction += posture.0[k];
-            let (sin, cos) = direction.to_radians().sin_cos();
-            points[k + 1] = points[k] + self.segments[k] * DVec2::new(cos, sin);
+            direction = direction.rotate(rotations[k]);
+            points[k + 1] = points[k] + self.segments[k] * direction;
         }
         Joints(points)
     }

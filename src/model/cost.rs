@@ -92,17 +92,29 @@ pub struct Travel {
 }
 
 /// Each joint's preferred time T*j = kj ln(αj + 1) for an angular displacement αj (eq. 4).
+/// Written as eq. 4 writes it: `ln_1p` would gain nothing for displacements of degrees and is
+/// three times slower.
 pub fn preferred_time(expense: f64, displacement: f64) -> f64 {
-    expense * displacement.ln_1p()
+    expense * (displacement + 1.0).ln()
 }
 
 /// The common movement time T* = Σ kj αj T*j / Σ kj αj (eq. 7); 0 when nothing moves.
 pub fn common_time(expense: &[f64; JOINT_COUNT], displacement: &[f64; JOINT_COUNT]) -> f64 {
+    let preferred = std::array::from_fn(|j| preferred_time(expense[j], displacement[j]));
+    weighted_time(expense, displacement, &preferred)
+}
+
+/// Eq. 7 from the joints' preferred times, already computed.
+fn weighted_time(
+    expense: &[f64; JOINT_COUNT],
+    displacement: &[f64; JOINT_COUNT],
+    preferred: &[f64; JOINT_COUNT],
+) -> f64 {
     let mut weighted = 0.0;
     let mut total = 0.0;
     for j in 0..JOINT_COUNT {
         let ka = expense[j] * displacement[j];
-        weighted += ka * preferred_time(expense[j], displacement[j]);
+        weighted += ka * preferred[j];
         total += ka;
     }
     if total > 0.0 { weighted / total } else { 0.0 }
@@ -112,35 +124,32 @@ pub fn common_time(expense: &[f64; JOINT_COUNT], displacement: &[f64; JOINT_COUN
 /// Vj = (kj αj / r)(1 + (MTj − T*j)² / s²), summed over the joints, with MTj the external
 /// movement time if one is set and T* (eq. 7) otherwise.
 pub fn travel(from: &Posture, to: &Posture, params: &CostParams) -> Travel {
+    let k = &params.expense;
     let displacement: [f64; JOINT_COUNT] = std::array::from_fn(|j| (to.0[j] - from.0[j]).abs());
-    let preferred = common_time(&params.expense, &displacement);
-    let movement_time = params.movement_time.unwrap_or(preferred);
+    let preferred: [f64; JOINT_COUNT] =
+        std::array::from_fn(|j| preferred_time(k[j], displacement[j]));
+    let common = weighted_time(k, &displacement, &preferred);
+    let movement_time = params.movement_time.unwrap_or(common);
     let cost = (0..JOINT_COUNT)
         .map(|j| {
-            let k = params.expense[j];
-            let gap = (movement_time - preferred_time(k, displacement[j])) / S_MS;
-            (k * displacement[j] / R_DEGREES) * (1.0 + gap * gap)
+            let gap = (movement_time - preferred[j]) / S_MS;
+            (k[j] * displacement[j] / R_DEGREES) * (1.0 + gap * gap)
         })
         .sum();
     Travel {
         cost,
-        preferred_time: preferred,
+        preferred_time: common,
     }
 }
 
-/// Total cost C = wd D/MaxD + wv V/MaxV (eq. 8). A maximum of 0 makes its term 0.
+/// One term of eq. 8 before its weight: `value / max`, or 0 when the maximum is 0.
+pub fn normalised(value: f64, max: f64) -> f64 {
+    if max > 0.0 { value / max } else { 0.0 }
+}
+
+/// Total cost C = wd D/MaxD + wv V/MaxV (eq. 8).
 pub fn total_cost(w_d: f64, error: f64, max_error: f64, travel: f64, max_travel: f64) -> f64 {
-    let d = if max_error > 0.0 {
-        error / max_error
-    } else {
-        0.0
-    };
-    let v = if max_travel > 0.0 {
-        travel / max_travel
-    } else {
-        0.0
-    };
-    w_d * d + (1.0 - w_d) * v
+    w_d * normalised(error, max_error) + (1.0 - w_d) * normalised(travel, max_travel)
 }
 
 #[cfg(test)]

@@ -5,15 +5,15 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::body::JOINT_COUNT;
+use super::body::Rotations;
 use super::{Body, InputError, Posture};
 
 /// Default number of stored postures m.
 pub const DEFAULT_COUNT: usize = 600;
 /// Default seed of the generator.
 pub const DEFAULT_SEED: u64 = 1;
-/// The most stored postures accepted: beyond this a plan's working memory (about 80 bytes per
-/// posture) would crowd a browser tab.
+/// The most stored postures accepted: beyond this the knowledge base and a plan's working
+/// memory (about 150 bytes per posture) would crowd a browser tab.
 pub const MAX_COUNT: usize = 1_000_000;
 
 /// Draws postures uniformly within a body's joint ranges, reproducibly from a seed.
@@ -40,10 +40,11 @@ impl PostureSource {
     }
 }
 
-/// The stored postures P1 … Pm.
+/// The stored postures P1 … Pm, each with its joints' rotations (see [`Body::joints_from`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct KnowledgeBase {
     postures: Vec<Posture>,
+    rotations: Vec<Rotations>,
 }
 
 impl KnowledgeBase {
@@ -56,7 +57,7 @@ impl KnowledgeBase {
         check_count(count, "knowledge.count")?;
         let mut postures = reserve(count)?;
         postures.extend((0..count).map(|_| source.draw(body)));
-        Ok(Self { postures })
+        Self::with_rotations(postures)
     }
 
     /// An explicit list of postures, each within the body's joint ranges.
@@ -65,7 +66,21 @@ impl KnowledgeBase {
         for (i, posture) in postures.iter().enumerate() {
             body.check_posture(posture, &format!("knowledge.postures[{i}]"))?;
         }
-        Ok(Self { postures })
+        Self::with_rotations(postures)
+    }
+
+    fn with_rotations(postures: Vec<Posture>) -> Result<Self, InputError> {
+        let mut rotations = reserve(postures.len())?;
+        rotations.extend(postures.iter().map(Posture::rotations));
+        Ok(Self {
+            postures,
+            rotations,
+        })
+    }
+
+    /// Each stored posture's joint rotations, in order.
+    pub fn rotations(&self) -> &[Rotations] {
+        &self.rotations
     }
 
     /// The stored postures, in order.
@@ -86,6 +101,7 @@ impl KnowledgeBase {
     /// Replaces stored posture `i` (learning, MODEL.md §6).
     pub(crate) fn replace(&mut self, i: usize, posture: Posture) {
         self.postures[i] = posture;
+        self.rotations[i] = posture.rotations();
     }
 }
 
@@ -100,19 +116,19 @@ fn check_count(count: usize, field: &str) -> Result<(), InputError> {
     }
 }
 
-/// Room for `count` postures, or an error saying that memory ran out.
-fn reserve(count: usize) -> Result<Vec<Posture>, InputError> {
-    let mut postures = Vec::new();
-    postures.try_reserve_exact(count).map_err(|_| {
+/// Room for `count` items, or an error saying that memory ran out.
+fn reserve<T>(count: usize) -> Result<Vec<T>, InputError> {
+    let mut items = Vec::new();
+    items.try_reserve_exact(count).map_err(|_| {
         InputError::new(
             "knowledge.count",
             format!(
                 "not enough memory for {count} postures ({} MB); try fewer",
-                count * size_of::<[f64; JOINT_COUNT]>() / 1_000_000
+                count * size_of::<T>() / 1_000_000
             ),
         )
     })?;
-    Ok(postures)
+    Ok(items)
 }
 
 #[cfg(test)]

@@ -127,8 +127,8 @@ pub struct Planner<'a> {
     contact: ContactPoint,
     w_d: f64,
     locations: Vec<DVec2>,
-    travel: Vec<f64>,
-    max_travel: f64,
+    /// The travel term of eq. 8, wv V/MaxV, the same in every cycle.
+    travel_term: Vec<f64>,
     costs: Vec<f64>,
     gaussian: Vec<f64>,
 }
@@ -144,20 +144,27 @@ impl<'a> Planner<'a> {
         params: &CostParams,
     ) -> Self {
         let postures = knowledge.postures();
-        let locations = postures.iter().map(|p| body.contact(p, &contact)).collect();
+        let locations = knowledge
+            .rotations()
+            .iter()
+            .map(|r| body.contact_location(&body.joints_from(r), &contact))
+            .collect();
         let travel: Vec<f64> = postures
             .iter()
             .map(|p| cost::travel(start, p, params).cost)
             .collect();
         let max_travel = travel.iter().copied().fold(0.0, f64::max);
+        let travel_term = travel
+            .iter()
+            .map(|&v| params.w_v() * cost::normalised(v, max_travel))
+            .collect();
         Self {
             body,
             knowledge,
             contact,
             w_d: params.w_d,
             locations,
-            travel,
-            max_travel,
+            travel_term,
             costs: vec![0.0; postures.len()],
             gaussian: vec![0.0; postures.len()],
         }
@@ -170,8 +177,8 @@ impl<'a> Planner<'a> {
             *c = location.distance(aim);
             max_error = max_error.max(*c);
         }
-        for (c, &v) in self.costs.iter_mut().zip(&self.travel) {
-            *c = cost::total_cost(self.w_d, *c, max_error, v, self.max_travel);
+        for (c, &v) in self.costs.iter_mut().zip(&self.travel_term) {
+            *c = self.w_d * cost::normalised(*c, max_error) + v;
         }
         blend::blend(self.knowledge.postures(), &self.costs, &mut self.gaussian)
             .expect("every stored posture takes part, and there is at least one")

@@ -1,0 +1,57 @@
+//! One reach planned with feedforward correction (eq. 3–12), for knowledge bases of 600 to a
+//! million stored postures: `cargo bench --bench plan`.
+//!
+//! - `from scratch`: each iteration builds the planner (every stored posture's contact location
+//!   by forward kinematics, and its travel cost from the start, eq. 4–7) and runs every
+//!   correction cycle. The knowledge base itself is made beforehand.
+//! - `new target`: the planner is kept, as when a student drags the target and nothing else
+//!   changes; each iteration runs the correction cycles alone.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::DVec2;
+use reach::model::body::DEFAULT_START;
+use reach::model::cost::CostParams;
+use reach::model::knowledge::PostureSource;
+use reach::model::planning::{Correction, Planner};
+use reach::model::{Body, ContactPoint, KnowledgeBase};
+
+/// A target that the first blend brings within A, and one that needs correcting.
+const TARGETS: [(&str, [f64; 2]); 2] = [("typical", [60.0, 45.0]), ("correcting", [55.0, 60.0])];
+
+fn plan(c: &mut Criterion) {
+    let body = Body::default();
+    let params = CostParams::default();
+    let correction = Correction::default();
+    let mut group = c.benchmark_group("plan with feedforward");
+    for count in [600, 10_000, 100_000, 1_000_000] {
+        let kb = KnowledgeBase::random(&body, count, &mut PostureSource::new(1)).unwrap();
+        group.throughput(Throughput::Elements(count as u64));
+        if count >= 100_000 {
+            group.sample_size(10);
+        }
+        for (name, target) in TARGETS {
+            let target = DVec2::from_array(target);
+            let cycles = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params)
+                .plan(target, &correction)
+                .cycles();
+            let id = BenchmarkId::new(format!("from scratch, {name} ({cycles} cycles)"), count);
+            group.bench_with_input(id, &target, |b, &target| {
+                b.iter(|| {
+                    let mut planner =
+                        Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
+                    planner.plan(target, &correction)
+                })
+            });
+            let mut planner =
+                Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
+            let id = BenchmarkId::new(format!("new target, {name} ({cycles} cycles)"), count);
+            group.bench_with_input(id, &target, |b, &target| {
+                b.iter(|| planner.plan(target, &correction))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, plan);
+criterion_main!(benches);
