@@ -222,3 +222,21 @@ fn every_class_of_bad_input_exits_2_naming_the_field() {
         "arguments",
     );
 }
+
+#[test]
+fn every_example_scenario_plans() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut count = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let output = reach(&["plan", path.to_str().unwrap()], None);
+        assert!(
+            output.status.success(),
+            "{}: {}",
+            path.display(),
+            String::from_utf8_lossy(&output.stderr)
+        );
+        count += 1;
+    }
+    assert!(count >= 5, "only {count} example scenarios");
+}
