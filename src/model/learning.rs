@@ -251,13 +251,7 @@ impl Practice {
     /// Returns how many postures were replaced.
     pub fn present(&mut self, target: DVec2) -> usize {
         let weights = {
-            let mut planner = Planner::new(
-                &self.body,
-                &self.knowledge,
-                &DEFAULT_START,
-                ContactPoint::Fingertip,
-                &self.params,
-            );
+            let mut planner = self.planner();
             planner.plan(target, &self.correction);
             planner.weights()
         };
@@ -274,6 +268,17 @@ impl Practice {
         replaced
     }
 
+    /// A planner for reaches with the fingertip from the default start posture.
+    fn planner(&self) -> Planner<'_> {
+        Planner::new(
+            &self.body,
+            &self.knowledge,
+            &DEFAULT_START,
+            ContactPoint::Fingertip,
+            &self.params,
+        )
+    }
+
     /// Where each stored posture puts the fingertip.
     pub fn hand_locations(&self) -> Vec<DVec2> {
         hand_locations(&self.body, self.knowledge.postures())
@@ -282,13 +287,7 @@ impl Practice {
     /// The spatial error of the first cycle's target posture for `target` (no correction),
     /// without changing anything.
     pub fn first_cycle_error(&self, target: DVec2) -> f64 {
-        let mut planner = Planner::new(
-            &self.body,
-            &self.knowledge,
-            &DEFAULT_START,
-            ContactPoint::Fingertip,
-            &self.params,
-        );
+        let mut planner = self.planner();
         let once = Correction {
             max_cycles: 1,
             ..self.correction
