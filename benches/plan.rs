@@ -32,21 +32,21 @@ fn plan(c: &mut Criterion) {
         for (name, target) in TARGETS {
             let target = DVec2::from_array(target);
             let cycles = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params)
-                .plan(target, &correction)
+                .plan_unobstructed(target, &correction)
                 .cycles();
             let id = BenchmarkId::new(format!("from scratch, {name} ({cycles} cycles)"), count);
             group.bench_with_input(id, &target, |b, &target| {
                 b.iter(|| {
                     let mut planner =
                         Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
-                    planner.plan(target, &correction)
+                    planner.plan_unobstructed(target, &correction)
                 })
             });
             let mut planner =
                 Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
             let id = BenchmarkId::new(format!("new target, {name} ({cycles} cycles)"), count);
             group.bench_with_input(id, &target, |b, &target| {
-                b.iter(|| planner.plan(target, &correction))
+                b.iter(|| planner.plan_unobstructed(target, &correction))
             });
         }
     }

@@ -39,7 +39,7 @@ fn a_plan_allocates_the_same_whether_it_takes_one_cycle_or_twenty() {
     let mut planner = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
     let mut allocations_for = |target: DVec2| {
         let before = ALLOCATIONS.load(Ordering::SeqCst);
-        let plan = planner.plan(target, &Correction::default());
+        let plan = planner.plan_unobstructed(target, &Correction::default());
         (ALLOCATIONS.load(Ordering::SeqCst) - before, plan.cycles())
     };
     let (one, one_cycles) = allocations_for(DVec2::new(60.0, 45.0));

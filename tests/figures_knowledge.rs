@@ -168,7 +168,7 @@ proptest! {
         let kb = KnowledgeBase::random(&body, count, &mut PostureSource::new(seed)).unwrap();
         let params = CostParams { w_d, expense, movement_time: None };
         let mut planner = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
-        let plan = planner.plan(DVec2::from_array(target), &Correction::default());
+        let plan = planner.plan_unobstructed(DVec2::from_array(target), &Correction::default());
         let weights = planner.weights();
         prop_assert!((weights.iter().sum::<f64>() - 1.0).abs() < 1e-9);
         prop_assert!(weights.iter().all(|w| (0.0..=1.0).contains(w)));

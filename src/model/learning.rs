@@ -129,7 +129,7 @@ impl PosturesExperiment {
                 let mut planner =
                     Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
                 for &target in &targets {
-                    let plan = planner.plan(target, &correction);
+                    let plan = planner.plan_unobstructed(target, &correction);
                     row.mean_cycles += f64::from(plan.cycles());
                     row.mean_first_error += plan.history[0].error;
                     row.not_within_tolerance +=
@@ -252,7 +252,7 @@ impl Practice {
     pub fn present(&mut self, target: DVec2) -> usize {
         let weights = {
             let mut planner = self.planner();
-            planner.plan(target, &self.correction);
+            planner.plan_unobstructed(target, &self.correction);
             planner.weights()
         };
         let omega = self.threshold();
@@ -292,7 +292,7 @@ impl Practice {
             max_cycles: 1,
             ..self.correction
         };
-        planner.plan(target, &once).history[0].error
+        planner.plan_unobstructed(target, &once).history[0].error
     }
 }
 

@@ -8,10 +8,13 @@ pub mod error;
 pub mod knowledge;
 pub mod learning;
 pub mod movement;
+pub mod obstacle;
+pub mod partition;
 pub mod planning;
 pub mod report;
 pub mod scenario;
 pub mod task;
+pub mod via;
 
 pub use body::{Body, ContactPoint, Joints, Posture};
 pub use error::InputError;

@@ -121,12 +121,22 @@ impl TargetPlan {
 }
 
 /// Plans target postures for one body, knowledge base, start posture and contact point.
+///
+/// Every stored posture takes part unless [`Planner::select`] leaves it out: colliding
+/// postures ("excluded from the weighted sum", total cost 1.0 and weight 0) and, when the work
+/// space is partitioned, the other class. The normalisers MaxD and MaxV and σ are then taken
+/// over the postures that take part (MODEL.md §7).
 pub struct Planner<'a> {
     body: &'a Body,
     knowledge: &'a KnowledgeBase,
     contact: ContactPoint,
     w_d: f64,
+    w_v: f64,
     locations: Vec<DVec2>,
+    /// Each stored posture's travel cost: V of eq. 6, or the mean of eq. 20.
+    travel: Vec<f64>,
+    /// Which stored postures take part.
+    selected: Vec<bool>,
     /// The travel term of eq. 8, wv V/MaxV, the same in every cycle.
     travel_term: Vec<f64>,
     costs: Vec<f64>,
@@ -143,56 +153,133 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let postures = knowledge.postures();
+        let travel = knowledge
+            .postures()
+            .iter()
+            .map(|p| cost::travel(start, p, params).cost)
+            .collect();
+        Self::with_travel(body, knowledge, contact, params, travel)
+    }
+
+    /// A planner for the via posture (eq. 20): each stored posture's travel cost is the mean of
+    /// moving to it from `from` and moving from it on to `to`, which anticipates the second
+    /// movement (Fig. 12).
+    pub fn for_via(
+        body: &'a Body,
+        knowledge: &'a KnowledgeBase,
+        from: &Posture,
+        to: &Posture,
+        contact: ContactPoint,
+        params: &CostParams,
+    ) -> Self {
+        let travel = knowledge
+            .postures()
+            .iter()
+            .map(|p| (cost::travel(from, p, params).cost + cost::travel(p, to, params).cost) / 2.0)
+            .collect();
+        Self::with_travel(body, knowledge, contact, params, travel)
+    }
+
+    fn with_travel(
+        body: &'a Body,
+        knowledge: &'a KnowledgeBase,
+        contact: ContactPoint,
+        params: &CostParams,
+        travel: Vec<f64>,
+    ) -> Self {
+        let count = knowledge.len();
         let locations = knowledge
             .rotations()
             .iter()
             .map(|r| body.contact_location(&body.joints_from(r), &contact))
             .collect();
-        let travel: Vec<f64> = postures
-            .iter()
-            .map(|p| cost::travel(start, p, params).cost)
-            .collect();
-        let max_travel = travel.iter().copied().fold(0.0, f64::max);
-        let travel_term = travel
-            .iter()
-            .map(|&v| params.w_v() * cost::normalised(v, max_travel))
-            .collect();
-        Self {
+        let mut planner = Self {
             body,
             knowledge,
             contact,
             w_d: params.w_d,
+            w_v: params.w_v(),
             locations,
-            travel_term,
-            costs: vec![0.0; postures.len()],
-            gaussian: vec![0.0; postures.len()],
+            travel,
+            selected: vec![true; count],
+            travel_term: vec![0.0; count],
+            costs: vec![0.0; count],
+            gaussian: vec![0.0; count],
+        };
+        planner.normalise_travel();
+        planner
+    }
+
+    /// Lets only the stored postures for which `take_part(i)` is true take part from now on.
+    pub fn select(&mut self, mut take_part: impl FnMut(usize) -> bool) {
+        for (i, s) in self.selected.iter_mut().enumerate() {
+            *s = take_part(i);
+        }
+        self.normalise_travel();
+    }
+
+    /// How many stored postures take part.
+    pub fn selected_count(&self) -> usize {
+        self.selected.iter().filter(|&&s| s).count()
+    }
+
+    /// Where each stored posture puts the contact point.
+    pub fn locations(&self) -> &[DVec2] {
+        &self.locations
+    }
+
+    /// MaxD and MaxV of eq. 8 for `aim` over the postures that take part.
+    pub fn maxima(&self, aim: DVec2) -> (f64, f64) {
+        let mut max = (0.0_f64, 0.0_f64);
+        for ((location, &v), _) in self.locations.iter().zip(&self.travel).zip(&self.selected).filter(|(_, s)| **s) {
+            max = (max.0.max(location.distance(aim)), max.1.max(v));
+        }
+        max
+    }
+
+    /// The travel cost (V, or eq. 20's mean) of stored posture `i`.
+    pub fn travel_cost(&self, i: usize) -> f64 {
+        self.travel[i]
+    }
+
+    fn normalise_travel(&mut self) {
+        let max_travel = self
+            .travel
+            .iter()
+            .zip(&self.selected)
+            .filter(|(_, s)| **s)
+            .fold(0.0_f64, |m, (&v, _)| m.max(v));
+        for ((term, &v), &s) in self.travel_term.iter_mut().zip(&self.travel).zip(&self.selected) {
+            *term = if s { self.w_v * cost::normalised(v, max_travel) } else { f64::INFINITY };
         }
     }
 
-    /// The blended posture for the point `aim` (eq. 3, 8–11).
-    pub fn blend(&mut self, aim: DVec2) -> Blend {
+    /// The blended posture for the point `aim` (eq. 3, 8–11); `None` when no stored posture
+    /// takes part.
+    pub fn blend(&mut self, aim: DVec2) -> Option<Blend> {
         let mut max_error = 0.0_f64;
-        for (c, location) in self.costs.iter_mut().zip(&self.locations) {
+        for ((c, location), &s) in self.costs.iter_mut().zip(&self.locations).zip(&self.selected) {
             *c = location.distance(aim);
-            max_error = max_error.max(*c);
+            if s {
+                max_error = max_error.max(*c);
+            }
         }
         for (c, &v) in self.costs.iter_mut().zip(&self.travel_term) {
             *c = self.w_d * cost::normalised(*c, max_error) + v;
         }
         blend::blend(self.knowledge.postures(), &self.costs, &mut self.gaussian)
-            .expect("every stored posture takes part, and there is at least one")
     }
 
     /// Plans the target posture for `target` with feedforward correction (eq. 12): while the
     /// contact point misses by more than A, aim at the virtual target T + B, where
-    /// B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target postures in all.
-    pub fn plan(&mut self, target: DVec2, correction: &Correction) -> TargetPlan {
+    /// B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target postures in all. `None` when
+    /// no stored posture takes part.
+    pub fn plan(&mut self, target: DVec2, correction: &Correction) -> Option<TargetPlan> {
         let mut bias = DVec2::ZERO;
         let mut history = Vec::with_capacity(correction.max_cycles as usize);
         loop {
             let aim = target + bias;
-            let blend = self.blend(aim);
+            let blend = self.blend(aim)?;
             let contact = self.body.contact(&blend.posture, &self.contact);
             let error = contact.distance(target);
             history.push(Cycle {
@@ -203,19 +290,26 @@ impl<'a> Planner<'a> {
                 sigma: blend.sigma,
             });
             if error <= correction.acceptable_distance {
-                return TargetPlan {
+                return Some(TargetPlan {
                     status: Status::Reached,
                     history,
-                };
+                });
             }
             if history.len() as u32 >= correction.max_cycles {
-                return TargetPlan {
+                return Some(TargetPlan {
                     status: Status::NotWithinTolerance,
                     history,
-                };
+                });
             }
             bias += correction.beta * (target - contact);
         }
+    }
+
+    /// [`Planner::plan`] for a planner that has left no posture out, which always has a result
+    /// (a knowledge base holds at least one posture).
+    pub fn plan_unobstructed(&mut self, target: DVec2, correction: &Correction) -> TargetPlan {
+        assert!(self.selected.iter().all(|&s| s), "plan_unobstructed after select");
+        self.plan(target, correction).expect("a knowledge base holds at least one posture")
     }
 
     /// Every stored posture's weight g(Pi) (eq. 10) in the last blend.

@@ -83,7 +83,7 @@ impl Task {
             self.contact,
             &self.params,
         );
-        let plan = planner.plan(self.target, &self.correction);
+        let plan = planner.plan_unobstructed(self.target, &self.correction);
         let weights = with_weights.then(|| planner.weights());
         let stops: Vec<Posture> = match self.mode {
             Mode::Covert => vec![plan.final_cycle().posture],
