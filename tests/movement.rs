@@ -19,7 +19,7 @@ fn plan(scenario: &Scenario) -> (Task, Outcome) {
 fn joint_speeds_are_bell_shaped_symmetric_and_peak_at_1_875_times_the_mean() {
     let (task, outcome) = plan(&Scenario::default());
     let samples = &outcome.trajectory.samples;
-    let target = outcome.plan.final_cycle().posture;
+    let target = outcome.plan.as_ref().unwrap().final_cycle().posture;
     let duration = outcome.movement_time;
     assert!(duration > 100.0, "a reach takes a while: {duration} ms");
     assert_eq!(samples.first().unwrap().posture, task.start);
@@ -61,7 +61,7 @@ fn joint_speeds_are_bell_shaped_symmetric_and_peak_at_1_875_times_the_mean() {
 #[test]
 fn all_joints_start_and_stop_together_on_a_straight_line_in_joint_space() {
     let (task, outcome) = plan(&Scenario::default());
-    let target = outcome.plan.final_cycle().posture;
+    let target = outcome.plan.as_ref().unwrap().final_cycle().posture;
     for s in &outcome.trajectory.samples {
         let progress: Vec<f64> = (0..3)
             .map(|j| (s.posture.0[j] - task.start.0[j]) / (target.0[j] - task.start.0[j]))
@@ -82,11 +82,11 @@ fn overt_correction_moves_through_each_cycles_posture_in_turn() {
     scenario.params.mode = ModeSpec::Overt;
     let (_, overt) = plan(&scenario);
     assert!(
-        overt.plan.cycles() > 2,
+        overt.plan.as_ref().unwrap().cycles() > 2,
         "this target needs correcting: {} cycles",
-        overt.plan.cycles()
+        overt.plan.as_ref().unwrap().cycles()
     );
-    for cycle in &overt.plan.history {
+    for cycle in &overt.plan.as_ref().unwrap().history {
         let nearest = overt
             .trajectory
             .samples
@@ -155,6 +155,6 @@ proptest! {
         }
         let last = samples.last().unwrap();
         prop_assert!((last.t_ms - outcome.movement_time).abs() < 1e-6);
-        prop_assert!(last.contact.distance(outcome.plan.final_cycle().contact) < 1e-9);
+        prop_assert!(last.contact.distance(outcome.plan.as_ref().unwrap().final_cycle().contact) < 1e-9);
     }
 }

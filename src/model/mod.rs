@@ -1,6 +1,7 @@
 //! The model, pure and deterministic: everything a figure needs is computed here and returned
 //! as plain data. Units everywhere: centimetres, degrees, milliseconds (MODEL.md).
 
+pub mod avoidance;
 pub mod blend;
 pub mod body;
 pub mod cost;

@@ -177,7 +177,8 @@ fn sample_times(plans: &[MotorPlan], levers: &[f64; JOINT_COUNT]) -> Vec<f64> {
     times
 }
 
-fn sample_at(
+/// The body at `t_ms` under `plans` summed onto `start`.
+pub fn sample_at(
     body: &Body,
     contact: &ContactPoint,
     start: &Posture,

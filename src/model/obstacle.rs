@@ -65,7 +65,10 @@ impl Obstacle {
         if !(center.is_finite() && center.length() <= MAX_EXTENT) {
             return Err(InputError::new(
                 format!("{field}.center"),
-                format!("the centre must be two finite numbers of cm within {MAX_EXTENT} cm of the origin, got [{}, {}]", center.x, center.y),
+                format!(
+                    "the centre must be two finite numbers of cm within {MAX_EXTENT} cm of the origin, got [{}, {}]",
+                    center.x, center.y
+                ),
             ));
         }
         match *self {
@@ -73,21 +76,31 @@ impl Obstacle {
                 if !(radius.is_finite() && radius > 0.0 && radius <= MAX_EXTENT) {
                     return Err(InputError::new(
                         format!("{field}.radius"),
-                        format!("the radius must be a number of cm greater than 0 and at most {MAX_EXTENT}, got {radius}"),
+                        format!(
+                            "the radius must be a number of cm greater than 0 and at most {MAX_EXTENT}, got {radius}"
+                        ),
                     ));
                 }
             }
             Obstacle::Rect { size, angle, .. } => {
-                if !(size.is_finite() && size.min_element() > 0.0 && size.max_element() <= MAX_EXTENT) {
+                if !(size.is_finite()
+                    && size.min_element() > 0.0
+                    && size.max_element() <= MAX_EXTENT)
+                {
                     return Err(InputError::new(
                         format!("{field}.size"),
-                        format!("the width and height must be numbers of cm greater than 0 and at most {MAX_EXTENT}, got [{}, {}]", size.x, size.y),
+                        format!(
+                            "the width and height must be numbers of cm greater than 0 and at most {MAX_EXTENT}, got [{}, {}]",
+                            size.x, size.y
+                        ),
                     ));
                 }
                 if !(angle.is_finite() && angle.abs() <= 360.0) {
                     return Err(InputError::new(
                         format!("{field}.angle"),
-                        format!("the angle must be a number of degrees from -360 to 360, got {angle}"),
+                        format!(
+                            "the angle must be a number of degrees from -360 to 360, got {angle}"
+                        ),
                     ));
                 }
             }
@@ -107,7 +120,11 @@ impl Obstacle {
     pub fn corners(&self) -> Vec<DVec2> {
         match *self {
             Obstacle::Circle { .. } => Vec::new(),
-            Obstacle::Rect { center, size, angle } => {
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => {
                 let half = size / 2.0;
                 let turn = DVec2::from_angle(angle.to_radians());
                 [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
@@ -135,7 +152,11 @@ impl Obstacle {
     pub fn contains(&self, point: DVec2) -> bool {
         match *self {
             Obstacle::Circle { center, radius } => point.distance(center) <= radius,
-            Obstacle::Rect { center, size, angle } => {
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => {
                 let local = DVec2::from_angle(-angle.to_radians()).rotate(point - center);
                 local.abs().cmple(size / 2.0).all()
             }
@@ -148,7 +169,11 @@ impl Obstacle {
             Obstacle::Circle { center, radius } => {
                 (Pose::from_translation(center), Box::new(Ball::new(radius)))
             }
-            Obstacle::Rect { center, size, angle } => (
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => (
                 Pose::new(center, angle.to_radians()),
                 Box::new(Cuboid::new(size / 2.0)),
             ),
@@ -208,7 +233,13 @@ impl Collider {
                     self.exact_gap(a, b, pose, shape.as_ref())
                 };
                 if best.is_none_or(|(g, _)| gap < g) {
-                    best = Some((gap, Hit { segment: k, obstacle: i }));
+                    best = Some((
+                        gap,
+                        Hit {
+                            segment: k,
+                            obstacle: i,
+                        },
+                    ));
                 }
             }
         }
@@ -231,7 +262,10 @@ impl Collider {
                     - obstacle.bounding_radius()
                     - self.limb_radius;
                 if rough <= 0.0 && self.exact_gap(a, b, pose, shape.as_ref()) <= 0.0 {
-                    return Some(Hit { segment: k, obstacle: i });
+                    return Some(Hit {
+                        segment: k,
+                        obstacle: i,
+                    });
                 }
             }
         }
@@ -296,8 +330,16 @@ mod tests {
     #[test]
     fn thickness_makes_a_near_miss_a_hit() {
         let near = [(DVec2::new(-10.0, 6.0), DVec2::new(10.0, 6.0))];
-        assert!(Collider::new(&[circle(0.0, 0.0, 5.0)], 1.0).hit(&near).is_none());
-        assert!(Collider::new(&[circle(0.0, 0.0, 5.0)], 2.5).hit(&near).is_some());
+        assert!(
+            Collider::new(&[circle(0.0, 0.0, 5.0)], 1.0)
+                .hit(&near)
+                .is_none()
+        );
+        assert!(
+            Collider::new(&[circle(0.0, 0.0, 5.0)], 2.5)
+                .hit(&near)
+                .is_some()
+        );
     }
 
     #[test]
@@ -309,8 +351,16 @@ mod tests {
         };
         let collider = Collider::new(&[rect], 0.0);
         // Turned upright, the rectangle reaches y = ±5: a horizontal limb at y = 4 hits it.
-        assert!(collider.hit(&[(DVec2::new(-3.0, 4.0), DVec2::new(3.0, 4.0))]).is_some());
-        assert!(collider.hit(&[(DVec2::new(-3.0, 5.5), DVec2::new(3.0, 5.5))]).is_none());
+        assert!(
+            collider
+                .hit(&[(DVec2::new(-3.0, 4.0), DVec2::new(3.0, 4.0))])
+                .is_some()
+        );
+        assert!(
+            collider
+                .hit(&[(DVec2::new(-3.0, 5.5), DVec2::new(3.0, 5.5))])
+                .is_none()
+        );
         assert!(rect.contains(DVec2::new(0.5, 4.0)) && !rect.contains(DVec2::new(2.0, 0.0)));
     }
 

@@ -217,7 +217,10 @@ mod tests {
             center: DVec2::new(50.0, 40.0),
             radius: 5.0,
         };
-        assert_eq!(center_within_reach(&small, DVec2::ZERO, 128.0), small.center());
+        assert_eq!(
+            center_within_reach(&small, DVec2::ZERO, 128.0),
+            small.center()
+        );
         // A long table top from x = 30 to x = 530 at y = 0…4: within reach it ends near x = 128.
         let table = Obstacle::Rect {
             center: DVec2::new(280.0, 2.0),
@@ -230,8 +233,18 @@ mod tests {
 
     #[test]
     fn clipping_a_square_to_a_half_plane_shaped_polygon() {
-        let square = vec![DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 2.0), DVec2::new(0.0, 2.0)];
-        let left = vec![DVec2::new(-10.0, -10.0), DVec2::new(1.0, -10.0), DVec2::new(1.0, 10.0), DVec2::new(-10.0, 10.0)];
+        let square = vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(2.0, 2.0),
+            DVec2::new(0.0, 2.0),
+        ];
+        let left = vec![
+            DVec2::new(-10.0, -10.0),
+            DVec2::new(1.0, -10.0),
+            DVec2::new(1.0, 10.0),
+            DVec2::new(-10.0, 10.0),
+        ];
         let part = clip_convex(&square, &left);
         let c = centroid(&part).unwrap();
         assert!((c - DVec2::new(0.5, 1.0)).length() < 1e-12, "{c}");

@@ -231,7 +231,13 @@ impl<'a> Planner<'a> {
     /// MaxD and MaxV of eq. 8 for `aim` over the postures that take part.
     pub fn maxima(&self, aim: DVec2) -> (f64, f64) {
         let mut max = (0.0_f64, 0.0_f64);
-        for ((location, &v), _) in self.locations.iter().zip(&self.travel).zip(&self.selected).filter(|(_, s)| **s) {
+        for ((location, &v), _) in self
+            .locations
+            .iter()
+            .zip(&self.travel)
+            .zip(&self.selected)
+            .filter(|(_, s)| **s)
+        {
             max = (max.0.max(location.distance(aim)), max.1.max(v));
         }
         max
@@ -249,8 +255,17 @@ impl<'a> Planner<'a> {
             .zip(&self.selected)
             .filter(|(_, s)| **s)
             .fold(0.0_f64, |m, (&v, _)| m.max(v));
-        for ((term, &v), &s) in self.travel_term.iter_mut().zip(&self.travel).zip(&self.selected) {
-            *term = if s { self.w_v * cost::normalised(v, max_travel) } else { f64::INFINITY };
+        for ((term, &v), &s) in self
+            .travel_term
+            .iter_mut()
+            .zip(&self.travel)
+            .zip(&self.selected)
+        {
+            *term = if s {
+                self.w_v * cost::normalised(v, max_travel)
+            } else {
+                f64::INFINITY
+            };
         }
     }
 
@@ -258,7 +273,12 @@ impl<'a> Planner<'a> {
     /// takes part.
     pub fn blend(&mut self, aim: DVec2) -> Option<Blend> {
         let mut max_error = 0.0_f64;
-        for ((c, location), &s) in self.costs.iter_mut().zip(&self.locations).zip(&self.selected) {
+        for ((c, location), &s) in self
+            .costs
+            .iter_mut()
+            .zip(&self.locations)
+            .zip(&self.selected)
+        {
             *c = location.distance(aim);
             if s {
                 max_error = max_error.max(*c);
@@ -308,8 +328,12 @@ impl<'a> Planner<'a> {
     /// [`Planner::plan`] for a planner that has left no posture out, which always has a result
     /// (a knowledge base holds at least one posture).
     pub fn plan_unobstructed(&mut self, target: DVec2, correction: &Correction) -> TargetPlan {
-        assert!(self.selected.iter().all(|&s| s), "plan_unobstructed after select");
-        self.plan(target, correction).expect("a knowledge base holds at least one posture")
+        assert!(
+            self.selected.iter().all(|&s| s),
+            "plan_unobstructed after select"
+        );
+        self.plan(target, correction)
+            .expect("a knowledge base holds at least one posture")
     }
 
     /// Every stored posture's weight g(Pi) (eq. 10) in the last blend.

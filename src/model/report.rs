@@ -3,33 +3,59 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::avoidance::{Attempt, Avoidance, Candidate, Collision, Stage, ViaStep};
 use super::body::ContactPoint;
 use super::movement::Trajectory;
-use super::planning::{Cycle, Status};
-use super::task::{Outcome, Task};
+use super::obstacle::Hit;
+use super::planning::{Cycle, TargetPlan};
+use super::task::{Outcome, ReachStatus, Task};
+use super::via::ViaMethod;
 use super::{Body, KnowledgeBase};
 
 /// The outcome of `reach plan`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanReport {
-    /// `reached`, or `not_within_tolerance` when A was not met in `max_cycles` cycles.
+    /// `reached`; `not_within_tolerance` when, with no obstacles, A was not met in
+    /// `max_cycles` cycles; `insoluble` when obstacles leave no collision-free reach.
     pub status: String,
+    /// Why an insoluble task is insoluble.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<ReasonReport>,
     pub target: [f64; 2],
-    /// The adopted target posture P̄ (eq. 11 after eq. 12).
-    pub target_posture: [f64; 3],
+    /// The adopted target posture P̄ (eq. 11 after eq. 12); null if every stored posture
+    /// touches an obstacle.
+    pub target_posture: Option<[f64; 3]>,
     /// Where the target posture puts the contact point.
-    pub contact: [f64; 2],
+    pub contact: Option<[f64; 2]>,
     /// Its distance from the target.
-    pub spatial_error: f64,
+    pub spatial_error: Option<f64>,
     /// Target postures computed (the model's index of planning time).
     pub cycles: u32,
     pub acceptable_distance: f64,
+    /// The movement's duration (ms); 0 when nothing moves.
     pub movement_time: f64,
     pub history: Vec<CycleReport>,
     pub trajectory: TrajectoryReport,
     /// Every stored posture's weight g (eq. 10) in the adopted cycle, with `--weights`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub weights: Option<Vec<f64>>,
+    /// What the obstacle-avoidance search did, when there are obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub avoidance: Option<AvoidanceReport>,
+    /// Every via point, clearance and delay tried, in order, when there are obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attempts: Option<Vec<AttemptReport>>,
+}
+
+/// Why a task is insoluble.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReasonReport {
+    /// `no_collision_free_posture`, `target_posture_collides`,
+    /// `target_posture_not_within_tolerance` or `no_collision_free_movement`.
+    pub code: String,
+    /// `target_posture` or `movement`.
+    pub failed_step: String,
+    pub explanation: String,
 }
 
 /// One feedforward-correction cycle (eq. 12).
@@ -57,31 +83,259 @@ pub struct TrajectoryReport {
     pub joint_velocity: Vec<[f64; 3]>,
 }
 
+/// The obstacle-avoidance search (MODEL.md §7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AvoidanceReport {
+    /// Where the reach was settled: `straight` (no via point needed), `delay` (a via point at
+    /// the first clearance, Fig. 14) or `clearance` (a larger clearance, Fig. 15); null if
+    /// insoluble.
+    pub stage: Option<String>,
+    /// The avoidance side (`above` or `below`) for the obstacle of the first via point, or
+    /// for the first obstacle when none was needed; null if there is no target posture.
+    pub side: Option<String>,
+    /// For each obstacle: its JTO line and the target posture's side of it.
+    pub sides: Vec<SideReport>,
+    /// The class-wise target postures, when the first blend collided (Fig. 9).
+    pub candidates: Vec<CandidateReport>,
+    /// The straight joint-space move to the target posture and its first contact (Fig. 10).
+    pub straight: Option<StraightReport>,
+    /// The via points of the final movement, in order.
+    pub via_points: Vec<ViaReport>,
+    /// The delay and clearance of the last via point; null without one.
+    pub delay: Option<f64>,
+    pub clearance: Option<f64>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SideReport {
+    pub obstacle: usize,
+    pub side: String,
+    /// The JTO line from the hip to the obstacle's centre (within reach).
+    pub jto: [[f64; 2]; 2],
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CandidateReport {
+    pub side: String,
+    pub posture: [f64; 3],
+    pub contact: [f64; 2],
+    pub error: f64,
+    pub cycles: u32,
+    /// The obstacle the candidate touches, if any.
+    pub collision: Option<HitReport>,
+    /// Its score on `avoidance.partition_by` (lower is better).
+    pub score: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StraightReport {
+    pub collision: Option<CollisionReport>,
+    pub trajectory: TrajectoryReport,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ViaReport {
+    /// The obstacle this via point goes around.
+    pub obstacle: usize,
+    pub point: [f64; 2],
+    /// `beams` (Fig. 11) or `extreme_point` (the fallback).
+    pub method: String,
+    /// Where the beams touch the obstacle, from the start and from the target hand.
+    pub touching: Option<[[f64; 2]; 2]>,
+    /// Where the beams meet.
+    pub intersection: Option<[f64; 2]>,
+    /// The via-point line's direction, away from the obstacle.
+    pub direction: [f64; 2],
+    pub clearance: f64,
+    pub delay: f64,
+    pub posture: [f64; 3],
+}
+
+/// One via point, clearance and delay tried.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AttemptReport {
+    pub serves: usize,
+    pub clearance: f64,
+    pub via_point: [f64; 2],
+    /// null when no via posture missed every obstacle.
+    pub via_posture: Option<[f64; 3]>,
+    pub delay: Option<f64>,
+    /// The first contact; null for the collision-free attempt.
+    pub collision: Option<CollisionReport>,
+    pub trajectory: TrajectoryReport,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CollisionReport {
+    /// The sample at or just before the contact.
+    pub sample: usize,
+    pub t_ms: f64,
+    pub segment: String,
+    pub obstacle: usize,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HitReport {
+    pub segment: String,
+    pub obstacle: usize,
+}
+
 impl PlanReport {
     pub fn new(task: &Task, outcome: &Outcome) -> Self {
-        let last = outcome.plan.final_cycle();
+        let last = outcome.plan.as_ref().map(TargetPlan::final_cycle);
+        let (status, reason) = match &outcome.status {
+            ReachStatus::Reached => ("reached", None),
+            ReachStatus::NotWithinTolerance => ("not_within_tolerance", None),
+            ReachStatus::Insoluble(why) => (
+                "insoluble",
+                Some(ReasonReport {
+                    code: why.code().to_owned(),
+                    failed_step: why.failed_step().to_owned(),
+                    explanation: why.explanation(),
+                }),
+            ),
+        };
         Self {
-            status: match outcome.plan.status {
-                Status::Reached => "reached",
-                Status::NotWithinTolerance => "not_within_tolerance",
-            }
-            .to_owned(),
+            status: status.to_owned(),
+            reason,
             target: task.target.to_array(),
-            target_posture: last.posture.0,
-            contact: last.contact.to_array(),
-            spatial_error: last.error,
-            cycles: outcome.plan.cycles(),
+            target_posture: last.map(|c| c.posture.0),
+            contact: last.map(|c| c.contact.to_array()),
+            spatial_error: last.map(|c| c.error),
+            cycles: outcome.plan.as_ref().map_or(0, TargetPlan::cycles),
             acceptable_distance: task.correction.acceptable_distance,
             movement_time: outcome.movement_time,
-            history: outcome.plan.history.iter().map(CycleReport::from).collect(),
+            history: outcome
+                .plan
+                .iter()
+                .flat_map(|p| &p.history)
+                .map(CycleReport::from)
+                .collect(),
             trajectory: TrajectoryReport::from(&outcome.trajectory),
             weights: outcome.weights.clone(),
+            avoidance: outcome.avoidance.as_ref().map(AvoidanceReport::from),
+            attempts: outcome
+                .avoidance
+                .as_ref()
+                .map(|a| a.attempts.iter().map(AttemptReport::from).collect()),
         }
     }
 
     /// The report as pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a report always serialises")
+    }
+}
+
+impl From<&Avoidance> for AvoidanceReport {
+    fn from(a: &Avoidance) -> Self {
+        let last = a.via_steps.last();
+        let side = a
+            .via_steps
+            .first()
+            .map(|s| s.side)
+            .or_else(|| a.sides.first().map(|(_, side)| *side));
+        Self {
+            stage: a.stage.map(|s| {
+                match s {
+                    Stage::Straight => "straight",
+                    Stage::Delay => "delay",
+                    Stage::Clearance => "clearance",
+                }
+                .to_owned()
+            }),
+            side: side.map(|s| s.name().to_owned()),
+            sides: a
+                .sides
+                .iter()
+                .enumerate()
+                .map(|(obstacle, (jto, side))| SideReport {
+                    obstacle,
+                    side: side.name().to_owned(),
+                    jto: [jto.hip.to_array(), jto.center.to_array()],
+                })
+                .collect(),
+            candidates: a.candidates.iter().map(CandidateReport::from).collect(),
+            straight: a
+                .straight
+                .as_ref()
+                .map(|(trajectory, collision)| StraightReport {
+                    collision: collision.as_ref().map(CollisionReport::from),
+                    trajectory: TrajectoryReport::from(trajectory),
+                }),
+            via_points: a.via_steps.iter().map(ViaReport::from).collect(),
+            delay: last.map(|s| s.delay),
+            clearance: last.map(|s| s.clearance),
+        }
+    }
+}
+
+impl From<&Candidate> for CandidateReport {
+    fn from(c: &Candidate) -> Self {
+        let last = c.plan.final_cycle();
+        Self {
+            side: c.side.name().to_owned(),
+            posture: last.posture.0,
+            contact: last.contact.to_array(),
+            error: last.error,
+            cycles: c.plan.cycles(),
+            collision: c.hit.as_ref().map(HitReport::from),
+            score: c.score,
+        }
+    }
+}
+
+impl From<&ViaStep> for ViaReport {
+    fn from(s: &ViaStep) -> Self {
+        Self {
+            obstacle: s.obstacle,
+            point: s.via.point.to_array(),
+            method: match s.via.method {
+                ViaMethod::Beams => "beams",
+                ViaMethod::ExtremePoint => "extreme_point",
+            }
+            .to_owned(),
+            touching: s.via.touching.map(|t| t.map(|p| p.to_array())),
+            intersection: s.via.intersection.map(|p| p.to_array()),
+            direction: s.via.direction.to_array(),
+            clearance: s.clearance,
+            delay: s.delay,
+            posture: s.posture.0,
+        }
+    }
+}
+
+impl From<&Attempt> for AttemptReport {
+    fn from(a: &Attempt) -> Self {
+        Self {
+            serves: a.serves,
+            clearance: a.clearance,
+            via_point: a.via.point.to_array(),
+            via_posture: a.via_posture.map(|p| p.0),
+            delay: a.delay,
+            collision: a.collision.as_ref().map(CollisionReport::from),
+            trajectory: TrajectoryReport::from(&a.trajectory),
+        }
+    }
+}
+
+impl From<&Collision> for CollisionReport {
+    fn from(c: &Collision) -> Self {
+        Self {
+            sample: c.sample,
+            t_ms: c.t_ms,
+            segment: c.hit.segment_name().to_owned(),
+            obstacle: c.hit.obstacle,
+        }
+    }
+}
+
+impl From<&Hit> for HitReport {
+    fn from(h: &Hit) -> Self {
+        Self {
+            segment: h.segment_name().to_owned(),
+            obstacle: h.obstacle,
+        }
     }
 }
 

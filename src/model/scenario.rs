@@ -10,16 +10,24 @@
 //!   "contact": { "segment": 2, "fraction": 1.0 },
 //!   "knowledge": { "count": 600, "seed": 1 },
 //!   "params": { "w_d": 0.79, "expense": [207.2, 135.1, 196.9], "acceptable_distance": 1.14,
-//!               "beta": 0.5, "max_cycles": 20, "movement_time": null, "mode": "covert" }
+//!               "beta": 0.5, "max_cycles": 20, "movement_time": null, "mode": "covert" },
+//!   "obstacles": [ { "circle": { "center": [50, 60], "radius": 8 } },
+//!                  { "rect": { "center": [70, 20], "size": [10, 30], "angle": 15 } } ],
+//!   "avoidance": { "clearance": 5, "clearance_step": 5, "max_clearance": 40, "delay": null,
+//!                  "limb_thickness": 0, "partition_by": "total_cost" }
 //! }
 //! ```
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use super::avoidance::{
+    AvoidanceParams, Criterion, DEFAULT_CLEARANCE, DEFAULT_CLEARANCE_STEP, DEFAULT_MAX_CLEARANCE,
+};
 use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START, JOINT_COUNT};
 use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
 use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
+use super::obstacle::Obstacle;
 use super::planning::{Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES};
 use super::task::{Mode, Task};
 use super::{Body, InputError, KnowledgeBase, Posture};
@@ -39,6 +47,8 @@ pub struct Scenario {
     pub contact: ContactSpec,
     pub knowledge: KnowledgeSpec,
     pub params: ParamsSpec,
+    pub obstacles: Vec<ObstacleSpec>,
+    pub avoidance: AvoidanceSpec,
 }
 
 impl Default for Scenario {
@@ -50,8 +60,107 @@ impl Default for Scenario {
             contact: ContactSpec::default(),
             knowledge: KnowledgeSpec::default(),
             params: ParamsSpec::default(),
+            obstacles: Vec::new(),
+            avoidance: AvoidanceSpec::default(),
         }
     }
+}
+
+/// One entry of `obstacles`: `{"circle": {"center": [x, y], "radius": r}}` or
+/// `{"rect": {"center": [x, y], "size": [w, h], "angle": degrees}}` (`angle` defaults to 0).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
+pub enum ObstacleSpec {
+    Circle(CircleSpec),
+    Rect(RectSpec),
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CircleSpec {
+    pub center: [f64; 2],
+    pub radius: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RectSpec {
+    pub center: [f64; 2],
+    pub size: [f64; 2],
+    #[serde(default)]
+    pub angle: f64,
+}
+
+impl From<&ObstacleSpec> for Obstacle {
+    fn from(spec: &ObstacleSpec) -> Self {
+        match spec {
+            ObstacleSpec::Circle(c) => Obstacle::Circle {
+                center: DVec2::from_array(c.center),
+                radius: c.radius,
+            },
+            ObstacleSpec::Rect(r) => Obstacle::Rect {
+                center: DVec2::from_array(r.center),
+                size: DVec2::from_array(r.size),
+                angle: r.angle,
+            },
+        }
+    }
+}
+
+impl From<&Obstacle> for ObstacleSpec {
+    fn from(obstacle: &Obstacle) -> Self {
+        match *obstacle {
+            Obstacle::Circle { center, radius } => ObstacleSpec::Circle(CircleSpec {
+                center: center.to_array(),
+                radius,
+            }),
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => ObstacleSpec::Rect(RectSpec {
+                center: center.to_array(),
+                size: size.to_array(),
+                angle,
+            }),
+        }
+    }
+}
+
+/// `avoidance`: the via-point search's settings (MODEL.md §7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AvoidanceSpec {
+    pub clearance: f64,
+    pub clearance_step: f64,
+    pub max_clearance: f64,
+    /// A fixed delay from 0 to 1, or null to search 10 % … 100 %.
+    pub delay: Option<f64>,
+    pub limb_thickness: f64,
+    pub partition_by: CriterionSpec,
+}
+
+impl Default for AvoidanceSpec {
+    fn default() -> Self {
+        Self {
+            clearance: DEFAULT_CLEARANCE,
+            clearance_step: DEFAULT_CLEARANCE_STEP,
+            max_clearance: DEFAULT_MAX_CLEARANCE,
+            delay: None,
+            limb_thickness: 0.0,
+            partition_by: CriterionSpec::TotalCost,
+        }
+    }
+}
+
+/// `avoidance.partition_by`: `"spatial_error"`, `"travel_cost"` or `"total_cost"`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CriterionSpec {
+    SpatialError,
+    TravelCost,
+    #[default]
+    TotalCost,
 }
 
 /// `body`: segment lengths (cm), joint ranges (degrees) and the hip's position (cm).
@@ -182,10 +291,29 @@ impl Scenario {
                 ModeSpec::Covert => Mode::Covert,
                 ModeSpec::Overt => Mode::Overt,
             },
+            obstacles: self.obstacles.iter().map(Obstacle::from).collect(),
+            avoidance: self.avoidance.to_params(),
             body,
         };
         task.validate()?;
         Ok(task)
+    }
+}
+
+impl AvoidanceSpec {
+    fn to_params(&self) -> AvoidanceParams {
+        AvoidanceParams {
+            clearance: self.clearance,
+            clearance_step: self.clearance_step,
+            max_clearance: self.max_clearance,
+            delay: self.delay,
+            limb_thickness: self.limb_thickness,
+            partition_by: match self.partition_by {
+                CriterionSpec::SpatialError => Criterion::SpatialError,
+                CriterionSpec::TravelCost => Criterion::TravelCost,
+                CriterionSpec::TotalCost => Criterion::TotalCost,
+            },
+        }
     }
 }
 

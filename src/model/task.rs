@@ -1,12 +1,15 @@
 //! A reaching task, validated, and its outcome: the target posture planned with feedforward
-//! correction (eq. 3–12) and the movement that carries it out (MODEL.md §5).
+//! correction (eq. 3–12) and the movement that carries it out (MODEL.md §5), around obstacles
+//! when there are any (MODEL.md §7).
 
 use glam::DVec2;
 
+use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene};
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
-use super::planning::{Correction, Planner, TargetPlan};
+use super::obstacle::{self, Obstacle};
+use super::planning::{Correction, Planner, Status, TargetPlan};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
@@ -18,7 +21,9 @@ pub enum Mode {
     /// All cycles are planned mentally; the body moves only to the final target posture.
     #[default]
     Covert,
-    /// The body moves through each cycle's target posture in turn.
+    /// The body moves through each cycle's target posture in turn. Among obstacles the
+    /// intermediate postures could collide, so there the movement is the avoidance movement
+    /// to the final posture, as in covert mode.
     Overt,
 }
 
@@ -33,18 +38,37 @@ pub struct Task {
     pub params: CostParams,
     pub correction: Correction,
     pub mode: Mode,
+    pub obstacles: Vec<Obstacle>,
+    pub avoidance: AvoidanceParams,
+}
+
+/// How a reach ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReachStatus {
+    /// The contact point ends within A of the target, touching no obstacle on the way.
+    Reached,
+    /// No obstacles, but A was not met in `max_cycles` cycles (MODEL.md §4).
+    NotWithinTolerance,
+    /// Among obstacles, no collision-free reach within A exists (Fig. 20); nothing moves.
+    Insoluble(Insoluble),
 }
 
 /// What a reach came to.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
-    pub plan: TargetPlan,
+    pub status: ReachStatus,
+    /// The target posture's planning; `None` only when every stored posture collides.
+    pub plan: Option<TargetPlan>,
     /// The movement time (ms): the common time T* of the move to the target posture (eq. 7),
     /// or the external one; in overt mode, the sum over the successive moves.
     pub movement_time: f64,
+    /// The motor plans summed into the movement (MODEL.md §5, Fig. 13).
+    pub plans: Vec<MotorPlan>,
     pub trajectory: Trajectory,
     /// Every stored posture's weight in the adopted cycle, when asked for.
     pub weights: Option<Vec<f64>>,
+    /// What the obstacle-avoidance search did, when there are obstacles.
+    pub avoidance: Option<Avoidance>,
 }
 
 impl Task {
@@ -69,13 +93,33 @@ impl Task {
             body.check_posture(posture, &format!("knowledge.postures[{i}]"))?;
         }
         self.params.validate()?;
-        self.correction.validate()
+        self.correction.validate()?;
+        obstacle::validate_all(&self.obstacles)?;
+        self.avoidance.validate()
     }
 
-    /// Plans the target posture and the movement to it; with `with_weights`, also returns every
-    /// stored posture's weight in the adopted cycle.
+    fn scene(&self) -> Scene<'_> {
+        Scene {
+            body: &self.body,
+            start: &self.start,
+            target: self.target,
+            contact: self.contact,
+            knowledge: &self.knowledge,
+            params: &self.params,
+            correction: &self.correction,
+            obstacles: &self.obstacles,
+            avoidance: &self.avoidance,
+        }
+    }
+
+    /// Plans the target posture and the movement to it, around any obstacles; with
+    /// `with_weights`, also returns every stored posture's weight in the adopted cycle. A start
+    /// posture that touches an obstacle is an error naming the obstacle and the segment.
     pub fn plan(&self, with_weights: bool) -> Result<Outcome, InputError> {
         self.validate()?;
+        if !self.obstacles.is_empty() {
+            return self.plan_among_obstacles(with_weights);
+        }
         let mut planner = Planner::new(
             &self.body,
             &self.knowledge,
@@ -89,15 +133,53 @@ impl Task {
             Mode::Covert => vec![plan.final_cycle().posture],
             Mode::Overt => plan.history.iter().map(|c| c.posture).collect(),
         };
-        let plans = self.successive_moves(&stops);
-        let movement_time = plans.last().map_or(0.0, MotorPlan::end_ms);
-        let trajectory = Trajectory::sum_of(&self.body, &self.contact, &self.start, &plans);
-        Ok(Outcome {
-            plan,
-            movement_time,
-            trajectory,
+        let status = match plan.status {
+            Status::Reached => ReachStatus::Reached,
+            Status::NotWithinTolerance => ReachStatus::NotWithinTolerance,
+        };
+        Ok(self.outcome(
+            status,
+            Some(plan),
             weights,
-        })
+            self.successive_moves(&stops),
+            None,
+        ))
+    }
+
+    fn plan_among_obstacles(&self, with_weights: bool) -> Result<Outcome, InputError> {
+        let scene = self.scene();
+        scene.check_start()?;
+        let solution = avoidance::solve(&scene, with_weights);
+        let status = match solution.result {
+            Ok(()) => ReachStatus::Reached,
+            Err(insoluble) => ReachStatus::Insoluble(insoluble),
+        };
+        Ok(self.outcome(
+            status,
+            solution.plan,
+            solution.weights,
+            solution.plans,
+            Some(solution.avoidance),
+        ))
+    }
+
+    fn outcome(
+        &self,
+        status: ReachStatus,
+        plan: Option<TargetPlan>,
+        weights: Option<Vec<f64>>,
+        plans: Vec<MotorPlan>,
+        avoidance: Option<Avoidance>,
+    ) -> Outcome {
+        Outcome {
+            status,
+            plan,
+            movement_time: plans.iter().map(MotorPlan::end_ms).fold(0.0, f64::max),
+            trajectory: Trajectory::sum_of(&self.body, &self.contact, &self.start, &plans),
+            plans,
+            weights,
+            avoidance,
+        }
     }
 
     /// Motor plans through `stops` one after the other, each taking its own movement time.

@@ -108,7 +108,9 @@ fn beam_points(obstacle: &Obstacle, from: DVec2) -> Option<[DVec2; 2]> {
             let half = (radius / d).asin();
             let length = (d * d - radius * radius).sqrt();
             let base = to_center / d;
-            Some([-1.0, 1.0].map(|sign| from + length * DVec2::from_angle(sign * half).rotate(base)))
+            Some(
+                [-1.0, 1.0].map(|sign| from + length * DVec2::from_angle(sign * half).rotate(base)),
+            )
         }
         Obstacle::Rect { .. } => {
             let corners = obstacle.corners();
@@ -117,8 +119,12 @@ fn beam_points(obstacle: &Obstacle, from: DVec2) -> Option<[DVec2; 2]> {
             }
             let axis = (obstacle.center() - from).normalize_or(DVec2::X);
             let angle = |c: &DVec2| axis.perp_dot(*c - from).atan2(axis.dot(*c - from));
-            let min = corners.iter().min_by(|a, b| angle(a).total_cmp(&angle(b)))?;
-            let max = corners.iter().max_by(|a, b| angle(a).total_cmp(&angle(b)))?;
+            let min = corners
+                .iter()
+                .min_by(|a, b| angle(a).total_cmp(&angle(b)))?;
+            let max = corners
+                .iter()
+                .max_by(|a, b| angle(a).total_cmp(&angle(b)))?;
             Some([*min, *max])
         }
     }
@@ -166,7 +172,10 @@ mod tests {
         let from = DVec2::new(20.0, 10.0);
         for p in beam_points(&circle, from).unwrap() {
             assert!((p.distance(circle.center()) - 8.0).abs() < 1e-9);
-            assert!((p - from).dot(p - circle.center()).abs() < 1e-9, "tangent: radius ⟂ beam");
+            assert!(
+                (p - from).dot(p - circle.center()).abs() < 1e-9,
+                "tangent: radius ⟂ beam"
+            );
         }
         assert!(beam_points(&circle, DVec2::new(52.0, 40.0)).is_none());
     }
@@ -182,7 +191,11 @@ mod tests {
         for side in [Side::Above, Side::Below] {
             let via = via_point(&circle, &line, side, start, target, 5.0);
             assert_eq!(via.method, ViaMethod::Beams);
-            assert!(side.sign() * line.offset(via.point) > 0.0, "{side:?}: {}", via.point);
+            assert!(
+                side.sign() * line.offset(via.point) > 0.0,
+                "{side:?}: {}",
+                via.point
+            );
             let x = via.intersection.unwrap();
             assert!((via.point.distance(x) - 5.0).abs() < 1e-9);
             assert!(via.point.distance(circle.center()) > x.distance(circle.center()));
@@ -198,9 +211,20 @@ mod tests {
             radius: 5.0,
         };
         let line = jto(circle.center());
-        let via = via_point(&circle, &line, Side::Above, DVec2::new(20.0, 5.0), DVec2::new(80.0, 5.0), 3.0);
+        let via = via_point(
+            &circle,
+            &line,
+            Side::Above,
+            DVec2::new(20.0, 5.0),
+            DVec2::new(80.0, 5.0),
+            3.0,
+        );
         assert_eq!(via.method, ViaMethod::ExtremePoint);
-        assert!((via.point - DVec2::new(50.0, 8.0)).length() < 1e-9, "{}", via.point);
+        assert!(
+            (via.point - DVec2::new(50.0, 8.0)).length() < 1e-9,
+            "{}",
+            via.point
+        );
     }
 
     #[test]
@@ -211,7 +235,14 @@ mod tests {
             angle: 0.0,
         };
         let line = jto(rect.center());
-        let via = via_point(&rect, &line, Side::Below, DVec2::new(50.0, 20.0), DVec2::new(90.0, 20.0), 4.0);
+        let via = via_point(
+            &rect,
+            &line,
+            Side::Below,
+            DVec2::new(50.0, 20.0),
+            DVec2::new(90.0, 20.0),
+            4.0,
+        );
         assert_eq!(via.method, ViaMethod::ExtremePoint);
         assert!(line.offset(via.point) < 0.0);
     }

@@ -1,0 +1,748 @@
+//! Obstacle avoidance (thesis ch. 4, MODEL.md §7): plan a collision-free target posture
+//! (partitioning the work-space when the blend collides), move straight in joint space, and
+//! only if that collides (Fig. 10) go through a via point: two motor plans summed in joint
+//! space (Fig. 13), searched over delays (Fig. 14) and then clearances (Fig. 15), or the task is
+//! insoluble (Fig. 20). Every attempt is kept so that it can be drawn.
+//!
+//! Several obstacles (the thesis's "Multiple Obstacles", beyond it): every check covers all of
+//! them; when the movement through a via point stops hitting the obstacle it serves but hits
+//! another, that via posture is kept and the search repeats from it for the next obstacle, for
+//! up to [`MAX_VIA_POINTS`] obstacles.
+
+use std::cell::OnceCell;
+
+use glam::DVec2;
+
+use super::body::ContactPoint;
+use super::cost::{self, CostParams};
+use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
+use super::obstacle::{Collider, Hit, Obstacle};
+use super::partition::{JtoLine, Side};
+use super::planning::{Correction, Planner, Status, TargetPlan};
+use super::via::{ViaPoint, via_point};
+use super::{Body, InputError, KnowledgeBase, Posture};
+
+/// Default clearance of the first via point (cm).
+pub const DEFAULT_CLEARANCE: f64 = 5.0;
+/// Default step by which the clearance grows (cm).
+pub const DEFAULT_CLEARANCE_STEP: f64 = 5.0;
+/// Default largest clearance tried (cm).
+pub const DEFAULT_MAX_CLEARANCE: f64 = 40.0;
+/// The delays searched: 10 % … 100 % of the first movement, in steps of 10 %.
+pub const DELAYS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
+/// The most obstacles that get a via point of their own in one reach.
+pub const MAX_VIA_POINTS: usize = 4;
+/// The most clearances one search tries.
+pub const MAX_CLEARANCES: usize = 100;
+/// Between two samples, the gap is refined down to intervals in which no point moves more than
+/// this (cm); a gap that stays smaller than that counts as a contact.
+const FINEST_STEP: f64 = 1e-3;
+
+/// What the two class-wise target postures compete on when the work-space is partitioned.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Criterion {
+    SpatialError,
+    TravelCost,
+    #[default]
+    TotalCost,
+}
+
+/// The settings of the search (MODEL.md §7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AvoidanceParams {
+    /// Distance of the first via point from the beams' intersection (cm).
+    pub clearance: f64,
+    /// Growth of the clearance after every delay failed (cm).
+    pub clearance_step: f64,
+    /// The largest clearance tried (cm).
+    pub max_clearance: f64,
+    /// A fixed delay (0 to 1), or `None` to search 10 % … 100 %.
+    pub delay: Option<f64>,
+    /// Limbs' thickness (cm): 0 makes them segments, more makes them capsules.
+    pub limb_thickness: f64,
+    pub partition_by: Criterion,
+}
+
+impl Default for AvoidanceParams {
+    fn default() -> Self {
+        Self {
+            clearance: DEFAULT_CLEARANCE,
+            clearance_step: DEFAULT_CLEARANCE_STEP,
+            max_clearance: DEFAULT_MAX_CLEARANCE,
+            delay: None,
+            limb_thickness: 0.0,
+            partition_by: Criterion::TotalCost,
+        }
+    }
+}
+
+impl AvoidanceParams {
+    /// Checks every field against its allowed range.
+    pub fn validate(&self) -> Result<(), InputError> {
+        let non_negative = |value: f64, field: &str, what: &str| {
+            if value.is_finite() && (0.0..=1000.0).contains(&value) {
+                Ok(())
+            } else {
+                Err(InputError::new(
+                    format!("avoidance.{field}"),
+                    format!("{what} must be a number of cm from 0 to 1000, got {value}"),
+                ))
+            }
+        };
+        non_negative(self.clearance, "clearance", "the clearance")?;
+        non_negative(self.max_clearance, "max_clearance", "the largest clearance")?;
+        non_negative(self.limb_thickness, "limb_thickness", "the limb thickness")?;
+        if !(self.clearance_step.is_finite() && self.clearance_step > 0.0) {
+            return Err(InputError::new(
+                "avoidance.clearance_step",
+                format!(
+                    "the clearance step must be a number of cm greater than 0, got {}",
+                    self.clearance_step
+                ),
+            ));
+        }
+        if self.max_clearance < self.clearance {
+            return Err(InputError::new(
+                "avoidance.max_clearance",
+                format!(
+                    "the largest clearance ({}) must be at least the first ({})",
+                    self.max_clearance, self.clearance
+                ),
+            ));
+        }
+        if self.clearances().len() > MAX_CLEARANCES {
+            return Err(InputError::new(
+                "avoidance.clearance_step",
+                format!(
+                    "the search would try more than {MAX_CLEARANCES} clearances; take a larger step"
+                ),
+            ));
+        }
+        if let Some(d) = self.delay
+            && !(d.is_finite() && (0.0..=1.0).contains(&d))
+        {
+            return Err(InputError::new(
+                "avoidance.delay",
+                format!(
+                    "the delay must be a number from 0 to 1 (a share of the first movement), or null to search, got {d}"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The clearances tried, in order.
+    pub fn clearances(&self) -> Vec<f64> {
+        let steps = ((self.max_clearance - self.clearance) / self.clearance_step + 1e-9).floor();
+        let count = (steps.max(0.0) as usize).min(MAX_CLEARANCES) + 1;
+        (0..count)
+            .map(|i| self.clearance + i as f64 * self.clearance_step)
+            .collect()
+    }
+
+    fn delays(&self) -> Vec<f64> {
+        self.delay.map_or(DELAYS.to_vec(), |d| vec![d])
+    }
+}
+
+/// The first contact found in a movement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Collision {
+    /// The sample at or just before the contact.
+    pub sample: usize,
+    /// When the contact is (ms); between samples when the refinement found it there.
+    pub t_ms: f64,
+    pub hit: Hit,
+}
+
+/// Which step of the search the reach was settled in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The straight joint-space move was collision-free.
+    Straight,
+    /// A via point at the first clearance, with some delay (Fig. 14).
+    Delay,
+    /// A via point moved out to a larger clearance (Fig. 15).
+    Clearance,
+}
+
+/// Why a task is insoluble, with the step that failed (Fig. 20).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Insoluble {
+    /// Every stored posture collides with an obstacle.
+    NoCollisionFreePosture,
+    /// The target postures blended from collision-free postures all collide, even by class.
+    TargetPostureCollides,
+    /// No collision-free target posture brings the contact point within A.
+    NotWithinTolerance { error: f64 },
+    /// No via point, clearance and delay gives a collision-free movement.
+    NoCollisionFreeMovement,
+}
+
+impl Insoluble {
+    /// Short code for scripts.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Insoluble::NoCollisionFreePosture => "no_collision_free_posture",
+            Insoluble::TargetPostureCollides => "target_posture_collides",
+            Insoluble::NotWithinTolerance { .. } => "target_posture_not_within_tolerance",
+            Insoluble::NoCollisionFreeMovement => "no_collision_free_movement",
+        }
+    }
+
+    /// Which step of the model failed.
+    pub fn failed_step(&self) -> &'static str {
+        match self {
+            Insoluble::NoCollisionFreeMovement => "movement",
+            _ => "target_posture",
+        }
+    }
+
+    /// A sentence for people.
+    pub fn explanation(&self) -> String {
+        match self {
+            Insoluble::NoCollisionFreePosture => "every stored posture touches an obstacle".into(),
+            Insoluble::TargetPostureCollides => {
+                "every target posture blended from collision-free postures, above and below the obstacle, touches it".into()
+            }
+            Insoluble::NotWithinTolerance { error } => format!(
+                "no collision-free target posture brings the contact point within the acceptable distance (the best misses by {error:.2} cm)"
+            ),
+            Insoluble::NoCollisionFreeMovement => {
+                "no via point, clearance and delay gives a movement that misses every obstacle".into()
+            }
+        }
+    }
+}
+
+/// A class-wise target posture (Fig. 9) when partitioning was needed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    pub side: Side,
+    pub plan: TargetPlan,
+    /// The obstacle its final posture touches, if any.
+    pub hit: Option<Hit>,
+    /// Its score on the chosen criterion (lower is better).
+    pub score: f64,
+}
+
+/// One try at a via point, clearance and delay.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Attempt {
+    /// The obstacle this via point goes around.
+    pub serves: usize,
+    pub clearance: f64,
+    pub via: ViaPoint,
+    /// The via posture, or `None` when none could be found that misses every obstacle.
+    pub via_posture: Option<Posture>,
+    pub delay: Option<f64>,
+    /// The movement tried (empty when there was no via posture).
+    pub trajectory: Trajectory,
+    /// The first contact, `None` for a collision-free movement.
+    pub collision: Option<Collision>,
+}
+
+/// A via point the final movement goes through.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViaStep {
+    pub obstacle: usize,
+    /// The avoidance side: the class of the target posture for this obstacle's JTO line.
+    pub side: Side,
+    pub jto: JtoLine,
+    pub via: ViaPoint,
+    pub clearance: f64,
+    pub delay: f64,
+    pub posture: Posture,
+}
+
+/// Everything the search did, for the result and the page.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Avoidance {
+    /// The class-wise target postures when the first blend collided.
+    pub candidates: Vec<Candidate>,
+    /// Each obstacle's JTO line and the avoidance side of the target posture for it.
+    pub sides: Vec<(JtoLine, Side)>,
+    /// The straight joint-space move and its first contact (Fig. 10), when a target posture
+    /// was found.
+    pub straight: Option<(Trajectory, Option<Collision>)>,
+    pub via_steps: Vec<ViaStep>,
+    pub attempts: Vec<Attempt>,
+    pub stage: Option<Stage>,
+}
+
+/// What the search settled on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    pub result: Result<(), Insoluble>,
+    pub plan: Option<TargetPlan>,
+    pub weights: Option<Vec<f64>>,
+    pub plans: Vec<MotorPlan>,
+    pub avoidance: Avoidance,
+}
+
+/// The pieces of a task the search needs.
+pub struct Scene<'a> {
+    pub body: &'a Body,
+    pub start: &'a Posture,
+    pub target: DVec2,
+    pub contact: ContactPoint,
+    pub knowledge: &'a KnowledgeBase,
+    pub params: &'a CostParams,
+    pub correction: &'a Correction,
+    pub obstacles: &'a [Obstacle],
+    pub avoidance: &'a AvoidanceParams,
+}
+
+impl Scene<'_> {
+    fn collider(&self) -> Collider {
+        Collider::new(self.obstacles, self.avoidance.limb_thickness)
+    }
+
+    fn segments(&self, posture: &Posture) -> Vec<(DVec2, DVec2)> {
+        Collider::segments(self.body, &self.body.joints(posture), &self.contact)
+    }
+
+    fn reach(&self) -> f64 {
+        self.body.lever_arms(&self.contact)[0]
+    }
+
+    fn jto(&self, obstacle: usize) -> JtoLine {
+        JtoLine::new(self.body, &self.obstacles[obstacle], self.reach())
+    }
+
+    fn side_of(&self, jto: &JtoLine, posture: &Posture) -> Side {
+        self.side_of_joints(jto, &self.body.joints(posture))
+    }
+
+    fn side_of_joints(&self, jto: &JtoLine, joints: &super::Joints) -> Side {
+        let tool = matches!(self.contact, ContactPoint::Tool { .. })
+            .then(|| self.body.contact_location(joints, &self.contact));
+        jto.classify(joints, tool)
+    }
+
+    /// Every stored posture's class for `jto` (Fig. 9).
+    fn classes(&self, jto: &JtoLine) -> Vec<Side> {
+        self.knowledge
+            .rotations()
+            .iter()
+            .map(|r| self.side_of_joints(jto, &self.body.joints_from(r)))
+            .collect()
+    }
+
+    /// Checks that the start posture touches no obstacle.
+    pub fn check_start(&self) -> Result<(), InputError> {
+        match self.collider().hit(&self.segments(self.start)) {
+            None => Ok(()),
+            Some(hit) => Err(InputError::new(
+                format!("obstacles[{}]", hit.obstacle),
+                format!(
+                    "the start posture's {} already touches this obstacle; move the obstacle or change the start posture",
+                    hit.segment_name()
+                ),
+            )),
+        }
+    }
+
+    /// Motor plans through `stops` (the start first, the target posture last), each starting
+    /// `delays[i]` of the way into the one before it.
+    fn chain(&self, stops: &[Posture], delays: &[f64]) -> Vec<MotorPlan> {
+        let mut plans: Vec<MotorPlan> = Vec::with_capacity(stops.len().saturating_sub(1));
+        for (i, pair) in stops.windows(2).enumerate() {
+            let duration = self
+                .params
+                .movement_time
+                .unwrap_or_else(|| cost::travel(&pair[0], &pair[1], self.params).preferred_time);
+            let start_ms = plans
+                .last()
+                .map_or(0.0, |p| p.start_ms + delays[i - 1] * p.duration_ms);
+            plans.push(MotorPlan::between(&pair[0], &pair[1], start_ms, duration));
+        }
+        plans
+    }
+
+    /// The first contact of the movement `plans` make from the start posture: every sample is
+    /// checked, and between two samples where the gap is smaller than half the most any point
+    /// can move between them, the interval is halved until the gap proves clear or a contact
+    /// is found (a gap below 0.5 µm counts as a contact), so none can hide between samples.
+    pub fn first_collision(
+        &self,
+        collider: &Collider,
+        plans: &[MotorPlan],
+        trajectory: &Trajectory,
+    ) -> Option<Collision> {
+        let gap_at = |posture: &Posture, enough: f64| {
+            collider
+                .clearance(&self.segments(posture), enough)
+                .expect("there are obstacles")
+        };
+        let samples = &trajectory.samples;
+        let mut gaps = samples.iter().map(|s| gap_at(&s.posture, MAX_SAMPLE_STEP));
+        let mut previous = gaps.next()?;
+        if previous.0 <= 0.0 {
+            return Some(Collision {
+                sample: 0,
+                t_ms: 0.0,
+                hit: previous.1,
+            });
+        }
+        for (i, next) in gaps.enumerate() {
+            let (a, b) = (&samples[i], &samples[i + 1]);
+            if let Some((t_ms, hit)) = self.refine(
+                plans,
+                (a.t_ms, previous),
+                (b.t_ms, next),
+                MAX_SAMPLE_STEP,
+                &gap_at,
+            ) {
+                return Some(Collision {
+                    sample: i,
+                    t_ms,
+                    hit,
+                });
+            }
+            previous = next;
+        }
+        None
+    }
+
+    /// A contact between two instants whose gaps are known, when the bodies there may be
+    /// `step` cm apart at most.
+    fn refine(
+        &self,
+        plans: &[MotorPlan],
+        (t0, g0): (f64, (f64, Hit)),
+        (t1, g1): (f64, (f64, Hit)),
+        step: f64,
+        gap_at: &impl Fn(&Posture, f64) -> (f64, Hit),
+    ) -> Option<(f64, Hit)> {
+        if g1.0 <= 0.0 {
+            return Some((t1, g1.1));
+        }
+        if g0.0 > step / 2.0 && g1.0 > step / 2.0 {
+            return None;
+        }
+        if step <= FINEST_STEP {
+            let closer = if g0.0 <= g1.0 { (t0, g0.1) } else { (t1, g1.1) };
+            return Some(closer);
+        }
+        let middle = (t0 + t1) / 2.0;
+        let posture =
+            movement::sample_at(self.body, &self.contact, self.start, plans, middle).posture;
+        let gm = gap_at(&posture, step / 2.0);
+        self.refine(plans, (t0, g0), (middle, gm), step / 2.0, gap_at)
+            .or_else(|| self.refine(plans, (middle, gm), (t1, g1), step / 2.0, gap_at))
+    }
+}
+
+/// Plans a reach among obstacles.
+pub fn solve(scene: &Scene, with_weights: bool) -> Solution {
+    let collider = scene.collider();
+    let mut avoidance = Avoidance {
+        candidates: Vec::new(),
+        sides: Vec::new(),
+        straight: None,
+        via_steps: Vec::new(),
+        attempts: Vec::new(),
+        stage: None,
+    };
+    let hits: Vec<Option<Hit>> = scene
+        .knowledge
+        .rotations()
+        .iter()
+        .map(|r| {
+            let joints = scene.body.joints_from(r);
+            collider.hit(&Collider::segments(scene.body, &joints, &scene.contact))
+        })
+        .collect();
+    let target = match target_posture(scene, &collider, &hits, with_weights, &mut avoidance) {
+        Ok(found) => found,
+        Err((insoluble, plan, weights)) => {
+            return Solution {
+                result: Err(insoluble),
+                plan,
+                weights,
+                plans: Vec::new(),
+                avoidance,
+            };
+        }
+    };
+    let (plan, weights) = target;
+    let goal = plan.final_cycle().posture;
+    avoidance.sides = (0..scene.obstacles.len())
+        .map(|i| {
+            let jto = scene.jto(i);
+            (jto, scene.side_of(&jto, &goal))
+        })
+        .collect();
+    let straight = scene.chain(&[*scene.start, goal], &[]);
+    let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &straight);
+    let collision = scene.first_collision(&collider, &straight, &trajectory);
+    avoidance.straight = Some((trajectory, collision));
+    let result = match collision {
+        None => {
+            avoidance.stage = Some(Stage::Straight);
+            Ok(straight)
+        }
+        Some(first) => via_search(
+            scene,
+            &collider,
+            &hits,
+            &goal,
+            first.hit.obstacle,
+            &mut avoidance,
+        ),
+    };
+    match result {
+        Ok(plans) => Solution {
+            result: Ok(()),
+            plan: Some(plan),
+            weights,
+            plans,
+            avoidance,
+        },
+        Err(insoluble) => Solution {
+            result: Err(insoluble),
+            plan: Some(plan),
+            weights,
+            plans: Vec::new(),
+            avoidance,
+        },
+    }
+}
+
+type TargetFailure = (Insoluble, Option<TargetPlan>, Option<Vec<f64>>);
+
+/// The collision-free target posture within A (MODEL.md §7): blended from collision-free
+/// postures; if the blend collides, blended per class of the JTO line of the obstacle it
+/// touches, the two candidates competing on the chosen criterion.
+fn target_posture(
+    scene: &Scene,
+    collider: &Collider,
+    hits: &[Option<Hit>],
+    with_weights: bool,
+    avoidance: &mut Avoidance,
+) -> Result<(TargetPlan, Option<Vec<f64>>), TargetFailure> {
+    let mut planner = Planner::new(
+        scene.body,
+        scene.knowledge,
+        scene.start,
+        scene.contact,
+        scene.params,
+    );
+    planner.select(|i| hits[i].is_none());
+    let Some(first) = planner.plan(scene.target, scene.correction) else {
+        return Err((Insoluble::NoCollisionFreePosture, None, None));
+    };
+    let weights_of = |planner: &Planner| with_weights.then(|| planner.weights());
+    let first_hit = collider.hit(&scene.segments(&first.final_cycle().posture));
+    let (plan, weights) = match first_hit {
+        None => {
+            let weights = weights_of(&planner);
+            (first, weights)
+        }
+        Some(hit) => {
+            let sides = scene.classes(&scene.jto(hit.obstacle));
+            let (max_error, max_travel) = planner.maxima(scene.target);
+            let mut best: Option<(TargetPlan, Option<Vec<f64>>, f64, bool)> = None;
+            for side in [Side::Above, Side::Below] {
+                planner.select(|i| hits[i].is_none() && sides[i] == side);
+                let Some(plan) = planner.plan(scene.target, scene.correction) else {
+                    continue;
+                };
+                let posture = plan.final_cycle().posture;
+                let candidate_hit = collider.hit(&scene.segments(&posture));
+                let error = plan.final_cycle().error;
+                let travel = cost::travel(scene.start, &posture, scene.params).cost;
+                let score = match scene.avoidance.partition_by {
+                    Criterion::SpatialError => error,
+                    Criterion::TravelCost => travel,
+                    Criterion::TotalCost => {
+                        cost::total_cost(scene.params.w_d, error, max_error, travel, max_travel)
+                    }
+                };
+                avoidance.candidates.push(Candidate {
+                    side,
+                    plan: plan.clone(),
+                    hit: candidate_hit,
+                    score,
+                });
+                if candidate_hit.is_some() {
+                    continue;
+                }
+                let within = plan.status == Status::Reached;
+                let better = best
+                    .as_ref()
+                    .is_none_or(|(_, _, s, w)| (within, -score) > (*w, -*s));
+                if better {
+                    best = Some((plan, weights_of(&planner), score, within));
+                }
+            }
+            match best {
+                Some((plan, weights, _, _)) => (plan, weights),
+                None => return Err((Insoluble::TargetPostureCollides, Some(first), None)),
+            }
+        }
+    };
+    if plan.status != Status::Reached {
+        let error = plan.final_cycle().error;
+        return Err((Insoluble::NotWithinTolerance { error }, Some(plan), weights));
+    }
+    Ok((plan, weights))
+}
+
+/// The via posture for `via` (eq. 20): collision-free postures scored on their error to the
+/// via point and the mean travel cost `from` → Pi → `to`, with feedforward correction toward
+/// the via point; if the blend collides, the avoidance side's class alone (`classes` holds the
+/// stored postures' classes, computed when first needed); `None` if that too collides.
+#[allow(clippy::too_many_arguments)]
+fn via_posture(
+    scene: &Scene,
+    collider: &Collider,
+    hits: &[Option<Hit>],
+    from: &Posture,
+    to: &Posture,
+    via: DVec2,
+    (jto, side): (&JtoLine, Side),
+    classes: &OnceCell<Vec<Side>>,
+) -> Option<Posture> {
+    let mut planner = Planner::for_via(
+        scene.body,
+        scene.knowledge,
+        from,
+        to,
+        scene.contact,
+        scene.params,
+    );
+    planner.select(|i| hits[i].is_none());
+    let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
+    if collider.hit(&scene.segments(&posture)).is_none() {
+        return Some(posture);
+    }
+    let sides = classes.get_or_init(|| scene.classes(jto));
+    planner.select(|i| hits[i].is_none() && sides[i] == side);
+    let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
+    collider
+        .hit(&scene.segments(&posture))
+        .is_none()
+        .then_some(posture)
+}
+
+/// The search through via points (Fig. 14, 15): for the obstacle the movement hits, delays
+/// at each clearance, clearances outward; a movement that clears this obstacle but hits
+/// another keeps its via posture and the search repeats from it.
+fn via_search(
+    scene: &Scene,
+    collider: &Collider,
+    hits: &[Option<Hit>],
+    goal: &Posture,
+    first_obstacle: usize,
+    avoidance: &mut Avoidance,
+) -> Result<Vec<MotorPlan>, Insoluble> {
+    let clearances = scene.avoidance.clearances();
+    let delays = scene.avoidance.delays();
+    let mut stops = vec![*scene.start];
+    let mut chosen_delays: Vec<f64> = Vec::new();
+    let mut obstacle = first_obstacle;
+    loop {
+        if avoidance.via_steps.len() >= MAX_VIA_POINTS
+            || avoidance.via_steps.iter().any(|s| s.obstacle == obstacle)
+        {
+            return Err(Insoluble::NoCollisionFreeMovement);
+        }
+        let from = *stops.last().expect("the start is a stop");
+        let jto = scene.jto(obstacle);
+        let side = scene.side_of(&jto, goal);
+        let from_hand = scene.body.contact(&from, &scene.contact);
+        let to_hand = scene.body.contact(goal, &scene.contact);
+        let mut next: Option<(ViaStep, usize)> = None;
+        let classes = OnceCell::new();
+        for (c, &clearance) in clearances.iter().enumerate() {
+            let via = via_point(
+                &scene.obstacles[obstacle],
+                &jto,
+                side,
+                from_hand,
+                to_hand,
+                clearance,
+            );
+            let found = via_posture(
+                scene,
+                collider,
+                hits,
+                &from,
+                goal,
+                via.point,
+                (&jto, side),
+                &classes,
+            );
+            let Some(posture) = found else {
+                avoidance.attempts.push(Attempt {
+                    serves: obstacle,
+                    clearance,
+                    via,
+                    via_posture: None,
+                    delay: None,
+                    trajectory: Trajectory {
+                        samples: Vec::new(),
+                    },
+                    collision: None,
+                });
+                continue;
+            };
+            let mut through = stops.clone();
+            through.extend([posture, *goal]);
+            for &delay in &delays {
+                let mut overlaps = chosen_delays.clone();
+                overlaps.push(delay);
+                let plans = scene.chain(&through, &overlaps);
+                let trajectory =
+                    Trajectory::sum_of(scene.body, &scene.contact, scene.start, &plans);
+                let collision = scene.first_collision(collider, &plans, &trajectory);
+                avoidance.attempts.push(Attempt {
+                    serves: obstacle,
+                    clearance,
+                    via,
+                    via_posture: Some(posture),
+                    delay: Some(delay),
+                    trajectory,
+                    collision,
+                });
+                let step = ViaStep {
+                    obstacle,
+                    side,
+                    jto,
+                    via,
+                    clearance,
+                    delay,
+                    posture,
+                };
+                match collision {
+                    None => {
+                        avoidance.via_steps.push(step);
+                        avoidance.stage = Some(if c == 0 {
+                            Stage::Delay
+                        } else {
+                            Stage::Clearance
+                        });
+                        return Ok(plans);
+                    }
+                    Some(hit) => {
+                        let other = hit.hit.obstacle;
+                        let new = other != obstacle
+                            && avoidance.via_steps.iter().all(|s| s.obstacle != other);
+                        if new && next.is_none() {
+                            next = Some((step, other));
+                        }
+                    }
+                }
+            }
+        }
+        let Some((step, other)) = next else {
+            return Err(Insoluble::NoCollisionFreeMovement);
+        };
+        stops.push(step.posture);
+        chosen_delays.push(step.delay);
+        avoidance.via_steps.push(step);
+        obstacle = other;
+    }
+}

@@ -1,0 +1,508 @@
+//! The thesis's chapter-4 and chapter-5 figures as behaviour, on the scenarios in
+//! `scenarios/figures/` (the page's figure presets open the same files).
+#![cfg(not(target_arch = "wasm32"))]
+
+#[path = "support/recheck.rs"]
+mod recheck;
+
+use glam::DVec2;
+use reach::model::avoidance::{Insoluble, Stage};
+use reach::model::body::DEFAULT_START;
+use reach::model::movement::{MotorPlan, Trajectory};
+use reach::model::obstacle::{Collider, Obstacle};
+use reach::model::partition::{JtoLine, Side};
+use reach::model::planning::Planner;
+use reach::model::task::{Outcome, ReachStatus};
+use reach::model::via::ViaMethod;
+use reach::model::{Body, Posture, Scenario, Task};
+
+fn scenario(name: &str) -> Scenario {
+    let path = format!(
+        "{}/scenarios/figures/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    Scenario::from_json(&std::fs::read_to_string(&path).unwrap()).unwrap()
+}
+
+fn solve(scenario: &Scenario) -> (Task, Outcome) {
+    let task = scenario.to_task().unwrap();
+    let outcome = task.plan(true).unwrap();
+    (task, outcome)
+}
+
+fn without_obstacles(scenario: &Scenario) -> Scenario {
+    Scenario {
+        obstacles: Vec::new(),
+        ..scenario.clone()
+    }
+}
+
+/// Checks that a reached outcome's movement misses every obstacle when re-checked ten times
+/// finer with the independent geometry of `support/recheck.rs`, stays within the joint ranges
+/// and ends within A.
+fn assert_collision_free(task: &Task, outcome: &Outcome) {
+    assert_eq!(outcome.status, ReachStatus::Reached);
+    let samples = &outcome.trajectory.samples;
+    let spacing = outcome.movement_time / (samples.len().max(2) - 1) as f64 / 10.0;
+    let touch = recheck::first_touch(
+        &task.body,
+        &task.contact,
+        &task.start,
+        &outcome.plans,
+        &task.obstacles,
+        spacing,
+    );
+    assert_eq!(
+        touch, None,
+        "the movement touches an obstacle at {touch:?} ms"
+    );
+    for s in samples {
+        assert!(
+            task.body.check_posture(&s.posture, "sample").is_ok(),
+            "{:?}",
+            s.posture
+        );
+    }
+    let end = samples.last().unwrap().contact;
+    assert!(end.distance(task.target) <= task.correction.acceptable_distance + 1e-9);
+}
+
+#[test]
+fn fig7_an_obstacle_removes_some_stored_postures_from_the_choice() {
+    let with = scenario("fig07-obstacle-reduces-choice");
+    let (task, outcome) = solve(&with);
+    let (_, free) = solve(&without_obstacles(&with));
+    let collider = Collider::new(&task.obstacles, 0.0);
+    let weights = outcome.weights.as_ref().unwrap();
+    let mut colliding = 0;
+    for (posture, w) in task.knowledge.postures().iter().zip(weights) {
+        let limbs = Collider::segments(&task.body, &task.body.joints(posture), &task.contact);
+        if collider.hit(&limbs).is_some() {
+            colliding += 1;
+            assert_eq!(*w, 0.0, "a colliding posture takes part");
+        }
+    }
+    assert!(colliding > 10, "only {colliding} stored postures collide");
+    assert_collision_free(&task, &outcome);
+    let (a, b) = (outcome.plan.unwrap(), free.plan.unwrap());
+    assert_ne!(a.final_cycle().posture, b.final_cycle().posture);
+}
+
+#[test]
+fn fig9_postures_are_classified_by_the_shoulder_and_flipped_by_each_crossing() {
+    let body = Body::default();
+    let jto = JtoLine {
+        hip: DVec2::ZERO,
+        center: DVec2::new(60.0, 30.0),
+    };
+    // A: upright, arm raised forward: shoulder above the JTO line, no segment crosses it.
+    assert_eq!(
+        jto.classify(&body.joints(&Posture([90.0, 290.0, 20.0])), None),
+        Side::Above
+    );
+    // B: leaning forward with the upper arm hanging straight down: the shoulder is above the
+    // line, but the upper arm crosses the segment from the hip to the centre.
+    let b = body.joints(&Posture([45.0, 225.0, 0.0]));
+    assert!(jto.offset(b.0[1]) > 0.0 && jto.offset(b.0[2]) < 0.0);
+    assert_eq!(jto.classify(&b, None), Side::Below);
+    // The same arm crossing the JTO line beyond the centre does not cross the segment.
+    let far = JtoLine {
+        hip: DVec2::ZERO,
+        center: DVec2::new(20.0, 10.0),
+    };
+    assert_eq!(far.classify(&b, None), Side::Above);
+}
+
+#[test]
+fn fig9_when_the_blend_collides_each_class_is_blended_and_the_best_collision_free_one_wins() {
+    let (task, outcome) = solve(&scenario("fig09-partitioning"));
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    let sides: Vec<Side> = avoidance.candidates.iter().map(|c| c.side).collect();
+    assert_eq!(sides, [Side::Above, Side::Below]);
+    let chosen = outcome.plan.as_ref().unwrap().final_cycle().posture;
+    let winner = avoidance
+        .candidates
+        .iter()
+        .find(|c| c.plan.final_cycle().posture == chosen)
+        .unwrap();
+    assert!(winner.hit.is_none());
+    for other in &avoidance.candidates {
+        assert!(
+            other.hit.is_some() || other.score >= winner.score,
+            "{:?} beats the winner",
+            other.side
+        );
+    }
+    assert_collision_free(&task, &outcome);
+}
+
+#[test]
+fn fig10_the_straight_joint_move_collides_and_the_blended_move_does_not() {
+    let (task, outcome) = solve(&scenario("fig10-straight-move-collides"));
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    let (straight, collision) = avoidance.straight.as_ref().unwrap();
+    let collision = collision.expect("the straight move collides");
+    assert!(collision.sample > 0 && collision.sample < straight.samples.len());
+    let spacing = straight.duration_ms() / straight.samples.len() as f64 / 10.0;
+    let plan = MotorPlan::between(
+        &task.start,
+        &outcome.plan.as_ref().unwrap().final_cycle().posture,
+        0.0,
+        straight.duration_ms(),
+    );
+    assert!(
+        recheck::first_touch(
+            &task.body,
+            &task.contact,
+            &task.start,
+            &[plan],
+            &task.obstacles,
+            spacing
+        )
+        .is_some()
+    );
+    assert_eq!(avoidance.via_steps.len(), 1);
+    assert_collision_free(&task, &outcome);
+}
+
+#[test]
+fn fig11_the_via_line_of_a_circle_passes_through_its_centre() {
+    let (task, outcome) = solve(&scenario("fig11-via-line-circle"));
+    let step = &outcome.avoidance.as_ref().unwrap().via_steps[0];
+    assert_eq!(step.via.method, ViaMethod::Beams);
+    let x = step.via.intersection.unwrap();
+    let centre = task.obstacles[0].center();
+    let off_line = (centre - x).perp_dot(step.via.direction).abs();
+    assert!(
+        off_line < 1e-9,
+        "the centre is {off_line} cm off the via-point line"
+    );
+    assert!((step.via.point.distance(x) - step.clearance).abs() < 1e-9);
+    assert!(
+        step.via.point.distance(centre) > x.distance(centre),
+        "the via point lies beyond the intersection"
+    );
+}
+
+#[test]
+fn fig11_the_via_line_of_a_rectangle_is_set_by_its_corners() {
+    let (task, outcome) = solve(&scenario("fig11-via-line-rect"));
+    let step = &outcome.avoidance.as_ref().unwrap().via_steps[0];
+    assert_eq!(step.via.method, ViaMethod::Beams);
+    let Obstacle::Rect {
+        center,
+        size,
+        angle,
+    } = task.obstacles[0]
+    else {
+        panic!("a rectangle")
+    };
+    let corners = recheck::rect_corners(center, size, angle);
+    for touching in step.via.touching.unwrap() {
+        assert!(
+            corners.iter().any(|c| c.distance(touching) < 1e-9),
+            "{touching} is not a corner"
+        );
+    }
+    // The beams from the two hand locations through those corners meet where the line starts.
+    let from = task.body.contact(&task.start, &task.contact);
+    let to = outcome.plan.as_ref().unwrap().final_cycle().contact;
+    let [t1, t2] = step.via.touching.unwrap();
+    let x = step.via.intersection.unwrap();
+    assert!((t1 - from).perp_dot(x - from).abs() < 1e-6 && (t2 - to).perp_dot(x - to).abs() < 1e-6);
+}
+
+#[test]
+fn fig12_anticipating_the_second_movement_changes_the_via_posture() {
+    let (task, outcome) = solve(&scenario("fig12-anticipation"));
+    let step = &outcome.avoidance.as_ref().unwrap().via_steps[0];
+    let goal = outcome.plan.as_ref().unwrap().final_cycle().posture;
+    let collider = Collider::new(&task.obstacles, 0.0);
+    let free = |p: &Posture| {
+        collider
+            .hit(&Collider::segments(
+                &task.body,
+                &task.body.joints(p),
+                &task.contact,
+            ))
+            .is_none()
+    };
+    let frees: Vec<bool> = task.knowledge.postures().iter().map(free).collect();
+    let mut anticipating = Planner::for_via(
+        &task.body,
+        &task.knowledge,
+        &task.start,
+        &goal,
+        task.contact,
+        &task.params,
+    );
+    anticipating.select(|i| frees[i]);
+    let mut alone = Planner::new(
+        &task.body,
+        &task.knowledge,
+        &task.start,
+        task.contact,
+        &task.params,
+    );
+    alone.select(|i| frees[i]);
+    let sequential = anticipating
+        .plan(step.via.point, &task.correction)
+        .unwrap()
+        .final_cycle()
+        .posture;
+    let single = alone
+        .plan(step.via.point, &task.correction)
+        .unwrap()
+        .final_cycle()
+        .posture;
+    assert_eq!(
+        sequential, step.posture,
+        "the model's via posture is the anticipating one"
+    );
+    let apart = (0..3)
+        .map(|j| (sequential.0[j] - single.0[j]).abs())
+        .fold(0.0, f64::max);
+    assert!(apart > 5.0, "the via postures differ by only {apart}°");
+    let to_goal = |p: &Posture| (0..3).map(|j| (p.0[j] - goal.0[j]).abs()).sum::<f64>();
+    assert!(
+        to_goal(&sequential) < to_goal(&single),
+        "anticipation moves the via posture toward the target posture"
+    );
+}
+
+/// Local maxima of the contact speed above a fifth of its peak.
+fn speed_peaks(trajectory: &Trajectory) -> usize {
+    let speed = trajectory.contact_speed();
+    let top = speed.iter().copied().fold(0.0, f64::max);
+    speed
+        .windows(3)
+        .filter(|w| w[1] > w[0] && w[1] >= w[2] && w[1] > 0.2 * top)
+        .count()
+}
+
+#[test]
+fn fig13_a_small_delay_gives_a_straighter_one_peaked_move_and_a_large_one_two_peaks_through_the_via()
+ {
+    let (task, outcome) = solve(&scenario("fig13-delay"));
+    let via = outcome.avoidance.as_ref().unwrap().via_steps[0].posture;
+    let goal = outcome.plan.as_ref().unwrap().final_cycle().posture;
+    let body = &task.body;
+    let t1 = reach::model::cost::travel(&task.start, &via, &task.params).preferred_time;
+    let t2 = reach::model::cost::travel(&via, &goal, &task.params).preferred_time;
+    let movement = |delay: f64| {
+        let plans = [
+            MotorPlan::between(&task.start, &via, 0.0, t1),
+            MotorPlan::between(&via, &goal, delay * t1, t2),
+        ];
+        Trajectory::sum_of(body, &task.contact, &task.start, &plans)
+    };
+    let (early, late) = (movement(0.1), movement(0.6));
+    assert_eq!(speed_peaks(&early), 1, "delay 10 %: one speed peak");
+    assert_eq!(speed_peaks(&late), 2, "delay 60 %: two speed peaks");
+    let (from, to) = (
+        body.contact(&task.start, &task.contact),
+        body.contact(&goal, &task.contact),
+    );
+    let bulge = |t: &Trajectory| {
+        t.contact_path()
+            .iter()
+            .map(|p| recheck::distance_to_segment(*p, from, to))
+            .fold(0.0, f64::max)
+    };
+    let via_hand = body.contact(&via, &task.contact);
+    let miss = |t: &Trajectory| {
+        t.contact_path()
+            .iter()
+            .map(|p| p.distance(via_hand))
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(
+        bulge(&early) < bulge(&late),
+        "the early overlap is straighter: {} vs {}",
+        bulge(&early),
+        bulge(&late)
+    );
+    assert!(
+        miss(&late) < miss(&early),
+        "the late overlap passes closer to the via point"
+    );
+}
+
+#[test]
+fn fig14_a_case_that_the_first_delay_fails_and_a_later_delay_solves() {
+    let (task, outcome) = solve(&scenario("fig14-changing-the-delay"));
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    assert_eq!(avoidance.stage, Some(Stage::Delay));
+    let first_clearance = task.avoidance.clearance;
+    let tried: Vec<_> = avoidance
+        .attempts
+        .iter()
+        .filter(|a| a.clearance == first_clearance)
+        .collect();
+    assert!(tried.len() >= 2);
+    let (last, failed) = tried.split_last().unwrap();
+    assert!(
+        failed.iter().all(|a| a.collision.is_some()),
+        "every earlier delay collides"
+    );
+    assert_eq!(failed[0].delay, Some(0.1));
+    assert!(last.collision.is_none() && last.delay > Some(0.1));
+    assert_collision_free(&task, &outcome);
+}
+
+#[test]
+fn fig15_a_case_that_only_a_larger_clearance_solves() {
+    let (task, outcome) = solve(&scenario("fig15-moving-the-via-point"));
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    assert_eq!(avoidance.stage, Some(Stage::Clearance));
+    let first = task.avoidance.clearance;
+    let at_first: Vec<_> = avoidance
+        .attempts
+        .iter()
+        .filter(|a| a.clearance == first)
+        .collect();
+    assert_eq!(
+        at_first.len(),
+        10,
+        "every delay is tried at the first clearance"
+    );
+    assert!(at_first.iter().all(|a| a.collision.is_some()));
+    assert!(avoidance.via_steps[0].clearance > first);
+    assert_collision_free(&task, &outcome);
+}
+
+fn torso_sweep(outcome: &Outcome) -> f64 {
+    outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| (s.posture.0[0] - DEFAULT_START.0[0]).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn fig16_a_large_obstacle_recruits_the_torso() {
+    let large = scenario("fig16-large-obstacle");
+    let (task, with_large) = solve(&large);
+    let (_, with_small) = solve(&scenario("fig16-small-obstacle"));
+    let (_, free) = solve(&without_obstacles(&large));
+    assert_collision_free(&task, &with_large);
+    let (l, s, f) = (
+        torso_sweep(&with_large),
+        torso_sweep(&with_small),
+        torso_sweep(&free),
+    );
+    assert!(
+        l > f + 10.0 && l > s + 10.0,
+        "torso moves {l}° with the large obstacle, {s}° with the small, {f}° with none"
+    );
+}
+
+#[test]
+fn fig17_rectangles_and_circles_are_both_avoided_through_a_via_point() {
+    for name in ["fig17-circle", "fig17-rect"] {
+        let (task, outcome) = solve(&scenario(name));
+        let avoidance = outcome.avoidance.as_ref().unwrap();
+        assert!(
+            avoidance.straight.as_ref().unwrap().1.is_some(),
+            "{name}: the straight move collides"
+        );
+        assert_eq!(avoidance.via_steps.len(), 1, "{name}");
+        assert_eq!(
+            avoidance.via_steps[0].via.method,
+            ViaMethod::Beams,
+            "{name}"
+        );
+        assert_collision_free(&task, &outcome);
+    }
+}
+
+/// Checks a reach around the obstacle on `side`: the avoidance side, the via point and the
+/// hand's closest approach to the obstacle all lie on that side of the JTO line.
+fn assert_goes_around(name: &str, side: Side) {
+    let (task, outcome) = solve(&scenario(name));
+    assert_collision_free(&task, &outcome);
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    let step = &avoidance.via_steps[0];
+    assert_eq!(step.side, side);
+    assert!(side.sign() * step.jto.offset(step.via.point) > 0.0);
+    let centre = task.obstacles[0].center();
+    let closest = outcome
+        .trajectory
+        .contact_path()
+        .into_iter()
+        .min_by(|a, b| a.distance(centre).total_cmp(&b.distance(centre)))
+        .unwrap();
+    assert!(
+        side.sign() * step.jto.offset(closest) > 0.0,
+        "the hand passes the obstacle on the other side"
+    );
+}
+
+#[test]
+fn fig18_reaching_under_an_obstacle() {
+    assert_goes_around("fig18-reaching-under", Side::Below);
+}
+
+#[test]
+fn fig19_reaching_over_an_obstacle() {
+    assert_goes_around("fig19-reaching-over", Side::Above);
+}
+
+#[test]
+fn fig20_a_target_near_the_edge_of_the_work_space_is_insoluble_before_anything_moves() {
+    let insoluble = scenario("fig20-insoluble");
+    let target = DVec2::from_array(insoluble.target);
+    assert!(
+        target.length() > 0.85 * Body::default().reach(),
+        "the target is near the edge of reach"
+    );
+    let (_, free) = solve(&without_obstacles(&insoluble));
+    assert_eq!(free.status, ReachStatus::Reached);
+    let (_, outcome) = solve(&insoluble);
+    assert!(
+        matches!(
+            outcome.status,
+            ReachStatus::Insoluble(Insoluble::NotWithinTolerance { .. })
+        ),
+        "{:?}",
+        outcome.status
+    );
+    assert_eq!(
+        outcome.trajectory.samples.len(),
+        1,
+        "reported before moving"
+    );
+    assert_eq!(outcome.movement_time, 0.0);
+}
+
+#[test]
+fn several_obstacles_get_a_via_point_each_in_the_order_they_are_hit() {
+    let path = format!(
+        "{}/scenarios/multiple-obstacles.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let scenario = Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let (task, outcome) = solve(&scenario);
+    let steps = &outcome.avoidance.as_ref().unwrap().via_steps;
+    let served: Vec<usize> = steps.iter().map(|s| s.obstacle).collect();
+    assert_eq!(served.len(), 2);
+    assert_ne!(served[0], served[1]);
+    assert_eq!(outcome.plans.len(), 3, "start → via → via → target");
+    assert_collision_free(&task, &outcome);
+}
+
+#[test]
+fn a_start_posture_touching_an_obstacle_is_an_error_naming_the_obstacle_and_segment() {
+    let mut s = scenario("fig10-straight-move-collides");
+    s.obstacles
+        .push(reach::model::scenario::ObstacleSpec::Circle(
+            reach::model::scenario::CircleSpec {
+                center: [20.0, 17.0],
+                radius: 3.0,
+            },
+        ));
+    let err = s.to_task().unwrap().plan(false).unwrap_err();
+    assert_eq!(err.field, "obstacles[1]");
+    assert!(err.problem.contains("forearm"), "{}", err.problem);
+}
