@@ -197,6 +197,43 @@ fn every_class_of_bad_input_exits_2_naming_the_field() {
         (r#"{"target": [1, 2"#, "target"),
         ("not json", "scenario"),
         ("", "scenario"),
+        (
+            r#"{"obstacles": [{"circle": {"center": [50, 50], "radius": -1}}]}"#,
+            "obstacles[0].radius",
+        ),
+        (
+            r#"{"obstacles": [{"rect": {"center": [50, 50], "size": [0, 5]}}]}"#,
+            "obstacles[0].size",
+        ),
+        (
+            r#"{"obstacles": [{"rect": {"center": [50, 50], "size": [5, 5], "angle": 1e9}}]}"#,
+            "obstacles[0].angle",
+        ),
+        (
+            r#"{"obstacles": [{"triangle": {"center": [50, 50]}}]}"#,
+            "obstacles[0]",
+        ),
+        (
+            r#"{"obstacles": [{"circle": {"center": [20, 17], "radius": 3}}]}"#,
+            "obstacles[0]",
+        ),
+        (r#"{"avoidance": {"delay": 1.5}}"#, "avoidance.delay"),
+        (
+            r#"{"avoidance": {"clearance_step": 0}}"#,
+            "avoidance.clearance_step",
+        ),
+        (
+            r#"{"avoidance": {"clearance": 10, "max_clearance": 5}}"#,
+            "avoidance.max_clearance",
+        ),
+        (
+            r#"{"avoidance": {"limb_thickness": -1}}"#,
+            "avoidance.limb_thickness",
+        ),
+        (
+            r#"{"avoidance": {"partition_by": "luck"}}"#,
+            "avoidance.partition_by",
+        ),
     ];
     for (scenario, field) in cases {
         assert_rejected(&plan_stdin(scenario), field);
@@ -224,11 +261,65 @@ fn every_class_of_bad_input_exits_2_naming_the_field() {
 }
 
 #[test]
+fn a_start_posture_touching_an_obstacle_names_the_obstacle_and_the_segment() {
+    let output = plan_stdin(
+        r#"{"obstacles": [{"circle": {"center": [90, 90], "radius": 5}}, {"circle": {"center": [20, 17], "radius": 3}}]}"#,
+    );
+    assert_rejected(&output, "obstacles[1]");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("forearm"));
+}
+
+#[test]
+fn plan_reports_avoidance_and_every_attempt() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/figures");
+    let output = reach(
+        &[
+            "plan",
+            dir.join("fig14-changing-the-delay.json").to_str().unwrap(),
+        ],
+        None,
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(json["status"], "reached");
+    let avoidance = &json["avoidance"];
+    assert_eq!(avoidance["stage"], "delay");
+    assert!(avoidance["side"] == "above" || avoidance["side"] == "below");
+    assert_eq!(avoidance["via_points"][0]["obstacle"], 0);
+    assert!(avoidance["delay"].as_f64().unwrap() > 0.1);
+    assert!(!avoidance["straight"]["collision"].is_null());
+    let attempts = json["attempts"].as_array().unwrap();
+    assert!(attempts.len() >= 2);
+    let failed = &attempts[0]["collision"];
+    assert!(failed["segment"].is_string() && failed["obstacle"] == 0 && failed["t_ms"].is_number());
+    assert!(attempts.last().unwrap()["collision"].is_null());
+
+    let output = reach(
+        &["plan", dir.join("fig20-insoluble.json").to_str().unwrap()],
+        None,
+    );
+    assert!(output.status.success());
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(json["status"], "insoluble");
+    assert_eq!(json["reason"]["failed_step"], "target_posture");
+    assert_eq!(
+        json["reason"]["code"],
+        "target_posture_not_within_tolerance"
+    );
+    assert_eq!(json["trajectory"]["t_ms"].as_array().unwrap().len(), 1);
+}
+
+#[test]
 fn every_example_scenario_plans() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
     let mut count = 0;
-    for entry in std::fs::read_dir(dir).unwrap() {
+    let files = std::fs::read_dir(&root)
+        .unwrap()
+        .chain(std::fs::read_dir(root.join("figures")).unwrap());
+    for entry in files {
         let path = entry.unwrap().path();
+        if path.is_dir() {
+            continue;
+        }
         let output = reach(&["plan", path.to_str().unwrap()], None);
         assert!(
             output.status.success(),
@@ -238,5 +329,5 @@ fn every_example_scenario_plans() {
         );
         count += 1;
     }
-    assert!(count >= 5, "only {count} example scenarios");
+    assert!(count >= 20, "only {count} example scenarios");
 }
