@@ -53,3 +53,19 @@ fn the_browser_reproduces_the_native_golden_plan_to_within_1e_9() {
         panic!("{difference}");
     }
 }
+
+#[wasm_bindgen_test]
+fn the_browser_reproduces_the_native_golden_obstacle_plan_to_within_1e_9() {
+    use reach::model::Scenario;
+    use reach::model::report::PlanReport;
+    let task = Scenario::from_json(golden::OBSTACLE_SCENARIO)
+        .unwrap()
+        .to_task()
+        .unwrap();
+    let report = PlanReport::new(&task, &task.plan(true).unwrap());
+    let found = golden::summary(&serde_json::to_value(&report).unwrap());
+    let expected: serde_json::Value = serde_json::from_str(golden::OBSTACLE_PLAN).unwrap();
+    if let Some(difference) = golden::first_difference(&found, &expected, 1e-9, "plan") {
+        panic!("{difference}");
+    }
+}

@@ -1,11 +1,36 @@
-//! Comparing a plan with the golden one that the native build wrote
-//! (`reach plan tests/golden/scenario.json --weights > tests/golden/plan.json`): the same
-//! structure, the same strings, and every number within a tolerance.
+//! Comparing a plan with the golden one that the native build wrote: the same structure, the
+//! same strings, and every number within a tolerance.
+//!
+//! - `plan.json`: `reach plan tests/golden/scenario.json --weights > tests/golden/plan.json`.
+//! - `obstacle-plan.json`: the plan of `obstacle-scenario.json` (a reach under an obstacle),
+//!   summarised by [`summary`] to keep the file small; `REACH_WRITE_GOLDEN=1 cargo test --test
+//!   determinism` rewrites it.
 
 use serde_json::Value;
 
 pub const SCENARIO: &str = include_str!("../golden/scenario.json");
 pub const PLAN: &str = include_str!("../golden/plan.json");
+pub const OBSTACLE_SCENARIO: &str = include_str!("../golden/obstacle-scenario.json");
+pub const OBSTACLE_PLAN: &str = include_str!("../golden/obstacle-plan.json");
+
+/// A plan without the quantities derived from each sample's posture (joint positions, contact
+/// points, speeds): every trajectory keeps its times and postures, which determine the rest.
+pub fn summary(plan: &Value) -> Value {
+    match plan {
+        Value::Object(fields) => {
+            let is_trajectory = fields.contains_key("t_ms") && fields.contains_key("postures");
+            Value::Object(
+                fields
+                    .iter()
+                    .filter(|(k, _)| !is_trajectory || matches!(k.as_str(), "t_ms" | "postures"))
+                    .map(|(k, v)| (k.clone(), summary(v)))
+                    .collect(),
+            )
+        }
+        Value::Array(items) => Value::Array(items.iter().map(summary).collect()),
+        other => other.clone(),
+    }
+}
 
 /// The first place where `found` and `expected` differ by more than `tolerance`, if any.
 pub fn first_difference(
