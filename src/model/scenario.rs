@@ -18,6 +18,8 @@
 //! }
 //! ```
 
+use std::sync::Arc;
+
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -268,9 +270,23 @@ impl Scenario {
 
     /// The checked task this scenario describes.
     pub fn to_task(&self) -> Result<Task, InputError> {
+        self.to_task_cached(&mut KnowledgeCache::default())
+    }
+
+    /// The checked task, reusing the knowledge base in `cache` when this scenario describes
+    /// the same one (same `knowledge` and joint ranges), and keeping the new one there.
+    pub fn to_task_cached(&self, cache: &mut KnowledgeCache) -> Result<Task, InputError> {
         let body = Body::new(self.body.segments, self.body.limits, self.body.hip)?;
         let contact = self.contact.to_contact()?;
-        let knowledge = self.knowledge.build(&body)?;
+        let key = (self.knowledge.clone(), self.body.limits);
+        let knowledge = match &cache.stored {
+            Some((stored_key, knowledge)) if *stored_key == key => Arc::clone(knowledge),
+            _ => {
+                let knowledge = Arc::new(self.knowledge.build(&body)?);
+                cache.stored = Some((key, Arc::clone(&knowledge)));
+                knowledge
+            }
+        };
         let p = &self.params;
         let task = Task {
             start: Posture(self.start),
@@ -298,6 +314,12 @@ impl Scenario {
         task.validate()?;
         Ok(task)
     }
+}
+
+/// The last knowledge base built, kept for scenarios that describe it again.
+#[derive(Clone, Debug, Default)]
+pub struct KnowledgeCache {
+    stored: Option<((KnowledgeSpec, [[f64; 2]; JOINT_COUNT]), Arc<KnowledgeBase>)>,
 }
 
 impl AvoidanceSpec {
@@ -367,6 +389,20 @@ mod tests {
         let task = Scenario::default().to_task().unwrap();
         assert_eq!(task.knowledge.len(), DEFAULT_COUNT);
         assert_eq!(task.start, DEFAULT_START);
+    }
+
+    #[test]
+    fn the_cache_keeps_the_knowledge_base_while_only_other_fields_change() {
+        let mut cache = KnowledgeCache::default();
+        let mut scenario = Scenario::default();
+        let first = scenario.to_task_cached(&mut cache).unwrap();
+        scenario.target = [70.0, 20.0];
+        let second = scenario.to_task_cached(&mut cache).unwrap();
+        assert!(Arc::ptr_eq(&first.knowledge, &second.knowledge));
+        scenario.knowledge.seed = Some(2);
+        let third = scenario.to_task_cached(&mut cache).unwrap();
+        assert!(!Arc::ptr_eq(&first.knowledge, &third.knowledge));
+        assert_ne!(*first.knowledge, *third.knowledge);
     }
 
     #[test]

@@ -2,6 +2,8 @@
 //! correction (eq. 3–12) and the movement that carries it out (MODEL.md §5), around obstacles
 //! when there are any (MODEL.md §7).
 
+use std::sync::Arc;
+
 use glam::DVec2;
 
 use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene};
@@ -34,7 +36,8 @@ pub struct Task {
     pub start: Posture,
     pub target: DVec2,
     pub contact: ContactPoint,
-    pub knowledge: KnowledgeBase,
+    /// Shared, so that tasks that differ only in their target or obstacles need not copy it.
+    pub knowledge: Arc<KnowledgeBase>,
     pub params: CostParams,
     pub correction: Correction,
     pub mode: Mode,

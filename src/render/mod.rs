@@ -4,11 +4,12 @@
 
 pub mod color;
 pub mod offscreen;
+pub mod reach;
 pub mod renderer;
 pub mod scene;
 pub mod view;
 
 pub use color::Color;
 pub use renderer::Renderer;
-pub use scene::{Capsule, Scene};
+pub use scene::{Primitive, Scene, Shape};
 pub use view::View;

@@ -1,9 +1,10 @@
-//! The wgpu renderer: one pipeline that draws a [`Scene`]'s capsules as instanced quads
+//! The wgpu renderer: one pipeline that draws a [`Scene`]'s primitives as instanced quads
 //! (`shaders/capsule.wgsl`) into any texture view of the format it was built for.
 
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt;
 
+use super::scene::{Primitive, Shape};
 use super::{Scene, View};
 
 /// The shader's uniform block (`Globals` in `capsule.wgsl`).
@@ -14,18 +15,35 @@ struct Globals {
     params: [f32; 4],
 }
 
-/// One capsule as the vertex shader reads it (`Capsule` in `capsule.wgsl`).
+/// One primitive as the vertex shader reads it (`Primitive` in `capsule.wgsl`).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct Instance {
-    a: [f32; 2],
-    b: [f32; 2],
-    radius: f32,
+    p0: [f32; 2],
+    p1: [f32; 2],
+    /// radius, angle, outline, kind (0 capsule, 1 rectangle)
+    shape: [f32; 4],
     color: [f32; 4],
 }
 
 const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4];
+    wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4, 3 => Float32x4];
+
+impl Instance {
+    fn new(primitive: &Primitive, srgb_target: bool) -> Self {
+        let outline = primitive.outline as f32;
+        let (p0, p1, shape) = match primitive.shape {
+            Shape::Capsule { a, b, radius } => (a, b, [radius as f32, 0.0, outline, 0.0]),
+            Shape::Rect { center, half, angle } => (center, half, [0.0, angle as f32, outline, 1.0]),
+        };
+        Self {
+            p0: p0.as_vec2().to_array(),
+            p1: p1.as_vec2().to_array(),
+            shape,
+            color: primitive.color.for_target(srgb_target),
+        }
+    }
+}
 
 /// Draws scenes into texture views of one format.
 pub struct Renderer {
@@ -122,14 +140,9 @@ impl Renderer {
         view: &View,
     ) {
         let instances: Vec<Instance> = scene
-            .capsules
+            .primitives
             .iter()
-            .map(|c| Instance {
-                a: c.a.as_vec2().to_array(),
-                b: c.b.as_vec2().to_array(),
-                radius: c.radius as f32,
-                color: c.color.for_target(self.srgb_target),
-            })
+            .map(|p| Instance::new(p, self.srgb_target))
             .collect();
         if instances.len() > self.capacity {
             self.capacity = instances.len().next_power_of_two();
@@ -181,7 +194,7 @@ impl Renderer {
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("reach capsules"),
+        label: Some("reach primitives"),
         size: (capacity * size_of::<Instance>()) as wgpu::BufferAddress,
         usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,

@@ -1,18 +1,29 @@
-//! What to draw, as plain data: a background and a list of capsules (a segment with a radius;
-//! a disc is a capsule whose ends coincide), drawn in order, later ones on top.
+//! What to draw, as plain data: a background and a list of primitives (capsules, that is thick
+//! lines and discs, and rotated rectangles, filled or outlined), drawn in order, later ones on
+//! top.
 
 use glam::DVec2;
 
 use super::Color;
-use crate::model::{Body, Posture};
+use crate::model::{Body, Joints, Posture};
 
-/// A segment from `a` to `b` (cm) thickened by `radius` (cm) on every side: a thick line with
-/// round caps, or a disc when `a == b`.
+/// A shape in world centimetres.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Capsule {
-    pub a: DVec2,
-    pub b: DVec2,
-    pub radius: f64,
+pub enum Shape {
+    /// The segment `a`–`b` thickened by `radius` on every side: a thick line with round caps,
+    /// or a disc when `a == b`.
+    Capsule { a: DVec2, b: DVec2, radius: f64 },
+    /// A rectangle of half-size `half` around `center`, turned counter-clockwise by `angle`
+    /// radians.
+    Rect { center: DVec2, half: DVec2, angle: f64 },
+}
+
+/// A shape, filled or outlined, in one colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Primitive {
+    pub shape: Shape,
+    /// 0 fills the shape; more draws only a band this wide (cm) inside its edge.
+    pub outline: f64,
     pub color: Color,
 }
 
@@ -34,38 +45,101 @@ pub const JOINT_RADIUS: f64 = 3.0;
 /// Radius of the fingertip mark (cm).
 pub const FINGERTIP_RADIUS: f64 = 2.2;
 
-/// A background and the capsules drawn over it, in order.
+/// A background and the primitives drawn over it, in order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     pub background: Color,
-    pub capsules: Vec<Capsule>,
+    pub primitives: Vec<Primitive>,
 }
 
 impl Scene {
     /// The seated figure at `posture`: thigh and shank as scenery, torso, upper arm and forearm
     /// as thick lines, the joints as discs and the fingertip marked (thesis Fig. 2).
     pub fn figure(body: &Body, posture: &Posture) -> Self {
-        let joints = body.joints(posture);
-        let [hip, knee, foot] = body.scenery();
-        let mut capsules = vec![
-            line(hip, knee, LIMB_RADIUS, SCENERY),
-            line(knee, foot, LIMB_RADIUS, SCENERY),
-        ];
-        capsules.extend(
-            joints
-                .segments()
-                .iter()
-                .map(|&(a, b)| line(a, b, LIMB_RADIUS, LIMB)),
-        );
-        capsules.extend(
-            joints.0[..joints.0.len() - 1]
-                .iter()
-                .map(|&p| disc(p, JOINT_RADIUS, JOINT)),
-        );
-        capsules.push(disc(joints.fingertip(), FINGERTIP_RADIUS, FINGERTIP));
+        let mut scene = Self::new(BACKGROUND);
+        scene.scenery(body);
+        scene.figure_at(&body.joints(posture), FigureStyle::SOLID);
+        scene
+    }
+
+    /// An empty scene.
+    pub fn new(background: Color) -> Self {
         Self {
-            background: BACKGROUND,
-            capsules,
+            background,
+            primitives: Vec::new(),
+        }
+    }
+
+    /// Adds the thigh and shank, which never move.
+    pub fn scenery(&mut self, body: &Body) {
+        let [hip, knee, foot] = body.scenery();
+        self.line(hip, knee, LIMB_RADIUS, SCENERY);
+        self.line(knee, foot, LIMB_RADIUS, SCENERY);
+    }
+
+    /// Adds the moving segments, the joints and the fingertip at `joints`, in `style`.
+    pub fn figure_at(&mut self, joints: &Joints, style: FigureStyle) {
+        for (k, (a, b)) in joints.segments().into_iter().enumerate() {
+            self.line(a, b, LIMB_RADIUS * style.scale, style.limbs[k]);
+        }
+        for &p in &joints.0[..joints.0.len() - 1] {
+            self.disc(p, JOINT_RADIUS * style.scale, style.joints);
+        }
+        self.disc(joints.fingertip(), FINGERTIP_RADIUS * style.scale, style.fingertip);
+    }
+
+    /// Adds a thick line.
+    pub fn line(&mut self, a: DVec2, b: DVec2, radius: f64, color: Color) {
+        self.primitives.push(Primitive {
+            shape: Shape::Capsule { a, b, radius },
+            outline: 0.0,
+            color,
+        });
+    }
+
+    /// Adds a filled disc.
+    pub fn disc(&mut self, centre: DVec2, radius: f64, color: Color) {
+        self.line(centre, centre, radius, color);
+    }
+
+    /// Adds a circle outline `width` wide.
+    pub fn ring(&mut self, centre: DVec2, radius: f64, width: f64, color: Color) {
+        self.primitives.push(Primitive {
+            shape: Shape::Capsule {
+                a: centre,
+                b: centre,
+                radius,
+            },
+            outline: width,
+            color,
+        });
+    }
+
+    /// Adds a rectangle, filled (`outline` 0) or outlined.
+    pub fn rect(&mut self, center: DVec2, size: DVec2, angle_degrees: f64, outline: f64, color: Color) {
+        self.primitives.push(Primitive {
+            shape: Shape::Rect {
+                center,
+                half: size / 2.0,
+                angle: angle_degrees.to_radians(),
+            },
+            outline,
+            color,
+        });
+    }
+
+    /// Adds a path through `points` as thick lines, skipping points closer than `radius` to
+    /// the last one drawn so that long, finely sampled paths stay cheap to draw.
+    pub fn path(&mut self, points: &[DVec2], radius: f64, color: Color) {
+        let Some(&first) = points.first() else {
+            return;
+        };
+        let mut last = first;
+        for (i, &p) in points.iter().enumerate().skip(1) {
+            if p.distance(last) >= radius || i + 1 == points.len() {
+                self.line(last, p, radius, color);
+                last = p;
+            }
         }
     }
 
@@ -82,17 +156,34 @@ impl Scene {
     }
 }
 
-fn line(a: DVec2, b: DVec2, radius: f64, color: Color) -> Capsule {
-    Capsule {
-        a,
-        b,
-        radius,
-        color,
-    }
+/// How a figure is drawn: one colour per segment (so that a colliding one can stand out),
+/// the joints' and fingertip's colours, and a size factor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FigureStyle {
+    pub limbs: [Color; 3],
+    pub joints: Color,
+    pub fingertip: Color,
+    pub scale: f64,
 }
 
-fn disc(centre: DVec2, radius: f64, color: Color) -> Capsule {
-    line(centre, centre, radius, color)
+impl FigureStyle {
+    /// The figure itself.
+    pub const SOLID: Self = Self {
+        limbs: [LIMB; 3],
+        joints: JOINT,
+        fingertip: FINGERTIP,
+        scale: 1.0,
+    };
+
+    /// A faint, thinner copy in `color` (ghost postures, strobes).
+    pub fn ghost(color: Color) -> Self {
+        Self {
+            limbs: [color; 3],
+            joints: color,
+            fingertip: color,
+            scale: 0.6,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -104,15 +195,27 @@ mod tests {
     fn the_figure_draws_scenery_limbs_joints_and_the_fingertip_in_order() {
         let body = Body::default();
         let scene = Scene::figure(&body, &DEFAULT_START);
-        let colours: Vec<Color> = scene.capsules.iter().map(|c| c.color).collect();
+        let colours: Vec<Color> = scene.primitives.iter().map(|c| c.color).collect();
         assert_eq!(
             colours,
             [
                 SCENERY, SCENERY, LIMB, LIMB, LIMB, JOINT, JOINT, JOINT, FINGERTIP
             ]
         );
-        let tip = scene.capsules.last().unwrap();
-        assert_eq!(tip.a, body.joints(&DEFAULT_START).fingertip());
+        let tip = scene.primitives.last().unwrap().shape;
+        let fingertip = body.joints(&DEFAULT_START).fingertip();
+        let radius = FINGERTIP_RADIUS;
+        assert_eq!(tip, Shape::Capsule { a: fingertip, b: fingertip, radius });
+    }
+
+    #[test]
+    fn a_path_skips_points_closer_than_its_width_but_keeps_its_ends() {
+        let mut scene = Scene::new(BACKGROUND);
+        let points: Vec<DVec2> = (0..=100).map(|i| DVec2::new(f64::from(i) * 0.1, 0.0)).collect();
+        scene.path(&points, 0.5, LIMB);
+        assert_eq!(scene.primitives.len(), 20);
+        let Shape::Capsule { b, .. } = scene.primitives.last().unwrap().shape else { panic!() };
+        assert_eq!(b, DVec2::new(10.0, 0.0));
     }
 
     #[test]

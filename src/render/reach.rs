@@ -1,0 +1,352 @@
+//! The scene of a planned reach: everything the model computed, as layers that can each be
+//! switched off — the knowledge base's hand locations sized by weight (Fig. 3, 4), obstacles,
+//! the JTO lines, beams and via-point lines (Fig. 9, 11), the tried movements (Fig. 15), the
+//! straight move's collision (Fig. 10), ghost postures and a strobe of the movement (the
+//! thesis's cartoons), the hand path, the target and the figure at the current time.
+
+use glam::DVec2;
+
+use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, LIMB, LIMB_RADIUS, Scene};
+use super::{Color, View};
+use crate::model::avoidance::Avoidance;
+use crate::model::movement::{Sample, Trajectory};
+use crate::model::obstacle::{Collider, Obstacle};
+use crate::model::partition::Side;
+use crate::model::task::Outcome;
+use crate::model::{Posture, Task};
+
+/// Colours of the layers (sRGB), shared with the page's legend.
+pub mod palette {
+    use super::Color;
+    pub const KNOWLEDGE: Color = Color([92, 110, 140, 150]);
+    pub const OBSTACLE: Color = Color([201, 206, 214, 255]);
+    pub const OBSTACLE_EDGE: Color = Color([92, 98, 112, 255]);
+    pub const TARGET: Color = Color([230, 57, 70, 255]);
+    pub const PATH: Color = Color([224, 122, 31, 255]);
+    pub const ATTEMPT: Color = Color([230, 57, 70, 70]);
+    pub const STRAIGHT: Color = Color([230, 57, 70, 150]);
+    pub const COLLISION: Color = Color([214, 40, 40, 255]);
+    pub const START: Color = Color([108, 142, 191, 110]);
+    pub const VIA: Color = Color([142, 108, 191, 140]);
+    pub const GOAL: Color = Color([42, 157, 143, 140]);
+    pub const STROBE: Color = Color([43, 76, 126, 45]);
+    pub const CONSTRUCTION: Color = Color([155, 89, 182, 200]);
+    pub const JTO: Color = Color([92, 98, 112, 170]);
+    pub const FOCUS: Color = Color([255, 183, 3, 255]);
+}
+
+/// Which layers to draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layers {
+    pub knowledge: bool,
+    pub obstacles: bool,
+    pub construction: bool,
+    pub attempts: bool,
+    pub straight: bool,
+    pub ghosts: bool,
+    pub strobe: bool,
+    pub path: bool,
+    pub target: bool,
+    pub figure: bool,
+}
+
+impl Layers {
+    /// Every layer on.
+    pub const ALL: Self = Self {
+        knowledge: true,
+        obstacles: true,
+        construction: true,
+        attempts: true,
+        straight: true,
+        ghosts: true,
+        strobe: true,
+        path: true,
+        target: true,
+        figure: true,
+    };
+}
+
+impl Default for Layers {
+    fn default() -> Self {
+        Self {
+            attempts: false,
+            strobe: false,
+            ..Self::ALL
+        }
+    }
+}
+
+/// Something on screen that can be picked up, for the focus ring.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Handle {
+    Target,
+    /// An obstacle's centre (moves it).
+    Obstacle(usize),
+    /// An obstacle's size handle: a circle's rim, a rectangle's corner.
+    ObstacleSize(usize),
+    /// A rectangle's rotation handle.
+    ObstacleAngle(usize),
+    /// A joint of the start posture: 1 shoulder (turns the hip), 2 elbow, 3 fingertip.
+    Joint(usize),
+}
+
+/// What to draw and when.
+pub struct ReachInput<'a> {
+    pub task: &'a Task,
+    pub outcome: &'a Outcome,
+    /// The time shown (ms from movement onset).
+    pub time_ms: f64,
+    pub layers: Layers,
+    pub view: &'a View,
+    pub weights: Option<&'a [f64]>,
+    pub focus: Option<Handle>,
+}
+
+/// The positions of every handle, in world cm, for picking and drawing.
+pub fn handles(task: &Task) -> Vec<(Handle, DVec2)> {
+    let mut handles = vec![(Handle::Target, task.target)];
+    for (i, obstacle) in task.obstacles.iter().enumerate() {
+        handles.push((Handle::Obstacle(i), obstacle.center()));
+        handles.push((Handle::ObstacleSize(i), size_handle(obstacle)));
+        if let Obstacle::Rect { .. } = obstacle {
+            handles.push((Handle::ObstacleAngle(i), angle_handle(obstacle)));
+        }
+    }
+    let joints = task.body.joints(&task.start);
+    for k in 1..=3 {
+        handles.push((Handle::Joint(k), joints.0[k]));
+    }
+    handles
+}
+
+/// Where a circle's rim handle or a rectangle's corner handle is.
+pub fn size_handle(obstacle: &Obstacle) -> DVec2 {
+    match *obstacle {
+        Obstacle::Circle { center, radius } => center + DVec2::new(radius, 0.0),
+        Obstacle::Rect { .. } => obstacle.corners()[2],
+    }
+}
+
+/// Where a rectangle's rotation handle is: beyond the middle of its right side.
+pub fn angle_handle(obstacle: &Obstacle) -> DVec2 {
+    match *obstacle {
+        Obstacle::Circle { center, .. } => center,
+        Obstacle::Rect { center, size, angle } => {
+            center + DVec2::from_angle(angle.to_radians()) * (size.x / 2.0 + 4.0)
+        }
+    }
+}
+
+/// The scene for `input`.
+pub fn scene(input: &ReachInput) -> Scene {
+    let px = 1.0 / input.view.scale;
+    let mut scene = Scene::new(BACKGROUND);
+    let task = input.task;
+    let layers = input.layers;
+    if layers.knowledge {
+        knowledge(&mut scene, task, input.weights, px);
+    }
+    if layers.obstacles {
+        obstacles(&mut scene, task, px);
+    }
+    if let Some(avoidance) = &input.outcome.avoidance {
+        if layers.construction {
+            construction(&mut scene, avoidance, px);
+        }
+        if layers.attempts {
+            for attempt in &avoidance.attempts {
+                scene.path(&attempt.trajectory.contact_path(), 1.0 * px, palette::ATTEMPT);
+            }
+        }
+        if layers.straight {
+            straight(&mut scene, task, avoidance, px);
+        }
+    }
+    scene.scenery(&task.body);
+    if layers.ghosts {
+        ghosts(&mut scene, input);
+    }
+    if layers.strobe {
+        strobe(&mut scene, task, &input.outcome.trajectory);
+    }
+    if layers.path {
+        scene.path(&input.outcome.trajectory.contact_path(), 1.5 * px, palette::PATH);
+    }
+    if layers.target {
+        scene.ring(task.target, 8.0 * px, 2.0 * px, palette::TARGET);
+        scene.disc(task.target, 2.0 * px, palette::TARGET);
+    }
+    if layers.figure {
+        let sample = sample_at(&input.outcome.trajectory, input.time_ms);
+        let posture = sample.map_or(task.start, |s| s.posture);
+        scene.figure_at(&task.body.joints(&posture), FigureStyle::SOLID);
+        let contact = task.body.contact(&posture, &task.contact);
+        if contact != task.body.joints(&posture).fingertip() {
+            let tip = task.body.joints(&posture).fingertip();
+            scene.line(tip, contact, LIMB_RADIUS * 0.5, LIMB);
+            scene.disc(contact, 3.0 * px, FINGERTIP);
+        }
+    }
+    if let Some(focus) = input.focus
+        && let Some((_, at)) = handles(task).into_iter().find(|(h, _)| *h == focus)
+    {
+        scene.ring(at, 12.0 * px, 3.0 * px, palette::FOCUS);
+    }
+    for (handle, at) in handles(task) {
+        if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles {
+            scene.disc(at, 4.0 * px, palette::OBSTACLE_EDGE);
+        }
+    }
+    scene
+}
+
+/// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
+/// in the adopted cycle (Fig. 3) when weights are known.
+fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
+    let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+    for (i, rotations) in task.knowledge.rotations().iter().enumerate() {
+        let location = task.body.contact_location(&task.body.joints_from(rotations), &task.contact);
+        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
+        let radius = (1.5 + 6.0 * share.sqrt()) * px;
+        scene.disc(location, radius, palette::KNOWLEDGE);
+    }
+}
+
+fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
+    for obstacle in &task.obstacles {
+        match *obstacle {
+            Obstacle::Circle { center, radius } => {
+                scene.disc(center, radius, palette::OBSTACLE);
+                scene.ring(center, radius, 1.5 * px, palette::OBSTACLE_EDGE);
+            }
+            Obstacle::Rect { center, size, angle } => {
+                scene.rect(center, size, angle, 0.0, palette::OBSTACLE);
+                scene.rect(center, size, angle, 1.5 * px, palette::OBSTACLE_EDGE);
+            }
+        }
+    }
+}
+
+/// The JTO lines with a mark on each obstacle's avoidance side, the beams, the via-point
+/// lines and the via points (Fig. 9, 11).
+fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
+    for (jto, side) in &avoidance.sides {
+        scene.line(jto.hip, jto.center, 0.75 * px, palette::JTO);
+        let normal = jto.above_normal() * match side {
+            Side::Above => 1.0,
+            Side::Below => -1.0,
+        };
+        scene.line(jto.center, jto.center + normal * 30.0 * px, 1.5 * px, palette::JTO);
+        scene.disc(jto.center + normal * 30.0 * px, 3.0 * px, palette::JTO);
+    }
+    for step in &avoidance.via_steps {
+        let via = &step.via;
+        if let (Some([t1, t2]), Some(x)) = (via.touching, via.intersection) {
+            scene.line(t1, x, 0.75 * px, palette::CONSTRUCTION);
+            scene.line(t2, x, 0.75 * px, palette::CONSTRUCTION);
+            scene.line(x, via.point + via.direction * 10.0, 0.75 * px, palette::CONSTRUCTION);
+        }
+        let size = DVec2::splat(7.0 * px);
+        scene.rect(via.point, size, 45.0, 0.0, palette::CONSTRUCTION);
+    }
+}
+
+/// The straight joint-space move's hand path and its first colliding posture, the touching
+/// segment in red (Fig. 10).
+fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
+    let Some((trajectory, Some(collision))) = &avoidance.straight else {
+        return;
+    };
+    scene.path(&trajectory.contact_path(), 1.0 * px, palette::STRAIGHT);
+    let Some(sample) = trajectory.samples.get(collision.sample) else {
+        return;
+    };
+    let mut style = FigureStyle::ghost(palette::STRAIGHT);
+    if let Some(color) = style.limbs.get_mut(collision.hit.segment) {
+        *color = palette::COLLISION;
+    }
+    scene.figure_at(&sample.joints, style);
+    let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
+    if let Some(&(a, b)) = segments.get(collision.hit.segment) {
+        scene.line(a, b, LIMB_RADIUS * 0.8, palette::COLLISION);
+    }
+}
+
+/// Faint copies of the start, via and target postures.
+fn ghosts(scene: &mut Scene, input: &ReachInput) {
+    let body = &input.task.body;
+    let mut ghost = |posture: &Posture, color: Color| {
+        scene.figure_at(&body.joints(posture), FigureStyle::ghost(color));
+    };
+    ghost(&input.task.start, palette::START);
+    if let Some(avoidance) = &input.outcome.avoidance {
+        for step in &avoidance.via_steps {
+            ghost(&step.posture, palette::VIA);
+        }
+    }
+    if let Some(plan) = &input.outcome.plan {
+        ghost(&plan.final_cycle().posture, palette::GOAL);
+    }
+}
+
+/// Postures at even times along the movement, like the thesis's cartoons.
+fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
+    let duration = trajectory.duration_ms();
+    if duration <= 0.0 {
+        return;
+    }
+    for i in 0..=8 {
+        if let Some(sample) = sample_at(trajectory, duration * f64::from(i) / 8.0) {
+            scene.figure_at(&task.body.joints(&sample.posture), FigureStyle::ghost(palette::STROBE));
+        }
+    }
+}
+
+/// The sample at or just before `time_ms` (the last one after the end).
+pub fn sample_at(trajectory: &Trajectory, time_ms: f64) -> Option<&Sample> {
+    let samples = &trajectory.samples;
+    let after = samples.partition_point(|s| s.t_ms <= time_ms);
+    samples.get(after.saturating_sub(1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Scenario;
+
+    fn solved(text: &str) -> (Task, Outcome) {
+        let task = Scenario::from_json(text).unwrap().to_task().unwrap();
+        let outcome = task.plan(true).unwrap();
+        (task, outcome)
+    }
+
+    #[test]
+    fn switching_a_layer_off_removes_its_primitives() {
+        let (task, outcome) = solved(r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#);
+        let view = View::fit(DVec2::new(-130.0, -50.0), DVec2::new(130.0, 130.0), [800, 600], 10.0);
+        let input = |layers| ReachInput {
+            task: &task,
+            outcome: &outcome,
+            time_ms: 0.0,
+            layers,
+            view: &view,
+            weights: outcome.weights.as_deref(),
+            focus: None,
+        };
+        let all = scene(&input(Layers::ALL)).primitives.len();
+        let without_knowledge = scene(&input(Layers { knowledge: false, ..Layers::ALL })).primitives.len();
+        assert_eq!(all - without_knowledge, task.knowledge.len());
+        let bare = Layers { knowledge: false, obstacles: false, construction: false, attempts: false, straight: false, ghosts: false, strobe: false, path: false, target: false, figure: false };
+        assert!(scene(&input(bare)).primitives.len() < 10, "only the scenery and handles are left");
+    }
+
+    #[test]
+    fn the_figure_follows_the_time() {
+        let (_, outcome) = solved("{}");
+        let t = &outcome.trajectory;
+        assert_eq!(sample_at(t, -5.0).unwrap().t_ms, 0.0);
+        assert_eq!(sample_at(t, 1e9).unwrap().t_ms, t.duration_ms());
+        let middle = sample_at(t, t.duration_ms() / 2.0).unwrap();
+        assert!(middle.t_ms <= t.duration_ms() / 2.0);
+    }
+}
