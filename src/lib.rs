@@ -4,9 +4,9 @@
 //! The crate is layered so that each layer knows only the one below it:
 //! - [`model`]: the model itself, pure and deterministic (no GPU, no web, no I/O);
 //! - [`render`]: wgpu drawing of the model's plain data into any texture view;
-//! - `web` (wasm32 only): the page's wasm-bindgen surface over the two.
+//! - [`web`]: the page: what its controls, pointer and keys do (on every target, so that it is
+//!   tested natively) and, on wasm32, the wasm-bindgen surface over the layers below.
 
 pub mod model;
 pub mod render;
-#[cfg(target_arch = "wasm32")]
-mod web;
+pub mod web;

@@ -131,9 +131,11 @@ pub fn size_handle(obstacle: &Obstacle) -> DVec2 {
 pub fn angle_handle(obstacle: &Obstacle) -> DVec2 {
     match *obstacle {
         Obstacle::Circle { center, .. } => center,
-        Obstacle::Rect { center, size, angle } => {
-            center + DVec2::from_angle(angle.to_radians()) * (size.x / 2.0 + 4.0)
-        }
+        Obstacle::Rect {
+            center,
+            size,
+            angle,
+        } => center + DVec2::from_angle(angle.to_radians()) * (size.x / 2.0 + 4.0),
     }
 }
 
@@ -155,7 +157,11 @@ pub fn scene(input: &ReachInput) -> Scene {
         }
         if layers.attempts {
             for attempt in &avoidance.attempts {
-                scene.path(&attempt.trajectory.contact_path(), 1.0 * px, palette::ATTEMPT);
+                scene.path(
+                    &attempt.trajectory.contact_path(),
+                    1.0 * px,
+                    palette::ATTEMPT,
+                );
             }
         }
         if layers.straight {
@@ -170,7 +176,11 @@ pub fn scene(input: &ReachInput) -> Scene {
         strobe(&mut scene, task, &input.outcome.trajectory);
     }
     if layers.path {
-        scene.path(&input.outcome.trajectory.contact_path(), 1.5 * px, palette::PATH);
+        scene.path(
+            &input.outcome.trajectory.contact_path(),
+            1.5 * px,
+            palette::PATH,
+        );
     }
     if layers.target {
         scene.ring(task.target, 8.0 * px, 2.0 * px, palette::TARGET);
@@ -193,7 +203,8 @@ pub fn scene(input: &ReachInput) -> Scene {
         scene.ring(at, 12.0 * px, 3.0 * px, palette::FOCUS);
     }
     for (handle, at) in handles(task) {
-        if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles {
+        if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles
+        {
             scene.disc(at, 4.0 * px, palette::OBSTACLE_EDGE);
         }
     }
@@ -205,7 +216,9 @@ pub fn scene(input: &ReachInput) -> Scene {
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
     let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
     for (i, rotations) in task.knowledge.rotations().iter().enumerate() {
-        let location = task.body.contact_location(&task.body.joints_from(rotations), &task.contact);
+        let location = task
+            .body
+            .contact_location(&task.body.joints_from(rotations), &task.contact);
         let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
         let radius = (1.5 + 6.0 * share.sqrt()) * px;
         scene.disc(location, radius, palette::KNOWLEDGE);
@@ -219,7 +232,11 @@ fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
                 scene.disc(center, radius, palette::OBSTACLE);
                 scene.ring(center, radius, 1.5 * px, palette::OBSTACLE_EDGE);
             }
-            Obstacle::Rect { center, size, angle } => {
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => {
                 scene.rect(center, size, angle, 0.0, palette::OBSTACLE);
                 scene.rect(center, size, angle, 1.5 * px, palette::OBSTACLE_EDGE);
             }
@@ -232,11 +249,17 @@ fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
 fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for (jto, side) in &avoidance.sides {
         scene.line(jto.hip, jto.center, 0.75 * px, palette::JTO);
-        let normal = jto.above_normal() * match side {
-            Side::Above => 1.0,
-            Side::Below => -1.0,
-        };
-        scene.line(jto.center, jto.center + normal * 30.0 * px, 1.5 * px, palette::JTO);
+        let normal = jto.above_normal()
+            * match side {
+                Side::Above => 1.0,
+                Side::Below => -1.0,
+            };
+        scene.line(
+            jto.center,
+            jto.center + normal * 30.0 * px,
+            1.5 * px,
+            palette::JTO,
+        );
         scene.disc(jto.center + normal * 30.0 * px, 3.0 * px, palette::JTO);
     }
     for step in &avoidance.via_steps {
@@ -244,7 +267,12 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
         if let (Some([t1, t2]), Some(x)) = (via.touching, via.intersection) {
             scene.line(t1, x, 0.75 * px, palette::CONSTRUCTION);
             scene.line(t2, x, 0.75 * px, palette::CONSTRUCTION);
-            scene.line(x, via.point + via.direction * 10.0, 0.75 * px, palette::CONSTRUCTION);
+            scene.line(
+                x,
+                via.point + via.direction * 10.0,
+                0.75 * px,
+                palette::CONSTRUCTION,
+            );
         }
         let size = DVec2::splat(7.0 * px);
         scene.rect(via.point, size, 45.0, 0.0, palette::CONSTRUCTION);
@@ -297,7 +325,10 @@ fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
     }
     for i in 0..=8 {
         if let Some(sample) = sample_at(trajectory, duration * f64::from(i) / 8.0) {
-            scene.figure_at(&task.body.joints(&sample.posture), FigureStyle::ghost(palette::STROBE));
+            scene.figure_at(
+                &task.body.joints(&sample.posture),
+                FigureStyle::ghost(palette::STROBE),
+            );
         }
     }
 }
@@ -322,8 +353,15 @@ mod tests {
 
     #[test]
     fn switching_a_layer_off_removes_its_primitives() {
-        let (task, outcome) = solved(r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#);
-        let view = View::fit(DVec2::new(-130.0, -50.0), DVec2::new(130.0, 130.0), [800, 600], 10.0);
+        let (task, outcome) = solved(
+            r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#,
+        );
+        let view = View::fit(
+            DVec2::new(-130.0, -50.0),
+            DVec2::new(130.0, 130.0),
+            [800, 600],
+            10.0,
+        );
         let input = |layers| ReachInput {
             task: &task,
             outcome: &outcome,
@@ -334,10 +372,29 @@ mod tests {
             focus: None,
         };
         let all = scene(&input(Layers::ALL)).primitives.len();
-        let without_knowledge = scene(&input(Layers { knowledge: false, ..Layers::ALL })).primitives.len();
+        let without_knowledge = scene(&input(Layers {
+            knowledge: false,
+            ..Layers::ALL
+        }))
+        .primitives
+        .len();
         assert_eq!(all - without_knowledge, task.knowledge.len());
-        let bare = Layers { knowledge: false, obstacles: false, construction: false, attempts: false, straight: false, ghosts: false, strobe: false, path: false, target: false, figure: false };
-        assert!(scene(&input(bare)).primitives.len() < 10, "only the scenery and handles are left");
+        let bare = Layers {
+            knowledge: false,
+            obstacles: false,
+            construction: false,
+            attempts: false,
+            straight: false,
+            ghosts: false,
+            strobe: false,
+            path: false,
+            target: false,
+            figure: false,
+        };
+        assert!(
+            scene(&input(bare)).primitives.len() < 10,
+            "only the scenery and handles are left"
+        );
     }
 
     #[test]

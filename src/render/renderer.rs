@@ -34,7 +34,11 @@ impl Instance {
         let outline = primitive.outline as f32;
         let (p0, p1, shape) = match primitive.shape {
             Shape::Capsule { a, b, radius } => (a, b, [radius as f32, 0.0, outline, 0.0]),
-            Shape::Rect { center, half, angle } => (center, half, [0.0, angle as f32, outline, 1.0]),
+            Shape::Rect {
+                center,
+                half,
+                angle,
+            } => (center, half, [0.0, angle as f32, outline, 1.0]),
         };
         Self {
             p0: p0.as_vec2().to_array(),

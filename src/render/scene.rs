@@ -15,7 +15,11 @@ pub enum Shape {
     Capsule { a: DVec2, b: DVec2, radius: f64 },
     /// A rectangle of half-size `half` around `center`, turned counter-clockwise by `angle`
     /// radians.
-    Rect { center: DVec2, half: DVec2, angle: f64 },
+    Rect {
+        center: DVec2,
+        half: DVec2,
+        angle: f64,
+    },
 }
 
 /// A shape, filled or outlined, in one colour.
@@ -85,7 +89,11 @@ impl Scene {
         for &p in &joints.0[..joints.0.len() - 1] {
             self.disc(p, JOINT_RADIUS * style.scale, style.joints);
         }
-        self.disc(joints.fingertip(), FINGERTIP_RADIUS * style.scale, style.fingertip);
+        self.disc(
+            joints.fingertip(),
+            FINGERTIP_RADIUS * style.scale,
+            style.fingertip,
+        );
     }
 
     /// Adds a thick line.
@@ -116,7 +124,14 @@ impl Scene {
     }
 
     /// Adds a rectangle, filled (`outline` 0) or outlined.
-    pub fn rect(&mut self, center: DVec2, size: DVec2, angle_degrees: f64, outline: f64, color: Color) {
+    pub fn rect(
+        &mut self,
+        center: DVec2,
+        size: DVec2,
+        angle_degrees: f64,
+        outline: f64,
+        color: Color,
+    ) {
         self.primitives.push(Primitive {
             shape: Shape::Rect {
                 center,
@@ -205,16 +220,27 @@ mod tests {
         let tip = scene.primitives.last().unwrap().shape;
         let fingertip = body.joints(&DEFAULT_START).fingertip();
         let radius = FINGERTIP_RADIUS;
-        assert_eq!(tip, Shape::Capsule { a: fingertip, b: fingertip, radius });
+        assert_eq!(
+            tip,
+            Shape::Capsule {
+                a: fingertip,
+                b: fingertip,
+                radius
+            }
+        );
     }
 
     #[test]
     fn a_path_skips_points_closer_than_its_width_but_keeps_its_ends() {
         let mut scene = Scene::new(BACKGROUND);
-        let points: Vec<DVec2> = (0..=100).map(|i| DVec2::new(f64::from(i) * 0.1, 0.0)).collect();
+        let points: Vec<DVec2> = (0..=100)
+            .map(|i| DVec2::new(f64::from(i) * 0.1, 0.0))
+            .collect();
         scene.path(&points, 0.5, LIMB);
         assert_eq!(scene.primitives.len(), 20);
-        let Shape::Capsule { b, .. } = scene.primitives.last().unwrap().shape else { panic!() };
+        let Shape::Capsule { b, .. } = scene.primitives.last().unwrap().shape else {
+            panic!()
+        };
         assert_eq!(b, DVec2::new(10.0, 0.0));
     }
 

@@ -1,0 +1,636 @@
+//! What the page's controls, pointer and keys do to the scenario, free of the DOM so that it is
+//! tested natively: picking a handle, dragging it, nudging it with the keyboard, the numeric
+//! controls and their ranges, adding and removing obstacles, and the scenario's place in the URL.
+
+use glam::DVec2;
+
+use crate::model::Scenario;
+use crate::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
+use crate::model::task::Task;
+use crate::render::View;
+use crate::render::reach::{Handle, Layers, handles};
+
+/// How near (in CSS pixels) a pointer must come to a handle to pick it up.
+pub const PICK_RADIUS_PX: f64 = 14.0;
+/// The smallest obstacle size the handles allow (cm).
+pub const MIN_SIZE: f64 = 1.0;
+
+/// The handle under `px` (physical pixels), if any: the nearest within `radius_px`; failing
+/// that, an obstacle whose inside `px` is in (picked by its centre handle).
+pub fn pick(task: &Task, view: &View, px: DVec2, radius_px: f64) -> Option<Handle> {
+    let nearest = handles(task)
+        .into_iter()
+        .map(|(h, at)| (h, view.to_px(at).distance(px)))
+        .filter(|(_, d)| *d <= radius_px)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(h, _)| h);
+    nearest.or_else(|| {
+        let world = view.to_world(px);
+        task.obstacles
+            .iter()
+            .rposition(|o| o.contains(world))
+            .map(Handle::Obstacle)
+    })
+}
+
+/// Moves `handle` to the pointer at `world` (cm): the target or an obstacle's centre there, an
+/// obstacle's rim or corner there (resizing it), a rectangle's rotation handle toward it, or a
+/// start-posture joint turned toward it, within its joint's range.
+pub fn drag(scenario: &mut Scenario, task: &Task, handle: Handle, world: DVec2) {
+    match handle {
+        Handle::Target => scenario.target = world.to_array(),
+        Handle::Obstacle(i) => {
+            if let Some(spec) = scenario.obstacles.get_mut(i) {
+                *center_mut(spec) = world.to_array();
+            }
+        }
+        Handle::ObstacleSize(i) => {
+            if let Some(spec) = scenario.obstacles.get_mut(i) {
+                resize(spec, world);
+            }
+        }
+        Handle::ObstacleAngle(i) => {
+            if let Some(ObstacleSpec::Rect(r)) = scenario.obstacles.get_mut(i) {
+                let d = world - DVec2::from_array(r.center);
+                if d.length() > 1e-9 {
+                    r.angle = d.y.atan2(d.x).to_degrees();
+                }
+            }
+        }
+        Handle::Joint(k) => {
+            let joints = task.body.joints(&task.start);
+            let parent = joints.0[k - 1];
+            let d = world - parent;
+            if d.length() > 1e-9 {
+                let before: f64 = task.start.0[..k - 1].iter().sum();
+                let wanted = d.y.atan2(d.x).to_degrees() - before;
+                scenario.start[k - 1] = into_range(wanted, task.body.limits()[k - 1]);
+            }
+        }
+    }
+}
+
+fn center_mut(spec: &mut ObstacleSpec) -> &mut [f64; 2] {
+    match spec {
+        ObstacleSpec::Circle(c) => &mut c.center,
+        ObstacleSpec::Rect(r) => &mut r.center,
+    }
+}
+
+fn resize(spec: &mut ObstacleSpec, world: DVec2) {
+    match spec {
+        ObstacleSpec::Circle(c) => {
+            c.radius = world.distance(DVec2::from_array(c.center)).max(MIN_SIZE)
+        }
+        ObstacleSpec::Rect(r) => {
+            let local = DVec2::from_angle(-r.angle.to_radians())
+                .rotate(world - DVec2::from_array(r.center));
+            r.size = (local.abs() * 2.0).max(DVec2::splat(MIN_SIZE)).to_array();
+        }
+    }
+}
+
+/// The angle equivalent to `angle` (mod 360°) that lies within `[low, high]`, or the nearest
+/// end of the range.
+pub fn into_range(angle: f64, [low, high]: [f64; 2]) -> f64 {
+    let middle = (low + high) / 2.0;
+    let turned = angle + 360.0 * ((middle - angle) / 360.0).round();
+    turned.clamp(low, high)
+}
+
+/// A key that moves the focused handle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Nudge {
+    Left,
+    Right,
+    Up,
+    Down,
+    Grow,
+    Shrink,
+    TurnLeft,
+    TurnRight,
+}
+
+impl Nudge {
+    /// The nudge a key stands for (`KeyboardEvent.key`).
+    pub fn from_key(key: &str) -> Option<Self> {
+        Some(match key {
+            "ArrowLeft" => Nudge::Left,
+            "ArrowRight" => Nudge::Right,
+            "ArrowUp" => Nudge::Up,
+            "ArrowDown" => Nudge::Down,
+            "+" | "=" => Nudge::Grow,
+            "-" | "_" => Nudge::Shrink,
+            "[" => Nudge::TurnLeft,
+            "]" => Nudge::TurnRight,
+            _ => return None,
+        })
+    }
+}
+
+/// Moves the focused handle one step (1 cm or 1°, or 5 with `big`).
+pub fn nudge(scenario: &mut Scenario, task: &Task, handle: Handle, nudge: Nudge, big: bool) {
+    let step = if big { 5.0 } else { 1.0 };
+    let arrow = match nudge {
+        Nudge::Left => DVec2::new(-step, 0.0),
+        Nudge::Right => DVec2::new(step, 0.0),
+        Nudge::Up => DVec2::new(0.0, step),
+        Nudge::Down => DVec2::new(0.0, -step),
+        _ => DVec2::ZERO,
+    };
+    match handle {
+        Handle::Joint(k) => {
+            let turn = match nudge {
+                Nudge::Left | Nudge::Down | Nudge::TurnRight | Nudge::Shrink => -step,
+                _ => step,
+            };
+            scenario.start[k - 1] = (task.start.0[k - 1] + turn)
+                .clamp(task.body.limits()[k - 1][0], task.body.limits()[k - 1][1]);
+        }
+        Handle::Target => {
+            scenario.target = (DVec2::from_array(scenario.target) + arrow).to_array();
+        }
+        Handle::Obstacle(i) | Handle::ObstacleSize(i) | Handle::ObstacleAngle(i) => {
+            let Some(spec) = scenario.obstacles.get_mut(i) else {
+                return;
+            };
+            let grow = match nudge {
+                Nudge::Grow => step,
+                Nudge::Shrink => -step,
+                _ => 0.0,
+            };
+            let turn = match nudge {
+                Nudge::TurnLeft => step,
+                Nudge::TurnRight => -step,
+                _ => 0.0,
+            };
+            let center = center_mut(spec);
+            *center = (DVec2::from_array(*center) + arrow).to_array();
+            match spec {
+                ObstacleSpec::Circle(c) => c.radius = (c.radius + grow).max(MIN_SIZE),
+                ObstacleSpec::Rect(r) => {
+                    r.size = r.size.map(|s| (s + 2.0 * grow).max(MIN_SIZE));
+                    r.angle += turn;
+                }
+            }
+        }
+    }
+}
+
+/// Adds an obstacle of the given kind in front of the figure and returns its index.
+pub fn add_obstacle(scenario: &mut Scenario, rectangle: bool) -> usize {
+    let center = [55.0, 75.0 - 12.0 * (scenario.obstacles.len() % 4) as f64];
+    scenario.obstacles.push(if rectangle {
+        ObstacleSpec::Rect(RectSpec {
+            center,
+            size: [16.0, 10.0],
+            angle: 0.0,
+        })
+    } else {
+        ObstacleSpec::Circle(CircleSpec {
+            center,
+            radius: 7.0,
+        })
+    });
+    scenario.obstacles.len() - 1
+}
+
+/// Turns obstacle `i` into the other shape, keeping its centre and roughly its size.
+pub fn reshape(scenario: &mut Scenario, i: usize, rectangle: bool) {
+    let Some(spec) = scenario.obstacles.get_mut(i) else {
+        return;
+    };
+    *spec = match (&*spec, rectangle) {
+        (ObstacleSpec::Circle(c), true) => ObstacleSpec::Rect(RectSpec {
+            center: c.center,
+            size: [2.0 * c.radius; 2],
+            angle: 0.0,
+        }),
+        (ObstacleSpec::Rect(r), false) => ObstacleSpec::Circle(CircleSpec {
+            center: r.center,
+            radius: r.size[0].max(r.size[1]) / 2.0,
+        }),
+        (same, _) => same.clone(),
+    };
+}
+
+/// A numeric control of the page: a slider with its value and unit shown.
+pub struct Control {
+    /// The element id (and the name tests use).
+    pub id: &'static str,
+    pub label: &'static str,
+    pub unit: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+    pub get: fn(&Scenario) -> f64,
+    pub set: fn(&mut Scenario, f64),
+}
+
+/// Every numeric control, in the order the page shows them. The ranges are those the model
+/// accepts (so a slider can never produce an invalid scenario), or narrower where the wider
+/// range makes no sense to explore by hand.
+pub const CONTROLS: &[Control] = &[
+    Control {
+        id: "w_d",
+        label: "spatial error weight wd",
+        unit: "",
+        min: 0.0,
+        max: 1.0,
+        step: 0.01,
+        get: |s| s.params.w_d,
+        set: |s, v| s.params.w_d = v,
+    },
+    Control {
+        id: "k_hip",
+        label: "hip expense factor",
+        unit: "",
+        min: 0.0,
+        max: 222.0,
+        step: 0.1,
+        get: |s| s.params.expense[0],
+        set: |s, v| s.params.expense[0] = v,
+    },
+    Control {
+        id: "k_shoulder",
+        label: "shoulder expense factor",
+        unit: "",
+        min: 0.0,
+        max: 222.0,
+        step: 0.1,
+        get: |s| s.params.expense[1],
+        set: |s, v| s.params.expense[1] = v,
+    },
+    Control {
+        id: "k_elbow",
+        label: "elbow expense factor",
+        unit: "",
+        min: 0.0,
+        max: 222.0,
+        step: 0.1,
+        get: |s| s.params.expense[2],
+        set: |s, v| s.params.expense[2] = v,
+    },
+    Control {
+        id: "acceptable_distance",
+        label: "acceptable distance A",
+        unit: "cm",
+        min: 0.1,
+        max: 10.0,
+        step: 0.01,
+        get: |s| s.params.acceptable_distance,
+        set: |s, v| s.params.acceptable_distance = v,
+    },
+    Control {
+        id: "beta",
+        label: "correction gain β",
+        unit: "",
+        min: 0.0,
+        max: 2.0,
+        step: 0.01,
+        get: |s| s.params.beta,
+        set: |s, v| s.params.beta = v,
+    },
+    Control {
+        id: "max_cycles",
+        label: "most correction cycles",
+        unit: "",
+        min: 1.0,
+        max: 50.0,
+        step: 1.0,
+        get: |s| f64::from(s.params.max_cycles),
+        set: |s, v| s.params.max_cycles = v.round() as u32,
+    },
+    Control {
+        id: "clearance",
+        label: "clearance",
+        unit: "cm",
+        min: 0.0,
+        max: 40.0,
+        step: 0.5,
+        get: |s| s.avoidance.clearance,
+        set: |s, v| {
+            s.avoidance.clearance = v;
+            s.avoidance.max_clearance = s.avoidance.max_clearance.max(v)
+        },
+    },
+    Control {
+        id: "max_clearance",
+        label: "largest clearance",
+        unit: "cm",
+        min: 0.0,
+        max: 100.0,
+        step: 0.5,
+        get: |s| s.avoidance.max_clearance,
+        set: |s, v| {
+            s.avoidance.max_clearance = v;
+            s.avoidance.clearance = s.avoidance.clearance.min(v)
+        },
+    },
+    Control {
+        id: "delay",
+        label: "delay (when fixed)",
+        unit: "%",
+        min: 0.0,
+        max: 100.0,
+        step: 1.0,
+        get: |s| 100.0 * s.avoidance.delay.unwrap_or(0.1),
+        set: |s, v| s.avoidance.delay = Some(v / 100.0),
+    },
+    Control {
+        id: "limb_thickness",
+        label: "limb thickness",
+        unit: "cm",
+        min: 0.0,
+        max: 10.0,
+        step: 0.1,
+        get: |s| s.avoidance.limb_thickness,
+        set: |s, v| s.avoidance.limb_thickness = v,
+    },
+    Control {
+        id: "tool",
+        label: "tool length (0: fingertip)",
+        unit: "cm",
+        min: 0.0,
+        max: 60.0,
+        step: 0.5,
+        get: |s| s.contact.tool.unwrap_or(0.0),
+        set: |s, v| {
+            s.contact = Default::default();
+            if v > 0.0 {
+                s.contact.tool = Some(v)
+            }
+        },
+    },
+    Control {
+        id: "count",
+        label: "stored postures m",
+        unit: "",
+        min: 1.0,
+        max: 100_000.0,
+        step: 1.0,
+        get: |s| s.knowledge.count.unwrap_or(600) as f64,
+        set: |s, v| {
+            s.knowledge.postures = None;
+            s.knowledge.count = Some(v.round().max(1.0) as usize)
+        },
+    },
+    Control {
+        id: "seed",
+        label: "seed",
+        unit: "",
+        min: 0.0,
+        max: 1_000_000.0,
+        step: 1.0,
+        get: |s| s.knowledge.seed.unwrap_or(1) as f64,
+        set: |s, v| {
+            s.knowledge.postures = None;
+            s.knowledge.seed = Some(v.round().max(0.0) as u64)
+        },
+    },
+];
+
+/// Which layers are on, as a string of 0s and 1s in [`LAYER_NAMES`] order, for the URL.
+pub fn encode_layers(layers: &Layers) -> String {
+    layer_flags(layers)
+        .iter()
+        .map(|&on| if on { '1' } else { '0' })
+        .collect()
+}
+
+/// The layers named by [`encode_layers`]'s string; `None` if it is not one.
+pub fn decode_layers(text: &str) -> Option<Layers> {
+    let flags: Vec<bool> = text.chars().map(|c| c == '1').collect();
+    if flags.len() != LAYER_NAMES.len() || !text.chars().all(|c| c == '0' || c == '1') {
+        return None;
+    }
+    let mut layers = Layers::ALL;
+    for (name, on) in LAYER_NAMES.iter().zip(flags) {
+        *layer_mut(&mut layers, name)? = on;
+    }
+    Some(layers)
+}
+
+/// The layers' names, as the page's checkboxes and the URL know them.
+pub const LAYER_NAMES: [&str; 10] = [
+    "knowledge",
+    "obstacles",
+    "construction",
+    "attempts",
+    "straight",
+    "ghosts",
+    "strobe",
+    "path",
+    "target",
+    "figure",
+];
+
+fn layer_flags(l: &Layers) -> [bool; 10] {
+    [
+        l.knowledge,
+        l.obstacles,
+        l.construction,
+        l.attempts,
+        l.straight,
+        l.ghosts,
+        l.strobe,
+        l.path,
+        l.target,
+        l.figure,
+    ]
+}
+
+/// The flag of layer `name`.
+pub fn layer_mut<'a>(layers: &'a mut Layers, name: &str) -> Option<&'a mut bool> {
+    Some(match name {
+        "knowledge" => &mut layers.knowledge,
+        "obstacles" => &mut layers.obstacles,
+        "construction" => &mut layers.construction,
+        "attempts" => &mut layers.attempts,
+        "straight" => &mut layers.straight,
+        "ghosts" => &mut layers.ghosts,
+        "strobe" => &mut layers.strobe,
+        "path" => &mut layers.path,
+        "target" => &mut layers.target,
+        "figure" => &mut layers.figure,
+        _ => return None,
+    })
+}
+
+/// The scenario as compact JSON, for the URL's fragment.
+pub fn scenario_for_url(scenario: &Scenario) -> String {
+    serde_json::to_string(scenario).expect("a scenario always serialises")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::scene::Scene;
+
+    fn task(scenario: &Scenario) -> Task {
+        scenario.to_task().unwrap()
+    }
+
+    fn view() -> View {
+        let (min, max) = Scene::workspace(&crate::model::Body::default());
+        View::fit(min, max, [1000, 700], 10.0)
+    }
+
+    #[test]
+    fn the_target_and_an_obstacles_inside_can_be_picked() {
+        let mut scenario = Scenario::default();
+        add_obstacle(&mut scenario, false);
+        let t = task(&scenario);
+        let v = view();
+        assert_eq!(
+            pick(
+                &t,
+                &v,
+                v.to_px(t.target) + DVec2::new(3.0, 0.0),
+                PICK_RADIUS_PX
+            ),
+            Some(Handle::Target)
+        );
+        let inside = t.obstacles[0].center() + DVec2::new(0.0, 4.0);
+        assert_eq!(
+            pick(&t, &v, v.to_px(inside), PICK_RADIUS_PX),
+            Some(Handle::Obstacle(0))
+        );
+        assert_eq!(pick(&t, &v, DVec2::new(2.0, 2.0), PICK_RADIUS_PX), None);
+    }
+
+    #[test]
+    fn dragging_moves_resizes_and_turns_obstacles() {
+        let mut scenario = Scenario::default();
+        add_obstacle(&mut scenario, true);
+        let t = task(&scenario);
+        drag(
+            &mut scenario,
+            &t,
+            Handle::Obstacle(0),
+            DVec2::new(40.0, 30.0),
+        );
+        drag(
+            &mut scenario,
+            &t,
+            Handle::ObstacleSize(0),
+            DVec2::new(45.0, 33.0),
+        );
+        let ObstacleSpec::Rect(r) = &scenario.obstacles[0] else {
+            panic!()
+        };
+        assert_eq!(r.center, [40.0, 30.0]);
+        assert!((r.size[0] - 10.0).abs() < 1e-9 && (r.size[1] - 6.0).abs() < 1e-9);
+        let t = task(&scenario);
+        drag(
+            &mut scenario,
+            &t,
+            Handle::ObstacleAngle(0),
+            DVec2::new(40.0, 50.0),
+        );
+        let ObstacleSpec::Rect(r) = &scenario.obstacles[0] else {
+            panic!()
+        };
+        assert!((r.angle - 90.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn dragging_a_joint_poses_the_start_posture_within_the_joint_ranges() {
+        let mut scenario = Scenario::default();
+        let t = task(&scenario);
+        // The fingertip dragged up and forward of the elbow, at 45°: the forearm's direction
+        // is θ1 + θ2 + θ3 = 90 + 180 + θ3 ≡ 45 (mod 360), so θ3 = 135 within [0, 150].
+        let elbow = t.body.joints(&t.start).0[2];
+        drag(
+            &mut scenario,
+            &t,
+            Handle::Joint(3),
+            elbow + DVec2::new(10.0, 10.0),
+        );
+        assert!(
+            (scenario.start[2] - 135.0).abs() < 1e-9,
+            "{:?}",
+            scenario.start
+        );
+        // The shoulder dragged far behind the hip: the hip stops at its range's end.
+        let t = task(&scenario);
+        drag(&mut scenario, &t, Handle::Joint(1), DVec2::new(-50.0, 10.0));
+        assert_eq!(scenario.start[0], 110.0);
+        assert!(
+            task(&scenario)
+                .body
+                .check_posture(&task(&scenario).start, "start")
+                .is_ok()
+        );
+    }
+
+    #[test]
+    fn angles_are_brought_into_range_modulo_a_turn() {
+        assert_eq!(into_range(-90.0, [120.0, 360.0]), 270.0);
+        assert_eq!(into_range(400.0, [0.0, 150.0]), 40.0);
+        assert_eq!(into_range(200.0, [0.0, 150.0]), 150.0);
+    }
+
+    #[test]
+    fn keys_nudge_the_focused_handle() {
+        let mut scenario = Scenario::default();
+        add_obstacle(&mut scenario, false);
+        let t = task(&scenario);
+        nudge(&mut scenario, &t, Handle::Target, Nudge::Left, false);
+        assert_eq!(scenario.target, [59.0, 45.0]);
+        nudge(&mut scenario, &t, Handle::Obstacle(0), Nudge::Grow, true);
+        let ObstacleSpec::Circle(c) = &scenario.obstacles[0] else {
+            panic!()
+        };
+        assert_eq!(c.radius, 12.0);
+        nudge(&mut scenario, &t, Handle::Joint(2), Nudge::Up, false);
+        assert_eq!(scenario.start[1], 181.0);
+        assert_eq!(Nudge::from_key("ArrowUp"), Some(Nudge::Up));
+        assert_eq!(Nudge::from_key("q"), None);
+    }
+
+    #[test]
+    fn every_control_stays_within_what_the_model_accepts() {
+        for control in CONTROLS {
+            for value in [control.min, control.max, (control.min + control.max) / 2.0] {
+                let mut scenario = Scenario::default();
+                (control.set)(&mut scenario, value);
+                assert!(
+                    (control.get)(&scenario) - value < control.step,
+                    "{}",
+                    control.id
+                );
+                let mut light = scenario.clone();
+                light.knowledge.count = light.knowledge.count.map(|c| c.min(2000));
+                assert!(
+                    light.to_task().is_ok(),
+                    "{} = {value}: {:?}",
+                    control.id,
+                    light.to_task().err()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn layers_survive_the_url() {
+        let layers = Layers {
+            attempts: true,
+            knowledge: false,
+            ..Layers::default()
+        };
+        assert_eq!(decode_layers(&encode_layers(&layers)), Some(layers));
+        assert_eq!(decode_layers("10x"), None);
+    }
+
+    #[test]
+    fn the_scenario_survives_the_url() {
+        let mut scenario = Scenario::default();
+        add_obstacle(&mut scenario, true);
+        scenario.params.w_d = 0.123456789;
+        assert_eq!(
+            Scenario::from_json(&scenario_for_url(&scenario)).unwrap(),
+            scenario
+        );
+    }
+}
