@@ -316,10 +316,13 @@ impl Scenario {
     }
 }
 
+/// What a knowledge base is built from: its description and the joint ranges.
+type KnowledgeKey = (KnowledgeSpec, [[f64; 2]; JOINT_COUNT]);
+
 /// The last knowledge base built, kept for scenarios that describe it again.
 #[derive(Clone, Debug, Default)]
 pub struct KnowledgeCache {
-    stored: Option<((KnowledgeSpec, [[f64; 2]; JOINT_COUNT]), Arc<KnowledgeBase>)>,
+    stored: Option<(KnowledgeKey, Arc<KnowledgeBase>)>,
 }
 
 impl AvoidanceSpec {

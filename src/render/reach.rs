@@ -66,14 +66,13 @@ impl Layers {
     };
 }
 
-impl Default for Layers {
-    fn default() -> Self {
-        Self {
-            attempts: false,
-            strobe: false,
-            ..Self::ALL
-        }
-    }
+impl Layers {
+    /// What the page shows at first: everything but the tried movements and the strobe.
+    pub const FIRST: Self = Self {
+        attempts: false,
+        strobe: false,
+        ..Self::ALL
+    };
 }
 
 /// Something on screen that can be picked up, for the focus ring.

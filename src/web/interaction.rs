@@ -617,7 +617,7 @@ mod tests {
         let layers = Layers {
             attempts: true,
             knowledge: false,
-            ..Layers::default()
+            ..Layers::FIRST
         };
         assert_eq!(decode_layers(&encode_layers(&layers)), Some(layers));
         assert_eq!(decode_layers("10x"), None);
