@@ -297,8 +297,8 @@ fn fig13_a_small_delay_gives_a_straighter_one_peaked_move_and_a_large_one_two_pe
         Trajectory::sum_of(body, &task.contact, &task.start, &plans)
     };
     let (early, late) = (movement(0.1), movement(0.6));
-    assert_eq!(speed_peaks(&early), 1, "delay 10 %: one speed peak");
-    assert_eq!(speed_peaks(&late), 2, "delay 60 %: two speed peaks");
+    assert_eq!(early.speed_peaks().len(), 1, "delay 10 %: one speed peak");
+    assert_eq!(late.speed_peaks().len(), 2, "delay 60 %: two speed peaks");
     let (from, to) = (
         body.contact(&task.start, &task.contact),
         body.contact(&goal, &task.contact),
@@ -505,4 +505,30 @@ fn a_start_posture_touching_an_obstacle_is_an_error_naming_the_obstacle_and_segm
     let err = s.to_task().unwrap().plan(false).unwrap_err();
     assert_eq!(err.field, "obstacles[1]");
     assert!(err.problem.contains("forearm"), "{}", err.problem);
+}
+
+#[test]
+fn a_search_spread_over_steps_ends_where_planning_at_once_does() {
+    use reach::model::task::Planning;
+    for name in [
+        "fig15-moving-the-via-point",
+        "fig20-insoluble",
+        "fig16-large-obstacle",
+    ] {
+        let (task, at_once) = solve(&scenario(name));
+        let stepped = match task.begin_plan(true).unwrap() {
+            Planning::Ready(outcome) => outcome,
+            Planning::Searching(mut search) => {
+                let mut steps = 0;
+                while !task.step(&mut search) {
+                    let (done, total) = search.progress();
+                    assert!(done <= total);
+                    steps += 1;
+                }
+                assert!(steps < 100);
+                task.finish(search)
+            }
+        };
+        assert_eq!(stepped, at_once, "{name}");
+    }
 }

@@ -434,79 +434,269 @@ impl Scene<'_> {
     }
 }
 
-/// Plans a reach among obstacles.
+/// Plans a reach among obstacles, all at once.
 pub fn solve(scene: &Scene, with_weights: bool) -> Solution {
-    let collider = scene.collider();
-    let mut avoidance = Avoidance {
-        candidates: Vec::new(),
-        sides: Vec::new(),
-        straight: None,
-        via_steps: Vec::new(),
-        attempts: Vec::new(),
-        stage: None,
-    };
-    let hits: Vec<Option<Hit>> = scene
-        .knowledge
-        .rotations()
-        .iter()
-        .map(|r| {
-            let joints = scene.body.joints_from(r);
-            collider.hit(&Collider::segments(scene.body, &joints, &scene.contact))
-        })
-        .collect();
-    let target = match target_posture(scene, &collider, &hits, with_weights, &mut avoidance) {
-        Ok(found) => found,
-        Err((insoluble, plan, weights)) => {
-            return Solution {
-                result: Err(insoluble),
-                plan,
-                weights,
-                plans: Vec::new(),
-                avoidance,
-            };
-        }
-    };
-    let (plan, weights) = target;
-    let goal = plan.final_cycle().posture;
-    avoidance.sides = (0..scene.obstacles.len())
-        .map(|i| {
-            let jto = scene.jto(i);
-            (jto, scene.side_of(&jto, &goal))
-        })
-        .collect();
-    let straight = scene.chain(&[*scene.start, goal], &[]);
-    let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &straight);
-    let collision = scene.first_collision(&collider, &straight, &trajectory);
-    avoidance.straight = Some((trajectory, collision));
-    let result = match collision {
-        None => {
-            avoidance.stage = Some(Stage::Straight);
-            Ok(straight)
-        }
-        Some(first) => via_search(
+    let mut search = Search::begin(scene, with_weights);
+    while !search.step(scene) {}
+    search.finish()
+}
+
+/// A search for a reach among obstacles that can be carried out a little at a time (the page
+/// spreads a heavy one over several frames): [`Search::begin`] plans the target posture and
+/// tries the straight move; each [`Search::step`] then tries one via point (one clearance, all
+/// its delays); [`Search::finish`] gives the solution.
+pub struct Search {
+    collider: Collider,
+    hits: Vec<Option<Hit>>,
+    clearances: Vec<f64>,
+    delays: Vec<f64>,
+    plan: Option<TargetPlan>,
+    weights: Option<Vec<f64>>,
+    avoidance: Avoidance,
+    /// The postures the movement goes through so far: the start and the via postures kept.
+    stops: Vec<Posture>,
+    chosen_delays: Vec<f64>,
+    stage: Option<ViaStage>,
+    result: Option<Result<Vec<MotorPlan>, Insoluble>>,
+}
+
+/// The search around one obstacle.
+struct ViaStage {
+    obstacle: usize,
+    jto: JtoLine,
+    side: Side,
+    goal: Posture,
+    clearance: usize,
+    /// The first movement that cleared this obstacle but hit another, to go on from.
+    next: Option<(ViaStep, usize)>,
+    classes: OnceCell<Vec<Side>>,
+}
+
+impl Search {
+    /// Plans the collision-free target posture and tries the straight move.
+    pub fn begin(scene: &Scene, with_weights: bool) -> Self {
+        let collider = scene.collider();
+        let hits = scene
+            .knowledge
+            .rotations()
+            .iter()
+            .map(|r| {
+                let joints = scene.body.joints_from(r);
+                collider.hit(&Collider::segments(scene.body, &joints, &scene.contact))
+            })
+            .collect();
+        let mut search = Self {
+            collider,
+            hits,
+            clearances: scene.avoidance.clearances(),
+            delays: scene.avoidance.delays(),
+            plan: None,
+            weights: None,
+            avoidance: Avoidance {
+                candidates: Vec::new(),
+                sides: Vec::new(),
+                straight: None,
+                via_steps: Vec::new(),
+                attempts: Vec::new(),
+                stage: None,
+            },
+            stops: vec![*scene.start],
+            chosen_delays: Vec::new(),
+            stage: None,
+            result: None,
+        };
+        search.target_and_straight(scene, with_weights);
+        search
+    }
+
+    fn target_and_straight(&mut self, scene: &Scene, with_weights: bool) {
+        let found = target_posture(
             scene,
-            &collider,
-            &hits,
+            &self.collider,
+            &self.hits,
+            with_weights,
+            &mut self.avoidance,
+        );
+        let (plan, weights) = match found {
+            Ok(found) => found,
+            Err((insoluble, plan, weights)) => {
+                (self.plan, self.weights) = (plan, weights);
+                self.result = Some(Err(insoluble));
+                return;
+            }
+        };
+        let goal = plan.final_cycle().posture;
+        (self.plan, self.weights) = (Some(plan), weights);
+        self.avoidance.sides = (0..scene.obstacles.len())
+            .map(|i| {
+                let jto = scene.jto(i);
+                (jto, scene.side_of(&jto, &goal))
+            })
+            .collect();
+        let straight = scene.chain(&[*scene.start, goal], &[]);
+        let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &straight);
+        let collision = scene.first_collision(&self.collider, &straight, &trajectory);
+        self.avoidance.straight = Some((trajectory, collision));
+        match collision {
+            None => {
+                self.avoidance.stage = Some(Stage::Straight);
+                self.result = Some(Ok(straight));
+            }
+            Some(first) => self.around(scene, first.hit.obstacle, goal),
+        }
+    }
+
+    /// Starts the search around `obstacle`, unless it has had its via point or the via points
+    /// are used up.
+    fn around(&mut self, scene: &Scene, obstacle: usize, goal: Posture) {
+        let served = &self.avoidance.via_steps;
+        if served.len() >= MAX_VIA_POINTS || served.iter().any(|s| s.obstacle == obstacle) {
+            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            return;
+        }
+        let jto = scene.jto(obstacle);
+        self.stage = Some(ViaStage {
+            obstacle,
+            jto,
+            side: scene.side_of(&jto, &goal),
+            goal,
+            clearance: 0,
+            next: None,
+            classes: OnceCell::new(),
+        });
+    }
+
+    /// How far the search has come: (via points tried around the current obstacle, how many
+    /// it may try), or the whole when it is done.
+    pub fn progress(&self) -> (usize, usize) {
+        match (&self.result, &self.stage) {
+            (None, Some(stage)) => (stage.clearance, self.clearances.len()),
+            _ => (self.clearances.len(), self.clearances.len()),
+        }
+    }
+
+    /// Tries the next via point; returns whether the search is over.
+    pub fn step(&mut self, scene: &Scene) -> bool {
+        if self.result.is_some() {
+            return true;
+        }
+        let Some(stage) = self.stage.as_mut() else {
+            return true;
+        };
+        let (obstacle, goal) = (stage.obstacle, stage.goal);
+        let Some(&clearance) = self.clearances.get(stage.clearance) else {
+            match stage.next.take() {
+                Some((step, other)) => {
+                    self.stops.push(step.posture);
+                    self.chosen_delays.push(step.delay);
+                    self.avoidance.via_steps.push(step);
+                    self.around(scene, other, goal);
+                }
+                None => self.result = Some(Err(Insoluble::NoCollisionFreeMovement)),
+            }
+            return self.result.is_some();
+        };
+        let first_clearance = stage.clearance == 0;
+        stage.clearance += 1;
+        let from = *self.stops.last().expect("the start is a stop");
+        let from_hand = scene.body.contact(&from, &scene.contact);
+        let to_hand = scene.body.contact(&goal, &scene.contact);
+        let via = via_point(
+            &scene.obstacles[obstacle],
+            &stage.jto,
+            stage.side,
+            from_hand,
+            to_hand,
+            clearance,
+        );
+        let found = via_posture(
+            scene,
+            &self.collider,
+            &self.hits,
+            &from,
             &goal,
-            first.hit.obstacle,
-            &mut avoidance,
-        ),
-    };
-    match result {
-        Ok(plans) => Solution {
-            result: Ok(()),
-            plan: Some(plan),
-            weights,
+            via.point,
+            (&stage.jto, stage.side),
+            &stage.classes,
+        );
+        let Some(posture) = found else {
+            self.avoidance.attempts.push(Attempt {
+                serves: obstacle,
+                clearance,
+                via,
+                via_posture: None,
+                delay: None,
+                trajectory: Trajectory {
+                    samples: Vec::new(),
+                },
+                collision: None,
+            });
+            return false;
+        };
+        let mut through = self.stops.clone();
+        through.extend([posture, goal]);
+        for &delay in &self.delays {
+            let mut overlaps = self.chosen_delays.clone();
+            overlaps.push(delay);
+            let plans = scene.chain(&through, &overlaps);
+            let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &plans);
+            let collision = scene.first_collision(&self.collider, &plans, &trajectory);
+            self.avoidance.attempts.push(Attempt {
+                serves: obstacle,
+                clearance,
+                via,
+                via_posture: Some(posture),
+                delay: Some(delay),
+                trajectory,
+                collision,
+            });
+            let step = ViaStep {
+                obstacle,
+                side: stage.side,
+                jto: stage.jto,
+                via,
+                clearance,
+                delay,
+                posture,
+            };
+            match collision {
+                None => {
+                    self.avoidance.via_steps.push(step);
+                    self.avoidance.stage = Some(if first_clearance {
+                        Stage::Delay
+                    } else {
+                        Stage::Clearance
+                    });
+                    self.result = Some(Ok(plans));
+                    return true;
+                }
+                Some(hit) => {
+                    let other = hit.hit.obstacle;
+                    let new = other != obstacle
+                        && self.avoidance.via_steps.iter().all(|s| s.obstacle != other);
+                    if new && stage.next.is_none() {
+                        stage.next = Some((step, other));
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The solution, once [`Search::step`] has said the search is over (or as far as it got).
+    pub fn finish(self) -> Solution {
+        let (result, plans) = match self.result {
+            Some(Ok(plans)) => (Ok(()), plans),
+            Some(Err(insoluble)) => (Err(insoluble), Vec::new()),
+            None => (Err(Insoluble::NoCollisionFreeMovement), Vec::new()),
+        };
+        Solution {
+            result,
+            plan: self.plan,
+            weights: self.weights,
             plans,
-            avoidance,
-        },
-        Err(insoluble) => Solution {
-            result: Err(insoluble),
-            plan: Some(plan),
-            weights,
-            plans: Vec::new(),
-            avoidance,
-        },
+            avoidance: self.avoidance,
+        }
     }
 }
 
@@ -625,124 +815,4 @@ fn via_posture(
         .hit(&scene.segments(&posture))
         .is_none()
         .then_some(posture)
-}
-
-/// The search through via points (Fig. 14, 15): for the obstacle the movement hits, delays
-/// at each clearance, clearances outward; a movement that clears this obstacle but hits
-/// another keeps its via posture and the search repeats from it.
-fn via_search(
-    scene: &Scene,
-    collider: &Collider,
-    hits: &[Option<Hit>],
-    goal: &Posture,
-    first_obstacle: usize,
-    avoidance: &mut Avoidance,
-) -> Result<Vec<MotorPlan>, Insoluble> {
-    let clearances = scene.avoidance.clearances();
-    let delays = scene.avoidance.delays();
-    let mut stops = vec![*scene.start];
-    let mut chosen_delays: Vec<f64> = Vec::new();
-    let mut obstacle = first_obstacle;
-    loop {
-        if avoidance.via_steps.len() >= MAX_VIA_POINTS
-            || avoidance.via_steps.iter().any(|s| s.obstacle == obstacle)
-        {
-            return Err(Insoluble::NoCollisionFreeMovement);
-        }
-        let from = *stops.last().expect("the start is a stop");
-        let jto = scene.jto(obstacle);
-        let side = scene.side_of(&jto, goal);
-        let from_hand = scene.body.contact(&from, &scene.contact);
-        let to_hand = scene.body.contact(goal, &scene.contact);
-        let mut next: Option<(ViaStep, usize)> = None;
-        let classes = OnceCell::new();
-        for (c, &clearance) in clearances.iter().enumerate() {
-            let via = via_point(
-                &scene.obstacles[obstacle],
-                &jto,
-                side,
-                from_hand,
-                to_hand,
-                clearance,
-            );
-            let found = via_posture(
-                scene,
-                collider,
-                hits,
-                &from,
-                goal,
-                via.point,
-                (&jto, side),
-                &classes,
-            );
-            let Some(posture) = found else {
-                avoidance.attempts.push(Attempt {
-                    serves: obstacle,
-                    clearance,
-                    via,
-                    via_posture: None,
-                    delay: None,
-                    trajectory: Trajectory {
-                        samples: Vec::new(),
-                    },
-                    collision: None,
-                });
-                continue;
-            };
-            let mut through = stops.clone();
-            through.extend([posture, *goal]);
-            for &delay in &delays {
-                let mut overlaps = chosen_delays.clone();
-                overlaps.push(delay);
-                let plans = scene.chain(&through, &overlaps);
-                let trajectory =
-                    Trajectory::sum_of(scene.body, &scene.contact, scene.start, &plans);
-                let collision = scene.first_collision(collider, &plans, &trajectory);
-                avoidance.attempts.push(Attempt {
-                    serves: obstacle,
-                    clearance,
-                    via,
-                    via_posture: Some(posture),
-                    delay: Some(delay),
-                    trajectory,
-                    collision,
-                });
-                let step = ViaStep {
-                    obstacle,
-                    side,
-                    jto,
-                    via,
-                    clearance,
-                    delay,
-                    posture,
-                };
-                match collision {
-                    None => {
-                        avoidance.via_steps.push(step);
-                        avoidance.stage = Some(if c == 0 {
-                            Stage::Delay
-                        } else {
-                            Stage::Clearance
-                        });
-                        return Ok(plans);
-                    }
-                    Some(hit) => {
-                        let other = hit.hit.obstacle;
-                        let new = other != obstacle
-                            && avoidance.via_steps.iter().all(|s| s.obstacle != other);
-                        if new && next.is_none() {
-                            next = Some((step, other));
-                        }
-                    }
-                }
-            }
-        }
-        let Some((step, other)) = next else {
-            return Err(Insoluble::NoCollisionFreeMovement);
-        };
-        stops.push(step.posture);
-        chosen_delays.push(step.delay);
-        avoidance.via_steps.push(step);
-        obstacle = other;
-    }
 }

@@ -152,6 +152,18 @@ impl Trajectory {
             .map(|s| s.contact_velocity.length())
             .collect()
     }
+
+    /// The samples where the contact point's speed has a peak (Fig. 13B): local maxima higher
+    /// than a fifth of the fastest speed, so that ripples on a flank do not count.
+    pub fn speed_peaks(&self) -> Vec<usize> {
+        let speed = self.contact_speed();
+        let top = speed.iter().copied().fold(0.0, f64::max);
+        (1..speed.len().saturating_sub(1))
+            .filter(|&i| {
+                speed[i] > speed[i - 1] && speed[i] >= speed[i + 1] && speed[i] > 0.2 * top
+            })
+            .collect()
+    }
 }
 
 /// Sample times from 0 to the end of the last plan: between consecutive plan starts and ends

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use glam::DVec2;
 
-use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene};
+use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene, Search};
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
@@ -43,6 +43,12 @@ pub struct Task {
     pub mode: Mode,
     pub obstacles: Vec<Obstacle>,
     pub avoidance: AvoidanceParams,
+}
+
+/// A plan under way (see [`Task::begin_plan`]).
+pub enum Planning {
+    Ready(Outcome),
+    Searching(Search),
 }
 
 /// How a reach ended.
@@ -152,18 +158,46 @@ impl Task {
     fn plan_among_obstacles(&self, with_weights: bool) -> Result<Outcome, InputError> {
         let scene = self.scene();
         scene.check_start()?;
-        let solution = avoidance::solve(&scene, with_weights);
+        Ok(self.solved(avoidance::solve(&scene, with_weights)))
+    }
+
+    /// Starts planning, for callers that spread the work over time: without obstacles the
+    /// outcome is ready at once; otherwise [`Task::step`] the returned search until it says it
+    /// is over, then [`Task::finish`] it.
+    pub fn begin_plan(&self, with_weights: bool) -> Result<Planning, InputError> {
+        if self.obstacles.is_empty() {
+            return self.plan(with_weights).map(Planning::Ready);
+        }
+        self.validate()?;
+        let scene = self.scene();
+        scene.check_start()?;
+        Ok(Planning::Searching(Search::begin(&scene, with_weights)))
+    }
+
+    /// One more via point of `search` (begun by [`Task::begin_plan`] on this task); whether the
+    /// search is over.
+    pub fn step(&self, search: &mut Search) -> bool {
+        search.step(&self.scene())
+    }
+
+    /// The outcome of a finished `search`.
+    pub fn finish(&self, search: Search) -> Outcome {
+        self.solved(search.finish())
+    }
+
+    fn solved(&self, solution: avoidance::Solution) -> Outcome {
         let status = match solution.result {
             Ok(()) => ReachStatus::Reached,
             Err(insoluble) => ReachStatus::Insoluble(insoluble),
         };
-        Ok(self.outcome(
+        let avoidance = Some(solution.avoidance);
+        self.outcome(
             status,
             solution.plan,
             solution.weights,
             solution.plans,
-            Some(solution.avoidance),
-        ))
+            avoidance,
+        )
     }
 
     fn outcome(

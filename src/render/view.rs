@@ -30,6 +30,34 @@ impl View {
         }
     }
 
+    /// A view of `scale` pixels per cm with the world point `centre` in the middle of a target
+    /// of `size_px`.
+    pub fn centered(size_px: [u32; 2], centre: DVec2, scale: f64) -> Self {
+        let size = DVec2::new(f64::from(size_px[0]), f64::from(size_px[1]));
+        Self {
+            size_px,
+            scale,
+            origin_px: size / 2.0 - DVec2::new(centre.x, -centre.y) * scale,
+        }
+    }
+
+    /// The world point in the middle of the target.
+    pub fn centre(&self) -> DVec2 {
+        let size = DVec2::new(f64::from(self.size_px[0]), f64::from(self.size_px[1]));
+        self.to_world(size / 2.0)
+    }
+
+    /// The view zoomed by `factor` about the pixel `at`, which keeps showing the same world point.
+    pub fn zoomed(&self, factor: f64, at: DVec2) -> Self {
+        let fixed = self.to_world(at);
+        let scale = self.scale * factor;
+        Self {
+            size_px: self.size_px,
+            scale,
+            origin_px: at - DVec2::new(fixed.x, -fixed.y) * scale,
+        }
+    }
+
     /// The pixel position of a world point (continuous: pixel (i, j) covers [i, i+1) × [j, j+1)).
     pub fn to_px(&self, world: DVec2) -> DVec2 {
         self.origin_px + DVec2::new(world.x, -world.y) * self.scale
@@ -71,6 +99,22 @@ mod tests {
         assert_eq!(view.to_px(DVec2::new(-10.0, 10.0)), DVec2::new(0.0, 200.0));
         assert_eq!(view.to_px(DVec2::new(30.0, 10.0)), DVec2::new(400.0, 200.0));
         assert_eq!(view.to_px(DVec2::new(10.0, 20.0)), DVec2::new(200.0, 100.0));
+    }
+
+    #[test]
+    fn zooming_keeps_the_point_under_the_cursor() {
+        let view = View::fit(
+            DVec2::new(-40.0, -50.0),
+            DVec2::new(130.0, 130.0),
+            [640, 480],
+            12.0,
+        );
+        let at = DVec2::new(100.0, 300.0);
+        let zoomed = view.zoomed(2.5, at);
+        assert!((zoomed.to_world(at) - view.to_world(at)).length() < 1e-9);
+        assert_eq!(zoomed.scale, view.scale * 2.5);
+        let again = View::centered(view.size_px, zoomed.centre(), zoomed.scale);
+        assert!((again.origin_px - zoomed.origin_px).length() < 1e-9);
     }
 
     #[test]
