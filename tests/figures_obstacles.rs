@@ -270,16 +270,6 @@ fn fig12_anticipating_the_second_movement_changes_the_via_posture() {
     );
 }
 
-/// Local maxima of the contact speed above a fifth of its peak.
-fn speed_peaks(trajectory: &Trajectory) -> usize {
-    let speed = trajectory.contact_speed();
-    let top = speed.iter().copied().fold(0.0, f64::max);
-    speed
-        .windows(3)
-        .filter(|w| w[1] > w[0] && w[1] >= w[2] && w[1] > 0.2 * top)
-        .count()
-}
-
 #[test]
 fn fig13_a_small_delay_gives_a_straighter_one_peaked_move_and_a_large_one_two_peaks_through_the_via()
  {
@@ -517,7 +507,7 @@ fn a_search_spread_over_steps_ends_where_planning_at_once_does() {
     ] {
         let (task, at_once) = solve(&scenario(name));
         let stepped = match task.begin_plan(true).unwrap() {
-            Planning::Ready(outcome) => outcome,
+            Planning::Ready(outcome) => *outcome,
             Planning::Searching(mut search) => {
                 let mut steps = 0;
                 while !task.step(&mut search) {

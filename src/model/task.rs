@@ -47,7 +47,7 @@ pub struct Task {
 
 /// A plan under way (see [`Task::begin_plan`]).
 pub enum Planning {
-    Ready(Outcome),
+    Ready(Box<Outcome>),
     Searching(Search),
 }
 
@@ -166,7 +166,9 @@ impl Task {
     /// is over, then [`Task::finish`] it.
     pub fn begin_plan(&self, with_weights: bool) -> Result<Planning, InputError> {
         if self.obstacles.is_empty() {
-            return self.plan(with_weights).map(Planning::Ready);
+            return self
+                .plan(with_weights)
+                .map(|o| Planning::Ready(Box::new(o)));
         }
         self.validate()?;
         let scene = self.scene();
