@@ -48,7 +48,7 @@ pub struct Task {
 /// A plan under way (see [`Task::begin_plan`]).
 pub enum Planning {
     Ready(Box<Outcome>),
-    Searching(Search),
+    Searching(Box<Search>),
 }
 
 /// How a reach ended.
@@ -173,7 +173,10 @@ impl Task {
         self.validate()?;
         let scene = self.scene();
         scene.check_start()?;
-        Ok(Planning::Searching(Search::begin(&scene, with_weights)))
+        Ok(Planning::Searching(Box::new(Search::begin(
+            &scene,
+            with_weights,
+        ))))
     }
 
     /// One more via point of `search` (begun by [`Task::begin_plan`] on this task); whether the
@@ -183,7 +186,7 @@ impl Task {
     }
 
     /// The outcome of a finished `search`.
-    pub fn finish(&self, search: Search) -> Outcome {
+    pub fn finish(&self, search: Box<Search>) -> Outcome {
         self.solved(search.finish())
     }
 
