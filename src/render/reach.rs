@@ -181,10 +181,6 @@ pub fn scene(input: &ReachInput) -> Scene {
             palette::PATH,
         );
     }
-    if layers.target {
-        scene.ring(task.target, 8.0 * px, 2.0 * px, palette::TARGET);
-        scene.disc(task.target, 2.0 * px, palette::TARGET);
-    }
     if layers.figure {
         let sample = sample_at(&input.outcome.trajectory, input.time_ms);
         let posture = sample.map_or(task.start, |s| s.posture);
@@ -196,10 +192,14 @@ pub fn scene(input: &ReachInput) -> Scene {
             scene.disc(contact, 3.0 * px, FINGERTIP);
         }
     }
+    if layers.target {
+        scene.ring(task.target, 12.0 * px, 2.5 * px, palette::TARGET);
+        scene.disc(task.target, 2.5 * px, palette::TARGET);
+    }
     if let Some(focus) = input.focus
         && let Some((_, at)) = handles(task).into_iter().find(|(h, _)| *h == focus)
     {
-        scene.ring(at, 12.0 * px, 3.0 * px, palette::FOCUS);
+        scene.ring(at, 17.0 * px, 3.0 * px, palette::FOCUS);
     }
     for (handle, at) in handles(task) {
         if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles

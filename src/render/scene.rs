@@ -159,13 +159,14 @@ impl Scene {
     }
 
     /// The world box that a view of `body` should show: everything its contact point can reach
-    /// around the hip, down to the floor under the feet.
+    /// in front of the figure and above the floor, and a little behind its back, where reaches
+    /// seldom go (zooming out shows the rest).
     pub fn workspace(body: &Body) -> (DVec2, DVec2) {
         let reach = body.reach();
         let hip = body.hip();
         let floor = body.scenery()[2].y - JOINT_RADIUS;
         (
-            DVec2::new(hip.x - reach, floor),
+            DVec2::new(hip.x - 0.3 * reach, floor),
             DVec2::new(hip.x + reach, hip.y + reach),
         )
     }
@@ -245,10 +246,10 @@ mod tests {
     }
 
     #[test]
-    fn the_workspace_holds_every_reachable_point_and_the_feet() {
+    fn the_workspace_holds_every_reach_in_front_and_the_feet() {
         let body = Body::default();
         let (min, max) = Scene::workspace(&body);
-        assert!(min.x <= -128.0 && max.x >= 128.0 && max.y >= 128.0);
+        assert!(min.x < -30.0 && max.x >= 128.0 && max.y >= 128.0);
         assert!(min.y <= body.scenery()[2].y);
     }
 }

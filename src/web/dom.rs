@@ -22,9 +22,7 @@ pub fn by_id<T: JsCast>(id: &str) -> Result<T, String> {
 
 /// A new `tag` element with `attributes` and, if given, text.
 pub fn element(tag: &str, attributes: &[(&str, &str)], text: Option<&str>) -> Element {
-    let e = document()
-        .create_element(tag)
-        .expect("creating an element");
+    let e = document().create_element(tag).expect("creating an element");
     for (name, value) in attributes {
         e.set_attribute(name, value).expect("setting an attribute");
     }
@@ -47,7 +45,11 @@ pub fn append(parent: &Element, child: &Element) {
 }
 
 /// Calls `handler` on every `event` at `target`, for the life of the page.
-pub fn listen<E: JsCast + 'static>(target: &web_sys::EventTarget, event: &str, handler: impl FnMut(E) + 'static) {
+pub fn listen<E: JsCast + 'static>(
+    target: &web_sys::EventTarget,
+    event: &str,
+    handler: impl FnMut(E) + 'static,
+) {
     let mut handler = handler;
     let closure = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
         if let Ok(e) = e.dyn_into::<E>() {
@@ -82,7 +84,8 @@ pub fn download(name: &str, mime: &str, contents: &str) -> Result<(), String> {
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|_| "the browser could not make the file")?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| "the browser could not offer the file")?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)
+        .map_err(|_| "the browser could not offer the file")?;
     download_url(name, &url);
     let _ = web_sys::Url::revoke_object_url(&url);
     Ok(())

@@ -214,10 +214,22 @@ pub fn reshape(scenario: &mut Scenario, i: usize, rectangle: bool) {
     };
 }
 
-/// A numeric control of the page: a slider with its value and unit shown.
+/// How a numeric control is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControlKind {
+    /// A slider over `min`…`max`.
+    Slider,
+    /// A slider over the logarithm of `min`…`max`, for ranges of several orders of magnitude.
+    LogSlider,
+    /// A number field.
+    Number,
+}
+
+/// A numeric control of the page, with its value and unit shown.
 pub struct Control {
     /// The element id (and the name tests use).
     pub id: &'static str,
+    pub kind: ControlKind,
     pub label: &'static str,
     pub unit: &'static str,
     pub min: f64,
@@ -227,12 +239,39 @@ pub struct Control {
     pub set: fn(&mut Scenario, f64),
 }
 
+impl Control {
+    /// The value a slider or field position stands for.
+    pub fn from_position(&self, position: f64) -> f64 {
+        match self.kind {
+            ControlKind::LogSlider => 10f64.powf(position).round().clamp(self.min, self.max),
+            _ => position.clamp(self.min, self.max),
+        }
+    }
+
+    /// The slider or field position of a value.
+    pub fn position(&self, value: f64) -> f64 {
+        match self.kind {
+            ControlKind::LogSlider => value.max(self.min).log10(),
+            _ => value,
+        }
+    }
+
+    /// The position's range and step: (min, max, step).
+    pub fn positions(&self) -> (f64, f64, f64) {
+        match self.kind {
+            ControlKind::LogSlider => (self.min.log10(), self.max.log10(), 0.001),
+            _ => (self.min, self.max, self.step),
+        }
+    }
+}
+
 /// Every numeric control, in the order the page shows them. The ranges are those the model
 /// accepts (so a slider can never produce an invalid scenario), or narrower where the wider
 /// range makes no sense to explore by hand.
 pub const CONTROLS: &[Control] = &[
     Control {
         id: "w_d",
+        kind: ControlKind::Slider,
         label: "spatial error weight wd",
         unit: "",
         min: 0.0,
@@ -243,6 +282,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "k_hip",
+        kind: ControlKind::Slider,
         label: "hip expense factor",
         unit: "",
         min: 0.0,
@@ -253,6 +293,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "k_shoulder",
+        kind: ControlKind::Slider,
         label: "shoulder expense factor",
         unit: "",
         min: 0.0,
@@ -263,6 +304,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "k_elbow",
+        kind: ControlKind::Slider,
         label: "elbow expense factor",
         unit: "",
         min: 0.0,
@@ -273,6 +315,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "acceptable_distance",
+        kind: ControlKind::Slider,
         label: "acceptable distance A",
         unit: "cm",
         min: 0.1,
@@ -283,6 +326,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "beta",
+        kind: ControlKind::Slider,
         label: "correction gain β",
         unit: "",
         min: 0.0,
@@ -293,6 +337,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "max_cycles",
+        kind: ControlKind::Slider,
         label: "most correction cycles",
         unit: "",
         min: 1.0,
@@ -303,6 +348,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "clearance",
+        kind: ControlKind::Slider,
         label: "clearance",
         unit: "cm",
         min: 0.0,
@@ -316,6 +362,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "max_clearance",
+        kind: ControlKind::Slider,
         label: "largest clearance",
         unit: "cm",
         min: 0.0,
@@ -329,6 +376,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "delay",
+        kind: ControlKind::Slider,
         label: "delay (when fixed)",
         unit: "%",
         min: 0.0,
@@ -339,6 +387,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "limb_thickness",
+        kind: ControlKind::Slider,
         label: "limb thickness",
         unit: "cm",
         min: 0.0,
@@ -349,6 +398,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "tool",
+        kind: ControlKind::Slider,
         label: "tool length (0: fingertip)",
         unit: "cm",
         min: 0.0,
@@ -364,6 +414,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "count",
+        kind: ControlKind::LogSlider,
         label: "stored postures m",
         unit: "",
         min: 1.0,
@@ -377,6 +428,7 @@ pub const CONTROLS: &[Control] = &[
     },
     Control {
         id: "seed",
+        kind: ControlKind::Number,
         label: "seed",
         unit: "",
         min: 0.0,
@@ -610,6 +662,17 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_log_slider_spans_one_to_a_hundred_thousand_postures() {
+        let count = CONTROLS.iter().find(|c| c.id == "count").unwrap();
+        let (low, high, _) = count.positions();
+        assert_eq!(
+            (count.from_position(low), count.from_position(high)),
+            (1.0, 100_000.0)
+        );
+        assert_eq!(count.from_position(count.position(600.0)), 600.0);
     }
 
     #[test]

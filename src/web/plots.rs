@@ -52,7 +52,13 @@ impl Plot {
         let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
         let speed = trajectory.contact_speed();
         let top = speed.iter().copied().fold(0.0, f64::max).max(1.0);
-        let frame = Frame::new(w, h, times.last().copied().unwrap_or(0.0).max(1.0), 0.0, top);
+        let frame = Frame::new(
+            w,
+            h,
+            times.last().copied().unwrap_or(0.0).max(1.0),
+            0.0,
+            top,
+        );
         frame.axes(&self.context, &format!("{top:.0} cm/s"));
         frame.line(&self.context, &times, &speed, SPEED_COLOUR);
         self.context.set_stroke_style_str(SPEED_COLOUR);
@@ -70,10 +76,28 @@ impl Plot {
         let (w, h) = self.begin();
         let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
         let angles: Vec<[f64; 3]> = trajectory.samples.iter().map(|s| s.posture.0).collect();
-        let low = angles.iter().flatten().copied().fold(f64::INFINITY, f64::min);
-        let high = angles.iter().flatten().copied().fold(f64::NEG_INFINITY, f64::max);
-        let (low, high) = if high - low < 10.0 { (low - 5.0, high + 5.0) } else { (low, high) };
-        let frame = Frame::new(w, h, times.last().copied().unwrap_or(0.0).max(1.0), low, high);
+        let low = angles
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let high = angles
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (low, high) = if high - low < 10.0 {
+            (low - 5.0, high + 5.0)
+        } else {
+            (low, high)
+        };
+        let frame = Frame::new(
+            w,
+            h,
+            times.last().copied().unwrap_or(0.0).max(1.0),
+            low,
+            high,
+        );
         frame.axes(&self.context, &format!("{low:.0}° … {high:.0}°"));
         for (j, colour) in JOINT_COLOURS.iter().enumerate() {
             let values: Vec<f64> = angles.iter().map(|a| a[j]).collect();
@@ -124,7 +148,11 @@ impl Frame {
         c.set_fill_style_str("#5c6270");
         c.set_font("11px system-ui, sans-serif");
         let _ = c.fill_text(scale, self.left + 4.0, self.top - 3.0);
-        let _ = c.fill_text(&format!("{:.0} ms", self.duration), self.right - 50.0, self.bottom + 12.0);
+        let _ = c.fill_text(
+            &format!("{:.0} ms", self.duration),
+            self.right - 50.0,
+            self.bottom + 12.0,
+        );
     }
 
     fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: &str) {

@@ -1,0 +1,816 @@
+//! The HTML controls, built from [`CONTROLS`] and friends: each labelled, operable with the
+//! keyboard, its value and unit shown; and the playback bar. Every control edits the scenario
+//! through [`App::change`] (or the layers and playback), and [`Controls::sync`] shows the
+//! scenario's values again after every change.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::JsCast;
+use web_sys::{
+    Element, Event, HtmlButtonElement, HtmlElement, HtmlInputElement, HtmlSelectElement,
+};
+
+use super::app::App;
+use super::dom::{self, append, element, listen, typed};
+use super::interaction::{self, CONTROLS, ControlKind, LAYER_NAMES, layer_mut};
+use crate::model::Scenario;
+use crate::model::scenario::{ContactSpec, CriterionSpec, ModeSpec, ObstacleSpec};
+use crate::render::reach::{Handle, handles, palette};
+
+/// A slider and the text that shows its value.
+struct Slider {
+    input: HtmlInputElement,
+    output: Element,
+}
+
+/// The obstacle controls act on the selected obstacle.
+struct ObstacleControls {
+    list: HtmlSelectElement,
+    shape: HtmlSelectElement,
+    size: Slider,
+    height: Slider,
+    angle: Slider,
+    remove: HtmlButtonElement,
+}
+
+/// The controls' elements, kept to show the scenario's values.
+pub struct Controls {
+    sliders: Vec<(usize, Slider)>,
+    mode: HtmlSelectElement,
+    criterion: HtmlSelectElement,
+    delay_mode: HtmlSelectElement,
+    contact: HtmlSelectElement,
+    obstacles: ObstacleControls,
+    focus: HtmlSelectElement,
+    layers: Vec<(&'static str, HtmlInputElement)>,
+    play: HtmlButtonElement,
+    time: Slider,
+}
+
+type Shared = Rc<RefCell<App>>;
+
+impl Controls {
+    /// Builds the panel into `#controls` and the playback bar into `#playback`.
+    pub fn build(app: &Shared) -> Result<Self, String> {
+        let panel: HtmlElement = dom::by_id("controls")?;
+        let playback: HtmlElement = dom::by_id("playback")?;
+        let fields = |legend: &str| {
+            let set = element("fieldset", &[], None);
+            append(&set, &element("legend", &[], Some(legend)));
+            append(&panel, &set);
+            set
+        };
+        let mut sliders = Vec::new();
+        let mut numeric = |set: &Element, id: &str| {
+            let index = CONTROLS
+                .iter()
+                .position(|c| c.id == id)
+                .expect("a known control");
+            sliders.push((index, scenario_slider(app, set, index)));
+        };
+
+        let demands = fields("Task demands");
+        numeric(&demands, "w_d");
+        let expense = fields("Expense factors (Table 1)");
+        for id in ["k_hip", "k_shoulder", "k_elbow"] {
+            numeric(&expense, id);
+        }
+        let correction = fields("Feedforward correction (eq. 12)");
+        for id in ["acceptable_distance", "beta", "max_cycles"] {
+            numeric(&correction, id);
+        }
+        let mode = select(
+            &correction,
+            "mode",
+            "correction shown",
+            &[
+                ("covert", "covert: move to the final posture"),
+                ("overt", "overt: move through each cycle"),
+            ],
+        );
+        on_change(app, &mode, |s, v| {
+            s.params.mode = if v == "overt" {
+                ModeSpec::Overt
+            } else {
+                ModeSpec::Covert
+            }
+        });
+
+        let knowledge = fields("Knowledge base");
+        numeric(&knowledge, "count");
+        numeric(&knowledge, "seed");
+        let renew = button(&knowledge, "new-knowledge", "New knowledge base");
+        on_click(app, &renew, |a| {
+            a.change(|s| s.knowledge.seed = Some(s.knowledge.seed.unwrap_or(1) + 1))
+        });
+
+        let contact_set = fields("Contact point");
+        let contact = select(
+            &contact_set,
+            "contact",
+            "reach with",
+            &[
+                ("fingertip", "the fingertip"),
+                ("tool", "a hand-held tool"),
+                ("forearm", "the middle of the forearm"),
+                ("elbow", "the elbow"),
+            ],
+        );
+        on_change(app, &contact, |s, v| {
+            let tool = s.contact.tool.unwrap_or(20.0);
+            s.contact = match v.as_str() {
+                "tool" => ContactSpec {
+                    tool: Some(tool),
+                    ..ContactSpec::default()
+                },
+                "forearm" => ContactSpec {
+                    segment: Some(2),
+                    fraction: Some(0.5),
+                    tool: None,
+                },
+                "elbow" => ContactSpec {
+                    segment: Some(1),
+                    fraction: Some(1.0),
+                    tool: None,
+                },
+                _ => ContactSpec::default(),
+            };
+        });
+        numeric(&contact_set, "tool");
+
+        let obstacles = obstacle_controls(app, &fields("Obstacles"));
+
+        let avoidance = fields("Obstacle avoidance");
+        numeric(&avoidance, "clearance");
+        numeric(&avoidance, "max_clearance");
+        let delay_mode = select(
+            &avoidance,
+            "delay-mode",
+            "delay",
+            &[("search", "search 10 % … 100 %"), ("fixed", "fixed")],
+        );
+        on_change(app, &delay_mode, |s, v| {
+            s.avoidance.delay = if v == "fixed" {
+                Some(s.avoidance.delay.unwrap_or(0.1))
+            } else {
+                None
+            }
+        });
+        numeric(&avoidance, "delay");
+        numeric(&avoidance, "limb_thickness");
+        let criterion = select(
+            &avoidance,
+            "partition-by",
+            "above or below chosen by",
+            &[
+                ("total_cost", "total cost"),
+                ("spatial_error", "spatial error"),
+                ("travel_cost", "travel cost"),
+            ],
+        );
+        on_change(app, &criterion, |s, v| {
+            s.avoidance.partition_by = match v.as_str() {
+                "spatial_error" => CriterionSpec::SpatialError,
+                "travel_cost" => CriterionSpec::TravelCost,
+                _ => CriterionSpec::TotalCost,
+            }
+        });
+
+        let keys = fields("Move with the keys");
+        let focus = select(&keys, "focus", "object", &[]);
+        {
+            let a = Rc::clone(app);
+            let list = focus.clone();
+            listen(&focus, "change", move |_: Event| {
+                let mut app = a.borrow_mut();
+                if let Some(h) = handles(app.task())
+                    .into_iter()
+                    .map(|(h, _)| h)
+                    .find(|h| handle_id(*h) == list.value())
+                {
+                    app.focus = h;
+                }
+            });
+        }
+        append(
+            &keys,
+            &element(
+                "p",
+                &[("class", "hint")],
+                Some(
+                    "Focus the drawing (click it or Tab to it), then: arrow keys move the object (Shift: 5 cm or 5°), + and − resize an obstacle, [ and ] turn a rectangle, Delete removes an obstacle. Drag with the mouse, a pen or a finger; the wheel zooms, dragging the background pans.",
+                ),
+            ),
+        );
+
+        let layers_set = fields("Layers");
+        let _ = layers_set.class_list().add_1("layers");
+        let layers = LAYER_NAMES
+            .iter()
+            .map(|&name| (name, layer_box(app, &layers_set, name)))
+            .collect();
+
+        let share = fields("Share");
+        share_buttons(app, &share);
+        let reset = button(&panel, "reset", "Reset all");
+        on_click(app, &reset, App::reset);
+
+        let (play, time) = playback_bar(app, &playback);
+        Ok(Self {
+            sliders,
+            mode,
+            criterion,
+            delay_mode,
+            contact,
+            obstacles,
+            focus,
+            layers,
+            play,
+            time,
+        })
+    }
+
+    /// Shows the app's scenario, focus and layers in the controls.
+    pub fn sync(&self, app: &App) {
+        let scenario = app.scenario();
+        for (index, slider) in &self.sliders {
+            let control = &CONTROLS[*index];
+            let value = (control.get)(scenario);
+            slider.input.set_value_as_number(control.position(value));
+            slider
+                .output
+                .set_text_content(Some(&shown(control.id, value, control.unit, scenario)));
+        }
+        self.mode.set_value(match scenario.params.mode {
+            ModeSpec::Covert => "covert",
+            ModeSpec::Overt => "overt",
+        });
+        self.criterion
+            .set_value(match scenario.avoidance.partition_by {
+                CriterionSpec::TotalCost => "total_cost",
+                CriterionSpec::SpatialError => "spatial_error",
+                CriterionSpec::TravelCost => "travel_cost",
+            });
+        self.delay_mode
+            .set_value(if scenario.avoidance.delay.is_some() {
+                "fixed"
+            } else {
+                "search"
+            });
+        self.contact
+            .set_value(match (scenario.contact.tool, scenario.contact.segment) {
+                (Some(_), _) => "tool",
+                (None, Some(2)) => "forearm",
+                (None, Some(_)) => "elbow",
+                _ => "fingertip",
+            });
+        self.sync_obstacles(app);
+        self.sync_focus(app);
+        for (name, input) in &self.layers {
+            let mut layers = app.layers;
+            input.set_checked(layer_mut(&mut layers, name).is_some_and(|on| *on));
+        }
+        self.sync_playback(app);
+    }
+
+    fn sync_obstacles(&self, app: &App) {
+        let o = &self.obstacles;
+        let scenario = app.scenario();
+        let selected = app.selected_obstacle();
+        replace_options(
+            &o.list,
+            &scenario
+                .obstacles
+                .iter()
+                .enumerate()
+                .map(|(i, spec)| {
+                    (
+                        i.to_string(),
+                        format!(
+                            "obstacle {} ({})",
+                            i + 1,
+                            match spec {
+                                ObstacleSpec::Circle(_) => "circle",
+                                ObstacleSpec::Rect(_) => "rectangle",
+                            }
+                        ),
+                    )
+                })
+                .collect::<Vec<_>>(),
+        );
+        let any = selected.is_some();
+        for e in [
+            o.list.unchecked_ref::<HtmlElement>(),
+            o.shape.unchecked_ref(),
+            o.remove.unchecked_ref(),
+            o.size.input.unchecked_ref(),
+        ] {
+            set_disabled(e, !any);
+        }
+        let Some(i) = selected else {
+            set_disabled(o.height.input.unchecked_ref(), true);
+            set_disabled(o.angle.input.unchecked_ref(), true);
+            return;
+        };
+        o.list.set_value(&i.to_string());
+        let rect = matches!(scenario.obstacles[i], ObstacleSpec::Rect(_));
+        o.shape.set_value(if rect { "rect" } else { "circle" });
+        set_disabled(o.height.input.unchecked_ref(), !rect);
+        set_disabled(o.angle.input.unchecked_ref(), !rect);
+        let (size, height, angle) = match &scenario.obstacles[i] {
+            ObstacleSpec::Circle(c) => (c.radius, 0.0, 0.0),
+            ObstacleSpec::Rect(r) => (r.size[0], r.size[1], r.angle),
+        };
+        for (slider, value, unit) in [
+            (&o.size, size, "cm"),
+            (&o.height, height, "cm"),
+            (&o.angle, angle, "°"),
+        ] {
+            slider.input.set_value_as_number(value);
+            slider
+                .output
+                .set_text_content(Some(&format!("{value:.1} {unit}")));
+        }
+        let label = o
+            .size
+            .input
+            .parent_element()
+            .and_then(|row| row.first_element_child());
+        if let Some(label) = label {
+            label.set_text_content(Some(if rect { "width" } else { "radius" }));
+        }
+    }
+
+    fn sync_focus(&self, app: &App) {
+        let options: Vec<(String, String)> = handles(app.task())
+            .into_iter()
+            .map(|(h, _)| (handle_id(h), handle_name(h)))
+            .collect();
+        replace_options(&self.focus, &options);
+        self.focus.set_value(&handle_id(app.focus));
+    }
+
+    /// Shows the time and whether the movement is playing.
+    pub fn sync_playback(&self, app: &App) {
+        let (time, duration) = app.time();
+        self.play
+            .set_text_content(Some(if app.playing() { "Pause" } else { "Play" }));
+        let fraction = if duration > 0.0 { time / duration } else { 1.0 };
+        self.time
+            .input
+            .set_value_as_number((fraction * 1000.0).round());
+        self.time
+            .output
+            .set_text_content(Some(&format!("{time:.0} / {duration:.0} ms")));
+    }
+}
+
+/// The text beside a slider: its value with its unit (and wv beside wd).
+fn shown(id: &str, value: f64, unit: &str, scenario: &Scenario) -> String {
+    let number = match id {
+        "count" | "seed" | "max_cycles" => format!("{value:.0}"),
+        "w_d" => format!("{value:.2} (wv {:.2})", 1.0 - value),
+        "delay" if scenario.avoidance.delay.is_none() => return "searched".to_owned(),
+        "tool" if scenario.contact.tool.is_none() => return "no tool".to_owned(),
+        _ => format!("{value:.2}"),
+    };
+    if unit.is_empty() {
+        number
+    } else {
+        format!("{number} {unit}")
+    }
+}
+
+/// A labelled slider or number field for `CONTROLS[index]`, editing the scenario.
+fn scenario_slider(app: &Shared, parent: &Element, index: usize) -> Slider {
+    let control = &CONTROLS[index];
+    let (min, max, step) = control.positions();
+    let slider = slider(parent, control.id, control.label, min, max, step);
+    let number = control.kind == ControlKind::Number;
+    if number {
+        let _ = slider.input.set_attribute("type", "number");
+    }
+    let a = Rc::clone(app);
+    let input = slider.input.clone();
+    listen(
+        &slider.input,
+        if number { "change" } else { "input" },
+        move |_: Event| {
+            let position = input.value_as_number();
+            if position.is_finite() {
+                let value = control.from_position(position);
+                a.borrow_mut().change(|s| (control.set)(s, value));
+            }
+        },
+    );
+    slider
+}
+
+fn slider(parent: &Element, id: &str, label: &str, min: f64, max: f64, step: f64) -> Slider {
+    let row = element("div", &[("class", "control")], None);
+    append(&row, &element("label", &[("for", id)], Some(label)));
+    let output = element(
+        "output",
+        &[("for", id), ("id", &format!("{id}-value"))],
+        None,
+    );
+    append(&row, &output);
+    let input: HtmlInputElement = typed(
+        "input",
+        &[
+            ("type", "range"),
+            ("id", id),
+            ("min", &min.to_string()),
+            ("max", &max.to_string()),
+            ("step", &step.to_string()),
+        ],
+        None,
+    );
+    append(&row, &input);
+    append(parent, &row);
+    Slider { input, output }
+}
+
+fn select(parent: &Element, id: &str, label: &str, options: &[(&str, &str)]) -> HtmlSelectElement {
+    let row = element("div", &[("class", "row")], None);
+    append(&row, &element("label", &[("for", id)], Some(label)));
+    let select: HtmlSelectElement = typed("select", &[("id", id)], None);
+    for (value, text) in options {
+        append(&select, &element("option", &[("value", value)], Some(text)));
+    }
+    append(&row, &select);
+    append(parent, &row);
+    select
+}
+
+fn replace_options(select: &HtmlSelectElement, options: &[(String, String)]) {
+    let current: Vec<(String, String)> = (0..select.length())
+        .filter_map(|i| select.item(i))
+        .map(|o| {
+            (
+                o.get_attribute("value").unwrap_or_default(),
+                o.text_content().unwrap_or_default(),
+            )
+        })
+        .collect();
+    if current == options {
+        return;
+    }
+    select.set_inner_html("");
+    for (value, text) in options {
+        append(select, &element("option", &[("value", value)], Some(text)));
+    }
+}
+
+fn button(parent: &Element, id: &str, text: &str) -> HtmlButtonElement {
+    let b: HtmlButtonElement = typed("button", &[("type", "button"), ("id", id)], Some(text));
+    append(parent, &b);
+    b
+}
+
+fn set_disabled(e: &HtmlElement, disabled: bool) {
+    if disabled {
+        let _ = e.set_attribute("disabled", "");
+    } else {
+        let _ = e.remove_attribute("disabled");
+    }
+}
+
+/// Edits the scenario with the select's new value.
+fn on_change(app: &Shared, select: &HtmlSelectElement, edit: fn(&mut Scenario, String)) {
+    let a = Rc::clone(app);
+    let s = select.clone();
+    listen(select, "change", move |_: Event| {
+        let value = s.value();
+        a.borrow_mut().change(|scenario| edit(scenario, value));
+    });
+}
+
+fn on_click(app: &Shared, button: &HtmlButtonElement, action: fn(&mut App)) {
+    let a = Rc::clone(app);
+    listen(button, "click", move |_: Event| action(&mut a.borrow_mut()));
+}
+
+fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
+    let row = element("div", &[("class", "row")], None);
+    append(set, &row);
+    let add_circle = button(&row, "add-circle", "Add circle");
+    on_click(app, &add_circle, |a| a.add_obstacle(false));
+    let add_rect = button(&row, "add-rect", "Add rectangle");
+    on_click(app, &add_rect, |a| a.add_obstacle(true));
+    let list = select(set, "obstacle", "obstacle", &[]);
+    {
+        let a = Rc::clone(app);
+        let l = list.clone();
+        listen(&list, "change", move |_: Event| {
+            if let Ok(i) = l.value().parse::<usize>() {
+                let mut app = a.borrow_mut();
+                app.focus = Handle::Obstacle(i);
+                app.change(|_| {});
+            }
+        });
+    }
+    let shape = select(
+        set,
+        "obstacle-shape",
+        "shape",
+        &[("circle", "circle"), ("rect", "rectangle")],
+    );
+    {
+        let a = Rc::clone(app);
+        let s = shape.clone();
+        listen(&shape, "change", move |_: Event| {
+            let mut app = a.borrow_mut();
+            if let Some(i) = app.selected_obstacle() {
+                let rect = s.value() == "rect";
+                app.change(|scenario| interaction::reshape(scenario, i, rect));
+            }
+        });
+    }
+    let size = obstacle_slider(
+        app,
+        set,
+        "obstacle-size",
+        "radius",
+        (1.0, 80.0, 0.5),
+        |spec, v| match spec {
+            ObstacleSpec::Circle(c) => c.radius = v,
+            ObstacleSpec::Rect(r) => r.size[0] = v,
+        },
+    );
+    let height = obstacle_slider(
+        app,
+        set,
+        "obstacle-height",
+        "height",
+        (1.0, 200.0, 0.5),
+        |spec, v| {
+            if let ObstacleSpec::Rect(r) = spec {
+                r.size[1] = v;
+            }
+        },
+    );
+    let angle = obstacle_slider(
+        app,
+        set,
+        "obstacle-angle",
+        "angle",
+        (-180.0, 180.0, 1.0),
+        |spec, v| {
+            if let ObstacleSpec::Rect(r) = spec {
+                r.angle = v;
+            }
+        },
+    );
+    let remove = button(set, "remove-obstacle", "Remove this obstacle");
+    {
+        let a = Rc::clone(app);
+        listen(&remove, "click", move |_: Event| {
+            let mut app = a.borrow_mut();
+            if let Some(i) = app.selected_obstacle() {
+                app.remove_obstacle(i);
+            }
+        });
+    }
+    ObstacleControls {
+        list,
+        shape,
+        size,
+        height,
+        angle,
+        remove,
+    }
+}
+
+fn obstacle_slider(
+    app: &Shared,
+    parent: &Element,
+    id: &str,
+    label: &str,
+    (min, max, step): (f64, f64, f64),
+    edit: fn(&mut ObstacleSpec, f64),
+) -> Slider {
+    let slider = slider(parent, id, label, min, max, step);
+    let a = Rc::clone(app);
+    let input = slider.input.clone();
+    listen(&slider.input, "input", move |_: Event| {
+        let value = input.value_as_number();
+        let mut app = a.borrow_mut();
+        if let (true, Some(i)) = (value.is_finite(), app.selected_obstacle()) {
+            app.change(|s| edit(&mut s.obstacles[i], value));
+        }
+    });
+    slider
+}
+
+fn layer_box(app: &Shared, parent: &Element, name: &'static str) -> HtmlInputElement {
+    let label = element("label", &[], None);
+    let input: HtmlInputElement = typed(
+        "input",
+        &[("type", "checkbox"), ("id", &format!("layer-{name}"))],
+        None,
+    );
+    append(&label, &input);
+    let colour = layer_colour(name);
+    append(
+        &label,
+        &element(
+            "span",
+            &[
+                ("class", "swatch"),
+                (
+                    "style",
+                    &format!(
+                        "background: rgba({}, {}, {}, {})",
+                        colour.0[0],
+                        colour.0[1],
+                        colour.0[2],
+                        f64::from(colour.0[3]) / 255.0
+                    ),
+                ),
+            ],
+            None,
+        ),
+    );
+    append(&label, &element("span", &[], Some(layer_label(name))));
+    append(parent, &label);
+    let a = Rc::clone(app);
+    let i = input.clone();
+    listen(&input, "change", move |_: Event| {
+        let mut app = a.borrow_mut();
+        let mut layers = app.layers;
+        if let Some(flag) = layer_mut(&mut layers, name) {
+            *flag = i.checked();
+        }
+        app.set_layers(layers);
+    });
+    input
+}
+
+fn layer_label(name: &str) -> &'static str {
+    match name {
+        "knowledge" => "stored hand locations (size: weight)",
+        "obstacles" => "obstacles",
+        "construction" => "JTO lines, beams, via points",
+        "attempts" => "every movement tried",
+        "straight" => "straight move and its collision",
+        "ghosts" => "start, via and target postures",
+        "strobe" => "strobe of the movement",
+        "path" => "hand path",
+        "target" => "target",
+        _ => "figure",
+    }
+}
+
+fn layer_colour(name: &str) -> crate::render::Color {
+    match name {
+        "knowledge" => palette::KNOWLEDGE,
+        "obstacles" => palette::OBSTACLE_EDGE,
+        "construction" => palette::CONSTRUCTION,
+        "attempts" => palette::ATTEMPT,
+        "straight" => palette::STRAIGHT,
+        "ghosts" => palette::GOAL,
+        "strobe" => palette::STROBE,
+        "path" => palette::PATH,
+        "target" => palette::TARGET,
+        _ => crate::render::scene::LIMB,
+    }
+}
+
+/// The focus list's value and name of a handle.
+fn handle_id(handle: Handle) -> String {
+    match handle {
+        Handle::Target => "target".into(),
+        Handle::Obstacle(i) => format!("obstacle-{i}"),
+        Handle::ObstacleSize(i) => format!("obstacle-{i}-size"),
+        Handle::ObstacleAngle(i) => format!("obstacle-{i}-angle"),
+        Handle::Joint(k) => format!("joint-{k}"),
+    }
+}
+
+fn handle_name(handle: Handle) -> String {
+    match handle {
+        Handle::Target => "the target".into(),
+        Handle::Obstacle(i) => format!("obstacle {}", i + 1),
+        Handle::ObstacleSize(i) => format!("obstacle {}'s size", i + 1),
+        Handle::ObstacleAngle(i) => format!("obstacle {}'s angle", i + 1),
+        Handle::Joint(1) => "the hip (by the shoulder)".into(),
+        Handle::Joint(2) => "the shoulder (by the elbow)".into(),
+        Handle::Joint(_) => "the elbow (by the fingertip)".into(),
+    }
+}
+
+fn share_buttons(app: &Shared, set: &Element) {
+    let row = element("div", &[("class", "row")], None);
+    append(set, &row);
+    let export = button(&row, "export-scenario", "Export scenario");
+    on_click(app, &export, |a| {
+        report(
+            a,
+            dom::download(
+                "reach-scenario.json",
+                "application/json",
+                &a.scenario().to_json(),
+            ),
+        )
+    });
+    let result = button(&row, "export-result", "Export result (JSON)");
+    on_click(app, &result, |a| {
+        report(
+            a,
+            dom::download("reach-result.json", "application/json", &a.report_json()),
+        )
+    });
+    let csv = button(&row, "export-csv", "Export trajectory (CSV)");
+    on_click(app, &csv, |a| {
+        report(
+            a,
+            dom::download("reach-trajectory.csv", "text/csv", &a.trajectory_csv()),
+        )
+    });
+    let png = button(&row, "save-png", "Save picture (PNG)");
+    on_click(app, &png, |a| {
+        let saved = a.snapshot().map(|url| dom::download_url("reach.png", &url));
+        report(a, saved);
+    });
+    let label = element(
+        "label",
+        &[("for", "import-scenario")],
+        Some("Import scenario: "),
+    );
+    append(set, &label);
+    let file: HtmlInputElement = typed(
+        "input",
+        &[
+            ("type", "file"),
+            ("id", "import-scenario"),
+            ("accept", ".json,application/json"),
+        ],
+        None,
+    );
+    append(set, &file);
+    let a = Rc::clone(app);
+    let f = file.clone();
+    listen(&file, "change", move |_: Event| {
+        let Some(chosen) = f.files().and_then(|list| list.get(0)) else {
+            return;
+        };
+        let a = Rc::clone(&a);
+        let reading = chosen.text();
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = wasm_bindgen_futures::JsFuture::from(reading).await;
+            let mut app = a.borrow_mut();
+            match text.ok().and_then(|t| t.as_string()) {
+                Some(text) => app.import(&text),
+                None => app.import(""),
+            }
+        });
+        f.set_value("");
+    });
+}
+
+fn report(app: &mut App, result: Result<(), String>) {
+    if let Err(problem) = result {
+        app.page.show_error(&problem);
+    }
+}
+
+fn playback_bar(app: &Shared, bar: &Element) -> (HtmlButtonElement, Slider) {
+    let play = button(bar, "play", "Play");
+    on_click(app, &play, App::toggle_play);
+    let step = button(bar, "step", "Step");
+    on_click(app, &step, App::step);
+    let replay = button(bar, "replay", "Replay");
+    on_click(app, &replay, App::replay);
+    let speed = select(
+        bar,
+        "speed",
+        "speed",
+        &[
+            ("0.25", "0.25×"),
+            ("0.5", "0.5×"),
+            ("1", "1× (real time)"),
+            ("2", "2×"),
+        ],
+    );
+    speed.set_value("1");
+    {
+        let a = Rc::clone(app);
+        let s = speed.clone();
+        listen(&speed, "change", move |_: Event| {
+            if let Ok(v) = s.value().parse::<f64>() {
+                a.borrow_mut().set_speed(v);
+            }
+        });
+    }
+    let time = slider(bar, "time", "time", 0.0, 1000.0, 1.0);
+    {
+        let a = Rc::clone(app);
+        let i = time.input.clone();
+        listen(&time.input, "input", move |_: Event| {
+            a.borrow_mut().scrub(i.value_as_number() / 1000.0)
+        });
+    }
+    (play, time)
+}
