@@ -96,15 +96,16 @@ ensure_node() {
   command -v node >/dev/null && command -v npm >/dev/null || apt_install nodejs npm
 }
 
-# Builds the release page into dist/: index.html, web/ and pkg/, with relative paths only, so
-# the folder can be uploaded to any static web host as it is.
+# Builds the release page into dist/: index.html, bench.html, web/ and pkg/, with relative
+# paths only, so the folder can be uploaded to any static web host as it is. The wasm is
+# optimised for size (opt-level "s": about 10 % smaller than the native build's level 3).
 build_site() {
   ensure_wasm_tools
   say "building the release wasm bundle"
   rm -rf dist
   wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
-    -- --no-default-features >/dev/null
+    -- --no-default-features --config 'profile.release.opt-level="s"' >/dev/null
   rm -f dist/pkg/.gitignore
-  cp index.html dist/
+  cp index.html bench.html dist/
   cp -r web dist/web
 }

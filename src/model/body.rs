@@ -170,6 +170,24 @@ impl Body {
         self.segments.iter().sum()
     }
 
+    /// Whether `posture` is finite and within the joint ranges.
+    pub fn fits(&self, posture: &Posture) -> bool {
+        posture
+            .0
+            .iter()
+            .zip(&self.limits)
+            .all(|(angle, [low, high])| (low..=high).contains(&angle))
+    }
+
+    /// Checks that every posture of `postures` fits the joint ranges; the error names the first
+    /// that does not as `{field}[i]`.
+    pub fn check_postures(&self, postures: &[Posture], field: &str) -> Result<(), InputError> {
+        match postures.iter().position(|p| !self.fits(p)) {
+            Some(i) => self.check_posture(&postures[i], &format!("{field}[{i}]")),
+            None => Ok(()),
+        }
+    }
+
     /// Checks that `posture` is finite and within the joint ranges; `field` names it in the error.
     pub fn check_posture(&self, posture: &Posture, field: &str) -> Result<(), InputError> {
         for (k, (&angle, &[low, high])) in posture.0.iter().zip(&self.limits).enumerate() {

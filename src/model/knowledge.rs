@@ -63,9 +63,7 @@ impl KnowledgeBase {
     /// An explicit list of postures, each within the body's joint ranges.
     pub fn from_postures(body: &Body, postures: Vec<Posture>) -> Result<Self, InputError> {
         check_count(postures.len(), "knowledge.postures")?;
-        for (i, posture) in postures.iter().enumerate() {
-            body.check_posture(posture, &format!("knowledge.postures[{i}]"))?;
-        }
+        body.check_postures(&postures, "knowledge.postures")?;
         Self::with_rotations(postures)
     }
 

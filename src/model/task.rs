@@ -98,9 +98,7 @@ impl Task {
                 ),
             ));
         }
-        for (i, posture) in self.knowledge.postures().iter().enumerate() {
-            body.check_posture(posture, &format!("knowledge.postures[{i}]"))?;
-        }
+        body.check_postures(self.knowledge.postures(), "knowledge.postures")?;
         self.params.validate()?;
         self.correction.validate()?;
         obstacle::validate_all(&self.obstacles)?;

@@ -50,14 +50,20 @@ impl Page {
 
     /// Shows `message` in the status line as normal news.
     pub fn show_status(&self, message: &str) {
-        self.status.set_text_content(Some(message));
-        let _ = self.status.class_list().remove_1("error");
+        self.show(message, false);
     }
 
     /// Shows `message` in the status line as an error.
     pub fn show_error(&self, message: &str) {
-        self.status.set_text_content(Some(message));
-        let _ = self.status.class_list().add_1("error");
+        self.show(message, true);
+    }
+
+    /// Writes the status line only when it changes, so that a steady one costs no layout.
+    fn show(&self, message: &str, error: bool) {
+        if self.status.text_content().as_deref() != Some(message) {
+            self.status.set_text_content(Some(message));
+        }
+        let _ = self.status.class_list().toggle_with_force("error", error);
     }
 }
 
@@ -94,6 +100,8 @@ pub struct App {
     speed: f64,
     last_tick: Option<f64>,
     pub focus: Handle,
+    /// Whether the canvas has the keyboard focus (then the focused handle is ringed).
+    canvas_focused: bool,
     dragging: Option<Dragging>,
     job: Option<Job>,
     /// An error to keep showing in the status line until the next successful change.
@@ -148,6 +156,7 @@ impl App {
             speed: 1.0,
             last_tick: None,
             focus: Handle::Target,
+            canvas_focused: false,
             dragging: None,
             job: None,
             notice,
@@ -329,6 +338,11 @@ impl App {
         self.playing
     }
 
+    /// Whether a heavy plan is under way.
+    pub fn pending(&self) -> bool {
+        self.job.is_some()
+    }
+
     /// How far a heavy plan has come, if one is under way.
     pub fn progress(&self) -> Option<(usize, usize)> {
         self.job.as_ref().map(|j| j.search.progress())
@@ -413,6 +427,13 @@ impl App {
 
     pub fn release(&mut self) {
         self.dragging = None;
+        self.dirty = true;
+    }
+
+    /// The canvas gained or lost the keyboard focus.
+    pub fn set_canvas_focused(&mut self, focused: bool) {
+        self.canvas_focused = focused;
+        self.dirty = true;
     }
 
     /// A key pressed while the canvas has the focus; whether it was used.
@@ -545,7 +566,7 @@ impl App {
             layers: self.layers,
             view: &view,
             weights: self.outcome.weights.as_deref(),
-            focus: Some(self.focus),
+            focus: (self.canvas_focused || self.dragging.is_some()).then_some(self.focus),
         });
         self.renderer
             .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, &view);

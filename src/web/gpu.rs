@@ -122,9 +122,15 @@ async fn try_backend(canvas: HtmlCanvasElement, backends: wgpu::Backends) -> Res
         .map_err(|e| format!("no device ({e})"))?;
     let width = canvas.width().max(1);
     let height = canvas.height().max(1);
-    let config = surface
+    let mut config = surface
         .get_default_config(&adapter, width, height)
         .ok_or("the surface does not fit this adapter")?;
+    // A plain (non-sRGB) format where the canvas offers one: the colours are chosen in sRGB
+    // anyway (see `Color::for_target`), and WebGL2 then needs no conversion pass on present.
+    let formats = surface.get_capabilities(&adapter).formats;
+    if let Some(plain) = formats.iter().find(|f| !f.is_srgb()) {
+        config.format = *plain;
+    }
     surface.configure(&device, &config);
     Ok(Gpu {
         canvas,

@@ -40,6 +40,12 @@ pub fn attach(app: &Rc<RefCell<App>>) {
         a.borrow_mut().zoom(factor, at(e.offset_x(), e.offset_y()));
         e.prevent_default();
     });
+    for (event, focused) in [("focus", true), ("blur", false)] {
+        let a = Rc::clone(app);
+        dom::listen(&canvas, event, move |_: web_sys::FocusEvent| {
+            a.borrow_mut().set_canvas_focused(focused)
+        });
+    }
     let a = Rc::clone(app);
     dom::listen(&canvas, "keydown", move |e: KeyboardEvent| {
         if a.borrow_mut().key(&e.key(), e.shift_key()) {

@@ -58,6 +58,18 @@ mod exports {
         .unwrap_or(false)
     }
 
+    /// Replaces the scenario with the one in `json`, as an import does; whether it was accepted.
+    #[wasm_bindgen]
+    pub fn load_scenario(json: &str) -> bool {
+        app::with_app(|a| {
+            let before = a.scenario().clone();
+            a.import(json);
+            a.redraw();
+            a.scenario() != &before || a.pending()
+        })
+        .unwrap_or(false)
+    }
+
     /// The current result, as `reach plan` prints it.
     #[wasm_bindgen]
     pub fn result_json() -> String {

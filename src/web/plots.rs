@@ -155,17 +155,22 @@ impl Frame {
         );
     }
 
+    /// The line through the values, one point per pixel column at most.
     fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: &str) {
         c.set_stroke_style_str(colour);
         c.set_line_width(1.5);
         c.begin_path();
+        let mut last_x = f64::NEG_INFINITY;
         for (i, (&t, &v)) in times.iter().zip(values).enumerate() {
             let (x, y) = self.at(t, v);
             if i == 0 {
                 c.move_to(x, y);
-            } else {
+            } else if x - last_x >= 1.0 || i + 1 == times.len() {
                 c.line_to(x, y);
+            } else {
+                continue;
             }
+            last_x = x;
         }
         c.stroke();
     }

@@ -1,0 +1,78 @@
+// The frame-time benchmark (bench.html): drags the target around a circle, one replan and
+// redraw per animation frame, and records how long each takes and how far apart frames come;
+// then switches to 100,000 stored postures and records the longest gap between frames while
+// that plan is carried out between them. The results go to #results as JSON.
+import init, { start, set_target, load_scenario } from '../pkg/reach.js';
+
+const scenario = {
+  target: [53.1, 55.6],
+  obstacles: [{ circle: { center: [56.3, 44.4], radius: 5.1 } }],
+};
+const FRAMES = 240;
+
+function percentile(values, p) {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))];
+}
+
+function summary(values) {
+  return {
+    median_ms: percentile(values, 0.5),
+    p95_ms: percentile(values, 0.95),
+    max_ms: Math.max(...values),
+  };
+}
+
+function frames(count, each) {
+  return new Promise((done) => {
+    const intervals = [];
+    let last = null;
+    let i = 0;
+    const tick = (now) => {
+      if (last !== null) intervals.push(now - last);
+      last = now;
+      if (i === count || each(i) === false) {
+        done(intervals);
+        return;
+      }
+      i += 1;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+}
+
+async function main() {
+  location.hash = `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=1111100111`;
+  await init();
+  await start('scene', 'status');
+  const work = [];
+  const intervals = await frames(FRAMES, (i) => {
+    const angle = (2 * Math.PI * i) / 60;
+    const t0 = performance.now();
+    set_target(53.1 + 6 * Math.cos(angle), 55.6 + 6 * Math.sin(angle));
+    work.push(performance.now() - t0);
+  });
+  const heavy = { ...scenario, knowledge: { count: 100000, seed: 1 } };
+  const t0 = performance.now();
+  load_scenario(JSON.stringify(heavy));
+  const blocking = performance.now() - t0;
+  const status = document.getElementById('status');
+  const heavyIntervals = await frames(100000, () => !/^(reached|insoluble|not within)/.test(status.textContent));
+  const results = {
+    drag: { frames: FRAMES, plan_and_draw: summary(work), frame_interval: summary(intervals) },
+    heavy: {
+      stored_postures: 100000,
+      first_call_ms: blocking,
+      frames: heavyIntervals.length,
+      total_ms: performance.now() - t0,
+      frame_interval: summary(heavyIntervals),
+      status: status.textContent,
+    },
+  };
+  document.getElementById('results').textContent = JSON.stringify(results, null, 2);
+}
+
+main().catch((error) => {
+  document.getElementById('results').textContent = `failed: ${error}`;
+});
