@@ -1,7 +1,8 @@
 // The frame-time benchmark (bench.html): drags the target around a circle, one replan and
 // redraw per animation frame, and records how long each takes and how far apart frames come;
-// then switches to 100,000 stored postures and records the longest gap between frames while
-// that plan is carried out between them. The results go to #results as JSON.
+// then plans a worst case (every via point tried, then insoluble) with 100,000 stored postures
+// and records the gaps between frames while that plan is carried out between them. The results
+// go to #results as JSON.
 import init, { start, set_target, load_scenario } from '../pkg/reach.js';
 
 const scenario = {
@@ -53,7 +54,12 @@ async function main() {
     set_target(53.1 + 6 * Math.cos(angle), 55.6 + 6 * Math.sin(angle));
     work.push(performance.now() - t0);
   });
-  const heavy = { ...scenario, knowledge: { count: 100000, seed: 1 } };
+  // The worst case: every via point and delay is tried before the task is found insoluble.
+  const heavy = {
+    target: [100.2, 27.7],
+    obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }],
+    knowledge: { count: 100000, seed: 1 },
+  };
   const t0 = performance.now();
   load_scenario(JSON.stringify(heavy));
   const blocking = performance.now() - t0;

@@ -18,7 +18,7 @@ use super::cost::{self, CostParams};
 use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
-use super::planning::{Correction, Planner, Status, TargetPlan};
+use super::planning::{Correction, Planner, Prepared, Status, TargetPlan};
 use super::via::{ViaPoint, via_point};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
@@ -470,6 +470,9 @@ struct ViaStage {
     /// The first movement that cleared this obstacle but hit another, to go on from.
     next: Option<(ViaStep, usize)>,
     classes: OnceCell<Vec<Side>>,
+    /// The via planner's contact locations and eq. 20 travel costs, the same for every via
+    /// point around this obstacle.
+    prepared: OnceCell<Prepared>,
 }
 
 impl Search {
@@ -563,6 +566,7 @@ impl Search {
             clearance: 0,
             next: None,
             classes: OnceCell::new(),
+            prepared: OnceCell::new(),
         });
     }
 
@@ -609,16 +613,7 @@ impl Search {
             to_hand,
             clearance,
         );
-        let found = via_posture(
-            scene,
-            &self.collider,
-            &self.hits,
-            &from,
-            &goal,
-            via.point,
-            (&stage.jto, stage.side),
-            &stage.classes,
-        );
+        let found = via_posture(scene, &self.collider, &self.hits, &from, stage, via.point);
         let Some(posture) = found else {
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
@@ -780,36 +775,38 @@ fn target_posture(
     Ok((plan, weights))
 }
 
-/// The via posture for `via` (eq. 20): collision-free postures scored on their error to the
-/// via point and the mean travel cost `from` → Pi → `to`, with feedforward correction toward
-/// the via point; if the blend collides, the avoidance side's class alone (`classes` holds the
-/// stored postures' classes, computed when first needed); `None` if that too collides.
-#[allow(clippy::too_many_arguments)]
+/// The via posture for the via point `via` (eq. 20): collision-free postures scored on their
+/// error to the via point and the mean travel cost `from` → Pi → the stage's target posture,
+/// with feedforward correction toward the via point; if the blend collides, the avoidance
+/// side's class alone; `None` if that too collides. The stage keeps what does not change from
+/// one via point to the next (the planner's preparation, the postures' classes).
 fn via_posture(
     scene: &Scene,
     collider: &Collider,
     hits: &[Option<Hit>],
     from: &Posture,
-    to: &Posture,
+    stage: &ViaStage,
     via: DVec2,
-    (jto, side): (&JtoLine, Side),
-    classes: &OnceCell<Vec<Side>>,
 ) -> Option<Posture> {
-    let mut planner = Planner::for_via(
-        scene.body,
-        scene.knowledge,
-        from,
-        to,
-        scene.contact,
-        scene.params,
-    );
+    let (body, knowledge, contact, params) =
+        (scene.body, scene.knowledge, scene.contact, scene.params);
+    let mut planner = match stage.prepared.get() {
+        Some(prepared) => {
+            Planner::from_prepared(body, knowledge, contact, params, prepared.clone())
+        }
+        None => {
+            let planner = Planner::for_via(body, knowledge, from, &stage.goal, contact, params);
+            let _ = stage.prepared.set(planner.prepared());
+            planner
+        }
+    };
     planner.select(|i| hits[i].is_none());
     let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
     if collider.hit(&scene.segments(&posture)).is_none() {
         return Some(posture);
     }
-    let sides = classes.get_or_init(|| scene.classes(jto));
-    planner.select(|i| hits[i].is_none() && sides[i] == side);
+    let sides = stage.classes.get_or_init(|| scene.classes(&stage.jto));
+    planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
     let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
     collider
         .hit(&scene.segments(&posture))

@@ -120,6 +120,14 @@ impl TargetPlan {
     }
 }
 
+/// What a planner computes for each stored posture before any target is known: where it puts
+/// the contact point, and its travel cost.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Prepared {
+    locations: Vec<DVec2>,
+    travel: Vec<f64>,
+}
+
 /// Plans target postures for one body, knowledge base, start posture and contact point.
 ///
 /// Every stored posture takes part unless [`Planner::select`] leaves it out: colliding
@@ -187,12 +195,40 @@ impl<'a> Planner<'a> {
         params: &CostParams,
         travel: Vec<f64>,
     ) -> Self {
-        let count = knowledge.len();
         let locations = knowledge
             .rotations()
             .iter()
             .map(|r| body.contact_location(&body.joints_from(r), &contact))
             .collect();
+        Self::from_prepared(
+            body,
+            knowledge,
+            contact,
+            params,
+            Prepared { locations, travel },
+        )
+    }
+
+    /// What this planner computed for each stored posture before any target, to start another
+    /// planner for the same postures and costs at once.
+    pub fn prepared(&self) -> Prepared {
+        Prepared {
+            locations: self.locations.clone(),
+            travel: self.travel.clone(),
+        }
+    }
+
+    /// A planner from what another one prepared (see [`Planner::prepared`]); every stored
+    /// posture takes part.
+    pub fn from_prepared(
+        body: &'a Body,
+        knowledge: &'a KnowledgeBase,
+        contact: ContactPoint,
+        params: &CostParams,
+        prepared: Prepared,
+    ) -> Self {
+        let count = knowledge.len();
+        let Prepared { locations, travel } = prepared;
         let mut planner = Self {
             body,
             knowledge,

@@ -254,7 +254,7 @@ impl Scenario {
         let mut deserializer = serde_json::Deserializer::from_str(text);
         serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
             let path = e.path().to_string();
-            let field = if path == "." {
+            let field = if path == "." || path == "?" {
                 "scenario".to_owned()
             } else {
                 path
@@ -428,6 +428,7 @@ mod tests {
         assert_eq!(field(r#"{"params": {"wd": 0.5}}"#), "params.wd");
         assert_eq!(field(r#"{"obstacle": 1}"#), "obstacle");
         assert_eq!(field("3"), "scenario");
+        assert_eq!(field("{not json"), "scenario");
         let err = Scenario::from_json(r#"{"params": {"wd": 0.5}}"#).unwrap_err();
         assert!(
             err.problem.contains("unknown field `wd`"),

@@ -260,6 +260,13 @@ impl App {
         ));
     }
 
+    /// A control offered a value the scenario cannot take: say so and show the values in force.
+    pub fn refuse_input(&mut self, problem: &str) {
+        self.refuse(problem);
+        self.sync_controls();
+        self.dirty = true;
+    }
+
     /// Replaces the whole scenario with the one in `json` (an imported file).
     pub fn import(&mut self, json: &str) {
         match Scenario::from_json(json) {

@@ -238,6 +238,9 @@ impl Controls {
             let control = &CONTROLS[*index];
             let value = (control.get)(scenario);
             slider.input.set_value_as_number(control.position(value));
+            if control.kind == ControlKind::Number {
+                continue;
+            }
             slider
                 .output
                 .set_text_content(Some(&shown(control.id, value, control.unit, scenario)));
@@ -398,9 +401,10 @@ fn scenario_slider(app: &Shared, parent: &Element, index: usize) -> Slider {
         if number { "change" } else { "input" },
         move |_: Event| {
             let position = input.value_as_number();
-            if position.is_finite() {
-                let value = control.from_position(position);
-                a.borrow_mut().change(|s| (control.set)(s, value));
+            let mut app = a.borrow_mut();
+            match control.from_position(position) {
+                Ok(value) => app.change(|s| (control.set)(s, value)),
+                Err(problem) => app.refuse_input(&problem),
             }
         },
     );

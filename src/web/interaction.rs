@@ -240,11 +240,29 @@ pub struct Control {
 }
 
 impl Control {
-    /// The value a slider or field position stands for.
-    pub fn from_position(&self, position: f64) -> f64 {
+    /// The value a slider or field position stands for. A slider cannot leave its range; a
+    /// number typed into a field can, and is refused with a message naming the control.
+    pub fn from_position(&self, position: f64) -> Result<f64, String> {
         match self.kind {
-            ControlKind::LogSlider => 10f64.powf(position).round().clamp(self.min, self.max),
-            _ => position.clamp(self.min, self.max),
+            ControlKind::LogSlider => Ok(10f64.powf(position).round().clamp(self.min, self.max)),
+            ControlKind::Slider => Ok(position.clamp(self.min, self.max)),
+            ControlKind::Number => {
+                let whole = self.step.fract() == 0.0;
+                if position.is_finite()
+                    && (self.min..=self.max).contains(&position)
+                    && (!whole || position.fract() == 0.0)
+                {
+                    Ok(position)
+                } else {
+                    Err(format!(
+                        "{}: must be a {}number from {} to {}, got {position}",
+                        self.id,
+                        if whole { "whole " } else { "" },
+                        self.min,
+                        self.max
+                    ))
+                }
+            }
         }
     }
 
@@ -668,11 +686,17 @@ mod tests {
     fn a_log_slider_spans_one_to_a_hundred_thousand_postures() {
         let count = CONTROLS.iter().find(|c| c.id == "count").unwrap();
         let (low, high, _) = count.positions();
-        assert_eq!(
-            (count.from_position(low), count.from_position(high)),
-            (1.0, 100_000.0)
+        assert_eq!(count.from_position(low), Ok(1.0));
+        assert_eq!(count.from_position(high), Ok(100_000.0));
+        assert_eq!(count.from_position(count.position(600.0)), Ok(600.0));
+        let seed = CONTROLS.iter().find(|c| c.id == "seed").unwrap();
+        let refused = seed.from_position(-5.0).unwrap_err();
+        assert!(
+            refused.starts_with("seed: must be a whole number"),
+            "{refused}"
         );
-        assert_eq!(count.from_position(count.position(600.0)), 600.0);
+        assert!(seed.from_position(2.5).is_err());
+        assert_eq!(seed.from_position(7.0), Ok(7.0));
     }
 
     #[test]

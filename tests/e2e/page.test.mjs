@@ -6,8 +6,11 @@ import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  REPO, serveDist, launchChromium, openPage, waitForFrames, checkCanvas,
+  REPO, serveDist, launchChromium, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
 } from './support.mjs';
+
+/** The default scenario with only the figure drawn, for pixel checks. */
+const FIGURE_ONLY = hashFor({}, ['figure']);
 
 /** Flags under which headless Chromium gives WebGPU a SwiftShader Vulkan adapter that draws. */
 const WEBGPU_FLAGS = [
@@ -31,43 +34,59 @@ async function withBrowser(flags, body) {
 describe('the page', { timeout: 120_000 }, () => {
   test('WebGL2 draws the figure where forward kinematics puts it', async () => {
     await withBrowser([], async (browser) => {
-      const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: VIEWPORT });
+      const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
+      await waitForStill(page);
       assert.equal(await page.getAttribute('#scene', 'data-backend'), 'WebGL2');
-      assert.match(await page.textContent('#status'), /^WebGL2 · start posture \(90°, 180°, 90°\) · fingertip at \(45\.0, 17\.0\) cm$/);
-      const counts = await checkCanvas(page);
-      assert.ok(counts.background > 10_000, `only ${counts.background} background samples`);
+      assert.match(await page.textContent('#status'), /^reached · 1 cycle · spatial error \d\.\d\d cm · movement \d+ ms · WebGL2$/);
+      const plan = await result(page);
+      const counts = await checkCanvas(page, plan.target_posture);
+      assert.ok(counts.background > 3000, `only ${counts.background} background samples`);
+      assert.deepEqual(problems, []);
+    });
+  });
+
+  test('the README screenshot: a reach around an obstacle, every layer but the attempts', async () => {
+    await withBrowser([], async (browser) => {
+      const scenario = { target: [50.3, 102.4], obstacles: [{ circle: { center: [50.3, 19.4], radius: 4.4 } }] };
+      const layers = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'strobe', 'path', 'target', 'figure'];
+      const { page } = await openPage(browser, `${server.url}?backend=webgl2${hashFor(scenario, layers)}`, { viewport: { width: 1280, height: 800 } });
+      await waitForFrames(page);
+      await waitForStill(page);
+      assert.match(await page.textContent('#status'), /^reached · .* avoidance side (above|below) · delay 40 % · clearance 5 cm/);
       mkdirSync(join(REPO, 'docs'), { recursive: true });
       await page.screenshot({ path: join(REPO, 'docs', 'screenshot.png') });
-      assert.deepEqual(problems, []);
     });
   });
 
   test('auto picks WebGPU when the browser gives an adapter, and WebGPU draws the figure', async () => {
     await withBrowser(WEBGPU_FLAGS, async (browser) => {
-      const { page, problems } = await openPage(browser, server.url, { viewport: VIEWPORT });
+      const { page, problems } = await openPage(browser, `${server.url}${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
+      await waitForStill(page);
       assert.equal(await page.getAttribute('#scene', 'data-backend'), 'WebGPU');
-      assert.match(await page.textContent('#status'), /^WebGPU · /);
-      await checkCanvas(page);
+      assert.match(await page.textContent('#status'), / · WebGPU$/);
+      await checkCanvas(page, (await result(page)).target_posture);
       assert.deepEqual(problems, []);
     });
   });
 
   test('auto falls back to WebGL2 when navigator.gpu gives no adapter', async () => {
     await withBrowser([], async (browser) => {
-      const { page } = await openPage(browser, server.url, { viewport: VIEWPORT });
+      const { page } = await openPage(browser, `${server.url}${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
+      await waitForStill(page);
       assert.equal(await page.evaluate(() => 'gpu' in navigator), true, 'this Chromium exposes navigator.gpu');
       assert.equal(await page.getAttribute('#scene', 'data-backend'), 'WebGL2');
-      await checkCanvas(page);
+      await checkCanvas(page, (await result(page)).target_posture);
     });
   });
 
   test('on a high-DPI screen the drawing buffer has the screen\'s pixels', async () => {
     await withBrowser([], async (browser) => {
-      const { page } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: VIEWPORT, deviceScaleFactor: 2 });
+      const { page } = await openPage(browser, `${server.url}?backend=webgl2${FIGURE_ONLY}`, { viewport: VIEWPORT, deviceScaleFactor: 2 });
       await waitForFrames(page);
+      await waitForStill(page);
       const size = await page.evaluate(() => {
         const c = document.getElementById('scene');
         const r = c.getBoundingClientRect();
@@ -75,25 +94,26 @@ describe('the page', { timeout: 120_000 }, () => {
       });
       assert.equal(size.width, Math.round(size.css[0] * 2));
       assert.equal(size.height, Math.round(size.css[1] * 2));
-      await checkCanvas(page);
+      await checkCanvas(page, (await result(page)).target_posture);
     });
   });
 
   test('the canvas follows the window size', async () => {
     await withBrowser([], async (browser) => {
-      const { page } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: VIEWPORT });
+      const { page } = await openPage(browser, `${server.url}?backend=webgl2${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
+      await waitForStill(page);
       const before = await page.evaluate(() => document.getElementById('scene').width);
       const frames = Number(await page.getAttribute('#scene', 'data-frames'));
-      await page.setViewportSize({ width: 640, height: 800 });
+      await page.setViewportSize({ width: 1280, height: 800 });
       await waitForFrames(page, frames + 1);
       const after = await page.evaluate(() => {
         const c = document.getElementById('scene');
         return { width: c.width, css: Math.round(c.getBoundingClientRect().width) };
       });
-      assert.ok(after.width < before, `the canvas stayed ${after.width} px wide`);
+      assert.ok(after.width > before, `the canvas stayed ${after.width} px wide`);
       assert.equal(after.width, after.css);
-      await checkCanvas(page);
+      await checkCanvas(page, (await result(page)).target_posture);
     });
   });
 

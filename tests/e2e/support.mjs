@@ -96,6 +96,23 @@ export function decodePng(buffer) {
   };
 }
 
+/** Waits until the movement has played to its end, so that the figure shows the target posture. */
+export async function waitForStill(page) {
+  await page.waitForFunction(() => document.getElementById('play')?.textContent === 'Play', null, { timeout: 30_000 });
+}
+
+/** The current result, as `reach plan` prints it, from the page's wasm module. */
+export async function result(page) {
+  return JSON.parse(await page.evaluate(async () => (await import('./pkg/reach.js')).result_json()));
+}
+
+/** The hash that opens `scenario` with only the named layers on (see src/web/interaction.rs). */
+export function hashFor(scenario, layers = ['figure']) {
+  const names = ['knowledge', 'obstacles', 'construction', 'attempts', 'straight', 'ghosts', 'strobe', 'path', 'target', 'figure'];
+  const flags = names.map((n) => (layers.includes(n) ? '1' : '0')).join('');
+  return `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=${flags}`;
+}
+
 /** The colours the scene uses (src/render/scene.rs), as sRGB bytes. */
 export const COLOURS = {
   background: [0xf8, 0xf6, 0xf1],
@@ -141,13 +158,14 @@ function distanceToSegment([px, py], [ax, ay], [bx, by]) {
 
 /**
  * The colour expected at a world point: the topmost shape's that covers it with `edge` cm to
- * spare, the background where no shape comes within `edge`, or null on an edge.
+ * spare, the background where no shape comes within `edge`, or null on an edge. A shape whose
+ * colour is null marks a region left unchecked (drawn in a colour the test does not predict).
  */
 export function expectedColour(shapes, point, edge) {
   let colour = COLOURS.background;
   for (const [a, b, radius, c] of shapes) {
     const d = distanceToSegment(point, a, b);
-    if (d < radius - edge) colour = c;
+    if (d < radius - edge && c !== null) colour = c;
     else if (d <= radius + edge) colour = null;
   }
   return colour;
@@ -163,8 +181,8 @@ export function sameColour(found, wanted, tolerance = 3) {
  * the colour of the topmost shape there, and every grid point away from the figure is the
  * background. Returns counts of what was checked; throws on the first wrong pixel.
  */
-export function checkFigure(image, view, posture = [90, 180, 90]) {
-  const shapes = figureShapes(posture);
+export function checkFigure(image, view, posture = [90, 180, 90], extra = []) {
+  const shapes = [...extra, ...figureShapes(posture)];
   const edge = 2.0 / view.scale;
   const toPx = ([x, y]) => [view.originX + x * view.scale, view.originY - y * view.scale];
   const toWorld = ([px, py]) => [(px - view.originX) / view.scale, (view.originY - py) / view.scale];
@@ -199,8 +217,17 @@ export function checkFigure(image, view, posture = [90, 180, 90]) {
 }
 
 /** Screenshots the canvas and checks the figure in it; returns what checkFigure counted. */
-export async function checkCanvas(page, posture) {
+export async function checkCanvas(page, posture, extra = []) {
   const view = JSON.parse(await page.getAttribute('#scene', 'data-view'));
   const image = decodePng(await page.locator('#scene').screenshot());
-  return checkFigure(image, view, posture);
+  return checkFigure(image, view, posture, extra);
+}
+
+/** Opens `scenario` with only `layers`, waits for the movement's end, and checks the figure at
+ * the target posture (and any `extra` shapes drawn below it); returns the result. */
+export async function openStill(browser, url, scenario, layers, options = {}) {
+  const { page, problems } = await openPage(browser, url + hashFor(scenario, layers), options);
+  await waitForFrames(page);
+  await waitForStill(page);
+  return { page, problems, plan: await result(page) };
 }

@@ -1,0 +1,43 @@
+// The frame-time benchmark page (bench.html) and the download size, in headless Chromium.
+// Prints the figures the README reports; the test asserts only that the benchmark ran to the
+// end and that the page stays within its size budget, never a time.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { DIST, serveDist, launchChromium } from './support.mjs';
+
+let server;
+before(async () => { server = await serveDist(); });
+after(async () => { await server?.close(); });
+
+test('the benchmark page drags the target for 240 frames, then plans a worst case with 100,000 postures between frames', { timeout: 180_000 }, async () => {
+  const browser = await launchChromium([]);
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.goto(`${server.url}bench.html?backend=webgl2`);
+    await page.waitForFunction(() => !document.getElementById('results').textContent.startsWith('running'), null, { timeout: 170_000 });
+    const text = await page.textContent('#results');
+    assert.doesNotMatch(text, /^failed/);
+    const results = JSON.parse(text);
+    console.log(`benchmark (headless Chromium, WebGL2 on SwiftShader): ${JSON.stringify(results)}`);
+    assert.equal(results.drag.frames, 240);
+    assert.ok(results.drag.plan_and_draw.median_ms > 0);
+    assert.match(results.heavy.status, /^insoluble/);
+    assert.ok(results.heavy.frames > 3, 'the heavy plan went on between frames');
+  } finally {
+    await browser.close();
+  }
+});
+
+test('the wasm and JavaScript the page loads stay within 1.5 MB gzip-compressed', () => {
+  const files = [
+    ...readdirSync(join(DIST, 'pkg')).map((f) => join(DIST, 'pkg', f)),
+    ...readdirSync(join(DIST, 'web')).filter((f) => f.endsWith('.js')).map((f) => join(DIST, 'web', f)),
+  ].filter((f) => f.endsWith('.js') || f.endsWith('.wasm'));
+  const sizes = Object.fromEntries(files.map((f) => [f.slice(DIST.length + 1), gzipSync(readFileSync(f), { level: 9 }).length]));
+  const total = Object.values(sizes).reduce((a, b) => a + b, 0);
+  console.log(`gzip -9 sizes: ${JSON.stringify(sizes)}, total ${total} bytes`);
+  assert.ok(total < 1.5e6, `${total} bytes`);
+});
