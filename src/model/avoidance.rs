@@ -20,7 +20,7 @@ use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::planning::{Correction, Planner, Prepared, Status, TargetPlan};
 use super::via::{ViaPoint, via_point};
-use super::{Body, InputError, KnowledgeBase, Posture};
+use super::{Body, InputError, Joints, KnowledgeBase, Posture};
 
 /// Default clearance of the first via point (cm).
 pub const DEFAULT_CLEARANCE: f64 = 5.0;
@@ -314,7 +314,7 @@ impl Scene<'_> {
         self.side_of_joints(jto, &self.body.joints(posture))
     }
 
-    fn side_of_joints(&self, jto: &JtoLine, joints: &super::Joints) -> Side {
+    fn side_of_joints(&self, jto: &JtoLine, joints: &Joints) -> Side {
         let tool = matches!(self.contact, ContactPoint::Tool { .. })
             .then(|| self.body.contact_location(joints, &self.contact));
         jto.classify(joints, tool)
@@ -370,13 +370,14 @@ impl Scene<'_> {
         plans: &[MotorPlan],
         trajectory: &Trajectory,
     ) -> Option<Collision> {
-        let gap_at = |posture: &Posture, enough: f64| {
+        let gap_at = |joints: &Joints, enough: f64| {
+            let segments = Collider::segments(self.body, joints, &self.contact);
             collider
-                .clearance(&self.segments(posture), enough)
+                .clearance(&segments, enough)
                 .expect("there are obstacles")
         };
         let samples = &trajectory.samples;
-        let mut gaps = samples.iter().map(|s| gap_at(&s.posture, MAX_SAMPLE_STEP));
+        let mut gaps = samples.iter().map(|s| gap_at(&s.joints, MAX_SAMPLE_STEP));
         let mut previous = gaps.next()?;
         if previous.0 <= 0.0 {
             return Some(Collision {
@@ -413,7 +414,7 @@ impl Scene<'_> {
         (t0, g0): (f64, (f64, Hit)),
         (t1, g1): (f64, (f64, Hit)),
         step: f64,
-        gap_at: &impl Fn(&Posture, f64) -> (f64, Hit),
+        gap_at: &impl Fn(&Joints, f64) -> (f64, Hit),
     ) -> Option<(f64, Hit)> {
         if g1.0 <= 0.0 {
             return Some((t1, g1.1));
@@ -426,9 +427,9 @@ impl Scene<'_> {
             return Some(closer);
         }
         let middle = (t0 + t1) / 2.0;
-        let posture =
-            movement::sample_at(self.body, &self.contact, self.start, plans, middle).posture;
-        let gm = gap_at(&posture, step / 2.0);
+        let joints =
+            movement::sample_at(self.body, &self.contact, self.start, plans, middle).joints;
+        let gm = gap_at(&joints, step / 2.0);
         self.refine(plans, (t0, g0), (middle, gm), step / 2.0, gap_at)
             .or_else(|| self.refine(plans, (middle, gm), (t1, g1), step / 2.0, gap_at))
     }
