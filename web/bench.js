@@ -55,6 +55,18 @@ async function main() {
     work.push(performance.now() - t0);
   });
   // The worst case: every via point and delay is tried before the task is found insoluble.
+  // The browser's own limit: frames that only redraw (scrubbing the time, no replanning), then
+  // the same with 2 ms of idle JavaScript added to each; under software rendering the second
+  // already misses every other frame, which bounds what any page can do there.
+  const time = document.getElementById('time');
+  const scrub = (spin) => frames(120, (i) => {
+    const start = performance.now();
+    while (performance.now() - start < spin);
+    time.value = String((i * 8) % 1000);
+    time.dispatchEvent(new Event('input'));
+  });
+  const redrawOnly = summary(await scrub(0));
+  const redrawPlus2ms = summary(await scrub(2));
   const heavy = {
     target: [100.2, 27.7],
     obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }],
@@ -67,6 +79,7 @@ async function main() {
   const heavyIntervals = await frames(100000, () => !/^(reached|insoluble|not within)/.test(status.textContent));
   const results = {
     drag: { frames: FRAMES, plan_and_draw: summary(work), frame_interval: summary(intervals) },
+    browser: { redraw_only_interval: redrawOnly, redraw_plus_2ms_interval: redrawPlus2ms },
     heavy: {
       stored_postures: 100000,
       first_call_ms: blocking,

@@ -31,6 +31,9 @@ const MARGIN_CSS_PX: f64 = 12.0;
 const HEAVY_COUNT: usize = 20_000;
 /// Time a frame may spend on a heavy plan (ms).
 const FRAME_BUDGET_MS: f64 = 12.0;
+/// The URL is rewritten at most this often (ms): each rewrite costs the browser a millisecond
+/// or two, and browsers throttle pages that rewrite it on every frame.
+const URL_INTERVAL_MS: f64 = 250.0;
 
 /// The page elements Reach works with.
 #[derive(Clone)]
@@ -106,6 +109,9 @@ pub struct App {
     job: Option<Job>,
     /// An error to keep showing in the status line until the next successful change.
     notice: Option<String>,
+    /// Whether the URL lags behind the scenario or layers, and when it was last written.
+    url_due: bool,
+    url_written: f64,
     frames: u32,
     dirty: bool,
 }
@@ -160,6 +166,8 @@ impl App {
             dragging: None,
             job: None,
             notice,
+            url_due: true,
+            url_written: f64::NEG_INFINITY,
             frames: 0,
             dirty: true,
         }));
@@ -251,7 +259,7 @@ impl App {
         self.outcome = outcome;
         self.playing = false;
         self.time_ms = self.outcome.movement_time;
-        self.write_url();
+        self.url_due = true;
     }
 
     fn refuse(&mut self, problem: &str) {
@@ -289,7 +297,7 @@ impl App {
     /// The layers changed.
     pub fn set_layers(&mut self, layers: Layers) {
         self.layers = layers;
-        self.write_url();
+        self.url_due = true;
         self.dirty = true;
     }
 
@@ -359,6 +367,11 @@ impl App {
     fn frame(&mut self, now: f64) {
         if self.job.is_some() {
             self.work(now);
+        }
+        if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
+            self.write_url();
+            self.url_due = false;
+            self.url_written = now;
         }
         if self.playing {
             let elapsed = self.last_tick.map_or(0.0, |last| now - last);

@@ -237,42 +237,52 @@ impl Controls {
         for (index, slider) in &self.sliders {
             let control = &CONTROLS[*index];
             let value = (control.get)(scenario);
-            slider.input.set_value_as_number(control.position(value));
+            dom::set_number(&slider.input, control.position(value));
             if control.kind == ControlKind::Number {
                 continue;
             }
-            slider
-                .output
-                .set_text_content(Some(&shown(control.id, value, control.unit, scenario)));
+            dom::set_text(
+                &slider.output,
+                &shown(control.id, value, control.unit, scenario),
+            );
         }
-        self.mode.set_value(match scenario.params.mode {
-            ModeSpec::Covert => "covert",
-            ModeSpec::Overt => "overt",
-        });
-        self.criterion
-            .set_value(match scenario.avoidance.partition_by {
+        dom::set_choice(
+            &self.mode,
+            match scenario.params.mode {
+                ModeSpec::Covert => "covert",
+                ModeSpec::Overt => "overt",
+            },
+        );
+        dom::set_choice(
+            &self.criterion,
+            match scenario.avoidance.partition_by {
                 CriterionSpec::TotalCost => "total_cost",
                 CriterionSpec::SpatialError => "spatial_error",
                 CriterionSpec::TravelCost => "travel_cost",
-            });
-        self.delay_mode
-            .set_value(if scenario.avoidance.delay.is_some() {
+            },
+        );
+        dom::set_choice(
+            &self.delay_mode,
+            if scenario.avoidance.delay.is_some() {
                 "fixed"
             } else {
                 "search"
-            });
-        self.contact
-            .set_value(match (scenario.contact.tool, scenario.contact.segment) {
+            },
+        );
+        dom::set_choice(
+            &self.contact,
+            match (scenario.contact.tool, scenario.contact.segment) {
                 (Some(_), _) => "tool",
                 (None, Some(2)) => "forearm",
                 (None, Some(_)) => "elbow",
                 _ => "fingertip",
-            });
+            },
+        );
         self.sync_obstacles(app);
         self.sync_focus(app);
         for (name, input) in &self.layers {
             let mut layers = app.layers;
-            input.set_checked(layer_mut(&mut layers, name).is_some_and(|on| *on));
+            dom::set_checked(input, layer_mut(&mut layers, name).is_some_and(|on| *on));
         }
         self.sync_playback(app);
     }
@@ -316,9 +326,9 @@ impl Controls {
             set_disabled(o.angle.input.unchecked_ref(), true);
             return;
         };
-        o.list.set_value(&i.to_string());
+        dom::set_choice(&o.list, &i.to_string());
         let rect = matches!(scenario.obstacles[i], ObstacleSpec::Rect(_));
-        o.shape.set_value(if rect { "rect" } else { "circle" });
+        dom::set_choice(&o.shape, if rect { "rect" } else { "circle" });
         set_disabled(o.height.input.unchecked_ref(), !rect);
         set_disabled(o.angle.input.unchecked_ref(), !rect);
         let (size, height, angle) = match &scenario.obstacles[i] {
@@ -330,10 +340,8 @@ impl Controls {
             (&o.height, height, "cm"),
             (&o.angle, angle, "°"),
         ] {
-            slider.input.set_value_as_number(value);
-            slider
-                .output
-                .set_text_content(Some(&format!("{value:.1} {unit}")));
+            dom::set_number(&slider.input, value);
+            dom::set_text(&slider.output, &format!("{value:.1} {unit}"));
         }
         let label = o
             .size
@@ -341,7 +349,7 @@ impl Controls {
             .parent_element()
             .and_then(|row| row.first_element_child());
         if let Some(label) = label {
-            label.set_text_content(Some(if rect { "width" } else { "radius" }));
+            dom::set_text(&label, if rect { "width" } else { "radius" });
         }
     }
 
@@ -351,21 +359,16 @@ impl Controls {
             .map(|(h, _)| (handle_id(h), handle_name(h)))
             .collect();
         replace_options(&self.focus, &options);
-        self.focus.set_value(&handle_id(app.focus));
+        dom::set_choice(&self.focus, &handle_id(app.focus));
     }
 
     /// Shows the time and whether the movement is playing.
     pub fn sync_playback(&self, app: &App) {
         let (time, duration) = app.time();
-        self.play
-            .set_text_content(Some(if app.playing() { "Pause" } else { "Play" }));
+        dom::set_text(&self.play, if app.playing() { "Pause" } else { "Play" });
         let fraction = if duration > 0.0 { time / duration } else { 1.0 };
-        self.time
-            .input
-            .set_value_as_number((fraction * 1000.0).round());
-        self.time
-            .output
-            .set_text_content(Some(&format!("{time:.0} / {duration:.0} ms")));
+        dom::set_number(&self.time.input, (fraction * 1000.0).round());
+        dom::set_text(&self.time.output, &format!("{time:.0} / {duration:.0} ms"));
     }
 }
 

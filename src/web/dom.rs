@@ -96,3 +96,32 @@ pub fn download_url(name: &str, url: &str) {
     let a: web_sys::HtmlAnchorElement = typed("a", &[("href", url), ("download", name)], None);
     a.click();
 }
+
+/// Sets a number input's value, only if it differs: writing the same value still costs the
+/// browser a repaint of the control.
+pub fn set_number(input: &web_sys::HtmlInputElement, value: f64) {
+    if input.value_as_number() != value {
+        input.set_value_as_number(value);
+    }
+}
+
+/// Sets an element's text, only if it differs.
+pub fn set_text(element: &Element, text: &str) {
+    if element.text_content().as_deref() != Some(text) {
+        element.set_text_content(Some(text));
+    }
+}
+
+/// Selects `value` in a select, only if it is not selected already.
+pub fn set_choice(select: &web_sys::HtmlSelectElement, value: &str) {
+    if select.value() != value {
+        select.set_value(value);
+    }
+}
+
+/// Checks or unchecks a checkbox, only if that changes it.
+pub fn set_checked(input: &web_sys::HtmlInputElement, checked: bool) {
+    if input.checked() != checked {
+        input.set_checked(checked);
+    }
+}

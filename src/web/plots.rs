@@ -155,24 +155,23 @@ impl Frame {
         );
     }
 
-    /// The line through the values, one point per pixel column at most.
+    /// The line through the values, one point per pixel column at most, handed to the canvas
+    /// as one SVG path rather than a call per point.
     fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: &str) {
-        c.set_stroke_style_str(colour);
-        c.set_line_width(1.5);
-        c.begin_path();
+        let mut d = String::with_capacity(16 * times.len().min(2048));
         let mut last_x = f64::NEG_INFINITY;
         for (i, (&t, &v)) in times.iter().zip(values).enumerate() {
             let (x, y) = self.at(t, v);
-            if i == 0 {
-                c.move_to(x, y);
-            } else if x - last_x >= 1.0 || i + 1 == times.len() {
-                c.line_to(x, y);
-            } else {
-                continue;
+            if i == 0 || x - last_x >= 1.0 || i + 1 == times.len() {
+                d.push_str(&format!("{}{x:.1} {y:.1}", if i == 0 { 'M' } else { 'L' }));
+                last_x = x;
             }
-            last_x = x;
         }
-        c.stroke();
+        if let Ok(path) = web_sys::Path2d::new_with_path_string(&d) {
+            c.set_stroke_style_str(colour);
+            c.set_line_width(1.5);
+            c.stroke_with_path(&path);
+        }
     }
 
     fn cursor(&self, c: &CanvasRenderingContext2d, time_ms: f64) {

@@ -45,6 +45,15 @@ async function setRange(page, id, value) {
   }, value);
 }
 
+/** Waits until the URL holds a scenario for which `accept` is true; returns that scenario. */
+async function urlScenario(page, accept) {
+  await page.waitForFunction((source) => {
+    const part = location.hash.slice(1).split('&').find((p) => p.startsWith('s='));
+    return part && new Function('s', `return (${source})(s)`)(JSON.parse(decodeURIComponent(part.slice(2))));
+  }, accept.toString());
+  return scenarioInUrl(page.url());
+}
+
 function scenarioInUrl(url) {
   const hash = new URL(url).hash;
   const part = hash.slice(1).split('&').find((p) => p.startsWith('s='));
@@ -67,7 +76,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const plan = await result(page);
     assert.ok(Math.hypot(plan.target[0] - 75, plan.target[1] - 20) < 1, `the target is at ${plan.target}`);
     assert.ok(Math.hypot(plan.contact[0] - 75, plan.contact[1] - 20) < 3, 'the figure reaches for it');
-    const inUrl = scenarioInUrl(page.url());
+    const inUrl = await urlScenario(page, (s) => s.target[0] !== 60);
     assert.deepEqual(inUrl.target, plan.target);
     assert.deepEqual(problems, []);
   });
@@ -78,7 +87,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const weightsBefore = (await page.evaluate(async () => JSON.parse((await import('./pkg/reach.js')).result_json()))).target_posture;
     await setRange(page, 'w_d', 0.21);
     await page.waitForFunction(() => document.getElementById('w_d-value').textContent === '0.21 (wv 0.79)');
-    assert.equal(scenarioInUrl(page.url()).params.w_d, 0.21);
+    assert.equal((await urlScenario(page, (s) => s.params.w_d === 0.21)).params.w_d, 0.21);
     const plan = await result(page);
     assert.notDeepEqual(plan.target_posture, weightsBefore, 'the target posture changes with wd');
     const after = await page.locator('#scene').screenshot();
@@ -92,6 +101,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     await setRange(page, 'clearance', 7.5);
     await page.click('#add-rect');
     await waitForStill(page);
+    await urlScenario(page, (s) => s.obstacles.length === 2 && s.avoidance.clearance === 7.5);
     const saved = page.url();
     const expected = await result(page);
     await page.close();
