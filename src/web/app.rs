@@ -20,7 +20,7 @@ use super::plots::Plot;
 use crate::model::avoidance::{Search, Stage};
 use crate::model::report::PlanReport;
 use crate::model::scenario::KnowledgeCache;
-use crate::model::task::{Outcome, Planning, ReachStatus, Task};
+use crate::model::task::{Mode, Outcome, Planning, ReachStatus, Task};
 use crate::model::{InputError, Scenario};
 use crate::render::reach::{self as reach_scene, Handle, Layers, ReachInput};
 use crate::render::{Renderer, Scene, View};
@@ -645,6 +645,9 @@ impl App {
                 if cycles == 1 { "" } else { "s" }
             ));
             parts.push(format!("spatial error {:.2} cm", plan.final_cycle().error));
+            if let Some(shown) = self.overt_cycle() {
+                parts.push(format!("showing cycle {shown} of {cycles}"));
+            }
         }
         if let Some(avoidance) = &outcome.avoidance {
             if let Some(step) = avoidance.via_steps.first() {
@@ -661,6 +664,21 @@ impl App {
         parts.push(format!("movement {:.0} ms", outcome.movement_time));
         parts.push(self.gpu.backend.to_owned());
         parts.join(" · ")
+    }
+
+    /// In overt correction without obstacles, the cycle whose movement is under way (1-based):
+    /// the movement is one motor plan per cycle, one after the other.
+    fn overt_cycle(&self) -> Option<usize> {
+        let overt = self.task.mode == Mode::Overt && self.outcome.avoidance.is_none();
+        let plans = &self.outcome.plans;
+        (overt && plans.len() > 1).then(|| {
+            plans
+                .iter()
+                .take_while(|p| p.end_ms() < self.time_ms)
+                .count()
+                .min(plans.len() - 1)
+                + 1
+        })
     }
 
     fn write_url(&self) {

@@ -234,10 +234,13 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     await shown(duration * 0.55);
   });
 
-  test('overt correction moves through each cycle in turn', async () => {
+  test('overt correction moves through each cycle in turn, and the status line says which', async () => {
     const { page } = await open(hashFor({ target: [30, 44], params: { mode: 'overt' } }, ['figure']));
     const plan = await result(page);
     assert.ok(plan.cycles > 2);
+    assert.match(await page.textContent('#status'), new RegExp(`showing cycle ${plan.cycles} of ${plan.cycles}`));
+    await setRange(page, 'time', 1);
+    await page.waitForFunction(() => /showing cycle 1 of/.test(document.getElementById('status').textContent));
     for (const cycle of plan.history) {
       const nearest = Math.min(...plan.trajectory.postures.map((p) => Math.max(...p.map((a, j) => Math.abs(a - cycle.posture[j])))));
       assert.ok(nearest < 1e-9, 'the movement passes through every cycle posture');
