@@ -54,9 +54,8 @@ proptest! {
             return Ok(());
         }
         let samples = &outcome.trajectory.samples;
-        let spacing = outcome.movement_time / (samples.len().max(2) - 1) as f64 / 10.0;
         // The independent check ignores thickness: thickened limbs that miss, miss thin ones too.
-        let touch = recheck::first_touch(&task.body, &task.contact, &task.start, &outcome.plans, &task.obstacles, spacing);
+        let touch = recheck::movement_touch(&task, &outcome);
         prop_assert_eq!(touch, None);
         for s in samples {
             prop_assert!(task.body.check_posture(&s.posture, "sample").is_ok());
@@ -145,16 +144,7 @@ fn among_two_hundred_random_scenarios_some_need_a_via_point_and_every_reached_on
         }
         reached += 1;
         through_via += usize::from(!outcome.avoidance.as_ref().unwrap().via_steps.is_empty());
-        let spacing =
-            outcome.movement_time / (outcome.trajectory.samples.len().max(2) - 1) as f64 / 10.0;
-        let touch = recheck::first_touch(
-            &task.body,
-            &task.contact,
-            &task.start,
-            &outcome.plans,
-            &task.obstacles,
-            spacing,
-        );
+        let touch = recheck::movement_touch(&task, &outcome);
         assert_eq!(touch, None, "{scenario:?}");
     }
     assert!(

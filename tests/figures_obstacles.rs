@@ -43,15 +43,7 @@ fn without_obstacles(scenario: &Scenario) -> Scenario {
 fn assert_collision_free(task: &Task, outcome: &Outcome) {
     assert_eq!(outcome.status, ReachStatus::Reached);
     let samples = &outcome.trajectory.samples;
-    let spacing = outcome.movement_time / (samples.len().max(2) - 1) as f64 / 10.0;
-    let touch = recheck::first_touch(
-        &task.body,
-        &task.contact,
-        &task.start,
-        &outcome.plans,
-        &task.obstacles,
-        spacing,
-    );
+    let touch = recheck::movement_touch(task, outcome);
     assert_eq!(
         touch, None,
         "the movement touches an obstacle at {touch:?} ms"

@@ -5,7 +5,8 @@
 use glam::DVec2;
 use proptest::prelude::*;
 use reach::model::movement::MAX_SAMPLE_STEP;
-use reach::model::scenario::{ModeSpec, Scenario};
+use reach::model::scenario::Scenario;
+use reach::model::task::Mode;
 use reach::model::task::Outcome;
 use reach::model::{Body, ContactPoint, Posture, Task};
 
@@ -79,7 +80,7 @@ fn overt_correction_moves_through_each_cycles_posture_in_turn() {
         target: [30.0, 44.0],
         ..Scenario::default()
     };
-    scenario.params.mode = ModeSpec::Overt;
+    scenario.params.mode = Mode::Overt;
     let (_, overt) = plan(&scenario);
     assert!(
         overt.plan.as_ref().unwrap().cycles() > 2,
@@ -102,7 +103,7 @@ fn overt_correction_moves_through_each_cycles_posture_in_turn() {
             "the movement misses a cycle's posture by {nearest}°"
         );
     }
-    scenario.params.mode = ModeSpec::Covert;
+    scenario.params.mode = Mode::Covert;
     let (_, covert) = plan(&scenario);
     assert!(overt.movement_time > covert.movement_time);
     assert_eq!(overt.plan, covert.plan);
@@ -142,7 +143,7 @@ proptest! {
         scenario.knowledge.count = Some(100);
         scenario.knowledge.seed = Some(seed);
         scenario.contact.tool = tool;
-        scenario.params.mode = if overt { ModeSpec::Overt } else { ModeSpec::Covert };
+        scenario.params.mode = if overt { Mode::Overt } else { Mode::Covert };
         let (task, outcome) = plan(&scenario);
         let samples = &outcome.trajectory.samples;
         for pair in samples.windows(2) {

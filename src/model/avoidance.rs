@@ -12,6 +12,7 @@
 use std::cell::OnceCell;
 
 use glam::DVec2;
+use serde::{Deserialize, Serialize};
 
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
@@ -38,8 +39,10 @@ pub const MAX_CLEARANCES: usize = 100;
 /// this (cm); a gap that stays smaller than that counts as a contact.
 const FINEST_STEP: f64 = 1e-3;
 
-/// What the two class-wise target postures compete on when the work-space is partitioned.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// What the two class-wise target postures compete on when the work-space is partitioned
+/// (`"spatial_error"`, `"travel_cost"` or `"total_cost"` in a scenario file).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Criterion {
     SpatialError,
     TravelCost,
@@ -47,8 +50,9 @@ pub enum Criterion {
     TotalCost,
 }
 
-/// The settings of the search (MODEL.md §7).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The settings of the search (MODEL.md §7), as the scenario file's `avoidance` holds them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct AvoidanceParams {
     /// Distance of the first via point from the beams' intersection (cm).
     pub clearance: f64,

@@ -23,9 +23,7 @@ use std::sync::Arc;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use super::avoidance::{
-    AvoidanceParams, Criterion, DEFAULT_CLEARANCE, DEFAULT_CLEARANCE_STEP, DEFAULT_MAX_CLEARANCE,
-};
+use super::avoidance::AvoidanceParams;
 use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START, JOINT_COUNT};
 use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
 use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
@@ -50,7 +48,11 @@ pub struct Scenario {
     pub knowledge: KnowledgeSpec,
     pub params: ParamsSpec,
     pub obstacles: Vec<ObstacleSpec>,
-    pub avoidance: AvoidanceSpec,
+    /// `avoidance`: the via-point search's settings (MODEL.md §7): `clearance`,
+    /// `clearance_step`, `max_clearance` (cm), `delay` (0 to 1, or null to search),
+    /// `limb_thickness` (cm) and `partition_by` (`"spatial_error"`, `"travel_cost"` or
+    /// `"total_cost"`).
+    pub avoidance: AvoidanceParams,
 }
 
 impl Default for Scenario {
@@ -63,7 +65,7 @@ impl Default for Scenario {
             knowledge: KnowledgeSpec::default(),
             params: ParamsSpec::default(),
             obstacles: Vec::new(),
-            avoidance: AvoidanceSpec::default(),
+            avoidance: AvoidanceParams::default(),
         }
     }
 }
@@ -129,42 +131,6 @@ impl From<&Obstacle> for ObstacleSpec {
     }
 }
 
-/// `avoidance`: the via-point search's settings (MODEL.md §7).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct AvoidanceSpec {
-    pub clearance: f64,
-    pub clearance_step: f64,
-    pub max_clearance: f64,
-    /// A fixed delay from 0 to 1, or null to search 10 % … 100 %.
-    pub delay: Option<f64>,
-    pub limb_thickness: f64,
-    pub partition_by: CriterionSpec,
-}
-
-impl Default for AvoidanceSpec {
-    fn default() -> Self {
-        Self {
-            clearance: DEFAULT_CLEARANCE,
-            clearance_step: DEFAULT_CLEARANCE_STEP,
-            max_clearance: DEFAULT_MAX_CLEARANCE,
-            delay: None,
-            limb_thickness: 0.0,
-            partition_by: CriterionSpec::TotalCost,
-        }
-    }
-}
-
-/// `avoidance.partition_by`: `"spatial_error"`, `"travel_cost"` or `"total_cost"`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CriterionSpec {
-    SpatialError,
-    TravelCost,
-    #[default]
-    TotalCost,
-}
-
 /// `body`: segment lengths (cm), joint ranges (degrees) and the hip's position (cm).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -222,7 +188,8 @@ pub struct ParamsSpec {
     pub beta: f64,
     pub max_cycles: u32,
     pub movement_time: Option<f64>,
-    pub mode: ModeSpec,
+    /// `"covert"` or `"overt"`.
+    pub mode: Mode,
 }
 
 impl Default for ParamsSpec {
@@ -234,18 +201,9 @@ impl Default for ParamsSpec {
             beta: DEFAULT_BETA,
             max_cycles: DEFAULT_MAX_CYCLES,
             movement_time: None,
-            mode: ModeSpec::Covert,
+            mode: Mode::Covert,
         }
     }
-}
-
-/// `params.mode`: `"covert"` or `"overt"`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ModeSpec {
-    #[default]
-    Covert,
-    Overt,
 }
 
 impl Scenario {
@@ -303,12 +261,9 @@ impl Scenario {
                 beta: p.beta,
                 max_cycles: p.max_cycles,
             },
-            mode: match p.mode {
-                ModeSpec::Covert => Mode::Covert,
-                ModeSpec::Overt => Mode::Overt,
-            },
+            mode: p.mode,
             obstacles: self.obstacles.iter().map(Obstacle::from).collect(),
-            avoidance: self.avoidance.to_params(),
+            avoidance: self.avoidance,
             body,
         };
         task.validate()?;
@@ -323,23 +278,6 @@ type KnowledgeKey = (KnowledgeSpec, [[f64; 2]; JOINT_COUNT]);
 #[derive(Clone, Debug, Default)]
 pub struct KnowledgeCache {
     stored: Option<(KnowledgeKey, Arc<KnowledgeBase>)>,
-}
-
-impl AvoidanceSpec {
-    fn to_params(&self) -> AvoidanceParams {
-        AvoidanceParams {
-            clearance: self.clearance,
-            clearance_step: self.clearance_step,
-            max_clearance: self.max_clearance,
-            delay: self.delay,
-            limb_thickness: self.limb_thickness,
-            partition_by: match self.partition_by {
-                CriterionSpec::SpatialError => Criterion::SpatialError,
-                CriterionSpec::TravelCost => Criterion::TravelCost,
-                CriterionSpec::TotalCost => Criterion::TotalCost,
-            },
-        }
-    }
 }
 
 impl ContactSpec {
@@ -411,7 +349,7 @@ mod tests {
     #[test]
     fn exported_json_reads_back_the_same() {
         let mut scenario = Scenario::default();
-        scenario.params.mode = ModeSpec::Overt;
+        scenario.params.mode = Mode::Overt;
         scenario.params.movement_time = Some(900.0);
         scenario.contact.tool = Some(12.5);
         assert_eq!(Scenario::from_json(&scenario.to_json()).unwrap(), scenario);

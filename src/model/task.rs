@@ -5,6 +5,7 @@
 use std::sync::Arc;
 
 use glam::DVec2;
+use serde::{Deserialize, Serialize};
 
 use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene, Search};
 use super::body::ContactPoint;
@@ -17,8 +18,10 @@ use super::{Body, InputError, KnowledgeBase, Posture};
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
 pub const MAX_TARGET_DISTANCE: f64 = 100_000.0;
 
-/// How the corrections of eq. 12 show in the movement (MODEL.md §4).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How the corrections of eq. 12 show in the movement (MODEL.md §4); `"covert"` or `"overt"` in
+/// a scenario file.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Mode {
     /// All cycles are planned mentally; the body moves only to the final target posture.
     #[default]

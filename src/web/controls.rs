@@ -15,7 +15,9 @@ use super::app::App;
 use super::dom::{self, append, element, listen, typed};
 use super::interaction::{self, CONTROLS, ControlKind, LAYER_NAMES, layer_mut};
 use crate::model::Scenario;
-use crate::model::scenario::{ContactSpec, CriterionSpec, ModeSpec, ObstacleSpec};
+use crate::model::avoidance::Criterion;
+use crate::model::scenario::{ContactSpec, ObstacleSpec};
+use crate::model::task::Mode;
 use crate::render::reach::{Handle, handles, palette};
 
 /// A slider and the text that shows its value.
@@ -91,9 +93,9 @@ impl Controls {
         );
         on_change(app, &mode, |s, v| {
             s.params.mode = if v == "overt" {
-                ModeSpec::Overt
+                Mode::Overt
             } else {
-                ModeSpec::Covert
+                Mode::Covert
             }
         });
 
@@ -171,9 +173,9 @@ impl Controls {
         );
         on_change(app, &criterion, |s, v| {
             s.avoidance.partition_by = match v.as_str() {
-                "spatial_error" => CriterionSpec::SpatialError,
-                "travel_cost" => CriterionSpec::TravelCost,
-                _ => CriterionSpec::TotalCost,
+                "spatial_error" => Criterion::SpatialError,
+                "travel_cost" => Criterion::TravelCost,
+                _ => Criterion::TotalCost,
             }
         });
 
@@ -249,16 +251,16 @@ impl Controls {
         dom::set_choice(
             &self.mode,
             match scenario.params.mode {
-                ModeSpec::Covert => "covert",
-                ModeSpec::Overt => "overt",
+                Mode::Covert => "covert",
+                Mode::Overt => "overt",
             },
         );
         dom::set_choice(
             &self.criterion,
             match scenario.avoidance.partition_by {
-                CriterionSpec::TotalCost => "total_cost",
-                CriterionSpec::SpatialError => "spatial_error",
-                CriterionSpec::TravelCost => "travel_cost",
+                Criterion::TotalCost => "total_cost",
+                Criterion::SpatialError => "spatial_error",
+                Criterion::TravelCost => "travel_cost",
             },
         );
         dom::set_choice(

@@ -94,3 +94,20 @@ pub fn first_touch(
                 .any(|&(a, b)| obstacles.iter().any(|o| limb_touches(a, b, o)))
         })
 }
+
+/// The first touch of a planned movement, re-checked ten times finer than the model sampled it.
+pub fn movement_touch(
+    task: &reach::model::Task,
+    outcome: &reach::model::task::Outcome,
+) -> Option<f64> {
+    let samples = outcome.trajectory.samples.len().max(2);
+    let spacing = outcome.movement_time / (samples - 1) as f64 / 10.0;
+    first_touch(
+        &task.body,
+        &task.contact,
+        &task.start,
+        &outcome.plans,
+        &task.obstacles,
+        spacing,
+    )
+}
