@@ -97,53 +97,120 @@ impl PosturesExperiment {
         &self,
         mut progress: impl FnMut(usize, usize),
     ) -> Result<Vec<PosturesRow>, InputError> {
-        check_runs(self.targets, "targets")?;
-        check_runs(self.trials, "trials")?;
-        if self.counts.is_empty() {
+        let mut run = PosturesRun::new(self)?;
+        loop {
+            let over = run.step();
+            let (done, total) = run.progress();
+            progress(done, total);
+            if over {
+                return Ok(run.rows());
+            }
+        }
+    }
+}
+
+/// The number-of-postures experiment carried out a plan at a time (the page spreads it over
+/// frames); [`PosturesExperiment::run`] runs it at once.
+pub struct PosturesRun {
+    experiment: PosturesExperiment,
+    body: Body,
+    targets: Vec<DVec2>,
+    /// For each size begun: the sums of cycles and first errors, the misses, the plans.
+    sums: Vec<(f64, f64, usize, usize)>,
+    /// Where the run is: which size, which trial, which target.
+    at: (usize, usize, usize),
+    knowledge: Option<KnowledgeBase>,
+    done: usize,
+}
+
+impl PosturesRun {
+    /// Checks the experiment and draws its targets.
+    pub fn new(experiment: &PosturesExperiment) -> Result<Self, InputError> {
+        check_runs(experiment.targets, "targets")?;
+        check_runs(experiment.trials, "trials")?;
+        if experiment.counts.is_empty() {
+            return Err(InputError::new("counts", "name at least one knowledge-base size"));
+        }
+        let max = super::knowledge::MAX_COUNT;
+        if let Some(&count) = experiment.counts.iter().find(|c| !(1..=max).contains(*c)) {
             return Err(InputError::new(
                 "counts",
-                "name at least one knowledge-base size",
+                format!("each size must be from 1 to {max}, got {count}"),
             ));
         }
         let body = Body::default();
-        let params = CostParams::default();
-        let correction = Correction::default();
-        let targets = reachable_targets(&body, self.targets, self.seed);
-        let total = self.counts.len() * self.trials * targets.len();
-        let mut done = 0;
-        let mut rows = Vec::with_capacity(self.counts.len());
-        for &count in &self.counts {
-            let mut row = PosturesRow {
+        Ok(Self {
+            targets: reachable_targets(&body, experiment.targets, experiment.seed),
+            experiment: experiment.clone(),
+            body,
+            sums: Vec::new(),
+            at: (0, 0, 0),
+            knowledge: None,
+            done: 0,
+        })
+    }
+
+    /// Plans done and plans in all.
+    pub fn progress(&self) -> (usize, usize) {
+        let e = &self.experiment;
+        (self.done, e.counts.len() * e.trials * self.targets.len())
+    }
+
+    /// The rows so far (the last one averages the plans its size has had so far).
+    pub fn rows(&self) -> Vec<PosturesRow> {
+        self.sums
+            .iter()
+            .zip(&self.experiment.counts)
+            .map(|(&(cycles, first_error, misses, plans), &count)| PosturesRow {
                 count,
-                mean_cycles: 0.0,
-                mean_first_error: 0.0,
-                not_within_tolerance: 0,
-                plans: 0,
-            };
-            for trial in 0..self.trials {
-                let seed = self
-                    .seed
-                    .wrapping_add((count as u64) << 20)
-                    .wrapping_add(trial as u64);
-                let kb = KnowledgeBase::random(&body, count, &mut PostureSource::new(seed))?;
-                let mut planner =
-                    Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
-                for &target in &targets {
-                    let plan = planner.plan_unobstructed(target, &correction);
-                    row.mean_cycles += f64::from(plan.cycles());
-                    row.mean_first_error += plan.history[0].error;
-                    row.not_within_tolerance +=
-                        usize::from(plan.status == Status::NotWithinTolerance);
-                    row.plans += 1;
-                    done += 1;
-                    progress(done, total);
-                }
-            }
-            row.mean_cycles /= row.plans as f64;
-            row.mean_first_error /= row.plans as f64;
-            rows.push(row);
+                mean_cycles: cycles / plans as f64,
+                mean_first_error: first_error / plans as f64,
+                not_within_tolerance: misses,
+                plans,
+            })
+            .collect()
+    }
+
+    /// Plans the next target; returns whether the experiment is over.
+    pub fn step(&mut self) -> bool {
+        let (size, trial, target) = self.at;
+        let Some(&count) = self.experiment.counts.get(size) else {
+            return true;
+        };
+        let seed = self
+            .experiment
+            .seed
+            .wrapping_add((count as u64) << 20)
+            .wrapping_add(trial as u64);
+        let body = &self.body;
+        let knowledge = self.knowledge.get_or_insert_with(|| {
+            KnowledgeBase::random(body, count, &mut PostureSource::new(seed))
+                .expect("the size was checked")
+        });
+        let params = CostParams::default();
+        let mut planner =
+            Planner::new(body, knowledge, &DEFAULT_START, ContactPoint::Fingertip, &params);
+        let plan = planner.plan_unobstructed(self.targets[target], &Correction::default());
+        if self.sums.len() <= size {
+            self.sums.push((0.0, 0.0, 0, 0));
         }
-        Ok(rows)
+        let sums = &mut self.sums[size];
+        sums.0 += f64::from(plan.cycles());
+        sums.1 += plan.history[0].error;
+        sums.2 += usize::from(plan.status == Status::NotWithinTolerance);
+        sums.3 += 1;
+        self.done += 1;
+        self.at = if target + 1 < self.targets.len() {
+            (size, trial, target + 1)
+        } else {
+            self.knowledge = None;
+            if trial + 1 < self.experiment.trials {
+                (size, trial + 1, 0)
+            } else {
+                (size + 1, 0, 0)
+            }
+        };
+        self.at.0 >= self.experiment.counts.len()
     }
 }
 
@@ -333,10 +400,36 @@ impl LearningExperiment {
         &self,
         mut progress: impl FnMut(usize, usize),
     ) -> Result<LearningResult, InputError> {
-        check_runs(self.presentations, "trials")?;
-        check_runs(self.targets, "targets")?;
-        check_runs(self.every, "every")?;
-        if !self.target.is_finite() || self.target.length() > MAX_TARGET_DISTANCE {
+        let mut run = LearningRun::new(self)?;
+        loop {
+            let over = run.step();
+            let (done, total) = run.progress();
+            progress(done, total);
+            if over {
+                return Ok(run.result());
+            }
+        }
+    }
+}
+
+/// Practice carried out a presentation at a time (the page spreads it over frames);
+/// [`LearningExperiment::run`] runs it at once.
+pub struct LearningRun {
+    experiment: LearningExperiment,
+    practice: Practice,
+    targets: Vec<DVec2>,
+    rows: Vec<LearningRow>,
+    locations_before: Vec<DVec2>,
+    done: usize,
+}
+
+impl LearningRun {
+    /// Checks the experiment, draws the knowledge base and measures it before practice.
+    pub fn new(experiment: &LearningExperiment) -> Result<Self, InputError> {
+        check_runs(experiment.presentations, "trials")?;
+        check_runs(experiment.targets, "targets")?;
+        check_runs(experiment.every, "every")?;
+        if !experiment.target.is_finite() || experiment.target.length() > MAX_TARGET_DISTANCE {
             return Err(InputError::new(
                 "target",
                 format!(
@@ -344,32 +437,69 @@ impl LearningExperiment {
                 ),
             ));
         }
-        if !(self.spread.is_finite() && self.spread >= 0.0) {
+        if !(experiment.spread.is_finite() && experiment.spread >= 0.0) {
             return Err(InputError::new(
                 "spread",
-                format!("the spread must be a number of cm ≥ 0, got {}", self.spread),
+                format!("the spread must be a number of cm ≥ 0, got {}", experiment.spread),
             ));
         }
-        let mut practice = Practice::new(self.count, self.lambda, self.seed)?;
-        let targets = spread_around(self.target, self.targets, self.spread);
-        let measure = |practice: &Practice, presentation| LearningRow {
-            presentation,
-            share_near: share_near(&practice.hand_locations(), self.target),
-            first_error: practice.first_cycle_error(self.target),
+        let practice = Practice::new(experiment.count, experiment.lambda, experiment.seed)?;
+        let mut run = Self {
+            targets: spread_around(experiment.target, experiment.targets, experiment.spread),
+            locations_before: practice.hand_locations(),
+            experiment: experiment.clone(),
+            practice,
+            rows: Vec::new(),
+            done: 0,
         };
-        let locations_before = practice.hand_locations();
-        let mut rows = vec![measure(&practice, 0)];
-        for done in 1..=self.presentations {
-            practice.present(targets[(done - 1) % targets.len()]);
-            if done % self.every == 0 || done == self.presentations {
-                rows.push(measure(&practice, done));
-            }
-            progress(done, self.presentations);
+        run.measure();
+        Ok(run)
+    }
+
+    fn measure(&mut self) {
+        let target = self.experiment.target;
+        self.rows.push(LearningRow {
+            presentation: self.done,
+            share_near: share_near(&self.practice.hand_locations(), target),
+            first_error: self.practice.first_cycle_error(target),
+        });
+    }
+
+    /// Presentations done and presentations in all.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.done, self.experiment.presentations)
+    }
+
+    /// The measurements so far.
+    pub fn rows(&self) -> &[LearningRow] {
+        &self.rows
+    }
+
+    /// The stored hand locations before practice and now.
+    pub fn locations(&self) -> (&[DVec2], Vec<DVec2>) {
+        (&self.locations_before, self.practice.hand_locations())
+    }
+
+    /// Presents the next target; returns whether the practice is over.
+    pub fn step(&mut self) -> bool {
+        let total = self.experiment.presentations;
+        if self.done >= total {
+            return true;
         }
-        Ok(LearningResult {
-            rows,
-            locations_before,
-            locations_after: practice.hand_locations(),
-        })
+        self.practice.present(self.targets[self.done % self.targets.len()]);
+        self.done += 1;
+        if self.done % self.experiment.every == 0 || self.done == total {
+            self.measure();
+        }
+        self.done >= total
+    }
+
+    /// What practice did.
+    pub fn result(self) -> LearningResult {
+        LearningResult {
+            rows: self.rows,
+            locations_after: self.practice.hand_locations(),
+            locations_before: self.locations_before,
+        }
     }
 }
