@@ -10,55 +10,88 @@ use reach::model::cost::CostParams;
 use reach::model::knowledge::PostureSource;
 use reach::model::learning::{LearningExperiment, PosturesExperiment, hand_locations};
 use reach::model::planning::{Correction, Planner};
-use reach::model::{Body, ContactPoint, KnowledgeBase, Posture};
+use reach::model::{Body, ContactPoint, KnowledgeBase, Posture, Scenario};
 
-/// The shoulder and elbow angles that put the fingertip at `target` for hip angle `hip`, elbow
-/// flexed counter-clockwise (two-link inverse kinematics; the test's own, not the model's).
-fn arm_reaching(hip: f64, target: DVec2) -> Posture {
-    let body = Body::default();
-    let [torso, upper, fore] = body.segments();
-    let shoulder = torso * DVec2::from_angle(hip.to_radians());
-    let d = target - shoulder;
-    let cos_elbow = (d.length_squared() - upper * upper - fore * fore) / (2.0 * upper * fore);
-    let elbow = cos_elbow.clamp(-1.0, 1.0).acos();
-    let aim = d.y.atan2(d.x) - (fore * elbow.sin()).atan2(upper + fore * elbow.cos());
-    let shoulder_angle = (aim.to_degrees() - hip).rem_euclid(360.0);
-    Posture([hip, shoulder_angle, elbow.to_degrees()])
+fn scenario(name: &str) -> Scenario {
+    let path = format!(
+        "{}/scenarios/figures/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    Scenario::from_json(&std::fs::read_to_string(&path).unwrap()).unwrap()
 }
 
-fn weights_for(postures: &[Posture], target: DVec2, w_d: f64) -> Vec<f64> {
-    let body = Body::default();
-    let kb = KnowledgeBase::from_postures(&body, postures.to_vec()).unwrap();
-    let params = CostParams {
-        w_d,
-        ..CostParams::default()
+#[test]
+fn fig1_several_stored_postures_bring_the_hand_to_one_point() {
+    let task = scenario("fig01-many-postures-one-point").to_task().unwrap();
+    let near: Vec<&Posture> = task
+        .knowledge
+        .postures()
+        .iter()
+        .filter(|p| {
+            task.body
+                .contact(p, &ContactPoint::Fingertip)
+                .distance(task.target)
+                < 6.0
+        })
+        .collect();
+    assert!(
+        near.len() >= 3,
+        "only {} stored postures come near the target",
+        near.len()
+    );
+    let spread = |j: usize| {
+        let angles = near.iter().map(|p| p.0[j]);
+        angles.clone().fold(f64::NEG_INFINITY, f64::max) - angles.fold(f64::INFINITY, f64::min)
     };
-    let mut planner = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
-    planner.blend(target);
-    planner.weights()
+    assert!(
+        spread(0) > 10.0 && spread(1) > 20.0,
+        "they reach it in different ways"
+    );
+}
+
+#[test]
+fn fig2_angles_are_measured_from_the_segment_before() {
+    let task = scenario("fig02-conventions").to_task().unwrap();
+    let joints = task.body.joints(&task.start);
+    // θ1 = 90° from the thigh (+x): the torso stands upright.
+    assert!((joints.0[1] - DVec2::new(0.0, 50.0)).length() < 1e-12);
+    // θ2 = 180° from the torso's extension: the upper arm hangs straight down.
+    assert!((joints.0[2] - DVec2::new(0.0, 17.0)).length() < 1e-12);
+    // θ3 = 90° counter-clockwise from the upper arm's extension: the forearm points forward.
+    assert!(
+        (joints.fingertip() - DVec2::from_array(scenario("fig02-conventions").target)).length()
+            < 1e-12
+    );
+}
+
+fn weights_with(w_d: f64) -> Vec<f64> {
+    let mut s = scenario("fig03-task-demands");
+    s.params.w_d = w_d;
+    s.to_task().unwrap().plan(true).unwrap().weights.unwrap()
 }
 
 #[test]
 fn fig3_task_demands_shift_the_weights_between_accuracy_and_economy() {
-    let body = Body::default();
-    // A: cheap (little travel from the start), its fingertip 4 cm below the target.
-    let a = Posture([85.0, 200.0, 80.0]);
-    let target = body.contact(&a, &ContactPoint::Fingertip) + DVec2::new(0.0, 4.0);
-    // B: exactly on the target, but the torso leans forward further: a costlier move.
-    let b = arm_reaching(80.0, target);
-    assert!((body.contact(&b, &ContactPoint::Fingertip) - target).length() < 1e-9);
-    // C: the arm overhead, far from the target and far from the start.
-    let c = Posture([105.0, 340.0, 10.0]);
-    let postures = [a, b, c];
+    let task = scenario("fig03-task-demands").to_task().unwrap();
+    let [a, b, c] = [0, 1, 2].map(|i| task.knowledge.postures()[i]);
+    let error = |p: &Posture| {
+        task.body
+            .contact(p, &ContactPoint::Fingertip)
+            .distance(task.target)
+    };
+    let travel = |p: &Posture| reach::model::cost::travel(&DEFAULT_START, p, &task.params).cost;
+    // A is cheap but 4 cm off; B is on the target but costlier; C is far off.
+    assert!(error(&b) < 1e-9 && (error(&a) - 4.0).abs() < 1e-9 && error(&c) > 50.0);
+    assert!(travel(&a) < travel(&b));
 
-    let accurate = weights_for(&postures, target, 0.79);
+    let accurate = weights_with(0.79);
     assert!(
         accurate[1] > accurate[0],
         "wd = 0.79: B {} should outweigh A {}",
         accurate[1],
         accurate[0]
     );
-    let economical = weights_for(&postures, target, 0.21);
+    let economical = weights_with(0.21);
     assert!(
         economical[0] > economical[1],
         "wd = 0.21: A {} should outweigh B {}",
@@ -77,9 +110,10 @@ fn fig3_task_demands_shift_the_weights_between_accuracy_and_economy() {
 
 #[test]
 fn fig4_hand_locations_are_denser_near_the_body_than_at_the_edge() {
-    let body = Body::default();
-    let kb = KnowledgeBase::random(&body, 600, &mut PostureSource::new(1)).unwrap();
-    let locations = hand_locations(&body, kb.postures());
+    let task = scenario("fig04-hand-locations").to_task().unwrap();
+    let body = &task.body;
+    assert_eq!(task.knowledge.len(), 600);
+    let locations = hand_locations(body, task.knowledge.postures());
     let reach = body.reach();
     let density = |inner: f64, outer: f64| {
         let n = locations

@@ -129,7 +129,10 @@ impl PosturesRun {
         check_runs(experiment.targets, "targets")?;
         check_runs(experiment.trials, "trials")?;
         if experiment.counts.is_empty() {
-            return Err(InputError::new("counts", "name at least one knowledge-base size"));
+            return Err(InputError::new(
+                "counts",
+                "name at least one knowledge-base size",
+            ));
         }
         let max = super::knowledge::MAX_COUNT;
         if let Some(&count) = experiment.counts.iter().find(|c| !(1..=max).contains(*c)) {
@@ -161,13 +164,15 @@ impl PosturesRun {
         self.sums
             .iter()
             .zip(&self.experiment.counts)
-            .map(|(&(cycles, first_error, misses, plans), &count)| PosturesRow {
-                count,
-                mean_cycles: cycles / plans as f64,
-                mean_first_error: first_error / plans as f64,
-                not_within_tolerance: misses,
-                plans,
-            })
+            .map(
+                |(&(cycles, first_error, misses, plans), &count)| PosturesRow {
+                    count,
+                    mean_cycles: cycles / plans as f64,
+                    mean_first_error: first_error / plans as f64,
+                    not_within_tolerance: misses,
+                    plans,
+                },
+            )
             .collect()
     }
 
@@ -188,8 +193,13 @@ impl PosturesRun {
                 .expect("the size was checked")
         });
         let params = CostParams::default();
-        let mut planner =
-            Planner::new(body, knowledge, &DEFAULT_START, ContactPoint::Fingertip, &params);
+        let mut planner = Planner::new(
+            body,
+            knowledge,
+            &DEFAULT_START,
+            ContactPoint::Fingertip,
+            &params,
+        );
         let plan = planner.plan_unobstructed(self.targets[target], &Correction::default());
         if self.sums.len() <= size {
             self.sums.push((0.0, 0.0, 0, 0));
@@ -440,7 +450,10 @@ impl LearningRun {
         if !(experiment.spread.is_finite() && experiment.spread >= 0.0) {
             return Err(InputError::new(
                 "spread",
-                format!("the spread must be a number of cm ≥ 0, got {}", experiment.spread),
+                format!(
+                    "the spread must be a number of cm ≥ 0, got {}",
+                    experiment.spread
+                ),
             ));
         }
         let practice = Practice::new(experiment.count, experiment.lambda, experiment.seed)?;
@@ -486,7 +499,8 @@ impl LearningRun {
         if self.done >= total {
             return true;
         }
-        self.practice.present(self.targets[self.done % self.targets.len()]);
+        self.practice
+            .present(self.targets[self.done % self.targets.len()]);
         self.done += 1;
         if self.done % self.experiment.every == 0 || self.done == total {
             self.measure();
