@@ -502,7 +502,7 @@ impl LearningRun {
         self.practice
             .present(self.targets[self.done % self.targets.len()]);
         self.done += 1;
-        if self.done % self.experiment.every == 0 || self.done == total {
+        if self.done.is_multiple_of(self.experiment.every) || self.done == total {
             self.measure();
         }
         self.done >= total
