@@ -9,7 +9,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use glam::DVec2;
 use indicatif::{ProgressBar, ProgressStyle};
 use reach::model::learning::{LearningExperiment, PosturesExperiment};
-use reach::model::report::{KnowledgeReport, PlanReport};
+use reach::model::report::{self, KnowledgeReport, PlanReport};
 use reach::model::{InputError, Scenario};
 
 #[derive(Parser)]
@@ -182,15 +182,7 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
                 seed,
             }
             .run(progress)?;
-            let mut csv =
-                String::from("count,mean_cycles,mean_first_error,not_within_tolerance,plans\n");
-            for r in rows {
-                csv += &format!(
-                    "{},{},{},{},{}\n",
-                    r.count, r.mean_cycles, r.mean_first_error, r.not_within_tolerance, r.plans
-                );
-            }
-            csv
+            report::postures_csv(&rows)
         }
         Experiment::Learning {
             seed,
@@ -213,22 +205,9 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
             }
             .run(progress)?;
             if locations {
-                let mut csv = String::from("phase,x,y\n");
-                for (phase, points) in [
-                    ("before", &result.locations_before),
-                    ("after", &result.locations_after),
-                ] {
-                    for p in points {
-                        csv += &format!("{phase},{},{}\n", p.x, p.y);
-                    }
-                }
-                csv
+                report::locations_csv(&result.locations_before, &result.locations_after)
             } else {
-                let mut csv = String::from("presentation,share_near,first_error\n");
-                for r in result.rows {
-                    csv += &format!("{},{},{}\n", r.presentation, r.share_near, r.first_error);
-                }
-                csv
+                report::learning_csv(&result.rows)
             }
         }
     };

@@ -488,6 +488,11 @@ impl LearningRun {
         &self.rows
     }
 
+    /// The practised location.
+    pub fn target(&self) -> DVec2 {
+        self.experiment.target
+    }
+
     /// The stored hand locations before practice and now.
     pub fn locations(&self) -> (&[DVec2], Vec<DVec2>) {
         (&self.locations_before, self.practice.hand_locations())

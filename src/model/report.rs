@@ -1,10 +1,12 @@
 //! The results as plain, serialisable data: what `reach plan` prints and the page exports.
 //! Angles in degrees, positions in cm, times in ms, speeds in cm/s and degrees/s.
 
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::avoidance::{Attempt, Avoidance, Candidate, Collision, Stage, ViaStep};
 use super::body::ContactPoint;
+use super::learning::{LearningRow, PosturesRow};
 use super::movement::Trajectory;
 use super::obstacle::Hit;
 use super::planning::{Cycle, TargetPlan};
@@ -396,4 +398,36 @@ impl KnowledgeReport {
         }
         csv
     }
+}
+
+/// Fig. 5's data as CSV: one line per knowledge-base size.
+pub fn postures_csv(rows: &[PosturesRow]) -> String {
+    let mut csv = String::from("count,mean_cycles,mean_first_error,not_within_tolerance,plans\n");
+    for r in rows {
+        csv += &format!(
+            "{},{},{},{},{}\n",
+            r.count, r.mean_cycles, r.mean_first_error, r.not_within_tolerance, r.plans
+        );
+    }
+    csv
+}
+
+/// Fig. 6's measurements as CSV: one line per measurement.
+pub fn learning_csv(rows: &[LearningRow]) -> String {
+    let mut csv = String::from("presentation,share_near,first_error\n");
+    for r in rows {
+        csv += &format!("{},{},{}\n", r.presentation, r.share_near, r.first_error);
+    }
+    csv
+}
+
+/// Fig. 6's scatter as CSV: the stored hand locations before and after practice.
+pub fn locations_csv(before: &[DVec2], after: &[DVec2]) -> String {
+    let mut csv = String::from("phase,x,y\n");
+    for (phase, points) in [("before", before), ("after", after)] {
+        for p in points {
+            csv += &format!("{phase},{},{}\n", p.x, p.y);
+        }
+    }
+    csv
 }

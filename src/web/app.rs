@@ -16,7 +16,9 @@ use super::controls::Controls;
 use super::dom;
 use super::gpu::{Gpu, Preference};
 use super::interaction::{self, decode_layers, encode_layers, scenario_for_url};
+use super::learning::{LearningJob, LearningPanel};
 use super::plots::Plot;
+use super::presets::{PRESETS, Panel};
 use crate::model::avoidance::{Search, Stage};
 use crate::model::report::PlanReport;
 use crate::model::scenario::KnowledgeCache;
@@ -91,6 +93,12 @@ pub struct App {
     renderer: Renderer,
     plots: Option<(Plot, Plot)>,
     pub controls: Option<Controls>,
+    learning_panel: Option<LearningPanel>,
+    learning: Option<LearningJob>,
+    /// The figure preset open, and which of its scenarios.
+    pub preset: Option<(usize, usize)>,
+    /// The panel open beside the drawing.
+    pub panel: Panel,
     scenario: Scenario,
     cache: KnowledgeCache,
     task: Task,
@@ -151,6 +159,10 @@ impl App {
             renderer,
             plots,
             controls: None,
+            learning_panel: None,
+            learning: None,
+            preset: None,
+            panel: Panel::None,
             scenario,
             cache,
             task,
@@ -172,9 +184,11 @@ impl App {
             dirty: true,
         }));
         let controls = Controls::build(&app)?;
+        let learning_panel = LearningPanel::build(&app)?;
         {
             let mut a = app.borrow_mut();
             a.controls = Some(controls);
+            a.learning_panel = Some(learning_panel);
             a.sync_controls();
             a.fit_canvas();
         }
@@ -291,7 +305,80 @@ impl App {
         self.layers = Layers::FIRST;
         self.camera = None;
         self.focus = Handle::Target;
+        self.preset = None;
+        self.set_panel(Panel::None);
         self.replace(Scenario::default());
+    }
+
+    /// Opens figure preset `index` (0 for Fig. 1) with its scenario `variant`: the scenario,
+    /// the layers and the panel of that figure, and its caption.
+    pub fn open_preset(&mut self, index: usize, variant: usize) {
+        let Some(preset) = PRESETS.get(index) else {
+            return;
+        };
+        let Some((_, json)) = preset.scenarios.get(variant) else {
+            return;
+        };
+        let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
+        self.preset = Some((index, variant));
+        self.layers = preset.layers;
+        self.camera = None;
+        self.focus = Handle::Target;
+        self.set_panel(preset.panel);
+        self.replace(scenario);
+        self.playing = true;
+        self.time_ms = 0.0;
+        self.last_tick = None;
+    }
+
+    /// Opens `panel` (or none) beside the drawing.
+    pub fn set_panel(&mut self, panel: Panel) {
+        self.panel = panel;
+        if let Some(p) = &self.learning_panel {
+            p.show(panel == Panel::Learning);
+        }
+        self.dirty = true;
+    }
+
+    /// Starts the Fig. 5 (or Fig. 6) run the learning panel describes.
+    pub fn start_learning(&mut self, fig5: bool) {
+        let Some(panel) = &self.learning_panel else {
+            return;
+        };
+        match panel.job(fig5, DVec2::from_array(self.scenario.target)) {
+            Ok(job) => {
+                panel.show_job(&job, false);
+                self.learning = Some(job);
+            }
+            Err(problem) => panel.say(&format!("not started: {problem}")),
+        }
+    }
+
+    /// Stops the learning run under way.
+    pub fn cancel_learning(&mut self) {
+        if self.learning.take().is_some()
+            && let Some(panel) = &self.learning_panel
+        {
+            panel.say("cancelled");
+        }
+    }
+
+    /// Carries the learning run on for one frame's budget.
+    fn learn(&mut self, now: f64) {
+        let (Some(job), Some(panel)) = (self.learning.as_mut(), &self.learning_panel) else {
+            return;
+        };
+        let performance = web_sys::window().and_then(|w| w.performance());
+        let clock = || performance.as_ref().map_or(now, |p| p.now());
+        let begun = clock();
+        let mut done = false;
+        while !done && clock() - begun < FRAME_BUDGET_MS {
+            done = job.step();
+        }
+        panel.show_job(job, done);
+        if done {
+            self.learning = None;
+        }
     }
 
     /// The layers changed.
@@ -367,6 +454,9 @@ impl App {
     fn frame(&mut self, now: f64) {
         if self.job.is_some() {
             self.work(now);
+        }
+        if self.learning.is_some() {
+            self.learn(now);
         }
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
             self.write_url();
@@ -699,6 +789,11 @@ impl App {
                 Some(&format!("{search}{hash}")),
             );
         }
+    }
+
+    /// Shows the app's state in the controls again.
+    pub fn refresh_controls(&self) {
+        self.sync_controls();
     }
 
     fn sync_controls(&self) {

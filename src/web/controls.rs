@@ -14,6 +14,7 @@ use web_sys::{
 use super::app::App;
 use super::dom::{self, append, element, listen, typed};
 use super::interaction::{self, CONTROLS, ControlKind, LAYER_NAMES, layer_mut};
+use super::presets::{PRESETS, Panel};
 use crate::model::Scenario;
 use crate::model::avoidance::Criterion;
 use crate::model::scenario::{ContactSpec, ObstacleSpec};
@@ -36,8 +37,17 @@ struct ObstacleControls {
     remove: HtmlButtonElement,
 }
 
+/// The tour through the thesis's figures.
+struct Tour {
+    list: HtmlSelectElement,
+    variants: Element,
+    caption: Element,
+    panels: [(Panel, HtmlButtonElement); 2],
+}
+
 /// The controls' elements, kept to show the scenario's values.
 pub struct Controls {
+    tour: Tour,
     sliders: Vec<(usize, Slider)>,
     mode: HtmlSelectElement,
     criterion: HtmlSelectElement,
@@ -71,6 +81,8 @@ impl Controls {
                 .expect("a known control");
             sliders.push((index, scenario_slider(app, set, index)));
         };
+
+        let tour = tour_controls(app, &fields("Figures of the thesis"));
 
         let demands = fields("Task demands");
         numeric(&demands, "w_d");
@@ -220,6 +232,7 @@ impl Controls {
 
         let (play, time) = playback_bar(app, &playback);
         Ok(Self {
+            tour,
             sliders,
             mode,
             criterion,
@@ -235,6 +248,7 @@ impl Controls {
 
     /// Shows the app's scenario, focus and layers in the controls.
     pub fn sync(&self, app: &App) {
+        self.sync_tour(app);
         let scenario = app.scenario();
         for (index, slider) in &self.sliders {
             let control = &CONTROLS[*index];
@@ -355,6 +369,44 @@ impl Controls {
         }
     }
 
+    fn sync_tour(&self, app: &App) {
+        let t = &self.tour;
+        let (value, caption) = match app.preset {
+            Some((i, _)) => (i.to_string(), PRESETS[i].caption),
+            None => (
+                "none".to_owned(),
+                "Choose a figure to open its scenario, with the layers that show it and what to look for. Previous and Next step through all twenty as a tour.",
+            ),
+        };
+        dom::set_choice(&t.list, &value);
+        dom::set_text(&t.caption, caption);
+        let labels: Vec<&str> = app.preset.map_or(Vec::new(), |(i, _)| {
+            PRESETS[i]
+                .scenarios
+                .iter()
+                .map(|(l, _)| *l)
+                .filter(|l| !l.is_empty())
+                .collect()
+        });
+        let shown: Vec<String> = (0..t.variants.child_element_count())
+            .filter_map(|k| t.variants.query_selector_all("button").ok()?.item(k))
+            .map(|e| e.text_content().unwrap_or_default())
+            .collect();
+        if shown != labels {
+            t.variants.set_inner_html("");
+            for (k, label) in labels.iter().enumerate() {
+                let b = button(&t.variants, &format!("preset-variant-{k}"), label);
+                let _ = b.set_attribute("data-variant", &k.to_string());
+            }
+        }
+        for (panel, b) in &t.panels {
+            let _ = b.set_attribute(
+                "aria-pressed",
+                if app.panel == *panel { "true" } else { "false" },
+            );
+        }
+    }
+
     fn sync_focus(&self, app: &App) {
         let options: Vec<(String, String)> = handles(app.task())
             .into_iter()
@@ -371,6 +423,92 @@ impl Controls {
         let fraction = if duration > 0.0 { time / duration } else { 1.0 };
         dom::set_number(&self.time.input, (fraction * 1000.0).round());
         dom::set_text(&self.time.output, &format!("{time:.0} / {duration:.0} ms"));
+    }
+}
+
+fn tour_controls(app: &Shared, set: &Element) -> Tour {
+    let mut options = vec![("none".to_owned(), "— choose a figure —".to_owned())];
+    options.extend(
+        PRESETS
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i.to_string(), format!("Fig. {}: {}", p.figure, p.title))),
+    );
+    let list = select(set, "preset", "figure", &[]);
+    replace_options(&list, &options);
+    {
+        let a = Rc::clone(app);
+        let l = list.clone();
+        listen(&list, "change", move |_: Event| {
+            if let Ok(i) = l.value().parse::<usize>() {
+                a.borrow_mut().open_preset(i, 0);
+            }
+        });
+    }
+    let row = element("div", &[("class", "row")], None);
+    append(set, &row);
+    let previous = button(&row, "preset-previous", "◀ Previous");
+    let next = button(&row, "preset-next", "Next ▶");
+    for (b, step) in [(previous, -1isize), (next, 1)] {
+        let a = Rc::clone(app);
+        listen(&b, "click", move |_: Event| {
+            let mut app = a.borrow_mut();
+            let count = PRESETS.len() as isize;
+            let at = app
+                .preset
+                .map_or(if step > 0 { -1 } else { count }, |(i, _)| i as isize);
+            app.open_preset((at + step).rem_euclid(count) as usize, 0);
+        });
+    }
+    let variants = element("span", &[("id", "preset-variants"), ("class", "row")], None);
+    append(&row, &variants);
+    {
+        let a = Rc::clone(app);
+        listen(&variants, "click", move |e: Event| {
+            let chosen = e
+                .target()
+                .and_then(|t| t.dyn_into::<Element>().ok())
+                .and_then(|t| t.get_attribute("data-variant"));
+            let mut app = a.borrow_mut();
+            if let (Some(k), Some((i, _))) =
+                (chosen.and_then(|k| k.parse::<usize>().ok()), app.preset)
+            {
+                app.open_preset(i, k);
+            }
+        });
+    }
+    let caption = element("p", &[("id", "caption"), ("aria-live", "polite")], None);
+    append(set, &caption);
+    let panels_row = element("div", &[("class", "row")], None);
+    append(set, &panels_row);
+    let panels = [
+        (
+            Panel::ConfigurationSpace,
+            "toggle-cspace",
+            "Configuration space",
+        ),
+        (Panel::Learning, "toggle-learning", "Learning panel"),
+    ]
+    .map(|(panel, id, text)| {
+        let b = button(&panels_row, id, text);
+        let a = Rc::clone(app);
+        listen(&b, "click", move |_: Event| {
+            let mut app = a.borrow_mut();
+            let open = if app.panel == panel {
+                Panel::None
+            } else {
+                panel
+            };
+            app.set_panel(open);
+            app.refresh_controls();
+        });
+        (panel, b)
+    });
+    Tour {
+        list,
+        variants,
+        caption,
+        panels,
     }
 }
 

@@ -5,6 +5,7 @@
 //! the work.
 
 pub mod interaction;
+pub mod presets;
 
 #[cfg(target_arch = "wasm32")]
 mod app;
@@ -16,6 +17,8 @@ mod dom;
 mod gpu;
 #[cfg(target_arch = "wasm32")]
 mod input;
+#[cfg(target_arch = "wasm32")]
+mod learning;
 #[cfg(target_arch = "wasm32")]
 mod panic;
 #[cfg(target_arch = "wasm32")]
