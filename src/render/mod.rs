@@ -3,6 +3,7 @@
 //! (after wgpu's examples, whose `framework.rs` keeps the renderer apart from the window).
 
 pub mod color;
+pub mod cspace;
 pub mod offscreen;
 pub mod reach;
 pub mod renderer;

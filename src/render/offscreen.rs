@@ -58,7 +58,20 @@ pub fn render_image(
     scene: &super::Scene,
     view: &super::View,
 ) -> Result<Image, String> {
-    let [width, height] = view.size_px;
+    render_with(device, queue, view.size_px, |target| {
+        super::Renderer::new(device, FORMAT).draw(device, queue, target, scene, view);
+    })
+}
+
+/// Lets `draw` draw into a new texture of `size` (format [`FORMAT`]) and reads it back.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render_with(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    size: [u32; 2],
+    draw: impl FnOnce(&wgpu::TextureView),
+) -> Result<Image, String> {
+    let [width, height] = size;
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("reach offscreen"),
         size: wgpu::Extent3d {
@@ -74,7 +87,7 @@ pub fn render_image(
         view_formats: &[],
     });
     let target = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    super::Renderer::new(device, FORMAT).draw(device, queue, &target, scene, view);
+    draw(&target);
 
     let row = 4 * width;
     let padded_row =

@@ -143,6 +143,32 @@ impl Renderer {
         scene: &Scene,
         view: &View,
     ) {
+        self.pass(device, queue, target, scene, view, None);
+    }
+
+    /// Draws `scene`'s primitives over what `target` holds, inside the pixel rectangle `clip`
+    /// ([x, y, width, height]) only; the scene's background is not drawn.
+    pub fn draw_over(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        scene: &Scene,
+        view: &View,
+        clip: [u32; 4],
+    ) {
+        self.pass(device, queue, target, scene, view, Some(clip));
+    }
+
+    fn pass(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        scene: &Scene,
+        view: &View,
+        clip: Option<[u32; 4]>,
+    ) {
         let instances: Vec<Instance> = scene
             .primitives
             .iter()
@@ -160,6 +186,15 @@ impl Renderer {
         queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&instances));
 
         let [r, g, b, a] = scene.background.for_target(self.srgb_target);
+        let load = match clip {
+            Some(_) => wgpu::LoadOp::Load,
+            None => wgpu::LoadOp::Clear(wgpu::Color {
+                r: f64::from(r),
+                g: f64::from(g),
+                b: f64::from(b),
+                a: f64::from(a),
+            }),
+        };
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("reach frame"),
         });
@@ -171,12 +206,7 @@ impl Renderer {
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: f64::from(r),
-                            g: f64::from(g),
-                            b: f64::from(b),
-                            a: f64::from(a),
-                        }),
+                        load,
                         store: wgpu::StoreOp::Store,
                     },
                 })],
@@ -185,6 +215,9 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
+            if let Some([x, y, w, h]) = clip {
+                pass.set_scissor_rect(x, y, w, h);
+            }
             if !instances.is_empty() {
                 pass.set_pipeline(&self.pipeline);
                 pass.set_bind_group(0, &self.bind_group, &[]);

@@ -1,0 +1,300 @@
+//! The configuration-space panel (thesis Fig. 8): the shoulder × elbow plane at one hip angle,
+//! its obstacle regions computed on the GPU in a fragment shader (`shaders/cspace.wgsl`, so it
+//! runs on WebGL2 too) from the same geometry as the model, and over it, in angle coordinates,
+//! the stored postures (colour: above or below the first obstacle; size: weight), the start,
+//! via and target postures and the movement's path through joint space.
+
+use bytemuck::{Pod, Zeroable};
+use glam::DVec2;
+use wgpu::util::DeviceExt;
+
+use super::scene::Scene;
+use super::{Color, View};
+use crate::model::body::ContactPoint;
+use crate::model::obstacle::Obstacle;
+use crate::model::partition::{JtoLine, Side};
+use crate::model::task::Outcome;
+use crate::model::{Body, Posture, Task};
+
+/// The most obstacles the map shows (the shader's array holds this many).
+pub const MAX_OBSTACLES: usize = 32;
+/// Colour of postures that collide.
+pub const BLOCKED: Color = Color::hex(0xc9a7a7);
+/// Colour of collision-free postures.
+pub const FREE: Color = Color::hex(0xf4f1ea);
+const ABOVE: Color = Color([43, 76, 126, 200]);
+const BELOW: Color = Color([224, 122, 31, 200]);
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct Uniforms {
+    rect: [f32; 4],
+    ranges: [f32; 4],
+    hip: [f32; 4],
+    lengths: [f32; 4],
+    count: [f32; 4],
+    free: [f32; 4],
+    blocked: [f32; 4],
+    obstacles: [[f32; 4]; 2 * MAX_OBSTACLES],
+}
+
+/// What the map shows: the body, its contact point (a tool counts as a segment), the hip
+/// angle of the slice, the obstacles and the limbs' thickness.
+pub struct Slice<'a> {
+    pub body: &'a Body,
+    pub contact: ContactPoint,
+    pub hip_angle: f64,
+    pub obstacles: &'a [Obstacle],
+    pub limb_thickness: f64,
+}
+
+/// The GPU pipeline that draws the map into a rectangle of a target.
+pub struct SpaceMap {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    srgb_target: bool,
+}
+
+impl SpaceMap {
+    /// A map pipeline for targets of `format`.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        let shader = device.create_shader_module(wgpu::include_wgsl!("../../shaders/cspace.wgsl"));
+        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("reach configuration space"),
+            contents: bytemuck::bytes_of(&Uniforms::zeroed()),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("reach configuration space"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("reach configuration space"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("reach configuration space"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("reach configuration space"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            pipeline,
+            uniforms,
+            bind_group,
+            srgb_target: format.is_srgb(),
+        }
+    }
+
+    /// Draws the map of `slice` into the pixel rectangle `rect` ([x, y, width, height]) of
+    /// `target`, whose size is `size`, keeping what is outside it.
+    pub fn draw(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        size: [u32; 2],
+        rect: [u32; 4],
+        slice: &Slice,
+    ) {
+        let uniforms = self.uniforms(size, rect, slice);
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("reach configuration space"),
+        });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("reach configuration space"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..6, 0..1);
+        }
+        queue.submit([encoder.finish()]);
+    }
+
+    fn uniforms(&self, size: [u32; 2], rect: [u32; 4], slice: &Slice) -> Uniforms {
+        let [w, h] = size.map(|v| v as f32);
+        let [x, y, rw, rh] = rect.map(|v| v as f32);
+        let limits = slice.body.limits();
+        let segments = slice.body.segments();
+        let tool = match slice.contact {
+            ContactPoint::Tool { length } => length,
+            _ => 0.0,
+        };
+        let mut obstacles = [[0.0; 4]; 2 * MAX_OBSTACLES];
+        for (i, o) in slice.obstacles.iter().take(MAX_OBSTACLES).enumerate() {
+            let (first, second) = match *o {
+                Obstacle::Circle { center, radius } => {
+                    ([0.0, center.x, center.y, radius], [0.0; 4])
+                }
+                Obstacle::Rect {
+                    center,
+                    size,
+                    angle,
+                } => (
+                    [1.0, center.x, center.y, size.x / 2.0],
+                    [size.y / 2.0, angle.to_radians(), 0.0, 0.0],
+                ),
+            };
+            obstacles[2 * i] = first.map(|v| v as f32);
+            obstacles[2 * i + 1] = second.map(|v| v as f32);
+        }
+        let hip = slice.body.hip();
+        Uniforms {
+            rect: [
+                2.0 * x / w - 1.0,
+                1.0 - 2.0 * (y + rh) / h,
+                2.0 * (x + rw) / w - 1.0,
+                1.0 - 2.0 * y / h,
+            ],
+            ranges: [limits[1][0], limits[1][1], limits[2][0], limits[2][1]].map(|v| v as f32),
+            hip: [hip.x, hip.y, slice.hip_angle, slice.limb_thickness / 2.0].map(|v| v as f32),
+            lengths: [segments[0], segments[1], segments[2], tool].map(|v| v as f32),
+            count: [
+                slice.obstacles.len().min(MAX_OBSTACLES) as f32,
+                0.0,
+                0.0,
+                0.0,
+            ],
+            free: FREE.for_target(self.srgb_target),
+            blocked: BLOCKED.for_target(self.srgb_target),
+            obstacles,
+        }
+    }
+}
+
+/// The view that maps (shoulder, elbow) angles in degrees onto the pixel rectangle `rect` of a
+/// target of `size`, as the map lays them out (shoulder across, elbow up).
+pub fn angle_view(body: &Body, size: [u32; 2], rect: [u32; 4]) -> (View, DVec2) {
+    let limits = body.limits();
+    let span = DVec2::new(limits[1][1] - limits[1][0], limits[2][1] - limits[2][0]);
+    let [x, y, w, h] = rect.map(f64::from);
+    let stretch = DVec2::new(w / span.x, h / span.y);
+    // A View scales both axes alike, so the elbow axis is pre-stretched into "shoulder degrees".
+    let aspect = stretch.y / stretch.x;
+    let view = View {
+        size_px: size,
+        scale: stretch.x,
+        origin_px: DVec2::new(
+            x - limits[1][0] * stretch.x,
+            y + h + limits[2][0] * aspect * stretch.x,
+        ),
+    };
+    (view, DVec2::new(1.0, aspect))
+}
+
+/// The overlay in angle coordinates: stored postures, start, via and target postures, and the
+/// movement's path. `stretch` is [`angle_view`]'s second value.
+pub fn overlay(
+    task: &Task,
+    outcome: &Outcome,
+    weights: Option<&[f64]>,
+    stretch: DVec2,
+    px: f64,
+) -> Scene {
+    let mut scene = Scene::new(FREE);
+    let at = |p: &Posture| DVec2::new(p.0[1], p.0[2]) * stretch;
+    let jto = task
+        .obstacles
+        .first()
+        .map(|o| JtoLine::new(&task.body, o, task.body.lever_arms(&task.contact)[0]));
+    let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+    for (i, (posture, rotations)) in task
+        .knowledge
+        .postures()
+        .iter()
+        .zip(task.knowledge.rotations())
+        .enumerate()
+    {
+        let colour = match jto.map(|j| j.classify(&task.body.joints_from(rotations), None)) {
+            Some(Side::Below) => BELOW,
+            _ => ABOVE,
+        };
+        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
+        scene.disc(at(posture), (1.2 + 5.0 * share.sqrt()) * px, colour);
+    }
+    let path: Vec<DVec2> = outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| at(&s.posture))
+        .collect();
+    scene.path(&path, 1.5 * px, super::reach::palette::PATH);
+    scene.ring(
+        at(&task.start),
+        6.0 * px,
+        2.0 * px,
+        super::reach::palette::START,
+    );
+    if let Some(avoidance) = &outcome.avoidance {
+        for step in &avoidance.via_steps {
+            scene.ring(
+                at(&step.posture),
+                6.0 * px,
+                2.0 * px,
+                super::reach::palette::VIA,
+            );
+        }
+    }
+    if let Some(plan) = &outcome.plan {
+        scene.ring(
+            at(&plan.final_cycle().posture),
+            6.0 * px,
+            2.0 * px,
+            super::reach::palette::GOAL,
+        );
+    }
+    scene
+}
