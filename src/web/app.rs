@@ -24,6 +24,7 @@ use crate::model::report::PlanReport;
 use crate::model::scenario::KnowledgeCache;
 use crate::model::task::{Mode, Outcome, Planning, ReachStatus, Task};
 use crate::model::{InputError, Scenario};
+use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::reach::{self as reach_scene, Handle, Layers, ReachInput};
 use crate::render::{Renderer, Scene, View};
 
@@ -91,6 +92,10 @@ pub struct App {
     pub page: Page,
     gpu: Gpu,
     renderer: Renderer,
+    space_map: SpaceMap,
+    /// The configuration-space panel's hip angle, and whether it follows the movement instead.
+    pub space_hip: f64,
+    pub space_follows: bool,
     plots: Option<(Plot, Plot)>,
     pub controls: Option<Controls>,
     learning_panel: Option<LearningPanel>,
@@ -132,6 +137,7 @@ impl App {
         let gpu = Gpu::connect(page.canvas.clone(), preference).await?;
         page.canvas = gpu.canvas.clone();
         let renderer = Renderer::new(&gpu.device, gpu.config.format);
+        let space_map = SpaceMap::new(&gpu.device, gpu.config.format);
         let (scenario, layers, notice) = from_url();
         let mut cache = KnowledgeCache::default();
         let (scenario, task, outcome, notice) = match plan_light(&scenario, &mut cache) {
@@ -157,6 +163,9 @@ impl App {
             page,
             gpu,
             renderer,
+            space_map,
+            space_hip: 90.0,
+            space_follows: true,
             plots,
             controls: None,
             learning_panel: None,
@@ -680,6 +689,9 @@ impl App {
         });
         self.renderer
             .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, &view);
+        if self.panel == Panel::ConfigurationSpace {
+            self.draw_space(&target);
+        }
         self.gpu.queue.present(frame);
         if let Some((speed, angles)) = &self.plots {
             speed.speed(&self.outcome.trajectory, self.time_ms);
@@ -687,6 +699,61 @@ impl App {
         }
         self.frames += 1;
         self.publish(&view);
+    }
+
+    /// The configuration-space panel's square in the canvas (pixels: x, y, width, height).
+    pub fn space_rect(&self) -> [u32; 4] {
+        let (w, h) = (self.gpu.config.width, self.gpu.config.height);
+        let margin = (8.0 * dom::pixel_ratio()) as u32;
+        let side = (f64::from(w.min(h)) * 0.45) as u32;
+        [w.saturating_sub(side + margin), margin, side, side]
+    }
+
+    /// The hip angle the configuration-space map shows.
+    pub fn space_hip_angle(&self) -> f64 {
+        if self.space_follows {
+            let sample = reach_scene::sample_at(&self.outcome.trajectory, self.time_ms);
+            sample.map_or(self.task.start.0[0], |s| s.posture.0[0])
+        } else {
+            self.space_hip
+        }
+    }
+
+    /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
+    fn draw_space(&mut self, target: &wgpu::TextureView) {
+        let size = [self.gpu.config.width, self.gpu.config.height];
+        let rect = self.space_rect();
+        let slice = Slice {
+            body: &self.task.body,
+            contact: self.task.contact,
+            hip_angle: self.space_hip_angle(),
+            obstacles: &self.task.obstacles,
+            limb_thickness: self.task.avoidance.limb_thickness,
+        };
+        self.space_map.draw(
+            &self.gpu.device,
+            &self.gpu.queue,
+            target,
+            size,
+            rect,
+            &slice,
+        );
+        let (view, stretch) = cspace::angle_view(&self.task.body, size, rect);
+        let overlay = cspace::overlay(
+            &self.task,
+            &self.outcome,
+            self.outcome.weights.as_deref(),
+            stretch,
+            1.0 / view.scale,
+        );
+        self.renderer.draw_over(
+            &self.gpu.device,
+            &self.gpu.queue,
+            target,
+            &overlay,
+            &view,
+            rect,
+        );
     }
 
     /// Tells the status line, and tests, what is shown: the outcome, the backend, the frame
@@ -713,6 +780,16 @@ impl App {
             ),
         );
         let _ = canvas.set_attribute("data-time", &self.time_ms.to_string());
+        let space = if self.panel == Panel::ConfigurationSpace {
+            let [x, y, w, h] = self.space_rect();
+            format!(
+                "{{\"rect\":[{x},{y},{w},{h}],\"hip\":{}}}",
+                self.space_hip_angle()
+            )
+        } else {
+            "null".to_owned()
+        };
+        let _ = canvas.set_attribute("data-space", &space);
     }
 
     /// The status line: the outcome and its numbers, then the backend.

@@ -43,6 +43,8 @@ struct Tour {
     variants: Element,
     caption: Element,
     panels: [(Panel, HtmlButtonElement); 2],
+    hip: Slider,
+    follow: HtmlInputElement,
 }
 
 /// The controls' elements, kept to show the scenario's values.
@@ -399,6 +401,10 @@ impl Controls {
                 let _ = b.set_attribute("data-variant", &k.to_string());
             }
         }
+        let hip = app.space_hip_angle();
+        dom::set_number(&t.hip.input, hip);
+        dom::set_text(&t.hip.output, &format!("{hip:.0}°"));
+        dom::set_checked(&t.follow, app.space_follows);
         for (panel, b) in &t.panels {
             let _ = b.set_attribute(
                 "aria-pressed",
@@ -504,11 +510,54 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         });
         (panel, b)
     });
+    let hip = slider(
+        set,
+        "space-hip",
+        "configuration space: hip angle",
+        30.0,
+        110.0,
+        1.0,
+    );
+    {
+        let a = Rc::clone(app);
+        let i = hip.input.clone();
+        listen(&hip.input, "input", move |_: Event| {
+            let mut app = a.borrow_mut();
+            app.space_hip = i.value_as_number();
+            app.space_follows = false;
+            app.refresh_controls();
+            app.redraw();
+        });
+    }
+    let follow_label = element("label", &[], None);
+    let follow: HtmlInputElement = typed(
+        "input",
+        &[("type", "checkbox"), ("id", "space-follow")],
+        None,
+    );
+    append(&follow_label, &follow);
+    append(
+        &follow_label,
+        &element("span", &[], Some(" follow the movement's hip angle")),
+    );
+    append(set, &follow_label);
+    {
+        let a = Rc::clone(app);
+        let f = follow.clone();
+        listen(&follow, "change", move |_: Event| {
+            let mut app = a.borrow_mut();
+            app.space_follows = f.checked();
+            app.refresh_controls();
+            app.redraw();
+        });
+    }
     Tour {
         list,
         variants,
         caption,
         panels,
+        hip,
+        follow,
     }
 }
 
