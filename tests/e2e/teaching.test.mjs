@@ -1,0 +1,148 @@
+// End-to-end tests of the teaching layer in headless Chromium: the twenty figure presets and
+// the tour, the learning panel (progress, cancel, and the same numbers as `reach experiment`),
+// and the configuration-space panel.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { REPO, serveDist, launchChromium, openPage, waitForFrames, decodePng, sameColour } from './support.mjs';
+
+let server;
+let browser;
+before(async () => {
+  server = await serveDist();
+  browser = await launchChromium([]);
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function open() {
+  const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: { width: 1280, height: 860 } });
+  await waitForFrames(page);
+  return { page, problems };
+}
+
+/** `reach experiment …` as CSV rows of numbers (the native build). */
+function cli(args) {
+  const out = execFileSync('cargo', ['run', '--quiet', '--locked', '--bin', 'reach', '--', 'experiment', ...args], { cwd: REPO, encoding: 'utf8' });
+  return out.trim().split('\n').slice(1).map((line) => line.split(',').map(Number));
+}
+
+function rows(text) {
+  return text.trim().split('\n').slice(1).map((line) => line.split(',').map(Number));
+}
+
+function assertSameNumbers(found, expected) {
+  assert.equal(found.length, expected.length);
+  found.forEach((row, i) => row.forEach((v, j) => assert.ok(Math.abs(v - expected[i][j]) <= 1e-9 * Math.max(1, Math.abs(v)), `row ${i}, column ${j}: ${v} vs ${expected[i][j]}`)));
+}
+
+describe('the teaching layer', { timeout: 240_000 }, () => {
+  test('every preset opens without error and shows its caption', async () => {
+    const { page, problems } = await open();
+    const captions = new Set();
+    for (let i = 0; i < 20; i++) {
+      await page.selectOption('#preset', String(i));
+      await page.waitForFunction((i) => document.getElementById('preset').value === String(i), i);
+      const caption = await page.textContent('#caption');
+      assert.ok(caption.length > 80, `Fig. ${i + 1} has a caption`);
+      captions.add(caption);
+      const status = page.locator('#status');
+      assert.ok(!(await status.getAttribute('class') ?? '').includes('error'), `Fig. ${i + 1}: ${await status.textContent()}`);
+      const expected = i === 19 ? /^insoluble/ : /^reached/;
+      await page.waitForFunction((source) => new RegExp(source).test(document.getElementById('status').textContent), expected.source);
+    }
+    assert.equal(captions.size, 20, 'each figure has its own caption');
+    assert.deepEqual(problems, []);
+  });
+
+  test('the tour steps through all twenty figures and wraps around', async () => {
+    const { page } = await open();
+    const seen = [];
+    for (let i = 0; i < 21; i++) {
+      await page.click('#preset-next');
+      seen.push(await page.$eval('#preset', (e) => e.value));
+    }
+    assert.deepEqual(seen, [...Array.from({ length: 20 }, (_, i) => String(i)), '0']);
+    await page.click('#preset-previous');
+    assert.equal(await page.$eval('#preset', (e) => e.value), '19');
+    await page.click('#preset-previous');
+    await page.click('#preset-previous');
+    assert.equal(await page.$eval('#preset', (e) => e.value), '17');
+    assert.equal(await page.locator('#preset-variants button').count(), 0, 'Fig. 18 has one panel');
+    await page.click('#preset-previous');
+    const variants = page.locator('#preset-variants button');
+    assert.deepEqual(await variants.allTextContents(), ['circle', 'rectangle'], 'Fig. 17 has two panels');
+    await variants.nth(1).click();
+    await page.waitForFunction(() => decodeURIComponent(location.hash).includes('"rect"'));
+  });
+
+  test('the learning panel shows progress, can be cancelled, and gives the numbers reach experiment gives', async () => {
+    const { page } = await open();
+    await page.selectOption('#preset', '4');
+    assert.equal(await page.isVisible('#learning'), true, 'Fig. 5 opens the learning panel');
+    await page.fill('#learning-targets', '1000');
+    await page.fill('#learning-trials', '5');
+    await page.click('#run-fig5');
+    await page.waitForFunction(() => Number(document.getElementById('learning-progress').getAttribute('value')) > 0);
+    const part = Number(await page.getAttribute('#learning-progress', 'value'));
+    assert.ok(part > 0 && part < 20000, `progress is shown along the way: ${part} of 20000`);
+    assert.match(await page.textContent('#learning-state'), /^\d+ of 20000…$/);
+    await page.click('#cancel-learning');
+    assert.equal(await page.textContent('#learning-state'), 'cancelled');
+
+    await page.fill('#learning-targets', '20');
+    await page.fill('#learning-trials', '1');
+    await page.fill('#learning-seed', '3');
+    await page.click('#run-fig5');
+    await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
+    assertSameNumbers(rows(await page.textContent('#learning-data')), cli(['postures', '--targets', '20', '--trials', '1', '--seed', '3']));
+
+    await page.selectOption('#preset', '5');
+    await page.fill('#learning-presentations', '50');
+    await page.fill('#learning-practice-seed', '2');
+    await page.click('#run-fig6');
+    await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
+    assertSameNumbers(rows(await page.textContent('#learning-data')), cli(['learning', '--trials', '50', '--every', '50', '--seed', '2']));
+
+    await page.fill('#learning-presentations', '100000');
+    await page.click('#run-fig6');
+    await page.waitForFunction(() => Number(document.getElementById('learning-progress').getAttribute('value')) > 0);
+    await page.click('#cancel-learning');
+    assert.equal(await page.textContent('#learning-state'), 'cancelled');
+    const stopped = await page.getAttribute('#learning-progress', 'value');
+    await page.waitForTimeout(300);
+    assert.equal(await page.getAttribute('#learning-progress', 'value'), stopped, 'nothing more runs after cancel');
+    assert.ok(Number(stopped) < 100000);
+
+    await page.fill('#learning-presentations', '0');
+    await page.click('#run-fig6');
+    assert.match(await page.textContent('#learning-state'), /not started: presentations: must be a whole number from 1 to 100000/);
+  });
+
+  test('the configuration-space panel shades the obstacle regions and shows the postures', async () => {
+    const { page } = await open();
+    await page.selectOption('#preset', '7');
+    await page.waitForFunction(() => document.getElementById('scene').dataset.space !== 'null');
+    await page.waitForFunction(() => document.getElementById('play').textContent === 'Play');
+    const space = JSON.parse(await page.getAttribute('#scene', 'data-space'));
+    const image = decodePng(await page.locator('#scene').screenshot());
+    const [x0, y0, w, h] = space.rect;
+    let blocked = 0;
+    let free = 0;
+    for (let y = y0; y < y0 + h; y += 3) {
+      for (let x = x0; x < x0 + w; x += 3) {
+        const p = image.pixel(x, y);
+        if (sameColour(p, [0xc9, 0xa7, 0xa7])) blocked += 1;
+        if (sameColour(p, [0xf4, 0xf1, 0xea])) free += 1;
+      }
+    }
+    assert.ok(blocked > 50 && free > blocked, `blocked ${blocked}, free ${free}`);
+    await page.uncheck('#space-follow');
+    await page.$eval('#space-hip', (el) => { el.value = '40'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+    await page.waitForFunction(() => JSON.parse(document.getElementById('scene').dataset.space).hip === 40);
+    await page.click('#toggle-cspace');
+    await page.waitForFunction(() => document.getElementById('scene').dataset.space === 'null');
+  });
+});
