@@ -45,12 +45,13 @@ async function setRange(page, id, value) {
   }, value);
 }
 
-/** Waits until the URL holds a scenario for which `accept` is true; returns that scenario. */
-async function urlScenario(page, accept) {
-  await page.waitForFunction((source) => {
+/** Waits until the URL holds a scenario for which `accept(scenario, arg)` is true (the page
+ * rewrites its URL at most every 250 ms); returns that scenario. */
+async function urlScenario(page, accept, arg = null) {
+  await page.waitForFunction(([source, arg]) => {
     const part = location.hash.slice(1).split('&').find((p) => p.startsWith('s='));
-    return part && new Function('s', `return (${source})(s)`)(JSON.parse(decodeURIComponent(part.slice(2))));
-  }, accept.toString());
+    return part && new Function('s', 'arg', `return (${source})(s, arg)`)(JSON.parse(decodeURIComponent(part.slice(2))), arg);
+  }, [accept.toString(), arg]);
   return scenarioInUrl(page.url());
 }
 
@@ -76,7 +77,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const plan = await result(page);
     assert.ok(Math.hypot(plan.target[0] - 75, plan.target[1] - 20) < 1, `the target is at ${plan.target}`);
     assert.ok(Math.hypot(plan.contact[0] - 75, plan.contact[1] - 20) < 3, 'the figure reaches for it');
-    const inUrl = await urlScenario(page, (s) => s.target[0] !== 60);
+    const inUrl = await urlScenario(page, (s, t) => s.target[0] === t[0] && s.target[1] === t[1], plan.target);
     assert.deepEqual(inUrl.target, plan.target);
     assert.deepEqual(problems, []);
   });
@@ -187,7 +188,9 @@ describe('the interactive page', { timeout: 180_000 }, () => {
 
   test('the keyboard alone reaches every control and moves the target', async () => {
     const { page } = await open();
-    const wanted = await page.evaluate(() => [...document.querySelectorAll('input:not([disabled]), select:not([disabled]), button:not([disabled]), canvas[tabindex]')].map((e) => e.id).filter(Boolean));
+    const wanted = await page.evaluate(() => [...document.querySelectorAll('input:not([disabled]), select:not([disabled]), button:not([disabled]), canvas[tabindex]')]
+      .filter((e) => e.checkVisibility()).map((e) => e.id).filter(Boolean));
+    assert.ok(wanted.length > 40, `${wanted.length} controls`);
     const reached = new Set();
     await page.evaluate(() => document.activeElement?.blur());
     for (let i = 0; i < 120 && reached.size < wanted.length; i++) {
