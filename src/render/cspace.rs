@@ -4,10 +4,7 @@
 //! the stored postures (colour: above or below the first obstacle; size: weight), the start,
 //! via and target postures and the movement's path through joint space.
 
-use bytemuck::{Pod, Zeroable};
-use glam::DVec2;
-use wgpu::util::DeviceExt;
-
+use super::pipeline::{UniformPipeline, uniform_pipeline};
 use super::scene::Scene;
 use super::{Color, View};
 use crate::model::body::ContactPoint;
@@ -15,6 +12,8 @@ use crate::model::obstacle::Obstacle;
 use crate::model::partition::{JtoLine, Side};
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
+use bytemuck::{Pod, Zeroable};
+use glam::DVec2;
 
 /// The most obstacles the map shows (the shader's array holds this many).
 pub const MAX_OBSTACLES: usize = 32;
@@ -59,63 +58,19 @@ pub struct SpaceMap {
 impl SpaceMap {
     /// A map pipeline for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
-        let shader = device.create_shader_module(wgpu::include_wgsl!("../../shaders/cspace.wgsl"));
-        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("reach configuration space"),
-            contents: bytemuck::bytes_of(&Uniforms::zeroed()),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("reach configuration space"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("reach configuration space"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("reach configuration space"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("reach configuration space"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let UniformPipeline {
+            pipeline,
+            uniforms,
+            bind_group,
+        } = uniform_pipeline(
+            device,
+            "reach configuration space",
+            wgpu::include_wgsl!("../../shaders/cspace.wgsl"),
+            bytemuck::bytes_of(&Uniforms::zeroed()),
+            &[],
+            format,
+            None,
+        );
         Self {
             pipeline,
             uniforms,

@@ -5,6 +5,7 @@
 pub mod color;
 pub mod cspace;
 pub mod offscreen;
+pub mod pipeline;
 pub mod reach;
 pub mod renderer;
 pub mod scene;

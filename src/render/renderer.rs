@@ -1,11 +1,10 @@
 //! The wgpu renderer: one pipeline that draws a [`Scene`]'s primitives as instanced quads
 //! (`shaders/capsule.wgsl`) into any texture view of the format it was built for.
 
-use bytemuck::{Pod, Zeroable};
-use wgpu::util::DeviceExt;
-
+use super::pipeline::{UniformPipeline, uniform_pipeline};
 use super::scene::{Primitive, Shape};
 use super::{Scene, View};
+use bytemuck::{Pod, Zeroable};
 
 /// The shader's uniform block (`Globals` in `capsule.wgsl`).
 #[repr(C)]
@@ -62,67 +61,23 @@ pub struct Renderer {
 impl Renderer {
     /// A renderer for targets of `format`. Needs only what WebGL2 offers.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
-        let shader = device.create_shader_module(wgpu::include_wgsl!("../../shaders/capsule.wgsl"));
-        let globals = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("reach globals"),
-            contents: bytemuck::bytes_of(&Globals::zeroed()),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("reach globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("reach globals"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals.as_entire_binding(),
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("reach capsules"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("reach capsules"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<Instance>() as wgpu::BufferAddress,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &INSTANCE_ATTRIBUTES,
-                })],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let UniformPipeline {
+            pipeline,
+            uniforms: globals,
+            bind_group,
+        } = uniform_pipeline(
+            device,
+            "reach primitives",
+            wgpu::include_wgsl!("../../shaders/capsule.wgsl"),
+            bytemuck::bytes_of(&Globals::zeroed()),
+            &[Some(wgpu::VertexBufferLayout {
+                array_stride: size_of::<Instance>() as wgpu::BufferAddress,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &INSTANCE_ATTRIBUTES,
+            })],
+            format,
+            Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+        );
         let capacity = 64;
         Self {
             pipeline,

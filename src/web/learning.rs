@@ -7,14 +7,13 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use glam::DVec2;
-use wasm_bindgen::JsCast;
 use web_sys::{
-    CanvasRenderingContext2d, Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement,
-    HtmlInputElement,
+    Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
 };
 
 use super::app::App;
 use super::dom::{self, append, element, listen, typed};
+use super::plots::Plot;
 use crate::model::learning::{LearningExperiment, LearningRun, PosturesExperiment, PosturesRun};
 use crate::model::report;
 
@@ -47,8 +46,7 @@ pub struct LearningPanel {
     progress: Element,
     state: Element,
     data: Element,
-    canvas: HtmlCanvasElement,
-    context: CanvasRenderingContext2d,
+    plot: Plot,
     targets: HtmlInputElement,
     trials: HtmlInputElement,
     seed: HtmlInputElement,
@@ -195,12 +193,7 @@ impl LearningPanel {
             None,
         );
         append(&section, &data);
-        let context = canvas
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-            .ok_or("the browser gave no 2-D context for the learning plot")?;
+        let plot = Plot::on(canvas)?;
         let a = Rc::clone(app);
         listen(&run5, "click", move |_: Event| {
             a.borrow_mut().start_learning(true)
@@ -218,8 +211,7 @@ impl LearningPanel {
             progress,
             state,
             data,
-            canvas,
-            context,
+            plot,
             targets,
             trials,
             seed,
@@ -295,23 +287,15 @@ impl LearningPanel {
     }
 
     fn begin(&self) -> (f64, f64) {
-        let (w, h) = dom::physical_size(&self.canvas);
-        if self.canvas.width() != w || self.canvas.height() != h {
-            self.canvas.set_width(w);
-            self.canvas.set_height(h);
-        }
-        let ratio = dom::pixel_ratio();
-        let _ = self.context.set_transform(ratio, 0.0, 0.0, ratio, 0.0, 0.0);
-        let (w, h) = (f64::from(w) / ratio, f64::from(h) / ratio);
-        self.context.clear_rect(0.0, 0.0, w, h);
-        self.context.set_font("11px system-ui, sans-serif");
-        (w, h)
+        let size = self.plot.begin();
+        self.plot.context().set_font("11px system-ui, sans-serif");
+        size
     }
 
     /// Fig. 5: mean cycles (blue) and first-cycle error (orange) against log m.
     fn plot_postures(&self, rows: &[(f64, f64, f64)]) {
         let (w, h) = self.begin();
-        let c = &self.context;
+        let c = self.plot.context();
         let (left, right, top, bottom) = (34.0, w - 34.0, 14.0, h - 18.0);
         let (lo, hi) = (10f64.log10(), 10_000f64.log10());
         let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
@@ -346,7 +330,7 @@ impl LearningPanel {
     /// practised target (red ring).
     fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
         let (w, h) = self.begin();
-        let c = &self.context;
+        let c = self.plot.context();
         let scale = (w / 170.0).min(h / 180.0);
         let to = |p: DVec2| {
             (

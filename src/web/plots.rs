@@ -21,7 +21,11 @@ pub struct Plot {
 impl Plot {
     /// The plot in the canvas with `id`.
     pub fn find(id: &str) -> Result<Self, String> {
-        let canvas: HtmlCanvasElement = dom::by_id(id)?;
+        Self::on(dom::by_id(id)?)
+    }
+
+    /// A plot in `canvas`.
+    pub fn on(canvas: HtmlCanvasElement) -> Result<Self, String> {
         let context = canvas
             .get_context("2d")
             .ok()
@@ -31,8 +35,13 @@ impl Plot {
         Ok(Self { canvas, context })
     }
 
+    /// The canvas's 2-D context.
+    pub fn context(&self) -> &CanvasRenderingContext2d {
+        &self.context
+    }
+
     /// Sizes the canvas to its displayed size and clears it; returns its size in CSS pixels.
-    fn begin(&self) -> (f64, f64) {
+    pub fn begin(&self) -> (f64, f64) {
         let (w, h) = dom::physical_size(&self.canvas);
         if self.canvas.width() != w || self.canvas.height() != h {
             self.canvas.set_width(w);
