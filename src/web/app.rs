@@ -869,11 +869,7 @@ impl App {
     }
 
     /// Shows the app's state in the controls again.
-    pub fn refresh_controls(&self) {
-        self.sync_controls();
-    }
-
-    fn sync_controls(&self) {
+    pub fn sync_controls(&self) {
         if let Some(controls) = &self.controls {
             controls.sync(self);
         }

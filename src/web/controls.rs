@@ -506,7 +506,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
                 panel
             };
             app.set_panel(open);
-            app.refresh_controls();
+            app.sync_controls();
         });
         (panel, b)
     });
@@ -525,7 +525,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
             let mut app = a.borrow_mut();
             app.space_hip = i.value_as_number();
             app.space_follows = false;
-            app.refresh_controls();
+            app.sync_controls();
             app.redraw();
         });
     }
@@ -547,7 +547,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         listen(&follow, "change", move |_: Event| {
             let mut app = a.borrow_mut();
             app.space_follows = f.checked();
-            app.refresh_controls();
+            app.sync_controls();
             app.redraw();
         });
     }
