@@ -64,7 +64,13 @@ pub enum ContactPoint {
 }
 
 /// The longest hand-held tool accepted (cm).
-pub const MAX_TOOL_LENGTH: f64 = 1000.0;
+pub const MAX_TOOL_LENGTH: f64 = 500.0;
+/// The longest segment accepted (cm): a body several times a person's size, but not so large
+/// that sampling its movements 0.5 cm apart could exhaust memory.
+pub const MAX_SEGMENT: f64 = 500.0;
+/// Joint ranges must lie within ±this many degrees (two turns each way), so that a movement
+/// turns each joint a bounded amount.
+pub const MAX_ANGLE: f64 = 720.0;
 
 /// The positions of the hip, shoulder, elbow and fingertip (cm), in that order.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -115,23 +121,25 @@ impl Body {
         hip: [f64; 2],
     ) -> Result<Self, InputError> {
         for (k, &length) in segments.iter().enumerate() {
-            if !(length.is_finite() && length > 0.0) {
+            if !(length.is_finite() && length > 0.0 && length <= MAX_SEGMENT) {
                 return Err(InputError::new(
                     format!("body.segments[{k}]"),
                     format!(
-                        "the {} length must be a finite number of cm greater than 0, got {length}",
+                        "the {} length must be a number of cm greater than 0 and at most \
+                         {MAX_SEGMENT}, got {length}",
                         SEGMENT_NAMES[k]
                     ),
                 ));
             }
         }
         for (k, &[low, high]) in limits.iter().enumerate() {
-            if !(low.is_finite() && high.is_finite() && low < high) {
+            let within = |a: f64| a.is_finite() && a.abs() <= MAX_ANGLE;
+            if !(within(low) && within(high) && low < high) {
                 return Err(InputError::new(
                     format!("body.limits[{k}]"),
                     format!(
-                        "the {} range must be two finite angles [low, high] in degrees with \
-                         low < high, got [{low}, {high}]",
+                        "the {} range must be two angles [low, high] in degrees from \
+                         -{MAX_ANGLE} to {MAX_ANGLE} with low < high, got [{low}, {high}]",
                         JOINT_NAMES[k]
                     ),
                 ));
@@ -345,6 +353,12 @@ mod tests {
         assert_eq!(err.field, "body.limits[0]");
         let err = Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [0.0, f64::INFINITY]).unwrap_err();
         assert_eq!(err.field, "body.hip");
+        let huge = Body::new([50.0, 1e300, 45.0], DEFAULT_LIMITS, [0.0, 0.0]).unwrap_err();
+        assert_eq!(huge.field, "body.segments[1]");
+        let mut wide = DEFAULT_LIMITS;
+        wide[1] = [-1e6, 1e6];
+        let err = Body::new(DEFAULT_SEGMENTS, wide, [0.0, 0.0]).unwrap_err();
+        assert_eq!(err.field, "body.limits[1]");
     }
 
     #[test]
