@@ -1,10 +1,10 @@
 // End-to-end tests of the interactive page in headless Chromium on the WebGL2 path: dragging,
 // sliders, the URL, import and export, bad input, pixels where the model puts things,
 // keyboard-only operation, playback, and heavy settings that must not freeze the page.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  serveDist, launchChromium, openPage, waitForFrames, waitForStill, hashFor, result,
+  shareBrowser, openPage, waitForFrames, waitForStill, hashFor, result,
   checkCanvas, decodePng, COLOURS, sameColour,
 } from './support.mjs';
 
@@ -12,19 +12,10 @@ const VIEWPORT = { width: 1280, height: 800 };
 const AROUND = { target: [53.1, 55.6], obstacles: [{ circle: { center: [56.3, 44.4], radius: 5.1 } }] };
 const ALL = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 
-let server;
-let browser;
-before(async () => {
-  server = await serveDist();
-  browser = await launchChromium([]);
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const shared = shareBrowser();
 
 async function open(hash = '', options = {}) {
-  const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2${hash}`, { viewport: VIEWPORT, ...options });
+  const { page, problems } = await openPage(shared.browser, `${shared.server.url}?backend=webgl2${hash}`, { viewport: VIEWPORT, ...options });
   await waitForFrames(page);
   await waitForStill(page);
   return { page, problems };
@@ -106,7 +97,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const saved = page.url();
     const expected = await result(page);
     await page.close();
-    const { page: again } = await openPage(browser, saved, { viewport: VIEWPORT });
+    const { page: again } = await openPage(shared.browser, saved, { viewport: VIEWPORT });
     await waitForFrames(again);
     await waitForStill(again);
     assert.deepEqual(await result(again), expected);
@@ -133,7 +124,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     await page.waitForFunction(() => !document.getElementById('status').classList.contains('error'));
     assert.deepEqual((await result(page)).target, [70, 30]);
 
-    const { page: link } = await openPage(browser, `${server.url}?backend=webgl2#s=%7Bnot%20json`, { viewport: VIEWPORT });
+    const { page: link } = await openPage(shared.browser, `${shared.server.url}?backend=webgl2#s=%7Bnot%20json`, { viewport: VIEWPORT });
     await waitForFrames(link);
     assert.match(await link.textContent('#status'), /the link's scenario could not be read \(scenario: .*\); showing the default instead/);
     assert.deepEqual((await result(link)).target, [60, 45]);

@@ -1,6 +1,7 @@
 // Helpers for the end-to-end tests: a static server for dist/, Debian's Chromium launched
 // headless the way TOOLCHAIN.md found to work, PNG decoding, and the figure's geometry worked
 // out independently of the wasm code (thesis eq. 1-2, MODEL.md §1).
+import { after, before } from 'node:test';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
@@ -64,6 +65,24 @@ export async function launchChromium(extra = []) {
       ...extra,
     ],
   });
+}
+
+/**
+ * For a test file whose tests share one served dist/ and one Chromium: starts both before the
+ * file's tests and closes both after them. The returned object's `server` and `browser` are set
+ * once the tests run.
+ */
+export function shareBrowser(extra = []) {
+  const shared = {};
+  before(async () => {
+    shared.server = await serveDist();
+    shared.browser = await launchChromium(extra);
+  });
+  after(async () => {
+    await shared.browser?.close();
+    await shared.server?.close();
+  });
+  return shared;
 }
 
 /** Opens `url` in a new page and waits until the canvas reports at least one drawn frame. */

@@ -1,24 +1,15 @@
 // End-to-end tests of the teaching layer in headless Chromium: the twenty figure presets and
 // the tour, the learning panel (progress, cancel, and the same numbers as `reach experiment`),
 // and the configuration-space panel.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { REPO, serveDist, launchChromium, openPage, waitForFrames, decodePng, sameColour } from './support.mjs';
+import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour } from './support.mjs';
 
-let server;
-let browser;
-before(async () => {
-  server = await serveDist();
-  browser = await launchChromium([]);
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const shared = shareBrowser();
 
 async function open() {
-  const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: { width: 1280, height: 860 } });
+  const { page, problems } = await openPage(shared.browser, `${shared.server.url}?backend=webgl2`, { viewport: { width: 1280, height: 860 } });
   await waitForFrames(page);
   return { page, problems };
 }
