@@ -4,7 +4,7 @@
 //! the stored postures (colour: above or below the first obstacle; size: weight), the start,
 //! via and target postures and the movement's path through joint space.
 
-use super::pipeline::{UniformPipeline, uniform_pipeline};
+use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
 use super::scene::Scene;
 use super::{Color, View};
 use crate::model::body::ContactPoint;
@@ -96,22 +96,12 @@ impl SpaceMap {
             label: Some("reach configuration space"),
         });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("reach configuration space"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(
+                &mut encoder,
+                "reach configuration space",
+                target,
+                wgpu::LoadOp::Load,
+            );
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &self.bind_group, &[]);
             pass.draw(0..6, 0..1);

@@ -1,5 +1,5 @@
-//! The one shape of pipeline Reach draws with: a WGSL shader with `vs_main` and `fs_main`,
-//! reading one uniform block at group 0, binding 0, into a single colour target.
+//! The one shape of pipeline Reach draws with (a WGSL shader with `vs_main` and `fs_main`,
+//! reading one uniform block at group 0, binding 0) and of render pass: a single colour target.
 
 use wgpu::util::DeviceExt;
 
@@ -83,4 +83,30 @@ pub fn uniform_pipeline(
         uniforms,
         bind_group,
     }
+}
+
+/// Begins a render pass labelled `label` into the single colour target `target`, which it first
+/// clears or keeps as `load` says, and stores.
+pub fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    target: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: target,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }

@@ -1,7 +1,7 @@
 //! The wgpu renderer: one pipeline that draws a [`Scene`]'s primitives as instanced quads
 //! (`shaders/capsule.wgsl`) into any texture view of the format it was built for.
 
-use super::pipeline::{UniformPipeline, uniform_pipeline};
+use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
 use super::scene::{Primitive, Shape};
 use super::{Scene, View};
 use bytemuck::{Pod, Zeroable};
@@ -154,22 +154,7 @@ impl Renderer {
             label: Some("reach frame"),
         });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("reach scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(&mut encoder, "reach scene", target, load);
             if let Some([x, y, w, h]) = clip {
                 pass.set_scissor_rect(x, y, w, h);
             }
