@@ -64,9 +64,21 @@ impl Layers {
         target: true,
         figure: true,
     };
-}
 
-impl Layers {
+    /// Every layer off: only the scenery and the handles are drawn.
+    pub const NONE: Self = Self {
+        knowledge: false,
+        obstacles: false,
+        construction: false,
+        attempts: false,
+        straight: false,
+        ghosts: false,
+        strobe: false,
+        path: false,
+        target: false,
+        figure: false,
+    };
+
     /// What the page shows at first: everything but the tried movements and the strobe.
     pub const FIRST: Self = Self {
         attempts: false,
@@ -378,20 +390,8 @@ mod tests {
         .primitives
         .len();
         assert_eq!(all - without_knowledge, task.knowledge.len());
-        let bare = Layers {
-            knowledge: false,
-            obstacles: false,
-            construction: false,
-            attempts: false,
-            straight: false,
-            ghosts: false,
-            strobe: false,
-            path: false,
-            target: false,
-            figure: false,
-        };
         assert!(
-            scene(&input(bare)).primitives.len() < 10,
+            scene(&input(Layers::NONE)).primitives.len() < 10,
             "only the scenery and handles are left"
         );
     }

@@ -27,17 +27,10 @@ pub struct Preset {
     pub panel: Panel,
 }
 
-const NONE: Layers = Layers {
-    knowledge: false,
-    obstacles: false,
-    construction: false,
-    attempts: false,
-    straight: false,
-    ghosts: false,
-    strobe: false,
-    path: false,
-    target: false,
+/// The layers every preset starts from: the figure alone.
+const FIGURE_ONLY: Layers = Layers {
     figure: true,
+    ..Layers::NONE
 };
 
 macro_rules! scenario {
@@ -58,7 +51,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -69,7 +62,7 @@ pub const PRESETS: [Preset; 20] = [
         scenarios: &[("", scenario!("fig02-conventions"))],
         layers: Layers {
             ghosts: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -82,7 +75,7 @@ pub const PRESETS: [Preset; 20] = [
             knowledge: true,
             ghosts: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -93,7 +86,7 @@ pub const PRESETS: [Preset; 20] = [
         scenarios: &[("", scenario!("fig04-hand-locations"))],
         layers: Layers {
             knowledge: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -105,7 +98,7 @@ pub const PRESETS: [Preset; 20] = [
         layers: Layers {
             knowledge: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::Learning,
     },
@@ -117,7 +110,7 @@ pub const PRESETS: [Preset; 20] = [
         layers: Layers {
             knowledge: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::Learning,
     },
@@ -131,7 +124,7 @@ pub const PRESETS: [Preset; 20] = [
             obstacles: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -145,7 +138,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::ConfigurationSpace,
     },
@@ -161,7 +154,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -176,7 +169,7 @@ pub const PRESETS: [Preset; 20] = [
             construction: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -194,7 +187,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -209,7 +202,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -224,7 +217,7 @@ pub const PRESETS: [Preset; 20] = [
             ghosts: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -239,7 +232,7 @@ pub const PRESETS: [Preset; 20] = [
             construction: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -254,7 +247,7 @@ pub const PRESETS: [Preset; 20] = [
             construction: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -271,7 +264,7 @@ pub const PRESETS: [Preset; 20] = [
             strobe: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -289,7 +282,7 @@ pub const PRESETS: [Preset; 20] = [
             strobe: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -304,7 +297,7 @@ pub const PRESETS: [Preset; 20] = [
             strobe: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -319,7 +312,7 @@ pub const PRESETS: [Preset; 20] = [
             strobe: true,
             path: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
@@ -333,7 +326,7 @@ pub const PRESETS: [Preset; 20] = [
             obstacles: true,
             ghosts: true,
             target: true,
-            ..NONE
+            ..FIGURE_ONLY
         },
         panel: Panel::None,
     },
