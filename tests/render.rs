@@ -3,6 +3,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
+use reach::model::obstacle::distance_to_segment;
 use reach::model::{Body, Posture};
 use reach::render::offscreen::{Image, headless_device, render_image};
 use reach::render::{Color, Scene, View, scene};
@@ -27,16 +28,6 @@ fn close(found: [u8; 4], wanted: Color) -> bool {
 fn pixel_at(image: &Image, view: &View, world: DVec2) -> [u8; 4] {
     let p = view.to_px(world);
     image.pixel(p.x.floor() as u32, p.y.floor() as u32)
-}
-
-fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let ab = b - a;
-    let t = if ab.length_squared() > 0.0 {
-        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + t * ab)).length()
 }
 
 /// What the test expects at a world point: the colour of the topmost shape that covers it with
