@@ -137,6 +137,7 @@ fn fig5_more_stored_postures_mean_fewer_cycles_and_smaller_first_errors() {
         targets: 100,
         trials: 2,
         seed: 1,
+        ..PosturesExperiment::default()
     };
     let rows = experiment.run(|_, _| {}).unwrap();
     for pair in rows.windows(2) {

@@ -8,7 +8,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use glam::DVec2;
 use indicatif::{ProgressBar, ProgressStyle};
-use reach::model::learning::{LearningExperiment, PosturesExperiment};
+use reach::model::learning::{DEFAULT_PRACTICE_TARGETS, LearningExperiment, PosturesExperiment};
+use reach::model::planning::Refine;
 use reach::model::report::{self, KnowledgeReport, PlanReport};
 use reach::model::{InputError, Scenario};
 
@@ -53,6 +54,21 @@ enum Format {
     Csv,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum RefineArg {
+    None,
+    InstanceGeneration,
+}
+
+impl From<RefineArg> for Refine {
+    fn from(arg: RefineArg) -> Self {
+        match arg {
+            RefineArg::None => Refine::None,
+            RefineArg::InstanceGeneration => Refine::InstanceGeneration,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Experiment {
     /// Fig. 5: mean correction cycles and first-cycle error against the number of stored postures.
@@ -68,6 +84,10 @@ enum Experiment {
         /// Knowledge-base sizes, comma-separated.
         #[arg(long, value_delimiter = ',', default_values_t = [50, 200, 600, 2000])]
         counts: Vec<usize>,
+        /// What follows eq. 12: none (the thesis's experiment as printed) or
+        /// instance-generation (Reach's refinement).
+        #[arg(long, value_enum, default_value_t = RefineArg::None)]
+        refine: RefineArg,
     },
     /// Fig. 6: practice at one location; the share of stored hand locations within 15 cm of
     /// it and the first-cycle error there, every few presentations.
@@ -76,7 +96,7 @@ enum Experiment {
         seed: u64,
         /// Practice targets presented in turn: 1 is the location itself; more are spread
         /// evenly over a disc of radius --spread around it.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = DEFAULT_PRACTICE_TARGETS)]
         targets: usize,
         /// Radius of the disc of practice targets (cm).
         #[arg(long, default_value_t = 5.0)]
@@ -173,6 +193,7 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
             targets,
             trials,
             counts,
+            refine,
         } => {
             bar.set_message("planning");
             let rows = PosturesExperiment {
@@ -180,6 +201,7 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
                 targets,
                 trials,
                 seed,
+                refine: refine.into(),
             }
             .run(progress)?;
             report::postures_csv(&rows)

@@ -1,8 +1,9 @@
-//! Obstacle avoidance (thesis ch. 4, MODEL.md §7): plan a collision-free target posture
-//! (partitioning the work-space when the blend collides), move straight in joint space, and
-//! only if that collides (Fig. 10) go through a via point: two motor plans summed in joint
-//! space (Fig. 13), searched over delays (Fig. 14) and then clearances (Fig. 15), or the task is
-//! insoluble (Fig. 20). Every attempt is kept so that it can be drawn.
+//! Obstacle avoidance (thesis ch. 4, docs/model.md §7): plan a collision-free target posture
+//! (partitioning the work-space when the blend collides or misses A), move straight in joint
+//! space, and only if that collides (Fig. 10) go through a via point: two motor plans summed in
+//! joint space (Fig. 13), searched over delays (Fig. 14) and then clearances (Fig. 15), then on
+//! the other side of the obstacle, or the task is insoluble (Fig. 20). Every attempt is kept so
+//! that it can be drawn.
 //!
 //! Several obstacles (the thesis's "Multiple Obstacles", beyond it): every check covers all of
 //! them; when the movement through a via point stops hitting the obstacle it serves but hits
@@ -19,7 +20,7 @@ use super::cost::{self, CostParams};
 use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
-use super::planning::{Correction, Planner, Prepared, Status, TargetPlan};
+use super::planning::{Correction, PlanSummary, Planner, Prepared, Status, TargetPlan};
 use super::via::{ViaPoint, via_point};
 use super::{Body, InputError, Joints, KnowledgeBase, Posture};
 
@@ -210,7 +211,7 @@ impl Insoluble {
                 "every target posture blended from collision-free postures, above and below the obstacle, touches it".into()
             }
             Insoluble::NotWithinTolerance { error } => format!(
-                "no collision-free target posture brings the contact point within the acceptable distance (the best misses by {error:.2} cm)"
+                "no collision-free target posture, blended whole or above and below the obstacle and refined, brings the contact point within the acceptable distance (the best misses by {error:.2} cm)"
             ),
             Insoluble::NoCollisionFreeMovement => {
                 "no via point, clearance and delay gives a movement that misses every obstacle".into()
@@ -257,6 +258,48 @@ pub struct ViaStep {
     pub clearance: f64,
     pub delay: f64,
     pub posture: Posture,
+    /// How the via posture was planned toward the via point (eq. 12 and instance generation).
+    pub planning: PlanSummary,
+}
+
+/// The other side's try, after the whole delay and clearance search failed on the avoidance
+/// side (Reach's refinement, docs/model.md §7).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SideSwitch {
+    /// The obstacle whose search failed.
+    pub obstacle: usize,
+    /// The side whose search found no collision-free movement.
+    pub from: Side,
+    /// The other side's class-wise target posture.
+    pub candidate: Candidate,
+    /// Whether it was collision-free and within A, so the search went on with it.
+    pub taken: bool,
+    /// Whether the search then found a collision-free movement: the other side won.
+    pub won: bool,
+}
+
+impl SideSwitch {
+    /// Which side won and why, in a sentence.
+    pub fn explanation(&self) -> String {
+        let (from, to) = (self.from.name(), self.candidate.side.name());
+        let error = self.candidate.plan.final_cycle().error;
+        let why =
+            format!("no delay and clearance gave a collision-free movement {from} the obstacle");
+        match (self.taken, self.won) {
+            (true, true) => format!(
+                "{why}; the target posture {to} it ({error:.2} cm from the target) did, so {to} won"
+            ),
+            (true, false) => format!(
+                "{why}, nor {to} it with the target posture there ({error:.2} cm from the target)"
+            ),
+            (false, _) if self.candidate.hit.is_some() => format!(
+                "{why}; the target posture {to} it touches an obstacle, so it was not tried"
+            ),
+            (false, _) => format!(
+                "{why}; the target posture {to} it misses the target by {error:.2} cm, more than the acceptable distance, so it was not tried"
+            ),
+        }
+    }
 }
 
 /// Everything the search did, for the result and the page.
@@ -272,6 +315,8 @@ pub struct Avoidance {
     pub via_steps: Vec<ViaStep>,
     pub attempts: Vec<Attempt>,
     pub stage: Option<Stage>,
+    /// The other side's try, when the search on the avoidance side failed.
+    pub side_switch: Option<SideSwitch>,
 }
 
 /// What the search settled on.
@@ -308,6 +353,10 @@ impl Scene<'_> {
 
     fn reach(&self) -> f64 {
         self.body.lever_arms(&self.contact)[0]
+    }
+
+    fn free(&self, collider: &Collider, posture: &Posture) -> bool {
+        collider.hit(&self.segments(posture)).is_none()
     }
 
     fn jto(&self, obstacle: usize) -> JtoLine {
@@ -452,6 +501,7 @@ pub fn solve(scene: &Scene, with_weights: bool) -> Solution {
 /// its delays); [`Search::finish`] gives the solution.
 pub struct Search {
     collider: Collider,
+    with_weights: bool,
     hits: Vec<Option<Hit>>,
     clearances: Vec<f64>,
     delays: Vec<f64>,
@@ -495,6 +545,7 @@ impl Search {
             .collect();
         let mut search = Self {
             collider,
+            with_weights,
             hits,
             clearances: scene.avoidance.clearances(),
             delays: scene.avoidance.delays(),
@@ -507,32 +558,36 @@ impl Search {
                 via_steps: Vec::new(),
                 attempts: Vec::new(),
                 stage: None,
+                side_switch: None,
             },
             stops: vec![*scene.start],
             chosen_delays: Vec::new(),
             stage: None,
             result: None,
         };
-        search.target_and_straight(scene, with_weights);
+        search.target_and_straight(scene);
         search
     }
 
-    fn target_and_straight(&mut self, scene: &Scene, with_weights: bool) {
+    fn target_and_straight(&mut self, scene: &Scene) {
         let found = target_posture(
             scene,
             &self.collider,
             &self.hits,
-            with_weights,
+            self.with_weights,
             &mut self.avoidance,
         );
-        let (plan, weights) = match found {
-            Ok(found) => found,
+        match found {
+            Ok((plan, weights)) => self.go_to(scene, plan, weights),
             Err((insoluble, plan, weights)) => {
                 (self.plan, self.weights) = (plan, weights);
                 self.result = Some(Err(insoluble));
-                return;
             }
-        };
+        }
+    }
+
+    /// Adopts `plan`'s target posture and tries the straight move to it, then a via point.
+    fn go_to(&mut self, scene: &Scene, plan: TargetPlan, weights: Option<Vec<f64>>) {
         let goal = plan.final_cycle().posture;
         (self.plan, self.weights) = (Some(plan), weights);
         self.avoidance.sides = (0..scene.obstacles.len())
@@ -601,25 +656,27 @@ impl Search {
                     self.avoidance.via_steps.push(step);
                     self.around(scene, other, goal);
                 }
-                None => self.result = Some(Err(Insoluble::NoCollisionFreeMovement)),
+                None => {
+                    let failed = (stage.obstacle, stage.side);
+                    self.switch_side(scene, failed);
+                }
             }
             return self.result.is_some();
         };
         let first_clearance = stage.clearance == 0;
         stage.clearance += 1;
         let from = *self.stops.last().expect("the start is a stop");
-        let from_hand = scene.body.contact(&from, &scene.contact);
-        let to_hand = scene.body.contact(&goal, &scene.contact);
+        let hands = [from, goal].map(|p| scene.body.contact(&p, &scene.contact));
         let via = via_point(
             &scene.obstacles[obstacle],
             &stage.jto,
             stage.side,
-            from_hand,
-            to_hand,
+            hands,
             clearance,
+            scene.reach(),
         );
         let found = via_posture(scene, &self.collider, &self.hits, &from, stage, via.point);
-        let Some(posture) = found else {
+        let Some((posture, planning)) = found else {
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
                 clearance,
@@ -658,6 +715,7 @@ impl Search {
                 clearance,
                 delay,
                 posture,
+                planning,
             };
             match collision {
                 None => {
@@ -683,13 +741,62 @@ impl Search {
         false
     }
 
+    /// After the search around `obstacle` failed on `side`: the other side's class-wise target
+    /// posture, and the search again with it if it is collision-free and within A (Reach's
+    /// refinement, docs/model.md §7); once per reach.
+    fn switch_side(&mut self, scene: &Scene, (obstacle, side): (usize, Side)) {
+        if self.avoidance.side_switch.is_some() {
+            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            return;
+        }
+        let mut planner = free_planner(scene, &self.hits);
+        let partition = Partition::new(scene, &planner, obstacle);
+        let other = side.flipped();
+        let candidate = class_candidate(
+            scene,
+            &self.collider,
+            &self.hits,
+            &mut planner,
+            &partition,
+            other,
+        );
+        let Some(candidate) = candidate else {
+            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            return;
+        };
+        let taken = candidate.hit.is_none() && candidate.plan.status == Status::Reached;
+        let weights = self
+            .with_weights
+            .then(|| planner.weights_of(&candidate.plan));
+        let plan = candidate.plan.clone();
+        self.avoidance.side_switch = Some(SideSwitch {
+            obstacle,
+            from: side,
+            candidate,
+            taken,
+            won: false,
+        });
+        if !taken {
+            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            return;
+        }
+        self.stops.truncate(1);
+        self.chosen_delays.clear();
+        self.avoidance.via_steps.clear();
+        self.stage = None;
+        self.go_to(scene, plan, weights);
+    }
+
     /// The solution, once [`Search::step`] has said the search is over (or as far as it got).
-    pub fn finish(self) -> Solution {
+    pub fn finish(mut self) -> Solution {
         let (result, plans) = match self.result {
             Some(Ok(plans)) => (Ok(()), plans),
             Some(Err(insoluble)) => (Err(insoluble), Vec::new()),
             None => (Err(Insoluble::NoCollisionFreeMovement), Vec::new()),
         };
+        if let Some(switch) = self.avoidance.side_switch.as_mut() {
+            switch.won = switch.taken && result.is_ok();
+        }
         Solution {
             result,
             plan: self.plan,
@@ -702,16 +809,8 @@ impl Search {
 
 type TargetFailure = (Insoluble, Option<TargetPlan>, Option<Vec<f64>>);
 
-/// The collision-free target posture within A (MODEL.md §7): blended from collision-free
-/// postures; if the blend collides, blended per class of the JTO line of the obstacle it
-/// touches, the two candidates competing on the chosen criterion.
-fn target_posture(
-    scene: &Scene,
-    collider: &Collider,
-    hits: &[Option<Hit>],
-    with_weights: bool,
-    avoidance: &mut Avoidance,
-) -> Result<(TargetPlan, Option<Vec<f64>>), TargetFailure> {
+/// A planner over the collision-free stored postures, from the start posture.
+fn free_planner<'a>(scene: &'a Scene, hits: &[Option<Hit>]) -> Planner<'a> {
     let mut planner = Planner::new(
         scene.body,
         scene.knowledge,
@@ -720,71 +819,148 @@ fn target_posture(
         scene.params,
     );
     planner.select(|i| hits[i].is_none());
-    let Some(first) = planner.plan(scene.target, scene.correction) else {
+    planner
+}
+
+/// The work-space partitioned by one obstacle's JTO line (Fig. 9): every stored posture's
+/// class, and the normalisers of the unpartitioned blend, on which the candidates are scored.
+struct Partition {
+    jto: JtoLine,
+    sides: Vec<Side>,
+    maxima: (f64, f64),
+}
+
+impl Partition {
+    fn new(scene: &Scene, free: &Planner, obstacle: usize) -> Self {
+        let jto = scene.jto(obstacle);
+        Self {
+            sides: scene.classes(&jto),
+            jto,
+            maxima: free.maxima(scene.target),
+        }
+    }
+}
+
+/// The target posture blended from the collision-free postures of one class, with feedforward
+/// correction and instance generation that keeps to the class; scored on the chosen criterion.
+fn class_candidate(
+    scene: &Scene,
+    collider: &Collider,
+    hits: &[Option<Hit>],
+    planner: &mut Planner,
+    partition: &Partition,
+    side: Side,
+) -> Option<Candidate> {
+    planner.select(|i| hits[i].is_none() && partition.sides[i] == side);
+    let accept = |p: &Posture| scene.free(collider, p) && scene.side_of(&partition.jto, p) == side;
+    let plan = planner.plan_accepting(scene.target, scene.correction, accept)?;
+    let posture = plan.final_cycle().posture;
+    let error = plan.final_cycle().error;
+    let travel = cost::travel(scene.start, &posture, scene.params).cost;
+    let (max_error, max_travel) = partition.maxima;
+    let score = match scene.avoidance.partition_by {
+        Criterion::SpatialError => error,
+        Criterion::TravelCost => travel,
+        Criterion::TotalCost => {
+            cost::total_cost(scene.params.w_d, error, max_error, travel, max_travel)
+        }
+    };
+    Some(Candidate {
+        side,
+        hit: collider.hit(&scene.segments(&posture)),
+        plan,
+        score,
+    })
+}
+
+/// The smallest error of a collision-free posture among `plan`'s cycles and its adopted one.
+fn best_free_error(scene: &Scene, collider: &Collider, plan: &TargetPlan) -> Option<f64> {
+    plan.history
+        .iter()
+        .chain([plan.final_cycle()])
+        .filter(|c| scene.free(collider, &c.posture))
+        .map(|c| c.error)
+        .min_by(f64::total_cmp)
+}
+
+/// The collision-free target posture within A (docs/model.md §7): blended from collision-free
+/// postures with feedforward correction and instance generation; if that blend collides or
+/// misses A, blended per class of the JTO line of the obstacle it touches (or the nearest one),
+/// each class refined on its own, the candidates competing on the chosen criterion. When no
+/// stored posture touches any obstacle, the target posture is as without obstacles, and one
+/// that misses A is adopted all the same (an obstacle no posture touches changes nothing).
+fn target_posture(
+    scene: &Scene,
+    collider: &Collider,
+    hits: &[Option<Hit>],
+    with_weights: bool,
+    avoidance: &mut Avoidance,
+) -> Result<(TargetPlan, Option<Vec<f64>>), TargetFailure> {
+    let mut planner = free_planner(scene, hits);
+    let free = |p: &Posture| scene.free(collider, p);
+    let Some(first) = planner.plan_accepting(scene.target, scene.correction, free) else {
         return Err((Insoluble::NoCollisionFreePosture, None, None));
     };
-    let weights_of = |planner: &Planner| with_weights.then(|| planner.weights());
-    let first_hit = collider.hit(&scene.segments(&first.final_cycle().posture));
-    let (plan, weights) = match first_hit {
-        None => {
-            let weights = weights_of(&planner);
-            (first, weights)
-        }
-        Some(hit) => {
-            let sides = scene.classes(&scene.jto(hit.obstacle));
-            let (max_error, max_travel) = planner.maxima(scene.target);
-            let mut best: Option<(TargetPlan, Option<Vec<f64>>, f64, bool)> = None;
-            for side in [Side::Above, Side::Below] {
-                planner.select(|i| hits[i].is_none() && sides[i] == side);
-                let Some(plan) = planner.plan(scene.target, scene.correction) else {
-                    continue;
-                };
-                let posture = plan.final_cycle().posture;
-                let candidate_hit = collider.hit(&scene.segments(&posture));
-                let error = plan.final_cycle().error;
-                let travel = cost::travel(scene.start, &posture, scene.params).cost;
-                let score = match scene.avoidance.partition_by {
-                    Criterion::SpatialError => error,
-                    Criterion::TravelCost => travel,
-                    Criterion::TotalCost => {
-                        cost::total_cost(scene.params.w_d, error, max_error, travel, max_travel)
-                    }
-                };
-                avoidance.candidates.push(Candidate {
-                    side,
-                    plan: plan.clone(),
-                    hit: candidate_hit,
-                    score,
-                });
-                if candidate_hit.is_some() {
-                    continue;
-                }
-                let within = plan.status == Status::Reached;
-                let better = best
-                    .as_ref()
-                    .is_none_or(|(_, _, s, w)| (within, -score) > (*w, -*s));
-                if better {
-                    best = Some((plan, weights_of(&planner), score, within));
-                }
-            }
-            match best {
-                Some((plan, weights, _, _)) => (plan, weights),
-                None => return Err((Insoluble::TargetPostureCollides, Some(first), None)),
-            }
-        }
-    };
-    if plan.status != Status::Reached {
-        let error = plan.final_cycle().error;
-        return Err((Insoluble::NotWithinTolerance { error }, Some(plan), weights));
+    let segments = scene.segments(&first.final_cycle().posture);
+    let first_hit = collider.hit(&segments);
+    let untouched = hits.iter().all(Option::is_none);
+    if first_hit.is_none() && (first.status == Status::Reached || untouched) {
+        let weights = with_weights.then(|| planner.weights_of(&first));
+        return Ok((first, weights));
     }
-    Ok((plan, weights))
+    let obstacle = first_hit.map_or_else(
+        || {
+            let (_, nearest) = collider
+                .clearance(&segments, f64::INFINITY)
+                .expect("there are obstacles");
+            nearest.obstacle
+        },
+        |hit| hit.obstacle,
+    );
+    let partition = Partition::new(scene, &planner, obstacle);
+    let mut best: Option<(TargetPlan, Option<Vec<f64>>, f64, bool)> = None;
+    for side in [Side::Above, Side::Below] {
+        let Some(candidate) =
+            class_candidate(scene, collider, hits, &mut planner, &partition, side)
+        else {
+            continue;
+        };
+        let within = candidate.plan.status == Status::Reached;
+        let better = candidate.hit.is_none()
+            && best
+                .as_ref()
+                .is_none_or(|(_, _, s, w)| (within, -candidate.score) > (*w, -*s));
+        if better {
+            let weights = with_weights.then(|| planner.weights_of(&candidate.plan));
+            best = Some((candidate.plan.clone(), weights, candidate.score, within));
+        }
+        avoidance.candidates.push(candidate);
+    }
+    if let Some((plan, weights, _, true)) = best {
+        return Ok((plan, weights));
+    }
+    // Nothing within A: the most accurate collision-free posture found is what the verdict
+    // quotes.
+    let tried = [first].into_iter().chain(best.map(|(plan, ..)| plan));
+    let closest = tried
+        .filter_map(|plan| best_free_error(scene, collider, &plan).map(|error| (error, plan)))
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    match closest {
+        Some((error, plan)) => Err((Insoluble::NotWithinTolerance { error }, Some(plan), None)),
+        None => Err((
+            Insoluble::TargetPostureCollides,
+            avoidance.candidates.first().map(|c| c.plan.clone()),
+            None,
+        )),
+    }
 }
 
 /// The via posture for the via point `via` (eq. 20): collision-free postures scored on their
 /// error to the via point and the mean travel cost `from` → Pi → the stage's target posture,
-/// with feedforward correction toward the via point; if the blend collides, the avoidance
-/// side's class alone; `None` if that too collides. The stage keeps what does not change from
-/// one via point to the next (the planner's preparation, the postures' classes).
+/// with feedforward correction and instance generation toward the via point; if the blend
+/// collides, the avoidance side's class alone; `None` if that too collides. The stage keeps
+/// what does not change from one via point to the next (the planner's preparation, the
+/// postures' classes).
 fn via_posture(
     scene: &Scene,
     collider: &Collider,
@@ -792,7 +968,7 @@ fn via_posture(
     from: &Posture,
     stage: &ViaStage,
     via: DVec2,
-) -> Option<Posture> {
+) -> Option<(Posture, PlanSummary)> {
     let (body, knowledge, contact, params) =
         (scene.body, scene.knowledge, scene.contact, scene.params);
     let mut planner = match stage.prepared.get() {
@@ -806,15 +982,15 @@ fn via_posture(
         }
     };
     planner.select(|i| hits[i].is_none());
-    let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
-    if collider.hit(&scene.segments(&posture)).is_none() {
-        return Some(posture);
+    let free = |p: &Posture| scene.free(collider, p);
+    let plan = planner.plan_accepting(via, scene.correction, free)?;
+    if free(&plan.final_cycle().posture) {
+        return Some((plan.final_cycle().posture, plan.summary()));
     }
     let sides = stage.classes.get_or_init(|| scene.classes(&stage.jto));
     planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
-    let posture = planner.plan(via, scene.correction)?.final_cycle().posture;
-    collider
-        .hit(&scene.segments(&posture))
-        .is_none()
-        .then_some(posture)
+    let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.side;
+    let plan = planner.plan_accepting(via, scene.correction, in_class)?;
+    let posture = plan.final_cycle().posture;
+    free(&posture).then(|| (posture, plan.summary()))
 }

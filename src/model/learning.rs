@@ -1,24 +1,31 @@
-//! Learning (thesis Fig. 5 and 6, MODEL.md §6): how the number of stored postures changes
+//! Learning (thesis Fig. 5 and 6, docs/model.md §6): how the number of stored postures changes
 //! planning time and accuracy, and how the strength-and-replacement process makes stored
 //! postures migrate toward a practised target.
 //!
 //! Eq. 13 as printed, S(t) = S(t−1) + (1−λ) g(t) with S starting at ω, can never fall below ω,
-//! so no posture would ever be replaced. This module implements the project's reading, a
-//! **guessed correction** of the thesis: the moving average S(t) = λ S(t−1) + (1−λ) g(t), new
-//! postures starting at ω, and after each task every posture with S < ω replaced by a new
-//! random one. g is the weight from the cycle that produced the adopted target posture.
+//! so no posture would ever be replaced. This module implements Reach's reading (labelled as
+//! such): strength is a slow running average of the posture's normalised weight m·g,
+//! S(t) = λ S(t−1) + (1−λ) m g(t) with λ = 0.99; a new posture starts at S₀ = 1, and after each
+//! task every posture with S < ω = 0.5 is replaced by a new random one starting at S₀. g is the
+//! weight from the cycle that produced the adopted target posture.
 
 use glam::DVec2;
 
 use super::body::{ContactPoint, DEFAULT_START};
 use super::cost::CostParams;
 use super::knowledge::PostureSource;
-use super::planning::{Correction, Planner, Status};
+use super::planning::{Correction, Planner, Refine, Status};
 use super::task::MAX_TARGET_DISTANCE;
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// Default λ of eq. 13.
-pub const DEFAULT_LAMBDA: f64 = 0.9;
+pub const DEFAULT_LAMBDA: f64 = 0.99;
+/// The strength S₀ a new posture starts with: an average contribution (m·g = 1).
+pub const INITIAL_STRENGTH: f64 = 1.0;
+/// ω: a posture whose strength falls below this is replaced.
+pub const REPLACE_BELOW: f64 = 0.5;
+/// Default number of practice targets spread around the practised location.
+pub const DEFAULT_PRACTICE_TARGETS: usize = 50;
 /// Radius around the practised target within which stored hand locations count as "near" (cm).
 pub const NEAR_RADIUS: f64 = 15.0;
 /// Default radius of the disc over which several practice targets are spread (cm).
@@ -36,6 +43,8 @@ pub struct PosturesExperiment {
     /// Independent knowledge bases of each size, averaged over.
     pub trials: usize,
     pub seed: u64,
+    /// What follows eq. 12: by default nothing, the thesis's experiment as printed.
+    pub refine: Refine,
 }
 
 impl Default for PosturesExperiment {
@@ -45,6 +54,7 @@ impl Default for PosturesExperiment {
             targets: 100,
             trials: 3,
             seed: 1,
+            refine: Refine::None,
         }
     }
 }
@@ -200,7 +210,11 @@ impl PosturesRun {
             ContactPoint::Fingertip,
             &params,
         );
-        let plan = planner.plan_unobstructed(self.targets[target], &Correction::default());
+        let correction = Correction {
+            refine: self.experiment.refine,
+            ..Correction::default()
+        };
+        let plan = planner.plan_unobstructed(self.targets[target], &correction);
         if self.sums.len() <= size {
             self.sums.push((0.0, 0.0, 0, 0));
         }
@@ -232,8 +246,9 @@ pub struct LearningExperiment {
     pub target: DVec2,
     /// How many targets are presented in all.
     pub presentations: usize,
-    /// How many practice targets, presented in turn: 1 is the location itself (the thesis's
-    /// Fig. 6); more are spread evenly over a disc of radius `spread` around it.
+    /// How many practice targets, presented in turn: 1 is the location itself; more (by
+    /// default [`DEFAULT_PRACTICE_TARGETS`]) are spread evenly over a disc of radius `spread`
+    /// around it.
     pub targets: usize,
     /// Radius of that disc (cm).
     pub spread: f64,
@@ -251,7 +266,7 @@ impl Default for LearningExperiment {
         Self {
             target: DVec2::new(78.0, 50.0),
             presentations: 600,
-            targets: 1,
+            targets: DEFAULT_PRACTICE_TARGETS,
             spread: DEFAULT_SPREAD,
             every: 50,
             count: 600,
@@ -270,6 +285,8 @@ pub struct LearningRow {
     pub share_near: f64,
     /// The first-cycle spatial error at the practised location (cm).
     pub first_error: f64,
+    /// Postures replaced so far.
+    pub replaced: usize,
 }
 
 /// What practice did: the measurements, and the stored hand locations before and after.
@@ -280,7 +297,8 @@ pub struct LearningResult {
     pub locations_after: Vec<DVec2>,
 }
 
-/// The knowledge base being trained, with each stored posture's strength S (eq. 13).
+/// The knowledge base being trained, with each stored posture's strength S (eq. 13 in Reach's
+/// reading, docs/model.md §6).
 pub struct Practice {
     body: Body,
     knowledge: KnowledgeBase,
@@ -292,7 +310,7 @@ pub struct Practice {
 }
 
 impl Practice {
-    /// A random knowledge base of `count` postures, every strength at ω = 1/m.
+    /// A random knowledge base of `count` postures, every strength at S₀.
     pub fn new(count: usize, lambda: f64, seed: u64) -> Result<Self, InputError> {
         if !(lambda.is_finite() && (0.0..=1.0).contains(&lambda)) {
             return Err(InputError::new(
@@ -304,7 +322,7 @@ impl Practice {
         let mut source = PostureSource::new(seed);
         let knowledge = KnowledgeBase::random(&body, count, &mut source)?;
         Ok(Self {
-            strength: vec![1.0 / count as f64; count],
+            strength: vec![INITIAL_STRENGTH; count],
             body,
             knowledge,
             source,
@@ -314,35 +332,36 @@ impl Practice {
         })
     }
 
-    /// ω, the threshold below which a posture is replaced: 1/m.
-    pub fn threshold(&self) -> f64 {
-        1.0 / self.knowledge.len() as f64
-    }
-
     /// The stored postures now.
     pub fn knowledge(&self) -> &KnowledgeBase {
         &self.knowledge
     }
 
-    /// One task at `target`: plan, strengthen by the adopted cycle's weights, replace the weak.
+    /// One task at `target`: plan, strengthen by the adopted cycle's weights,
+    /// S = λ S + (1−λ) m g, and replace every posture whose strength fell below ω.
     /// Returns how many postures were replaced.
     pub fn present(&mut self, target: DVec2) -> usize {
         let weights = {
             let mut planner = self.planner();
-            planner.plan_unobstructed(target, &self.correction);
-            planner.weights()
+            let plan = planner.plan_unobstructed(target, &self.correction);
+            planner.weights_of(&plan)
         };
-        let omega = self.threshold();
+        let m = self.knowledge.len() as f64;
         let mut replaced = 0;
         for (i, (s, g)) in self.strength.iter_mut().zip(weights).enumerate() {
-            *s = self.lambda * *s + (1.0 - self.lambda) * g;
-            if *s < omega {
+            *s = self.lambda * *s + (1.0 - self.lambda) * m * g;
+            if *s < REPLACE_BELOW {
                 self.knowledge.replace(i, self.source.draw(&self.body));
-                *s = omega;
+                *s = INITIAL_STRENGTH;
                 replaced += 1;
             }
         }
         replaced
+    }
+
+    /// Each stored posture's strength S now.
+    pub fn strengths(&self) -> &[f64] {
+        &self.strength
     }
 
     /// A planner for reaches with the fingertip from the default start posture.
@@ -431,6 +450,7 @@ pub struct LearningRun {
     rows: Vec<LearningRow>,
     locations_before: Vec<DVec2>,
     done: usize,
+    replaced: usize,
 }
 
 impl LearningRun {
@@ -464,6 +484,7 @@ impl LearningRun {
             practice,
             rows: Vec::new(),
             done: 0,
+            replaced: 0,
         };
         run.measure();
         Ok(run)
@@ -475,6 +496,7 @@ impl LearningRun {
             presentation: self.done,
             share_near: share_near(&self.practice.hand_locations(), target),
             first_error: self.practice.first_cycle_error(target),
+            replaced: self.replaced,
         });
     }
 
@@ -504,7 +526,8 @@ impl LearningRun {
         if self.done >= total {
             return true;
         }
-        self.practice
+        self.replaced += self
+            .practice
             .present(self.targets[self.done % self.targets.len()]);
         self.done += 1;
         if self.done.is_multiple_of(self.experiment.every) || self.done == total {

@@ -22,7 +22,7 @@ pub enum Side {
 }
 
 impl Side {
-    fn flipped(self) -> Self {
+    pub fn flipped(self) -> Self {
         match self {
             Side::Above => Side::Below,
             Side::Below => Side::Above,
@@ -103,19 +103,28 @@ impl JtoLine {
 const DISC_SIDES: usize = 256;
 
 /// The centre of the part of `obstacle` within `reach` of `hip`: the centre itself when the
-/// obstacle lies wholly within reach, else the centroid of the obstacle clipped to the reach
-/// disc (both as convex polygons), or the centre if nothing of it is within reach.
+/// obstacle lies wholly within reach, else the centroid of [`outline_within_reach`], or the
+/// centre if nothing of it is within reach.
 pub fn center_within_reach(obstacle: &Obstacle, hip: DVec2, reach: f64) -> DVec2 {
+    outline_within_reach(obstacle, hip, reach)
+        .and_then(|within| centroid(&within))
+        .unwrap_or(obstacle.center())
+}
+
+/// The part of `obstacle` within `reach` of `hip`, as a convex polygon (the obstacle clipped to
+/// the reach disc, circles as 256-gons), when the obstacle reaches beyond; `None` when it lies
+/// wholly within reach.
+pub fn outline_within_reach(obstacle: &Obstacle, hip: DVec2, reach: f64) -> Option<Vec<DVec2>> {
     let farthest = obstacle.center().distance(hip) + obstacle.bounding_radius();
     if farthest <= reach {
-        return obstacle.center();
+        return None;
     }
     let outline = match *obstacle {
         Obstacle::Circle { center, radius } => regular_polygon(center, radius),
         Obstacle::Rect { .. } => obstacle.corners(),
     };
     let within = clip_convex(&outline, &regular_polygon(hip, reach));
-    centroid(&within).unwrap_or(obstacle.center())
+    (within.len() >= 3).then_some(within)
 }
 
 fn regular_polygon(center: DVec2, radius: f64) -> Vec<DVec2> {

@@ -1,4 +1,5 @@
-//! Posture planning with feedforward correction (thesis eq. 3–12, MODEL.md §3–4).
+//! Posture planning with feedforward correction (thesis eq. 3–12, docs/model.md §3–4), and
+//! Reach's refinement after it, instance generation (docs/model.md §4).
 //!
 //! A [`Planner`] holds what does not change while one task is planned: where each stored
 //! posture puts the contact point, and the travel cost of moving to it from the start posture.
@@ -6,6 +7,9 @@
 //! once per task.
 
 use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
 use super::blend::{self, Blend};
 use super::body::ContactPoint;
@@ -20,6 +24,39 @@ pub const DEFAULT_BETA: f64 = 0.5;
 pub const DEFAULT_MAX_CYCLES: u32 = 20;
 /// The most correction cycles accepted.
 pub const MAX_CYCLES: u32 = 1000;
+/// Default budget of postures instance generation may generate for one blend (the "deadline").
+pub const DEFAULT_REFINE_BUDGET: u32 = 300;
+/// The largest budget accepted.
+pub const MAX_REFINE_BUDGET: u32 = 100_000;
+/// Instance generation's first spread, per joint (degrees).
+pub const INITIAL_SPREAD: f64 = 10.0;
+/// The spread shrinks by this factor after [`SHRINK_AFTER`] postures in a row without
+/// improvement.
+pub const SHRINK: f64 = 0.6;
+/// See [`SHRINK`].
+pub const SHRINK_AFTER: u32 = 20;
+
+/// What follows eq. 12 when it ends without meeting A (docs/model.md §4); `params.refine` in a
+/// scenario file.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Refine {
+    /// Reach's refinement: postures generated near the most accurate cycle's.
+    #[default]
+    InstanceGeneration,
+    /// Eq. 12 as printed: the last cycle's posture is adopted.
+    None,
+}
+
+impl Refine {
+    /// `"instance_generation"` or `"none"`, as in a scenario file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Refine::InstanceGeneration => "instance_generation",
+            Refine::None => "none",
+        }
+    }
+}
 
 /// The settings of feedforward correction (eq. 12).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +68,10 @@ pub struct Correction {
     pub beta: f64,
     /// The most target postures computed; 1 means no correction.
     pub max_cycles: u32,
+    /// What follows eq. 12 when it misses A.
+    pub refine: Refine,
+    /// The most postures instance generation generates for one blend.
+    pub refine_budget: u32,
 }
 
 impl Default for Correction {
@@ -39,6 +80,8 @@ impl Default for Correction {
             acceptable_distance: DEFAULT_ACCEPTABLE_DISTANCE,
             beta: DEFAULT_BETA,
             max_cycles: DEFAULT_MAX_CYCLES,
+            refine: Refine::InstanceGeneration,
+            refine_budget: DEFAULT_REFINE_BUDGET,
         }
     }
 }
@@ -71,7 +114,24 @@ impl Correction {
                 ),
             ));
         }
+        if !(1..=MAX_REFINE_BUDGET).contains(&self.refine_budget) {
+            return Err(InputError::new(
+                "params.refine_budget",
+                format!(
+                    "the budget of generated postures must be from 1 to {MAX_REFINE_BUDGET}, got {}",
+                    self.refine_budget
+                ),
+            ));
+        }
         Ok(())
+    }
+
+    /// Eq. 12 as printed: the same settings without a refinement.
+    pub fn as_printed(&self) -> Self {
+        Self {
+            refine: Refine::None,
+            ..*self
+        }
     }
 }
 
@@ -100,23 +160,111 @@ pub struct Cycle {
     pub sigma: f64,
 }
 
+/// What instance generation did for one blend (docs/model.md §4).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refinement {
+    /// The cycle it started from: the most accurate one whose posture passed the checks.
+    pub from_cycle: usize,
+    /// Postures generated.
+    pub generated: u32,
+    /// The postures kept, in order, each more accurate than the one before; the last one is
+    /// the adopted target posture.
+    pub kept: Vec<Posture>,
+}
+
 /// The outcome of planning a target posture for one target.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TargetPlan {
+    /// Whether the adopted target posture is within A.
     pub status: Status,
-    /// Every cycle in order; the last one's posture is the adopted target posture.
+    /// Every eq. 12 cycle in order.
     pub history: Vec<Cycle>,
+    /// The adopted target posture: the last cycle's, or the one instance generation found
+    /// (its `virtual_target` and `sigma` are those of the cycle it started from).
+    pub adopted: Cycle,
+    /// What instance generation did, when it ran.
+    pub refinement: Option<Refinement>,
+}
+
+/// A plan in numbers, for the report and the page's status line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanSummary {
+    /// Eq. 12's cycles.
+    pub cycles: u32,
+    /// The most accurate cycle (0-based) and its error (cm).
+    pub best_cycle: usize,
+    pub best_error: f64,
+    /// Postures instance generation generated and kept, when it ran.
+    pub generated: Option<(u32, u32)>,
+    /// The adopted target posture's error (cm).
+    pub error: f64,
+}
+
+impl PlanSummary {
+    /// One line: "eq. 12: 20 cycles, best 3.9 cm · instance generation: 41 postures (5 kept)
+    /// → 0.8 cm".
+    pub fn text(&self) -> String {
+        let cycles = match self.cycles {
+            1 => "1 cycle".to_owned(),
+            n => format!("{n} cycles"),
+        };
+        match self.generated {
+            None if self.best_cycle + 1 == self.cycles as usize => {
+                format!("eq. 12: {cycles}, {:.1} cm", self.error)
+            }
+            None => format!(
+                "eq. 12: {cycles}, best {:.1} cm, last {:.1} cm",
+                self.best_error, self.error
+            ),
+            Some((generated, kept)) => format!(
+                "eq. 12: {cycles}, best {:.1} cm · instance generation: {generated} postures ({kept} kept) → {:.1} cm",
+                self.best_error, self.error
+            ),
+        }
+    }
 }
 
 impl TargetPlan {
-    /// The adopted target posture: the last cycle's.
+    /// The adopted target posture (see [`TargetPlan::adopted`]).
     pub fn final_cycle(&self) -> &Cycle {
-        self.history.last().expect("a plan has at least one cycle")
+        &self.adopted
     }
 
-    /// The number of target postures computed, the model's index of planning time.
+    /// The number of eq. 12 target postures computed, the model's index of planning time.
     pub fn cycles(&self) -> u32 {
         self.history.len() as u32
+    }
+
+    /// The cycle whose blend produced the adopted target posture: the one instance
+    /// generation started from, or the last.
+    pub fn adopted_cycle(&self) -> usize {
+        self.refinement
+            .as_ref()
+            .map_or(self.history.len() - 1, |r| r.from_cycle)
+    }
+
+    /// The most accurate cycle (the first of equals) and its index.
+    pub fn best_cycle(&self) -> (usize, &Cycle) {
+        self.history
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
+            .expect("a plan has at least one cycle")
+    }
+
+    /// The plan in numbers.
+    pub fn summary(&self) -> PlanSummary {
+        let (best_cycle, best) = self.best_cycle();
+        PlanSummary {
+            cycles: self.cycles(),
+            best_cycle,
+            best_error: best.error,
+            generated: self
+                .refinement
+                .as_ref()
+                .map(|r| (r.generated, r.kept.len() as u32)),
+            error: self.adopted.error,
+        }
     }
 }
 
@@ -326,11 +474,61 @@ impl<'a> Planner<'a> {
         blend::blend(self.knowledge.postures(), &self.costs, &mut self.gaussian)
     }
 
-    /// Plans the target posture for `target` with feedforward correction (eq. 12): while the
-    /// contact point misses by more than A, aim at the virtual target T + B, where
-    /// B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target postures in all. `None` when
-    /// no stored posture takes part.
+    /// Plans the target posture for `target` with feedforward correction (eq. 12) and, when it
+    /// misses A, the refinement `correction` names; every posture is acceptable (no obstacles).
+    /// `None` when no stored posture takes part.
     pub fn plan(&mut self, target: DVec2, correction: &Correction) -> Option<TargetPlan> {
+        self.plan_accepting(target, correction, |_| true)
+    }
+
+    /// [`Planner::plan`] where instance generation keeps only postures that `accept` passes
+    /// (collision-free, and of the class being blended when partitioned) and starts from the
+    /// most accurate cycle that `accept` passes.
+    ///
+    /// Feedforward correction (eq. 12): while the contact point misses by more than A, aim at
+    /// the virtual target T + B, where B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target
+    /// postures in all.
+    pub fn plan_accepting(
+        &mut self,
+        target: DVec2,
+        correction: &Correction,
+        mut accept: impl FnMut(&Posture) -> bool,
+    ) -> Option<TargetPlan> {
+        let history = self.correct(target, correction)?;
+        let last = *history.last().expect("at least one cycle");
+        let within = |error: f64| error <= correction.acceptable_distance;
+        let start = (!within(last.error) && correction.refine == Refine::InstanceGeneration)
+            .then(|| {
+                history
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, c)| accept(&c.posture))
+                    .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
+                    .map(|(i, c)| (i, *c))
+            })
+            .flatten();
+        let (adopted, refinement) = match start {
+            None => (last, None),
+            Some((from_cycle, from)) => {
+                let (adopted, refinement) =
+                    self.generate(target, from, from_cycle, correction, &mut accept);
+                (adopted, Some(refinement))
+            }
+        };
+        Some(TargetPlan {
+            status: if within(adopted.error) {
+                Status::Reached
+            } else {
+                Status::NotWithinTolerance
+            },
+            history,
+            adopted,
+            refinement,
+        })
+    }
+
+    /// Eq. 12's cycles, until one is within A or `max_cycles` have been computed.
+    fn correct(&mut self, target: DVec2, correction: &Correction) -> Option<Vec<Cycle>> {
         let mut bias = DVec2::ZERO;
         let mut history = Vec::with_capacity(correction.max_cycles as usize);
         loop {
@@ -345,20 +543,67 @@ impl<'a> Planner<'a> {
                 error,
                 sigma: blend.sigma,
             });
-            if error <= correction.acceptable_distance {
-                return Some(TargetPlan {
-                    status: Status::Reached,
-                    history,
-                });
-            }
-            if history.len() as u32 >= correction.max_cycles {
-                return Some(TargetPlan {
-                    status: Status::NotWithinTolerance,
-                    history,
-                });
+            if error <= correction.acceptable_distance
+                || history.len() as u32 >= correction.max_cycles
+            {
+                return Some(history);
             }
             bias += correction.beta * (target - contact);
         }
+    }
+
+    /// Instance generation (docs/model.md §4): Gaussian steps in joint space from the best
+    /// posture so far, the spread starting at [`INITIAL_SPREAD`] per joint and shrinking by
+    /// [`SHRINK`] after every [`SHRINK_AFTER`] steps without improvement, clipped to the joint
+    /// ranges; a posture is kept when `accept` passes it and it lowers the spatial error. Stops
+    /// within A or when the budget is spent. Seeded from the target and the posture it starts
+    /// from, so the same task always generates the same postures.
+    fn generate(
+        &self,
+        target: DVec2,
+        from: Cycle,
+        from_cycle: usize,
+        correction: &Correction,
+        accept: &mut impl FnMut(&Posture) -> bool,
+    ) -> (Cycle, Refinement) {
+        let limits = self.body.limits();
+        let mut rng = ChaCha8Rng::seed_from_u64(generation_seed(target, &from.posture));
+        let mut best = from;
+        let mut refinement = Refinement {
+            from_cycle,
+            generated: 0,
+            kept: Vec::new(),
+        };
+        let mut spread = INITIAL_SPREAD;
+        let mut stale = 0;
+        while best.error > correction.acceptable_distance
+            && refinement.generated < correction.refine_budget
+        {
+            refinement.generated += 1;
+            let posture = Posture(std::array::from_fn(|j| {
+                let [low, high] = limits[j];
+                (best.posture.0[j] + spread * standard_normal(&mut rng)).clamp(low, high)
+            }));
+            let contact = self.body.contact(&posture, &self.contact);
+            let error = contact.distance(target);
+            if error < best.error && accept(&posture) {
+                best = Cycle {
+                    posture,
+                    contact,
+                    error,
+                    ..best
+                };
+                refinement.kept.push(posture);
+                stale = 0;
+            } else {
+                stale += 1;
+                if stale == SHRINK_AFTER {
+                    spread *= SHRINK;
+                    stale = 0;
+                }
+            }
+        }
+        (best, refinement)
     }
 
     /// [`Planner::plan`] for a planner that has left no posture out, which always has a result
@@ -376,4 +621,37 @@ impl<'a> Planner<'a> {
     pub fn weights(&self) -> Vec<f64> {
         blend::normalise(&self.gaussian)
     }
+
+    /// Every stored posture's weight g(Pi) (eq. 10) in the cycle that produced `plan`'s
+    /// adopted target posture (blended again when that was not the last), for a plan this
+    /// planner just made with the postures it still selects.
+    pub fn weights_of(&mut self, plan: &TargetPlan) -> Vec<f64> {
+        let cycle = plan.adopted_cycle();
+        if cycle + 1 != plan.history.len() {
+            self.blend(plan.history[cycle].virtual_target);
+        }
+        self.weights()
+    }
+}
+
+/// A seed for instance generation from the numbers it starts with: the target and the posture
+/// (splitmix64 over their bits, the same on every platform).
+fn generation_seed(target: DVec2, posture: &Posture) -> u64 {
+    let words = [target.x, target.y]
+        .into_iter()
+        .chain(posture.0)
+        .map(f64::to_bits);
+    words.fold(0x9e37_79b9_7f4a_7c15, |state, word| {
+        let mut z = (state ^ word).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    })
+}
+
+/// A standard normal number (Box–Muller).
+fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
+    let u: f64 = 1.0 - rng.random::<f64>();
+    let v: f64 = rng.random::<f64>();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }

@@ -4,12 +4,12 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use super::avoidance::{Attempt, Avoidance, Candidate, Collision, Stage, ViaStep};
+use super::avoidance::{Attempt, Avoidance, Candidate, Collision, SideSwitch, Stage, ViaStep};
 use super::body::ContactPoint;
 use super::learning::{LearningRow, PosturesRow};
 use super::movement::Trajectory;
 use super::obstacle::Hit;
-use super::planning::{Cycle, TargetPlan};
+use super::planning::{Cycle, PlanSummary, TargetPlan};
 use super::task::{Outcome, ReachStatus, Task};
 use super::via::ViaMethod;
 use super::{Body, KnowledgeBase};
@@ -47,6 +47,93 @@ pub struct PlanReport {
     /// Every via point, clearance and delay tried, in order, when there are obstacles.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub attempts: Option<Vec<AttemptReport>>,
+    /// How the adopted target posture was planned: eq. 12 and instance generation
+    /// (docs/model.md §4); null if every stored posture touches an obstacle.
+    #[serde(default)]
+    pub refinement: Option<RefinementReport>,
+}
+
+/// One blend that must meet A, in numbers: eq. 12's cycles and its most accurate one, what
+/// instance generation did, and the error reached (docs/model.md §4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RefinementReport {
+    /// Eq. 12's cycles.
+    pub cycles: u32,
+    /// The most accurate cycle (0-based index into `history`) and its error (cm).
+    pub best_cycle: usize,
+    pub best_error: f64,
+    /// Postures instance generation generated and kept; null when it did not run (eq. 12
+    /// met A, `params.refine` is `"none"`, or no cycle's posture passed the checks).
+    pub generated: Option<u32>,
+    pub kept: Option<u32>,
+    /// The adopted posture's error (cm).
+    pub error: f64,
+    /// The same in a line, e.g. "eq. 12: 20 cycles, best 3.9 cm · instance generation:
+    /// 41 postures (5 kept) → 0.8 cm".
+    pub summary: String,
+    /// The postures instance generation kept, in order (the last is adopted).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub kept_postures: Vec<[f64; 3]>,
+}
+
+impl From<&PlanSummary> for RefinementReport {
+    fn from(s: &PlanSummary) -> Self {
+        Self {
+            cycles: s.cycles,
+            best_cycle: s.best_cycle,
+            best_error: s.best_error,
+            generated: s.generated.map(|(generated, _)| generated),
+            kept: s.generated.map(|(_, kept)| kept),
+            error: s.error,
+            summary: s.text(),
+            kept_postures: Vec::new(),
+        }
+    }
+}
+
+impl From<&TargetPlan> for RefinementReport {
+    fn from(plan: &TargetPlan) -> Self {
+        Self {
+            kept_postures: plan
+                .refinement
+                .iter()
+                .flat_map(|r| &r.kept)
+                .map(|p| p.0)
+                .collect(),
+            ..Self::from(&plan.summary())
+        }
+    }
+}
+
+/// The other side's try after the search failed on the avoidance side (docs/model.md §7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SideSwitchReport {
+    pub obstacle: usize,
+    /// The side whose delay and clearance search failed.
+    pub from: String,
+    /// The other side.
+    pub to: String,
+    /// Whether the other side's target posture was collision-free and within A and tried.
+    pub taken: bool,
+    /// Whether the other side then gave a collision-free movement.
+    pub won: bool,
+    pub candidate: CandidateReport,
+    /// Which side won and why.
+    pub explanation: String,
+}
+
+impl From<&SideSwitch> for SideSwitchReport {
+    fn from(s: &SideSwitch) -> Self {
+        Self {
+            obstacle: s.obstacle,
+            from: s.from.name().to_owned(),
+            to: s.candidate.side.name().to_owned(),
+            taken: s.taken,
+            won: s.won,
+            candidate: CandidateReport::from(&s.candidate),
+            explanation: s.explanation(),
+        }
+    }
 }
 
 /// Why a task is insoluble.
@@ -106,6 +193,9 @@ pub struct AvoidanceReport {
     /// The delay and clearance of the last via point; null without one.
     pub delay: Option<f64>,
     pub clearance: Option<f64>,
+    /// The other side's try, when the search on the avoidance side failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side_switch: Option<SideSwitchReport>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -127,6 +217,9 @@ pub struct CandidateReport {
     pub collision: Option<HitReport>,
     /// Its score on `avoidance.partition_by` (lower is better).
     pub score: f64,
+    /// How it was planned: eq. 12 and instance generation within the class.
+    #[serde(default)]
+    pub refinement: Option<RefinementReport>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -142,6 +235,10 @@ pub struct ViaReport {
     pub point: [f64; 2],
     /// `beams` (Fig. 11) or `extreme_point` (the fallback).
     pub method: String,
+    /// Why the fallback was used (`parallel_beams`, `start_hand_too_close`,
+    /// `target_hand_too_close`); null for beams.
+    #[serde(default)]
+    pub fallback: Option<String>,
     /// Where the beams touch the obstacle, from the start and from the target hand.
     pub touching: Option<[[f64; 2]; 2]>,
     /// Where the beams meet.
@@ -151,6 +248,9 @@ pub struct ViaReport {
     pub clearance: f64,
     pub delay: f64,
     pub posture: [f64; 3],
+    /// How the via posture was planned toward the via point.
+    #[serde(default)]
+    pub refinement: Option<RefinementReport>,
 }
 
 /// One via point, clearance and delay tried.
@@ -220,6 +320,7 @@ impl PlanReport {
                 .avoidance
                 .as_ref()
                 .map(|a| a.attempts.iter().map(AttemptReport::from).collect()),
+            refinement: outcome.plan.as_ref().map(RefinementReport::from),
         }
     }
 
@@ -268,6 +369,7 @@ impl From<&Avoidance> for AvoidanceReport {
             via_points: a.via_steps.iter().map(ViaReport::from).collect(),
             delay: last.map(|s| s.delay),
             clearance: last.map(|s| s.clearance),
+            side_switch: a.side_switch.as_ref().map(SideSwitchReport::from),
         }
     }
 }
@@ -283,6 +385,7 @@ impl From<&Candidate> for CandidateReport {
             cycles: c.plan.cycles(),
             collision: c.hit.as_ref().map(HitReport::from),
             score: c.score,
+            refinement: Some(RefinementReport::from(&c.plan)),
         }
     }
 }
@@ -297,12 +400,14 @@ impl From<&ViaStep> for ViaReport {
                 ViaMethod::ExtremePoint => "extreme_point",
             }
             .to_owned(),
+            fallback: s.via.fallback.map(|f| f.code().to_owned()),
             touching: s.via.touching.map(|t| t.map(|p| p.to_array())),
             intersection: s.via.intersection.map(|p| p.to_array()),
             direction: s.via.direction.to_array(),
             clearance: s.clearance,
             delay: s.delay,
             posture: s.posture.0,
+            refinement: Some(RefinementReport::from(&s.planning)),
         }
     }
 }
@@ -414,9 +519,12 @@ pub fn postures_csv(rows: &[PosturesRow]) -> String {
 
 /// Fig. 6's measurements as CSV: one line per measurement.
 pub fn learning_csv(rows: &[LearningRow]) -> String {
-    let mut csv = String::from("presentation,share_near,first_error\n");
+    let mut csv = String::from("presentation,share_near,first_error,replaced\n");
     for r in rows {
-        csv += &format!("{},{},{}\n", r.presentation, r.share_near, r.first_error);
+        csv += &format!(
+            "{},{},{},{}\n",
+            r.presentation, r.share_near, r.first_error, r.replaced
+        );
     }
     csv
 }

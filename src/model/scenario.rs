@@ -10,7 +10,8 @@
 //!   "contact": { "segment": 2, "fraction": 1.0 },
 //!   "knowledge": { "count": 600, "seed": 1 },
 //!   "params": { "w_d": 0.79, "expense": [207.2, 135.1, 196.9], "acceptable_distance": 1.14,
-//!               "beta": 0.5, "max_cycles": 20, "movement_time": null, "mode": "covert" },
+//!               "beta": 0.5, "max_cycles": 20, "refine": "instance_generation",
+//!               "refine_budget": 300, "movement_time": null, "mode": "covert" },
 //!   "obstacles": [ { "circle": { "center": [50, 60], "radius": 8 } },
 //!                  { "rect": { "center": [70, 20], "size": [10, 30], "angle": 15 } } ],
 //!   "avoidance": { "clearance": 5, "clearance_step": 5, "max_clearance": 40, "delay": null,
@@ -28,7 +29,10 @@ use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START,
 use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
 use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
 use super::obstacle::Obstacle;
-use super::planning::{Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES};
+use super::planning::{
+    Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES,
+    DEFAULT_REFINE_BUDGET, Refine,
+};
 use super::task::{Mode, Task};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
@@ -177,8 +181,9 @@ pub struct KnowledgeSpec {
     pub postures: Option<Vec<[f64; JOINT_COUNT]>>,
 }
 
-/// `params`: the cost weights and factors (eq. 4–8), feedforward correction (eq. 12), an
-/// optional external movement time, and covert or overt correction.
+/// `params`: the cost weights and factors (eq. 4–8), feedforward correction (eq. 12) and the
+/// refinement after it (docs/model.md §4), an optional external movement time, and covert or
+/// overt correction.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ParamsSpec {
@@ -187,6 +192,10 @@ pub struct ParamsSpec {
     pub acceptable_distance: f64,
     pub beta: f64,
     pub max_cycles: u32,
+    /// `"instance_generation"` (Reach's refinement) or `"none"` (eq. 12 as printed).
+    pub refine: Refine,
+    /// The most postures instance generation generates for one blend (1 to 100 000).
+    pub refine_budget: u32,
     pub movement_time: Option<f64>,
     /// `"covert"` or `"overt"`.
     pub mode: Mode,
@@ -200,6 +209,8 @@ impl Default for ParamsSpec {
             acceptable_distance: DEFAULT_ACCEPTABLE_DISTANCE,
             beta: DEFAULT_BETA,
             max_cycles: DEFAULT_MAX_CYCLES,
+            refine: Refine::InstanceGeneration,
+            refine_budget: DEFAULT_REFINE_BUDGET,
             movement_time: None,
             mode: Mode::Covert,
         }
@@ -260,6 +271,8 @@ impl Scenario {
                 acceptable_distance: p.acceptable_distance,
                 beta: p.beta,
                 max_cycles: p.max_cycles,
+                refine: p.refine,
+                refine_budget: p.refine_budget,
             },
             mode: p.mode,
             obstacles: self.obstacles.iter().map(Obstacle::from).collect(),
@@ -366,6 +379,10 @@ mod tests {
         assert_eq!(field(r#"{"params": {"wd": 0.5}}"#), "params.wd");
         assert_eq!(field(r#"{"obstacle": 1}"#), "obstacle");
         assert_eq!(field("3"), "scenario");
+        assert_eq!(
+            field(r#"{"params": {"refine": "annealing"}}"#),
+            "params.refine"
+        );
         assert_eq!(field("{not json"), "scenario");
         let err = Scenario::from_json(r#"{"params": {"wd": 0.5}}"#).unwrap_err();
         assert!(
@@ -405,5 +422,9 @@ mod tests {
             "params.max_cycles"
         );
         assert_eq!(field(r#"{"target": [1e9, 0]}"#), "target");
+        assert_eq!(
+            field(r#"{"params": {"refine_budget": 0}}"#),
+            "params.refine_budget"
+        );
     }
 }

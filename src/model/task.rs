@@ -59,7 +59,9 @@ pub enum Planning {
 pub enum ReachStatus {
     /// The contact point ends within A of the target, touching no obstacle on the way.
     Reached,
-    /// No obstacles, but A was not met in `max_cycles` cycles (MODEL.md §4).
+    /// A was not met by eq. 12 and the refinement (docs/model.md §4), with no obstacles or
+    /// with obstacles that no stored posture touches, which leave the target posture as it
+    /// would be without them (docs/model.md §7); the body still moves to it.
     NotWithinTolerance,
     /// Among obstacles, no collision-free reach within A exists (Fig. 20); nothing moves.
     Insoluble(Insoluble),
@@ -138,10 +140,10 @@ impl Task {
             &self.params,
         );
         let plan = planner.plan_unobstructed(self.target, &self.correction);
-        let weights = with_weights.then(|| planner.weights());
+        let weights = with_weights.then(|| planner.weights_of(&plan));
         let stops: Vec<Posture> = match self.mode {
             Mode::Covert => vec![plan.final_cycle().posture],
-            Mode::Overt => plan.history.iter().map(|c| c.posture).collect(),
+            Mode::Overt => overt_stops(&plan),
         };
         let status = match plan.status {
             Status::Reached => ReachStatus::Reached,
@@ -192,8 +194,14 @@ impl Task {
     }
 
     fn solved(&self, solution: avoidance::Solution) -> Outcome {
+        let within = solution
+            .plan
+            .as_ref()
+            .is_some_and(|p| p.status == Status::Reached);
         let status = match solution.result {
-            Ok(()) => ReachStatus::Reached,
+            Ok(()) if within => ReachStatus::Reached,
+            // Only when no stored posture touches an obstacle (docs/model.md §7).
+            Ok(()) => ReachStatus::NotWithinTolerance,
             Err(insoluble) => ReachStatus::Insoluble(insoluble),
         };
         let avoidance = Some(solution.avoidance);
@@ -243,4 +251,14 @@ impl Task {
             })
             .collect()
     }
+}
+
+/// The postures overt correction moves through: every cycle's, then the one instance
+/// generation found, if it found one.
+fn overt_stops(plan: &TargetPlan) -> Vec<Posture> {
+    let mut stops: Vec<Posture> = plan.history.iter().map(|c| c.posture).collect();
+    if plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty()) {
+        stops.push(plan.final_cycle().posture);
+    }
+    stops
 }

@@ -1,18 +1,22 @@
-//! The via point (thesis Fig. 11, MODEL.md §7). From each of the start and target hand
+//! The via point (thesis Fig. 11, docs/model.md §7). From each of the start and target hand
 //! locations, of the two beams that touch the obstacle (tangents for a circle, the extreme
-//! corners for a rectangle) take the one whose touching point is on the avoidance side; the
-//! via-point line bisects the angle between the two beams, and the via point lies on it at
-//! distance `clearance` from the beams' intersection, away from the obstacle.
+//! corners for a rectangle; for an obstacle that reaches beyond the body's reach, the corners of
+//! its part within reach) take the one whose touching point is on the avoidance side; the
+//! via-point line bisects the angle between the two beams that holds the obstacle, oriented away
+//! from the obstacle, and the via point lies on it at distance `clearance` from the beams'
+//! intersection, on the side away from the obstacle. This holds wherever the beams meet: beyond
+//! the obstacle (the hand chord crosses it) or between the hand chord and the obstacle (an arm
+//! segment is what collides).
 //!
-//! Fallback, when the beams are parallel, do not meet beyond the obstacle, or the start or
-//! target hand is too close to the obstacle for beams (inside it or within 1e-6 cm): the via
-//! point is the obstacle's extreme point on the avoidance side of the line from the start hand
-//! to the target hand, moved `clearance` further out along that line's normal.
+//! Fallback, only when the beams are parallel or the start or target hand is inside the
+//! obstacle or within [`TOO_CLOSE`] of it (reported with its [`Fallback`] reason): the via point
+//! is the obstacle's extreme point on the avoidance side of the line from the start hand to the
+//! target hand, moved `clearance` further out along that line's normal.
 
 use glam::DVec2;
 
 use super::obstacle::Obstacle;
-use super::partition::{JtoLine, Side};
+use super::partition::{self, JtoLine, Side};
 
 /// How the via point was found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,11 +27,48 @@ pub enum ViaMethod {
     ExtremePoint,
 }
 
+/// Why the fallback was used instead of the beams.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fallback {
+    /// The two beams are parallel and never meet.
+    ParallelBeams,
+    /// The start hand is inside the obstacle or within [`TOO_CLOSE`] of it.
+    StartHandTooClose,
+    /// The target hand is inside the obstacle or within [`TOO_CLOSE`] of it.
+    TargetHandTooClose,
+}
+
+impl Fallback {
+    /// Short code for scripts.
+    pub fn code(self) -> &'static str {
+        match self {
+            Fallback::ParallelBeams => "parallel_beams",
+            Fallback::StartHandTooClose => "start_hand_too_close",
+            Fallback::TargetHandTooClose => "target_hand_too_close",
+        }
+    }
+
+    /// A sentence for people.
+    pub fn explanation(self) -> String {
+        match self {
+            Fallback::ParallelBeams => "the two beams are parallel and never meet".to_owned(),
+            Fallback::StartHandTooClose => {
+                format!("the start hand is within {TOO_CLOSE} cm of the obstacle")
+            }
+            Fallback::TargetHandTooClose => {
+                format!("the target hand is within {TOO_CLOSE} cm of the obstacle")
+            }
+        }
+    }
+}
+
 /// A via point and the construction behind it, for drawing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViaPoint {
     pub point: DVec2,
     pub method: ViaMethod,
+    /// Why the fallback was used, when it was.
+    pub fallback: Option<Fallback>,
     /// The beams' touching points on the obstacle, from the start and from the target hand.
     pub touching: Option<[DVec2; 2]>,
     /// Where the beams meet.
@@ -36,107 +77,131 @@ pub struct ViaPoint {
     pub direction: DVec2,
 }
 
-/// Points closer than this to an obstacle have no beams (cm).
-const TOO_CLOSE: f64 = 1e-6;
+/// A hand closer than this to an obstacle (cm) has no beams.
+pub const TOO_CLOSE: f64 = 0.5;
 
 /// The via point for going around `obstacle` on `side` of `jto`, from the hand at `start` to
-/// the hand at `target`, `clearance` cm out.
+/// the hand at `target`, `clearance` cm out, for a body whose farthest reach is `reach` cm.
 pub fn via_point(
     obstacle: &Obstacle,
     jto: &JtoLine,
     side: Side,
-    start: DVec2,
-    target: DVec2,
+    hands: [DVec2; 2],
     clearance: f64,
+    reach: f64,
 ) -> ViaPoint {
-    beams_via(obstacle, jto, side, start, target, clearance)
-        .unwrap_or_else(|| extreme_point_via(obstacle, jto, side, start, target, clearance))
+    beams_via(obstacle, jto, side, hands, clearance, reach).unwrap_or_else(|fallback| {
+        extreme_point_via(obstacle, jto, side, hands, clearance, fallback)
+    })
 }
 
 fn beams_via(
     obstacle: &Obstacle,
     jto: &JtoLine,
     side: Side,
-    start: DVec2,
-    target: DVec2,
+    [start, target]: [DVec2; 2],
     clearance: f64,
-) -> Option<ViaPoint> {
-    let t1 = touching_point(obstacle, jto, side, start)?;
-    let t2 = touching_point(obstacle, jto, side, target)?;
-    let (d1, d2) = (t1 - start, t2 - target);
-    let denominator = d1.perp_dot(d2);
-    if denominator.abs() < 1e-12 * d1.length() * d2.length() {
-        return None;
+    reach: f64,
+) -> Result<ViaPoint, Fallback> {
+    if gap(obstacle, start) < TOO_CLOSE {
+        return Err(Fallback::StartHandTooClose);
     }
-    // start + s d1 = target + u d2; the intersection must lie beyond both touching points.
-    let s = (target - start).perp_dot(d2) / denominator;
-    let u = (target - start).perp_dot(d1) / denominator;
-    if s < 1.0 - 1e-9 || u < 1.0 - 1e-9 {
-        return None;
+    if gap(obstacle, target) < TOO_CLOSE {
+        return Err(Fallback::TargetHandTooClose);
     }
-    let intersection = start + s * d1;
-    let inward = ((start - intersection).normalize_or_zero()
-        + (target - intersection).normalize_or_zero())
-    .try_normalize()?;
-    Some(ViaPoint {
+    let outline = partition::outline_within_reach(obstacle, jto.hip, reach);
+    let t1 = touching_point(obstacle, outline.as_deref(), jto, side, start);
+    let t2 = touching_point(obstacle, outline.as_deref(), jto, side, target);
+    let (u1, u2) = ((t1 - start).normalize(), (t2 - target).normalize());
+    let sine = u1.perp_dot(u2);
+    if sine.abs() < 1e-12 {
+        return Err(Fallback::ParallelBeams);
+    }
+    // start + s u1 = target + v u2.
+    let intersection = start + (target - start).perp_dot(u2) / sine * u1;
+    // The obstacle lies in one of the four angles the beams make at their intersection (each
+    // beam is a supporting line): the one spanned by ±u1 and ±u2 that holds its centre.
+    let to_centre = jto.center - intersection;
+    let along1 = to_centre.perp_dot(u2) / sine;
+    let along2 = u1.perp_dot(to_centre) / sine;
+    let inward = (along1.signum() * u1 + along2.signum() * u2).normalize();
+    Ok(ViaPoint {
         point: intersection - clearance * inward,
         method: ViaMethod::Beams,
+        fallback: None,
         touching: Some([t1, t2]),
         intersection: Some(intersection),
         direction: -inward,
     })
 }
 
-/// Of the two beams from `from` that touch the obstacle, the touching point farther to `side`
-/// of the JTO line; `None` when `from` is too close to the obstacle for beams.
-fn touching_point(obstacle: &Obstacle, jto: &JtoLine, side: Side, from: DVec2) -> Option<DVec2> {
-    let [a, b] = beam_points(obstacle, from)?;
-    let score = |p: DVec2| side.sign() * jto.offset(p);
-    Some(if score(a) >= score(b) { a } else { b })
-}
-
-/// The two points where beams from `from` touch the obstacle: the tangent points of a circle,
-/// or the corners of a rectangle at the extreme angles seen from `from`.
-fn beam_points(obstacle: &Obstacle, from: DVec2) -> Option<[DVec2; 2]> {
+/// How far `point` is from the obstacle (cm); 0 inside it.
+fn gap(obstacle: &Obstacle, point: DVec2) -> f64 {
     match *obstacle {
-        Obstacle::Circle { center, radius } => {
-            let to_center = center - from;
-            let d = to_center.length();
-            if d <= radius + TOO_CLOSE {
-                return None;
-            }
-            let half = (radius / d).asin();
-            let length = (d * d - radius * radius).sqrt();
-            let base = to_center / d;
-            Some(
-                [-1.0, 1.0].map(|sign| from + length * DVec2::from_angle(sign * half).rotate(base)),
-            )
-        }
-        Obstacle::Rect { .. } => {
-            let corners = obstacle.corners();
-            if obstacle.contains(from) || corners.iter().any(|c| c.distance(from) < TOO_CLOSE) {
-                return None;
-            }
-            let axis = (obstacle.center() - from).normalize_or(DVec2::X);
-            let angle = |c: &DVec2| axis.perp_dot(*c - from).atan2(axis.dot(*c - from));
-            let min = corners
-                .iter()
-                .min_by(|a, b| angle(a).total_cmp(&angle(b)))?;
-            let max = corners
-                .iter()
-                .max_by(|a, b| angle(a).total_cmp(&angle(b)))?;
-            Some([*min, *max])
+        Obstacle::Circle { center, radius } => (point.distance(center) - radius).max(0.0),
+        Obstacle::Rect {
+            center,
+            size,
+            angle,
+        } => {
+            let local = DVec2::from_angle(-angle.to_radians()).rotate(point - center);
+            (local.abs() - size / 2.0).max(DVec2::ZERO).length()
         }
     }
+}
+
+/// Of the two beams from `from` that touch the obstacle (or `outline`, its part within reach),
+/// the touching point farther to `side` of the JTO line. `from` is outside the obstacle.
+fn touching_point(
+    obstacle: &Obstacle,
+    outline: Option<&[DVec2]>,
+    jto: &JtoLine,
+    side: Side,
+    from: DVec2,
+) -> DVec2 {
+    let [a, b] = match (outline, *obstacle) {
+        (Some(outline), _) => extreme_corners(outline, from),
+        (None, Obstacle::Circle { center, radius }) => tangent_points(center, radius, from),
+        (None, Obstacle::Rect { .. }) => extreme_corners(&obstacle.corners(), from),
+    };
+    let score = |p: DVec2| side.sign() * jto.offset(p);
+    if score(a) >= score(b) { a } else { b }
+}
+
+/// The tangent points of the circle seen from `from`, outside it.
+fn tangent_points(center: DVec2, radius: f64, from: DVec2) -> [DVec2; 2] {
+    let to_center = center - from;
+    let d = to_center.length();
+    let half = (radius / d).asin();
+    let length = (d * d - radius * radius).sqrt();
+    let base = to_center / d;
+    [-1.0, 1.0].map(|sign| from + length * DVec2::from_angle(sign * half).rotate(base))
+}
+
+/// The corners of a convex polygon at the extreme angles seen from `from`, outside it.
+fn extreme_corners(corners: &[DVec2], from: DVec2) -> [DVec2; 2] {
+    let centroid = corners.iter().sum::<DVec2>() / corners.len() as f64;
+    let axis = (centroid - from).normalize_or(DVec2::X);
+    let angle = |c: &&DVec2| axis.perp_dot(**c - from).atan2(axis.dot(**c - from));
+    let by_angle = |a: &&DVec2, b: &&DVec2| angle(a).total_cmp(&angle(b));
+    let min = corners
+        .iter()
+        .min_by(by_angle)
+        .expect("a polygon has corners");
+    let max = corners
+        .iter()
+        .max_by(by_angle)
+        .expect("a polygon has corners");
+    [*min, *max]
 }
 
 fn extreme_point_via(
     obstacle: &Obstacle,
     jto: &JtoLine,
     side: Side,
-    start: DVec2,
-    target: DVec2,
+    [start, target]: [DVec2; 2],
     clearance: f64,
+    fallback: Fallback,
 ) -> ViaPoint {
     let along = (target - start).normalize_or(jto.center - jto.hip);
     let mut normal = along.perp();
@@ -146,6 +211,7 @@ fn extreme_point_via(
     ViaPoint {
         point: obstacle.extreme_point(normal) + clearance * normal,
         method: ViaMethod::ExtremePoint,
+        fallback: Some(fallback),
         touching: None,
         intersection: None,
         direction: normal,
@@ -156,6 +222,8 @@ fn extreme_point_via(
 mod tests {
     use super::*;
 
+    const REACH: f64 = 128.0;
+
     fn jto(center: DVec2) -> JtoLine {
         JtoLine {
             hip: DVec2::ZERO,
@@ -163,33 +231,33 @@ mod tests {
         }
     }
 
+    fn circle(x: f64, y: f64, radius: f64) -> Obstacle {
+        Obstacle::Circle {
+            center: DVec2::new(x, y),
+            radius,
+        }
+    }
+
     #[test]
     fn beams_from_outside_touch_a_circle_tangentially() {
-        let circle = Obstacle::Circle {
-            center: DVec2::new(50.0, 40.0),
-            radius: 8.0,
-        };
         let from = DVec2::new(20.0, 10.0);
-        for p in beam_points(&circle, from).unwrap() {
-            assert!((p.distance(circle.center()) - 8.0).abs() < 1e-9);
+        let center = DVec2::new(50.0, 40.0);
+        for p in tangent_points(center, 8.0, from) {
+            assert!((p.distance(center) - 8.0).abs() < 1e-9);
             assert!(
-                (p - from).dot(p - circle.center()).abs() < 1e-9,
+                (p - from).dot(p - center).abs() < 1e-9,
                 "tangent: radius ⟂ beam"
             );
         }
-        assert!(beam_points(&circle, DVec2::new(52.0, 40.0)).is_none());
     }
 
     #[test]
     fn the_via_point_is_on_the_avoidance_side_and_clearance_away_from_the_intersection() {
-        let circle = Obstacle::Circle {
-            center: DVec2::new(50.0, 40.0),
-            radius: 8.0,
-        };
-        let line = jto(circle.center());
-        let (start, target) = (DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0));
+        let obstacle = circle(50.0, 40.0, 8.0);
+        let line = jto(obstacle.center());
+        let hands = [DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0)];
         for side in [Side::Above, Side::Below] {
-            let via = via_point(&circle, &line, side, start, target, 5.0);
+            let via = via_point(&obstacle, &line, side, hands, 5.0, REACH);
             assert_eq!(via.method, ViaMethod::Beams);
             assert!(
                 side.sign() * line.offset(via.point) > 0.0,
@@ -198,28 +266,35 @@ mod tests {
             );
             let x = via.intersection.unwrap();
             assert!((via.point.distance(x) - 5.0).abs() < 1e-9);
-            assert!(via.point.distance(circle.center()) > x.distance(circle.center()));
+            assert!(via.point.distance(obstacle.center()) > x.distance(obstacle.center()));
         }
+    }
+
+    #[test]
+    fn beams_that_meet_between_the_hand_chord_and_the_obstacle_still_give_the_via_point() {
+        // The chord y = 40 passes above the circle: the upper beams cross between the chord
+        // and the circle, and the via point moves from there away from the circle (up).
+        let obstacle = circle(50.0, 20.0, 5.0);
+        let line = jto(obstacle.center());
+        let hands = [DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0)];
+        let via = via_point(&obstacle, &line, Side::Above, hands, 3.0, REACH);
+        assert_eq!(via.method, ViaMethod::Beams);
+        let x = via.intersection.unwrap();
+        assert!((x.x - 50.0).abs() < 1e-9 && x.y > 25.0 && x.y < 40.0, "{x}");
+        assert!((via.point - (x + DVec2::new(0.0, 3.0))).length() < 1e-9);
+        assert!((via.direction - DVec2::Y).length() < 1e-9);
     }
 
     #[test]
     fn parallel_beams_fall_back_to_the_extreme_point() {
         // Start and target level with the circle's top: both beams run along y = 5, touching
         // it at (50, 5), and never cross.
-        let circle = Obstacle::Circle {
-            center: DVec2::new(50.0, 0.0),
-            radius: 5.0,
-        };
-        let line = jto(circle.center());
-        let via = via_point(
-            &circle,
-            &line,
-            Side::Above,
-            DVec2::new(20.0, 5.0),
-            DVec2::new(80.0, 5.0),
-            3.0,
-        );
+        let obstacle = circle(50.0, 0.0, 5.0);
+        let line = jto(obstacle.center());
+        let hands = [DVec2::new(20.0, 5.0), DVec2::new(80.0, 5.0)];
+        let via = via_point(&obstacle, &line, Side::Above, hands, 3.0, REACH);
         assert_eq!(via.method, ViaMethod::ExtremePoint);
+        assert_eq!(via.fallback, Some(Fallback::ParallelBeams));
         assert!(
             (via.point - DVec2::new(50.0, 8.0)).length() < 1e-9,
             "{}",
@@ -228,22 +303,46 @@ mod tests {
     }
 
     #[test]
-    fn a_hand_inside_the_obstacle_falls_back_to_the_extreme_point() {
+    fn a_hand_inside_or_near_the_obstacle_falls_back_to_the_extreme_point() {
         let rect = Obstacle::Rect {
             center: DVec2::new(50.0, 20.0),
             size: DVec2::new(20.0, 10.0),
             angle: 0.0,
         };
         let line = jto(rect.center());
-        let via = via_point(
-            &rect,
-            &line,
-            Side::Below,
-            DVec2::new(50.0, 20.0),
-            DVec2::new(90.0, 20.0),
-            4.0,
-        );
+        let inside = [DVec2::new(50.0, 20.0), DVec2::new(90.0, 20.0)];
+        let via = via_point(&rect, &line, Side::Below, inside, 4.0, REACH);
         assert_eq!(via.method, ViaMethod::ExtremePoint);
+        assert_eq!(via.fallback, Some(Fallback::StartHandTooClose));
         assert!(line.offset(via.point) < 0.0);
+        let near = [DVec2::new(20.0, 0.0), DVec2::new(60.4, 20.0)];
+        let via = via_point(&rect, &line, Side::Below, near, 4.0, REACH);
+        assert_eq!(via.fallback, Some(Fallback::TargetHandTooClose));
+        let clear = [DVec2::new(20.0, 0.0), DVec2::new(60.6, 20.0)];
+        let via = via_point(&rect, &line, Side::Below, clear, 4.0, REACH);
+        assert_eq!(via.method, ViaMethod::Beams);
+    }
+
+    #[test]
+    fn the_beams_of_a_table_beyond_reach_touch_its_near_part() {
+        // A table top from x = 20 to x = 520, y = 21 … 25: from under it and from above it the
+        // beams on the upper side touch its near edge, and the via point lies above that edge.
+        let table = Obstacle::Rect {
+            center: DVec2::new(270.0, 23.0),
+            size: DVec2::new(500.0, 4.0),
+            angle: 0.0,
+        };
+        let line = JtoLine::new(&crate::model::Body::default(), &table, REACH);
+        let hands = [DVec2::new(42.8, 3.0), DVec2::new(60.0, 27.0)];
+        let via = via_point(&table, &line, Side::Above, hands, 5.0, REACH);
+        assert_eq!(via.method, ViaMethod::Beams);
+        for t in via.touching.unwrap() {
+            assert!((t.x - 20.0).abs() < 1e-9, "{t}");
+        }
+        assert!(
+            via.point.y > 25.0 && (0.0..30.0).contains(&via.point.x),
+            "{}",
+            via.point
+        );
     }
 }
