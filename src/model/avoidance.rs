@@ -20,7 +20,7 @@ use super::cost::{self, CostParams};
 use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
-use super::planning::{Correction, PlanSummary, Planner, Prepared, Status, TargetPlan};
+use super::planning::{Correction, PlanSummary, Planner, Prepared, Start, Status, TargetPlan};
 use super::via::{ViaPoint, via_point};
 use super::{Body, InputError, Joints, KnowledgeBase, Posture};
 
@@ -853,7 +853,7 @@ fn class_candidate(
 ) -> Option<Candidate> {
     planner.select(|i| hits[i].is_none() && partition.sides[i] == side);
     let accept = |p: &Posture| scene.free(collider, p) && scene.side_of(&partition.jto, p) == side;
-    let plan = planner.plan_accepting(scene.target, scene.correction, accept)?;
+    let plan = planner.plan_accepting(scene.target, scene.correction, Start::Closest, accept)?;
     let posture = plan.final_cycle().posture;
     let error = plan.final_cycle().error;
     let travel = cost::travel(scene.start, &posture, scene.params).cost;
@@ -898,7 +898,8 @@ fn target_posture(
 ) -> Result<(TargetPlan, Option<Vec<f64>>), TargetFailure> {
     let mut planner = free_planner(scene, hits);
     let free = |p: &Posture| scene.free(collider, p);
-    let Some(first) = planner.plan_accepting(scene.target, scene.correction, free) else {
+    let Some(first) = planner.plan_accepting(scene.target, scene.correction, Start::Accepted, free)
+    else {
         return Err((Insoluble::NoCollisionFreePosture, None, None));
     };
     let segments = scene.segments(&first.final_cycle().posture);
@@ -983,14 +984,14 @@ fn via_posture(
     };
     planner.select(|i| hits[i].is_none());
     let free = |p: &Posture| scene.free(collider, p);
-    let plan = planner.plan_accepting(via, scene.correction, free)?;
+    let plan = planner.plan_accepting(via, scene.correction, Start::Accepted, free)?;
     if free(&plan.final_cycle().posture) {
         return Some((plan.final_cycle().posture, plan.summary()));
     }
     let sides = stage.classes.get_or_init(|| scene.classes(&stage.jto));
     planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
     let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.side;
-    let plan = planner.plan_accepting(via, scene.correction, in_class)?;
+    let plan = planner.plan_accepting(via, scene.correction, Start::Closest, in_class)?;
     let posture = plan.final_cycle().posture;
     free(&posture).then(|| (posture, plan.summary()))
 }

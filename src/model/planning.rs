@@ -160,6 +160,17 @@ pub struct Cycle {
     pub sigma: f64,
 }
 
+/// Where instance generation starts when no cycle's posture passes the checks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Start {
+    /// Only from a cycle whose posture passed: with none, there is no refinement (a whole
+    /// blend that collides is partitioned instead, as the thesis does).
+    Accepted,
+    /// From the most accurate cycle all the same, keeping the first posture that passes
+    /// (a class's blend, which has nothing left to fall back on).
+    Closest,
+}
+
 /// What instance generation did for one blend (docs/model.md §4).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Refinement {
@@ -245,11 +256,7 @@ impl TargetPlan {
 
     /// The most accurate cycle (the first of equals) and its index.
     pub fn best_cycle(&self) -> (usize, &Cycle) {
-        self.history
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
-            .expect("a plan has at least one cycle")
+        closest_cycle(self.history.iter().enumerate()).expect("a plan has at least one cycle")
     }
 
     /// The plan in numbers.
@@ -478,12 +485,12 @@ impl<'a> Planner<'a> {
     /// misses A, the refinement `correction` names; every posture is acceptable (no obstacles).
     /// `None` when no stored posture takes part.
     pub fn plan(&mut self, target: DVec2, correction: &Correction) -> Option<TargetPlan> {
-        self.plan_accepting(target, correction, |_| true)
+        self.plan_accepting(target, correction, Start::Accepted, |_| true)
     }
 
-    /// [`Planner::plan`] where instance generation keeps only postures that `accept` passes
-    /// (collision-free, and of the class being blended when partitioned) and starts from the
-    /// most accurate cycle that `accept` passes.
+    /// [`Planner::plan`] where instance generation runs when the last cycle misses A or
+    /// `accept` rejects it, keeps only postures that `accept` passes (collision-free, and of the
+    /// class being blended when partitioned), and starts where `start` says.
     ///
     /// Feedforward correction (eq. 12): while the contact point misses by more than A, aim at
     /// the virtual target T + B, where B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target
@@ -492,27 +499,39 @@ impl<'a> Planner<'a> {
         &mut self,
         target: DVec2,
         correction: &Correction,
+        start: Start,
         mut accept: impl FnMut(&Posture) -> bool,
     ) -> Option<TargetPlan> {
         let history = self.correct(target, correction)?;
         let last = *history.last().expect("at least one cycle");
         let within = |error: f64| error <= correction.acceptable_distance;
-        let start = (!within(last.error) && correction.refine == Refine::InstanceGeneration)
-            .then(|| {
-                history
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, c)| accept(&c.posture))
-                    .min_by(|a, b| a.1.error.total_cmp(&b.1.error))
-                    .map(|(i, c)| (i, *c))
-            })
-            .flatten();
-        let (adopted, refinement) = match start {
+        let refine = correction.refine == Refine::InstanceGeneration
+            && !(within(last.error) && accept(&last.posture));
+        let accepted = closest_cycle(
+            history
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| accept(&c.posture)),
+        );
+        let from = match (accepted, start) {
+            _ if !refine => None,
+            (Some((i, c)), _) => Some((i, *c, true)),
+            (None, Start::Accepted) => None,
+            (None, Start::Closest) => {
+                closest_cycle(history.iter().enumerate()).map(|(i, c)| (i, *c, false))
+            }
+        };
+        let (adopted, refinement) = match from {
             None => (last, None),
-            Some((from_cycle, from)) => {
-                let (adopted, refinement) =
-                    self.generate(target, from, from_cycle, correction, &mut accept);
-                (adopted, Some(refinement))
+            Some((from_cycle, from, accepted)) => {
+                let (found, refinement) = self.generate(
+                    target,
+                    (from, accepted),
+                    from_cycle,
+                    correction,
+                    &mut accept,
+                );
+                (found.unwrap_or(last), Some(refinement))
             }
         };
         Some(TargetPlan {
@@ -558,17 +577,21 @@ impl<'a> Planner<'a> {
     /// ranges; a posture is kept when `accept` passes it and it lowers the spatial error. Stops
     /// within A or when the budget is spent. Seeded from the target and the posture it starts
     /// from, so the same task always generates the same postures.
+    /// `from` says whether its posture passed `accept`; when it did not, the first accepted
+    /// posture is kept whatever its error. The result is the best accepted posture, `None`
+    /// when none was.
     fn generate(
         &self,
         target: DVec2,
-        from: Cycle,
+        (from, accepted): (Cycle, bool),
         from_cycle: usize,
         correction: &Correction,
         accept: &mut impl FnMut(&Posture) -> bool,
-    ) -> (Cycle, Refinement) {
+    ) -> (Option<Cycle>, Refinement) {
         let limits = self.body.limits();
         let mut rng = ChaCha8Rng::seed_from_u64(generation_seed(target, &from.posture));
         let mut best = from;
+        let mut best_error = if accepted { from.error } else { f64::INFINITY };
         let mut refinement = Refinement {
             from_cycle,
             generated: 0,
@@ -576,7 +599,7 @@ impl<'a> Planner<'a> {
         };
         let mut spread = INITIAL_SPREAD;
         let mut stale = 0;
-        while best.error > correction.acceptable_distance
+        while best_error > correction.acceptable_distance
             && refinement.generated < correction.refine_budget
         {
             refinement.generated += 1;
@@ -586,7 +609,8 @@ impl<'a> Planner<'a> {
             }));
             let contact = self.body.contact(&posture, &self.contact);
             let error = contact.distance(target);
-            if error < best.error && accept(&posture) {
+            if error < best_error && accept(&posture) {
+                best_error = error;
                 best = Cycle {
                     posture,
                     contact,
@@ -603,7 +627,7 @@ impl<'a> Planner<'a> {
                 }
             }
         }
-        (best, refinement)
+        (best_error.is_finite().then_some(best), refinement)
     }
 
     /// [`Planner::plan`] for a planner that has left no posture out, which always has a result
@@ -632,6 +656,13 @@ impl<'a> Planner<'a> {
         }
         self.weights()
     }
+}
+
+/// The most accurate of `cycles` (the first of equals).
+fn closest_cycle<'c>(
+    cycles: impl Iterator<Item = (usize, &'c Cycle)>,
+) -> Option<(usize, &'c Cycle)> {
+    cycles.min_by(|a, b| a.1.error.total_cmp(&b.1.error))
 }
 
 /// A seed for instance generation from the numbers it starts with: the target and the posture
