@@ -145,7 +145,7 @@ fn experiments_print_csv() {
     let csv = String::from_utf8(learning.stdout).unwrap();
     assert_eq!(
         csv.lines().next(),
-        Some("presentation,share_near,first_error")
+        Some("presentation,share_near,first_error,replaced")
     );
     assert_eq!(csv.lines().count(), 4);
     let locations = reach(

@@ -153,33 +153,41 @@ fn fig5_more_stored_postures_mean_fewer_cycles_and_smaller_first_errors() {
     }
 }
 
+/// Eq. 13 in Reach's reading (docs/model.md §6): with targets spread 5 cm around (78, 50),
+/// for every seed the share of stored hand locations within 15 cm of it rises from about 4 %
+/// to at least 10 % in 600 presentations, the first-cycle error there falls, and about 1 % of
+/// the stored postures is replaced per task.
 #[test]
 fn fig6_practice_moves_stored_postures_toward_the_target_and_sharpens_accuracy_there() {
-    let (mut before, mut after) = (0.0, 0.0);
-    for seed in 1..=6 {
-        let result = LearningExperiment {
+    for seed in 1..=5 {
+        let experiment = LearningExperiment {
             presentations: 600,
             every: 600,
             seed,
             ..LearningExperiment::default()
-        }
-        .run(|_, _| {})
-        .unwrap();
+        };
+        let result = experiment.run(|_, _| {}).unwrap();
         let (first, last) = (result.rows[0], *result.rows.last().unwrap());
         assert_eq!(last.presentation, 600);
+        assert!(
+            first.share_near < 0.07 && last.share_near >= 0.10,
+            "seed {seed}: share within 15 cm {} before, {} after",
+            first.share_near,
+            last.share_near
+        );
         assert!(
             last.first_error < first.first_error,
             "seed {seed}: first-cycle error {} before, {} after",
             first.first_error,
             last.first_error
         );
-        before += first.share_near;
-        after += last.share_near;
+        let per_task = last.replaced as f64 / 600.0 / experiment.count as f64;
+        assert!(
+            (0.005..0.02).contains(&per_task),
+            "seed {seed}: {:.2} % of the postures replaced per task",
+            100.0 * per_task
+        );
     }
-    assert!(
-        after > before * 1.2,
-        "share within 15 cm: {before} before, {after} after (summed over seeds)"
-    );
 }
 
 fn task_strategy() -> impl Strategy<Value = (u64, usize, [f64; 2], [f64; 3])> {
