@@ -6,12 +6,17 @@
 //!   correction cycle. The knowledge base itself is made beforehand.
 //! - `new target`: the planner is kept, as when a student drags the target and nothing else
 //!   changes; each iteration runs the correction cycles alone.
+//! - `plan with instance generation, 600 postures`: a whole plan from scratch where eq. 12 misses
+//!   A and instance generation (docs/model.md §4) follows: "typical" is the reachable target of
+//!   300 that needs the median number of generated postures, "worst" a target beyond reach,
+//!   which spends the whole budget of 300.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use reach::model::body::DEFAULT_START;
 use reach::model::cost::CostParams;
 use reach::model::knowledge::PostureSource;
+use reach::model::learning::reachable_targets;
 use reach::model::planning::{Correction, Planner};
 use reach::model::{Body, ContactPoint, KnowledgeBase};
 
@@ -53,5 +58,28 @@ fn plan(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plan);
+fn refined(c: &mut Criterion) {
+    let body = Body::default();
+    let params = CostParams::default();
+    let correction = Correction::default();
+    let kb = KnowledgeBase::random(&body, 600, &mut PostureSource::new(1)).unwrap();
+    let plan = |target: DVec2| {
+        Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params)
+            .plan_unobstructed(target, &correction)
+    };
+    let mut needing: Vec<(u32, DVec2)> = reachable_targets(&body, 300, 3)
+        .into_iter()
+        .filter_map(|t| plan(t).refinement.map(|r| (r.generated, t)))
+        .collect();
+    needing.sort_by_key(|(generated, _)| *generated);
+    let typical = needing[needing.len() / 2].1;
+    let mut group = c.benchmark_group("plan with instance generation, 600 postures");
+    for (name, target) in [("typical", typical), ("worst", DVec2::new(200.0, 50.0))] {
+        let summary = plan(target).summary().text();
+        group.bench_function(format!("{name} ({summary})"), |b| b.iter(|| plan(target)));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, plan, refined);
 criterion_main!(benches);

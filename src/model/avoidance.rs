@@ -579,7 +579,8 @@ impl Search {
         );
         match found {
             Ok((plan, weights)) => self.go_to(scene, plan, weights),
-            Err((insoluble, plan, weights)) => {
+            Err(failure) => {
+                let (insoluble, plan, weights) = *failure;
                 (self.plan, self.weights) = (plan, weights);
                 self.result = Some(Err(insoluble));
             }
@@ -807,7 +808,8 @@ impl Search {
     }
 }
 
-type TargetFailure = (Insoluble, Option<TargetPlan>, Option<Vec<f64>>);
+/// Why no target posture was adopted, with the plan and weights to show (boxed: it is large).
+type TargetFailure = Box<(Insoluble, Option<TargetPlan>, Option<Vec<f64>>)>;
 
 /// A planner over the collision-free stored postures, from the start posture.
 fn free_planner<'a>(scene: &'a Scene, hits: &[Option<Hit>]) -> Planner<'a> {
@@ -900,7 +902,7 @@ fn target_posture(
     let free = |p: &Posture| scene.free(collider, p);
     let Some(first) = planner.plan_accepting(scene.target, scene.correction, Start::Accepted, free)
     else {
-        return Err((Insoluble::NoCollisionFreePosture, None, None));
+        return Err(Box::new((Insoluble::NoCollisionFreePosture, None, None)));
     };
     let segments = scene.segments(&first.final_cycle().posture);
     let first_hit = collider.hit(&segments);
@@ -947,12 +949,16 @@ fn target_posture(
         .filter_map(|plan| best_free_error(scene, collider, &plan).map(|error| (error, plan)))
         .min_by(|a, b| a.0.total_cmp(&b.0));
     match closest {
-        Some((error, plan)) => Err((Insoluble::NotWithinTolerance { error }, Some(plan), None)),
-        None => Err((
+        Some((error, plan)) => Err(Box::new((
+            Insoluble::NotWithinTolerance { error },
+            Some(plan),
+            None,
+        ))),
+        None => Err(Box::new((
             Insoluble::TargetPostureCollides,
             avoidance.candidates.first().map(|c| c.plan.clone()),
             None,
-        )),
+        ))),
     }
 }
 
