@@ -4,6 +4,7 @@
 pub mod avoidance;
 pub mod blend;
 pub mod body;
+pub mod check;
 pub mod cost;
 pub mod error;
 pub mod knowledge;

@@ -108,7 +108,7 @@ impl Task {
         self.avoidance.validate()
     }
 
-    fn scene(&self) -> Scene<'_> {
+    pub(crate) fn scene(&self) -> Scene<'_> {
         Scene {
             body: &self.body,
             start: &self.start,

@@ -1,0 +1,953 @@
+//! Ground truth beside the model (docs/model.md §7): an exhaustive check of whether a task can
+//! be done at all, so that the model's verdict can be labelled confirmed or not. The check
+//! never takes part in the model's decision.
+//!
+//! - **Postures.** The closest collision-free posture to the target within the joint ranges:
+//!   the hip angle is swept finely and the joints that move the contact point are solved
+//!   analytically for the rest (both elbow branches, and the arm's best postures at its joint
+//!   limits); the collision-free postures of a joint-space grid join them as seeds, and the best
+//!   seeds are refined locally by a pattern search that stays collision-free. Fig. 20's
+//!   postures A and B are the collision-free ends of the run of colliding postures around the
+//!   best member of that analytic family.
+//! - **Movement.** A breadth-first search over a grid of about 2° cells of joint space
+//!   (Lozano-Pérez's configuration space, which the thesis's chapter 3 reviews) from the start
+//!   posture to a posture within A. Every edge between two grid postures is checked like a
+//!   movement of the model (`Scene::first_collision`): where the gap at its ends is less than
+//!   half the most any point of the body can move along it, it is halved until the gap proves
+//!   clear or a contact is found, so no contact hides between grid postures.
+//!
+//! [`CheckRun`] does the work a piece at a time (the page runs it between frames); [`check`]
+//! does it at once.
+
+use std::collections::{HashMap, VecDeque};
+
+use glam::DVec2;
+
+use super::body::{ContactPoint, JOINT_COUNT, Joints};
+use super::obstacle::Collider;
+use super::task::{ReachStatus, Task};
+use super::{Body, InputError, Posture};
+
+/// The joint-space grid's cell (degrees) when the grid's size allows it.
+pub const CELL_DEGREES: f64 = 2.0;
+/// The most grid postures the search holds; wider joint ranges get larger cells.
+pub const MAX_NODES: usize = 1 << 21;
+/// The hip angle's step in the analytic sweep (degrees), when the range allows it.
+pub const SWEEP_DEGREES: f64 = 0.1;
+/// The most hip angles the analytic sweep visits.
+const MAX_SWEEP: usize = 4000;
+/// The spacing (degrees) of the values tried for a joint that does not move the contact point.
+const FREE_JOINT_DEGREES: f64 = 10.0;
+/// Rounding allowed when comparing spatial errors (cm).
+const TOLERANCE: f64 = 1e-9;
+/// An edge whose halves are this short (cm of body movement) and still too close counts as a
+/// contact, as between a movement's samples.
+const FINEST_STEP: f64 = 1e-3;
+/// The pattern search's first and last step (degrees).
+const REFINE_FIRST: f64 = 1.0;
+const REFINE_LAST: f64 = 1e-7;
+/// The most moves one pattern search makes.
+const REFINE_MOVES: usize = 4000;
+/// How many seeds the pattern search refines.
+const SEEDS: usize = 6;
+/// Bisections that sharpen each extreme posture's hip angle.
+const BISECTIONS: usize = 30;
+/// Grid postures expanded per step of the search.
+const SEARCH_CHUNK: usize = 50_000;
+
+/// A posture, where it puts the contact point, and how far that is from the target (cm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Closest {
+    pub posture: Posture,
+    pub contact: DVec2,
+    pub error: f64,
+}
+
+/// Fig. 20's postures A and B: the collision-free members of the closest analytic family at
+/// either end (A at the lower hip angle, B at the higher) of the run of colliding members that
+/// holds the family's best; `None` where the run reaches the end of the hip range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extremes {
+    pub a: Option<Closest>,
+    pub b: Option<Closest>,
+}
+
+/// What the check found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Check {
+    /// The closest collision-free posture to the target.
+    pub closest: Closest,
+    /// Whether a collision-free posture brings the contact point within A of the target.
+    pub within_a: bool,
+    /// Fig. 20's postures A and B; `None` when the family's best member is collision-free.
+    pub extremes: Option<Extremes>,
+    /// A collision-free joint-space path from the start posture to a posture within A (the
+    /// postures it passes through, in order, straight lines in joint space between them);
+    /// `None` when the grid search finds none.
+    pub path: Option<Vec<Posture>>,
+    /// The grid's cell in degrees, per joint.
+    pub cell: [f64; JOINT_COUNT],
+}
+
+/// Checks `task` at once (see [`CheckRun`]).
+pub fn check(task: &Task) -> Result<Check, InputError> {
+    let mut run = CheckRun::begin(task)?;
+    while !run.step() {}
+    Ok(run.finish())
+}
+
+/// What the model's outcome comes to, given the check (docs/model.md §7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Verdict {
+    /// The model reached the target.
+    Reached,
+    /// The model gave up, and the check agrees that no reach exists.
+    Confirmed { gave_up: GaveUp, proof: Proof },
+    /// The model gave up, but the check found a collision-free posture within A and a path to it.
+    Missed { gave_up: GaveUp },
+}
+
+/// How the model gave up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GaveUp {
+    /// Among obstacles: `insoluble`.
+    Insoluble,
+    /// Without obstacles: `not_within_tolerance`.
+    NotWithinTolerance,
+}
+
+/// Why no reach exists.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Proof {
+    /// No collision-free posture comes within A; the closest misses by `closest` cm.
+    NoPosture { closest: f64 },
+    /// Collision-free postures come within A, but the grid search finds no collision-free path
+    /// from the start to any of them.
+    NoPath,
+}
+
+impl Verdict {
+    /// The verdict on `status` given `check`.
+    pub fn new(status: &ReachStatus, check: &Check) -> Self {
+        let gave_up = match status {
+            ReachStatus::Reached => return Verdict::Reached,
+            ReachStatus::Insoluble(_) => GaveUp::Insoluble,
+            ReachStatus::NotWithinTolerance => GaveUp::NotWithinTolerance,
+        };
+        if !check.within_a {
+            let closest = check.closest.error;
+            let proof = Proof::NoPosture { closest };
+            return Verdict::Confirmed { gave_up, proof };
+        }
+        match check.path {
+            None => Verdict::Confirmed {
+                gave_up,
+                proof: Proof::NoPath,
+            },
+            Some(_) => Verdict::Missed { gave_up },
+        }
+    }
+
+    /// Short code for scripts: `reached`, `confirmed_no_posture`, `confirmed_no_path` or
+    /// `missed`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Verdict::Reached => "reached",
+            Verdict::Confirmed {
+                proof: Proof::NoPosture { .. },
+                ..
+            } => "confirmed_no_posture",
+            Verdict::Confirmed {
+                proof: Proof::NoPath,
+                ..
+            } => "confirmed_no_path",
+            Verdict::Missed { .. } => "missed",
+        }
+    }
+
+    /// A sentence for people, e.g. "insoluble — confirmed: no collision-free posture comes
+    /// within A (closest 2.30 cm)".
+    pub fn sentence(&self) -> String {
+        let name = |g: &GaveUp| match g {
+            GaveUp::Insoluble => "insoluble",
+            GaveUp::NotWithinTolerance => "not within tolerance",
+        };
+        match self {
+            Verdict::Reached => "reached".into(),
+            Verdict::Confirmed {
+                gave_up,
+                proof: Proof::NoPosture { closest },
+            } => format!(
+                "{} — confirmed: no collision-free posture comes within A (closest {closest:.2} cm)",
+                name(gave_up)
+            ),
+            Verdict::Confirmed {
+                gave_up,
+                proof: Proof::NoPath,
+            } => format!(
+                "{} — confirmed: collision-free postures come within A, but no collision-free \
+                 path on a {CELL_DEGREES}° joint grid leads to one from the start",
+                name(gave_up)
+            ),
+            Verdict::Missed { gave_up } => {
+                format!("{} — the model found no way, but one exists", name(gave_up))
+            }
+        }
+    }
+}
+
+/// The joints that move the contact point, and how far along the last of them it lies (cm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Lever {
+    /// The contact point is the hip: no joint moves it.
+    Hip,
+    /// On the torso, `r` from the hip: the hip angle alone moves it.
+    Torso(f64),
+    /// On the upper arm, `r` from the shoulder: the hip and shoulder move it.
+    UpperArm(f64),
+    /// On the line of the forearm (or of a tool extending it), `r` from the elbow.
+    Forearm(f64),
+}
+
+impl Lever {
+    fn of(body: &Body, contact: &ContactPoint) -> Self {
+        let l = body.segments();
+        let (segment, r) = match *contact {
+            ContactPoint::Fingertip => (2, l[2]),
+            ContactPoint::Tool { length } => (2, l[2] + length),
+            ContactPoint::OnSegment { segment, fraction } => (segment, fraction * l[segment]),
+        };
+        // A point at the proximal end of a segment is the distal end of the one before.
+        match (segment, r > 0.0) {
+            (2, true) => Lever::Forearm(r),
+            (2, false) => Lever::UpperArm(l[1]),
+            (1, true) => Lever::UpperArm(r),
+            (1, false) => Lever::Torso(l[0]),
+            (_, true) => Lever::Torso(r),
+            (_, false) => Lever::Hip,
+        }
+    }
+}
+
+/// The angle equivalent to `angle` (mod 360°) within `[low, high]`, or the end of the range
+/// nearest to it around the circle: the best value for a joint whose error is smallest at
+/// `angle` and grows with the angular distance from it.
+fn nearest_in_range(angle: f64, [low, high]: [f64; 2]) -> f64 {
+    let above_low = low + (angle - low).rem_euclid(360.0);
+    if above_low <= high {
+        return above_low;
+    }
+    let past_high = above_low - high;
+    let short_of_low = 360.0 - (above_low - low);
+    if past_high <= short_of_low { high } else { low }
+}
+
+/// The direction of `v` in degrees.
+fn direction(v: DVec2) -> f64 {
+    v.y.atan2(v.x).to_degrees()
+}
+
+/// `count` values evenly spread over `[low, high]`, both ends included.
+fn spread([low, high]: [f64; 2], count: usize) -> Vec<f64> {
+    let n = count.max(2);
+    (0..n)
+        .map(|i| low + (high - low) * i as f64 / (n - 1) as f64)
+        .collect()
+}
+
+/// The values tried for a joint that does not move the contact point.
+fn free_joint_values(range: [f64; 2]) -> Vec<f64> {
+    spread(
+        range,
+        ((range[1] - range[0]) / FREE_JOINT_DEGREES).ceil() as usize + 1,
+    )
+}
+
+/// The joint-space grid: `counts[j]` postures along joint j, evenly spaced over its range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Grid {
+    counts: [usize; JOINT_COUNT],
+    limits: [[f64; 2]; JOINT_COUNT],
+}
+
+impl Grid {
+    fn new(limits: [[f64; 2]; JOINT_COUNT]) -> Self {
+        let counts_for = |cell: f64| {
+            limits.map(|[low, high]| ((high - low) / cell).ceil().max(1.0) as usize + 1)
+        };
+        let mut cell = CELL_DEGREES;
+        while counts_for(cell).iter().product::<usize>() > MAX_NODES {
+            cell *= 1.25;
+        }
+        Self {
+            counts: counts_for(cell),
+            limits,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.counts.iter().product()
+    }
+
+    fn cell(&self) -> [f64; JOINT_COUNT] {
+        std::array::from_fn(|j| {
+            let [low, high] = self.limits[j];
+            (high - low) / (self.counts[j] - 1) as f64
+        })
+    }
+
+    fn value(&self, joint: usize, index: usize) -> f64 {
+        let [low, high] = self.limits[joint];
+        low + (high - low) * index as f64 / (self.counts[joint] - 1) as f64
+    }
+
+    fn index(&self, [i, j, k]: [usize; JOINT_COUNT]) -> usize {
+        (i * self.counts[1] + j) * self.counts[2] + k
+    }
+
+    fn coordinates(&self, node: usize) -> [usize; JOINT_COUNT] {
+        let k = node % self.counts[2];
+        let rest = node / self.counts[2];
+        [rest / self.counts[1], rest % self.counts[1], k]
+    }
+
+    fn posture(&self, node: usize) -> Posture {
+        let c = self.coordinates(node);
+        Posture(std::array::from_fn(|j| self.value(j, c[j])))
+    }
+
+    /// The grid postures whose indices lie within `ring` cells of `posture`'s cell.
+    fn around(&self, posture: &Posture, ring: usize) -> Vec<usize> {
+        let cell = self.cell();
+        let span: [(usize, usize); JOINT_COUNT] = std::array::from_fn(|j| {
+            let at = ((posture.0[j] - self.limits[j][0]) / cell[j])
+                .floor()
+                .max(0.0) as usize;
+            let low = at.saturating_sub(ring);
+            (low, (at + 1 + ring).min(self.counts[j] - 1))
+        });
+        let mut nodes = Vec::new();
+        for i in span[0].0..=span[0].1 {
+            for j in span[1].0..=span[1].1 {
+                for k in span[2].0..=span[2].1 {
+                    nodes.push(self.index([i, j, k]));
+                }
+            }
+        }
+        nodes
+    }
+
+    /// The grid postures next to `node` along one joint, with that joint.
+    fn neighbours(&self, node: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let c = self.coordinates(node);
+        (0..JOINT_COUNT).flat_map(move |j| {
+            let down = (c[j] > 0).then(|| {
+                let mut d = c;
+                d[j] -= 1;
+                (self.index(d), j)
+            });
+            let up = (c[j] + 1 < self.counts[j]).then(|| {
+                let mut u = c;
+                u[j] += 1;
+                (self.index(u), j)
+            });
+            down.into_iter().chain(up)
+        })
+    }
+}
+
+/// What the check needs of a task, owned, so that a run can outlive the borrow.
+struct Setting {
+    body: Body,
+    start: Posture,
+    target: DVec2,
+    contact: ContactPoint,
+    acceptable_distance: f64,
+    collider: Collider,
+    lever: Lever,
+    lever_arms: [f64; JOINT_COUNT],
+}
+
+impl Setting {
+    fn closest(&self, posture: Posture) -> Closest {
+        let contact = self.body.contact(&posture, &self.contact);
+        Closest {
+            posture,
+            contact,
+            error: contact.distance(self.target),
+        }
+    }
+
+    fn within_a(&self, error: f64) -> bool {
+        error <= self.acceptable_distance + TOLERANCE
+    }
+
+    fn segments(&self, posture: &Posture) -> Vec<(DVec2, DVec2)> {
+        Collider::segments(&self.body, &self.body.joints(posture), &self.contact)
+    }
+
+    fn collides(&self, posture: &Posture) -> bool {
+        self.collider.hit(&self.segments(posture)).is_some()
+    }
+
+    /// The smallest gap between the body at `posture` and any obstacle (cm; ≤ 0 is a contact;
+    /// values above `enough` need not be exact).
+    fn gap(&self, posture: &Posture, enough: f64) -> f64 {
+        self.collider
+            .clearance(&self.segments(posture), enough)
+            .map_or(f64::INFINITY, |(gap, _)| gap)
+    }
+
+    /// The most any point of the body moves along the straight joint-space line `a` → `b` (cm).
+    fn sweep_length(&self, a: &Posture, b: &Posture) -> f64 {
+        (0..JOINT_COUNT)
+            .map(|j| self.lever_arms[j] * (b.0[j] - a.0[j]).abs().to_radians())
+            .sum()
+    }
+
+    /// Whether the straight joint-space line `a` → `b`, whose ends have gaps `ga` and `gb`,
+    /// touches no obstacle: when a gap is smaller than half the most any point moves, the line
+    /// is halved until every piece proves clear or one falls below [`FINEST_STEP`].
+    fn line_clear(&self, (a, ga): (&Posture, f64), (b, gb): (&Posture, f64)) -> bool {
+        let length = self.sweep_length(a, b);
+        if ga <= 0.0 || gb <= 0.0 {
+            return false;
+        }
+        if ga > length / 2.0 && gb > length / 2.0 {
+            return true;
+        }
+        if length <= FINEST_STEP {
+            return false;
+        }
+        let middle = Posture(std::array::from_fn(|j| (a.0[j] + b.0[j]) / 2.0));
+        let gm = self.gap(&middle, length / 2.0);
+        self.line_clear((a, ga), (&middle, gm)) && self.line_clear((&middle, gm), (b, gb))
+    }
+
+    /// [`Setting::line_clear`] for two postures whose gaps are not known yet.
+    fn clear_between(&self, a: &Posture, b: &Posture) -> bool {
+        let enough = self.sweep_length(a, b);
+        self.line_clear((a, self.gap(a, enough)), (b, self.gap(b, enough)))
+    }
+
+    /// The analytic candidates at hip angle `hip`: for each, the posture; obstacles ignored.
+    fn candidates(&self, hip: f64) -> Vec<Posture> {
+        let limits = self.body.limits();
+        let l = self.body.segments();
+        let shoulder = self.body.hip() + l[0] * DVec2::from_angle(hip.to_radians());
+        match self.lever {
+            Lever::Hip | Lever::Torso(_) => {
+                let (s, e) = (free_joint_values(limits[1]), free_joint_values(limits[2]));
+                s.iter()
+                    .flat_map(|&s| e.iter().map(move |&e| Posture([hip, s, e])))
+                    .collect()
+            }
+            Lever::UpperArm(_) => {
+                let shoulder_angle =
+                    nearest_in_range(direction(self.target - shoulder) - hip, limits[1]);
+                free_joint_values(limits[2])
+                    .into_iter()
+                    .map(|e| Posture([hip, shoulder_angle, e]))
+                    .collect()
+            }
+            Lever::Forearm(r) => self.arm_candidates(hip, shoulder, l[1], r),
+        }
+    }
+
+    /// Two-link arm (upper arm `u`, contact `r` along the forearm) from `shoulder` at hip angle
+    /// `hip`: both elbow branches of the exact solution, and, for each joint held at an end of
+    /// its range (or the elbow straight or folded), the other joint's best angle. Together they
+    /// hold the closest arm posture within the ranges: an interior minimum of the distance is
+    /// an exact solution or an aligned arm, any other lies on an edge of the ranges' box.
+    fn arm_candidates(&self, hip: f64, shoulder: DVec2, u: f64, r: f64) -> Vec<Posture> {
+        let limits = self.body.limits();
+        let d = self.target - shoulder;
+        let mut postures = Vec::with_capacity(8);
+        let cos_elbow = (d.length_squared() - u * u - r * r) / (2.0 * u * r);
+        if cos_elbow.abs() <= 1.0 {
+            let bend = cos_elbow.acos().to_degrees();
+            for elbow in [bend, -bend] {
+                let turn =
+                    direction(DVec2::new(u, 0.0) + r * DVec2::from_angle(elbow.to_radians()));
+                postures.push(Posture([
+                    hip,
+                    nearest_in_range(direction(d) - turn - hip, limits[1]),
+                    nearest_in_range(elbow, limits[2]),
+                ]));
+            }
+        }
+        let [elbow_low, elbow_high] = limits[2];
+        let elbows = [
+            elbow_low,
+            elbow_high,
+            nearest_in_range(0.0, limits[2]),
+            nearest_in_range(180.0, limits[2]),
+        ];
+        for elbow in elbows {
+            let turn = direction(DVec2::new(u, 0.0) + r * DVec2::from_angle(elbow.to_radians()));
+            let shoulder_angle = nearest_in_range(direction(d) - turn - hip, limits[1]);
+            postures.push(Posture([hip, shoulder_angle, elbow]));
+        }
+        for shoulder_angle in limits[1] {
+            let upper = shoulder + u * DVec2::from_angle((hip + shoulder_angle).to_radians());
+            let elbow = nearest_in_range(
+                direction(self.target - upper) - hip - shoulder_angle,
+                limits[2],
+            );
+            postures.push(Posture([hip, shoulder_angle, elbow]));
+        }
+        postures
+    }
+
+    /// The hip angles of the analytic sweep.
+    fn hip_angles(&self) -> Vec<f64> {
+        let range = self.body.limits()[0];
+        match self.lever {
+            Lever::Hip => vec![self.start.0[0]],
+            Lever::Torso(_) => {
+                vec![nearest_in_range(
+                    direction(self.target - self.body.hip()),
+                    range,
+                )]
+            }
+            Lever::UpperArm(_) | Lever::Forearm(_) => {
+                let count =
+                    (((range[1] - range[0]) / SWEEP_DEGREES).ceil() as usize + 1).min(MAX_SWEEP);
+                spread(range, count)
+            }
+        }
+    }
+
+    /// The family's member at hip angle `hip`: its best posture with obstacles ignored, and the
+    /// best collision-free posture when that is as close (`None` when the member collides).
+    fn member(&self, hip: f64) -> Member {
+        let all: Vec<Closest> = self
+            .candidates(hip)
+            .into_iter()
+            .map(|p| self.closest(p))
+            .collect();
+        let best = *all
+            .iter()
+            .min_by(|a, b| a.error.total_cmp(&b.error))
+            .expect("every hip angle has candidates");
+        let mut free: Vec<&Closest> = all
+            .iter()
+            .filter(|c| c.error <= best.error + TOLERANCE)
+            .collect();
+        free.sort_by(|a, b| a.error.total_cmp(&b.error));
+        let free = free
+            .into_iter()
+            .find(|c| !self.collides(&c.posture))
+            .copied();
+        let free_any = all
+            .iter()
+            .filter(|c| !self.collides(&c.posture))
+            .min_by(|a, b| a.error.total_cmp(&b.error))
+            .copied();
+        Member {
+            hip,
+            best,
+            free,
+            free_any,
+        }
+    }
+
+    /// Pattern search from `seed`: steps along the 26 directions of the joint-space cube,
+    /// taking any that brings the contact point closer while staying within the ranges and
+    /// collision-free, halving the step when none does.
+    fn refine(&self, seed: Closest) -> Closest {
+        let limits = self.body.limits();
+        let mut best = seed;
+        let mut step = REFINE_FIRST;
+        let mut moves = 0;
+        while step > REFINE_LAST && moves < REFINE_MOVES {
+            let mut improved = false;
+            for d in cube_directions() {
+                let p = Posture(std::array::from_fn(|j| {
+                    (best.posture.0[j] + step * d[j]).clamp(limits[j][0], limits[j][1])
+                }));
+                let c = self.closest(p);
+                if c.error < best.error && !self.collides(&p) {
+                    best = c;
+                    improved = true;
+                    moves += 1;
+                }
+            }
+            if !improved {
+                step /= 2.0;
+            }
+        }
+        best
+    }
+}
+
+/// The 26 steps from the centre of a 3×3×3 cube to its other cells.
+fn cube_directions() -> impl Iterator<Item = [f64; JOINT_COUNT]> {
+    (0..27).filter(|&n| n != 13).map(|n| {
+        [
+            (n / 9) as f64 - 1.0,
+            ((n / 3) % 3) as f64 - 1.0,
+            (n % 3) as f64 - 1.0,
+        ]
+    })
+}
+
+/// One hip angle's member of the analytic family.
+#[derive(Clone, Copy, Debug)]
+struct Member {
+    hip: f64,
+    /// The closest of the hip angle's candidates, obstacles ignored.
+    best: Closest,
+    /// A collision-free candidate as close as `best`, if any.
+    free: Option<Closest>,
+    /// The closest collision-free candidate, if any.
+    free_any: Option<Closest>,
+}
+
+/// Fig. 20's extremes from the sweep's members: the run of colliding members around the
+/// family's best (the first colliding one among the equally best), and the collision-free
+/// members that bound it, each sharpened by bisecting the hip angle against its colliding
+/// neighbour.
+fn extremes(setting: &Setting, members: &[Member]) -> Option<Extremes> {
+    if matches!(setting.lever, Lever::Hip | Lever::Torso(_)) {
+        return None;
+    }
+    let least = members
+        .iter()
+        .map(|m| m.best.error)
+        .fold(f64::INFINITY, f64::min);
+    let best = members
+        .iter()
+        .position(|m| m.best.error <= least + TOLERANCE && m.free.is_none())?;
+    let below = members[..best].iter().rposition(|m| m.free.is_some());
+    let above = members[best..]
+        .iter()
+        .position(|m| m.free.is_some())
+        .map(|i| best + i);
+    let sharpen = |free: usize, blocked: usize| {
+        let (mut f, mut b) = (members[free].hip, members[blocked].hip);
+        let mut found = members[free].free.expect("a collision-free member");
+        for _ in 0..BISECTIONS {
+            let middle = (f + b) / 2.0;
+            match setting.member(middle).free {
+                Some(c) => (f, found) = (middle, c),
+                None => b = middle,
+            }
+        }
+        found
+    };
+    Some(Extremes {
+        a: below.map(|i| sharpen(i, i + 1)),
+        b: above.map(|i| sharpen(i, i - 1)),
+    })
+}
+
+/// Where a run is.
+enum Phase {
+    /// Filling the grid's gaps, one hip angle of the grid at a time.
+    Grid(usize),
+    Refine,
+    Search,
+    Done,
+}
+
+/// A check carried out a piece at a time: [`CheckRun::begin`] validates the task and sweeps the
+/// analytic family; each [`CheckRun::step`] fills one hip layer of the grid, refines the
+/// closest posture, or expands part of the search; [`CheckRun::finish`] gives the [`Check`].
+pub struct CheckRun {
+    setting: Setting,
+    grid: Grid,
+    phase: Phase,
+    /// Each grid posture's gap to the obstacles (cm; ≤ 0 collides).
+    gaps: Vec<f64>,
+    /// Each grid posture's spatial error.
+    errors: Vec<f64>,
+    members: Vec<Member>,
+    /// Collision-free postures within A off the grid, by the grid postures around them.
+    goals: HashMap<usize, Vec<usize>>,
+    goal_postures: Vec<Posture>,
+    closest: Option<Closest>,
+    extremes: Option<Extremes>,
+    /// The search: each reached grid posture's predecessor (`usize::MAX` for none yet,
+    /// [`FROM_START`] for one joined to the start directly).
+    parents: Vec<usize>,
+    queue: VecDeque<usize>,
+    expanded: usize,
+    path: Option<Vec<Posture>>,
+}
+
+/// A grid posture reached straight from the start.
+const FROM_START: usize = usize::MAX - 1;
+
+impl CheckRun {
+    /// Validates `task` (as [`Task::plan`] does, the start posture collision-free included) and
+    /// sweeps the analytic family.
+    pub fn begin(task: &Task) -> Result<Self, InputError> {
+        task.validate()?;
+        task.scene().check_start()?;
+        let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
+        let setting = Setting {
+            lever: Lever::of(&task.body, &task.contact),
+            lever_arms: task.body.lever_arms(&task.contact),
+            body: task.body.clone(),
+            start: task.start,
+            target: task.target,
+            contact: task.contact,
+            acceptable_distance: task.correction.acceptable_distance,
+            collider,
+        };
+        let grid = Grid::new(setting.body.limits());
+        let members: Vec<Member> = setting
+            .hip_angles()
+            .into_iter()
+            .map(|hip| setting.member(hip))
+            .collect();
+        let goal_postures: Vec<Posture> = members
+            .iter()
+            .filter_map(|m| m.free_any)
+            .filter(|c| setting.within_a(c.error))
+            .map(|c| c.posture)
+            .collect();
+        let extremes = extremes(&setting, &members);
+        let len = grid.len();
+        Ok(Self {
+            setting,
+            grid,
+            phase: Phase::Grid(0),
+            gaps: vec![0.0; len],
+            errors: vec![0.0; len],
+            members,
+            goals: HashMap::new(),
+            goal_postures,
+            closest: None,
+            extremes,
+            parents: Vec::new(),
+            queue: VecDeque::new(),
+            expanded: 0,
+            path: None,
+        })
+    }
+
+    /// How far the run has come: (steps done, steps in all), the search counted at its
+    /// longest.
+    pub fn progress(&self) -> (usize, usize) {
+        let layers = self.grid.counts[0];
+        let search = self.grid.len().div_ceil(SEARCH_CHUNK);
+        let total = layers + 1 + search;
+        let done = match self.phase {
+            Phase::Grid(i) => i,
+            Phase::Refine => layers,
+            Phase::Search => layers + 1 + self.expanded / SEARCH_CHUNK,
+            Phase::Done => total,
+        };
+        (done, total)
+    }
+
+    /// Does the next piece of work; returns whether the check is over.
+    pub fn step(&mut self) -> bool {
+        match self.phase {
+            Phase::Grid(i) => {
+                self.fill_layer(i);
+                self.phase = if i + 1 < self.grid.counts[0] {
+                    Phase::Grid(i + 1)
+                } else {
+                    Phase::Refine
+                };
+            }
+            Phase::Refine => {
+                self.refine_closest();
+                self.phase = Phase::Search;
+                self.begin_search();
+            }
+            Phase::Search => self.search(),
+            Phase::Done => {}
+        }
+        matches!(self.phase, Phase::Done)
+    }
+
+    /// The check, once [`CheckRun::step`] has said it is over (or as far as it got).
+    pub fn finish(mut self) -> Check {
+        if self.closest.is_none() {
+            while !matches!(self.phase, Phase::Search | Phase::Done) {
+                self.step();
+            }
+        }
+        let closest = self.closest.expect("refined");
+        Check {
+            closest,
+            within_a: self.setting.within_a(closest.error),
+            extremes: self.extremes,
+            path: self.path,
+            cell: self.grid.cell(),
+        }
+    }
+
+    /// The gaps and errors of grid layer `i` (hip angle i), the torso's and upper arm's gaps
+    /// computed once for all the postures that share them.
+    fn fill_layer(&mut self, i: usize) {
+        let s = &self.setting;
+        let grid = self.grid;
+        let enough = (0..JOINT_COUNT)
+            .map(|j| s.lever_arms[j] * grid.cell()[j].to_radians())
+            .fold(0.0, f64::max);
+        let gap = |segments: &[(DVec2, DVec2)]| {
+            s.collider
+                .clearance(segments, enough)
+                .map_or(f64::INFINITY, |(g, _)| g)
+        };
+        let rotation = |j: usize, n: usize| DVec2::from_angle(grid.value(j, n).to_radians());
+        let r1 = rotation(0, i);
+        let mut torso_gap = None;
+        for j in 0..grid.counts[1] {
+            let r2 = rotation(1, j);
+            let mut upper_gap = None;
+            for k in 0..grid.counts[2] {
+                let joints = s.body.joints_from(&[r1, r2, rotation(2, k)]);
+                let segments = joints.segments();
+                let torso = *torso_gap.get_or_insert_with(|| gap(&segments[..1]));
+                let upper = *upper_gap.get_or_insert_with(|| gap(&segments[1..2]));
+                let node = grid.index([i, j, k]);
+                let (distal, count) = distal(s, &joints);
+                self.gaps[node] = torso.min(upper).min(gap(&distal[..count]));
+                self.errors[node] = s
+                    .body
+                    .contact_location(&joints, &s.contact)
+                    .distance(s.target);
+            }
+        }
+    }
+
+    /// The closest posture: the best collision-free analytic candidate, the best
+    /// collision-free grid posture of each hip layer and the start, the best few refined.
+    fn refine_closest(&mut self) {
+        let s = &self.setting;
+        let mut seeds: Vec<Closest> = self.members.iter().filter_map(|m| m.free_any).collect();
+        seeds.push(s.closest(s.start));
+        let layer = self.grid.counts[1] * self.grid.counts[2];
+        for i in 0..self.grid.counts[0] {
+            let nodes = i * layer..(i + 1) * layer;
+            let best = nodes
+                .filter(|&n| self.gaps[n] > 0.0)
+                .min_by(|&a, &b| self.errors[a].total_cmp(&self.errors[b]));
+            seeds.extend(best.map(|n| s.closest(self.grid.posture(n))));
+        }
+        seeds.sort_by(|a, b| a.error.total_cmp(&b.error));
+        let closest = seeds
+            .iter()
+            .take(SEEDS)
+            .map(|&seed| s.refine(seed))
+            .min_by(|a, b| a.error.total_cmp(&b.error))
+            .expect("the start is a seed");
+        if s.within_a(closest.error) {
+            self.goal_postures.push(closest.posture);
+        }
+        self.closest = Some(closest);
+    }
+
+    /// Starts the search: nothing to search for without a posture within A; a straight line
+    /// from the start to the closest posture when that is clear; else the grid postures joined
+    /// to the start become the search's first.
+    fn begin_search(&mut self) {
+        let closest = self.closest.expect("refined");
+        let s = &self.setting;
+        if !s.within_a(closest.error) {
+            self.phase = Phase::Done;
+            return;
+        }
+        if s.clear_between(&s.start, &closest.posture) {
+            self.path = Some(vec![s.start, closest.posture]);
+            self.phase = Phase::Done;
+            return;
+        }
+        for (g, posture) in self.goal_postures.iter().enumerate() {
+            for node in self.grid.around(posture, 0) {
+                self.goals.entry(node).or_default().push(g);
+            }
+        }
+        self.parents = vec![usize::MAX; self.grid.len()];
+        for node in self.grid.around(&s.start, 1) {
+            if self.gaps[node] > 0.0 && s.clear_between(&s.start, &self.grid.posture(node)) {
+                self.parents[node] = FROM_START;
+                self.queue.push_back(node);
+            }
+        }
+    }
+
+    /// Expands up to [`SEARCH_CHUNK`] grid postures, breadth first.
+    fn search(&mut self) {
+        for _ in 0..SEARCH_CHUNK {
+            let Some(node) = self.queue.pop_front() else {
+                self.phase = Phase::Done;
+                return;
+            };
+            self.expanded += 1;
+            if let Some(goal) = self.goal_at(node) {
+                self.path = Some(self.path_to(node, goal));
+                self.phase = Phase::Done;
+                return;
+            }
+            let neighbours: Vec<(usize, usize)> = self.grid.neighbours(node).collect();
+            for (next, joint) in neighbours {
+                if self.parents[next] == usize::MAX && self.edge_clear(node, next, joint) {
+                    self.parents[next] = node;
+                    self.queue.push_back(next);
+                }
+            }
+        }
+    }
+
+    /// Whether grid posture `node` is within A, or joined by a clear line to a posture within
+    /// A: the goal posture reached, `None` for the grid posture itself.
+    fn goal_at(&self, node: usize) -> Option<Option<Posture>> {
+        let s = &self.setting;
+        if s.within_a(self.errors[node]) {
+            return Some(None);
+        }
+        let here = self.grid.posture(node);
+        self.goals.get(&node)?.iter().find_map(|&g| {
+            let goal = self.goal_postures[g];
+            s.clear_between(&here, &goal).then_some(Some(goal))
+        })
+    }
+
+    fn edge_clear(&self, a: usize, b: usize, joint: usize) -> bool {
+        let (ga, gb) = (self.gaps[a], self.gaps[b]);
+        if ga <= 0.0 || gb <= 0.0 {
+            return false;
+        }
+        let half = self.setting.lever_arms[joint] * self.grid.cell()[joint].to_radians() / 2.0;
+        if ga > half && gb > half {
+            return true;
+        }
+        let (pa, pb) = (self.grid.posture(a), self.grid.posture(b));
+        self.setting.line_clear((&pa, ga), (&pb, gb))
+    }
+
+    /// The path from the start through the grid to `node`, and on to `goal`.
+    fn path_to(&self, node: usize, goal: Option<Posture>) -> Vec<Posture> {
+        let mut nodes = vec![node];
+        while let Some(&last) = nodes.last() {
+            match self.parents[last] {
+                FROM_START => break,
+                parent => nodes.push(parent),
+            }
+        }
+        let mut path = vec![self.setting.start];
+        path.extend(nodes.iter().rev().map(|&n| self.grid.posture(n)));
+        path.extend(goal);
+        path
+    }
+}
+
+/// The forearm and, when the contact point is a tool's tip, the tool (as
+/// [`Collider::segments`] has them, without allocating, for the grid's many postures).
+fn distal(s: &Setting, joints: &Joints) -> ([(DVec2, DVec2); 2], usize) {
+    let forearm = joints.segments()[JOINT_COUNT - 1];
+    match s.contact {
+        ContactPoint::Tool { .. } => {
+            let tip = s.body.contact_location(joints, &s.contact);
+            ([forearm, (joints.fingertip(), tip)], 2)
+        }
+        _ => ([forearm, forearm], 1),
+    }
+}
