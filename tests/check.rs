@@ -172,19 +172,83 @@ fn an_obstacle_enclosing_the_target_leaves_no_posture_within_a() {
     assert_eq!(check.path, None);
 }
 
+/// A post that the torso cannot lean past: a circle 30 cm from the hip in the direction 75°,
+/// which every posture with a hip angle from about 71° to 79° touches with the torso.
+fn post() -> ObstacleSpec {
+    let at = 30.0 * DVec2::from_angle(75f64.to_radians());
+    circle(at.to_array(), 2.0)
+}
+
 #[test]
-fn a_wall_between_start_and_target_blocks_every_path_while_a_posture_exists() {
-    // The target lies inside a box open only far from the body: a collision-free posture
-    // reaches it, but the walls around it leave no way in from the start.
-    let walls = vec![
-        rect([80.0, 30.0], [40.0, 2.0]),
-        rect([80.0, 70.0], [40.0, 2.0]),
-        rect([60.0, 50.0], [2.0, 42.0]),
-        rect([100.0, 50.0], [2.0, 42.0]),
-    ];
-    let task = scenario([95.0, 50.0], walls).to_task().unwrap();
+fn a_post_the_torso_cannot_pass_leaves_a_posture_within_a_but_no_path() {
+    // (100, 40) is beyond reach for a hip angle above 65° (the shoulder is then more than
+    // 78 cm from it), so every reach leans forward past the post from the upright start.
+    let task = scenario([100.0, 40.0], vec![post()]).to_task().unwrap();
     let check = checked(&task);
-    assert!(!check.within_a || check.path.is_none());
+    assert!(
+        check.within_a && check.closest.error < 1e-6,
+        "{:?}",
+        check.closest
+    );
+    assert!(check.closest.posture.0[0] < 71.0, "{:?}", check.closest);
+    assert_eq!(check.path, None);
+    let outcome = task.plan(false).unwrap();
+    assert!(matches!(outcome.status, ReachStatus::Insoluble(_)));
+    let verdict = Verdict::new(&outcome.status, &check);
+    assert_eq!(
+        verdict.code(),
+        "confirmed_no_path",
+        "{}",
+        verdict.sentence()
+    );
+    // Without the post the same target is reached on a path.
+    let free = checked(&scenario([100.0, 40.0], Vec::new()).to_task().unwrap());
+    assert!(free.path.is_some());
+}
+
+#[test]
+fn a_contact_on_the_torso_is_moved_by_the_hip_alone() {
+    // The shoulder (the torso's end) to a point 40° up from the hip: possible only by leaning
+    // to 40°, past a circle at 60° that the torso touches on the way.
+    let mut s = scenario(
+        (50.0 * DVec2::from_angle(40f64.to_radians())).to_array(),
+        vec![circle(
+            (25.0 * DVec2::from_angle(60f64.to_radians())).to_array(),
+            3.0,
+        )],
+    );
+    s.contact.segment = Some(0);
+    s.contact.fraction = Some(1.0);
+    let task = s.to_task().unwrap();
+    let check = checked(&task);
+    assert!(check.closest.error < 1e-6, "{:?}", check.closest);
+    assert!((check.closest.posture.0[0] - 40.0).abs() < 1e-4);
+    assert_eq!(check.path, None);
+}
+
+#[test]
+fn every_kind_of_contact_point_meets_a_reachable_target_and_paths_avoid_an_obstacle() {
+    let contacts: [(Option<usize>, Option<f64>, Option<f64>, [f64; 2]); 5] = [
+        (Some(1), Some(0.5), None, [0.0, 66.0]),
+        (Some(2), Some(0.5), None, [40.0, 60.0]),
+        (Some(2), Some(0.0), None, [20.0, 70.0]),
+        (None, None, Some(20.0), [120.0, 60.0]),
+        (None, None, Some(0.0), [70.0, 50.0]),
+    ];
+    for (segment, fraction, tool, target) in contacts {
+        let mut s = scenario(target, vec![circle([50.0, 30.0], 4.0)]);
+        s.contact.segment = segment;
+        s.contact.fraction = fraction;
+        s.contact.tool = tool;
+        let task = s.to_task().unwrap();
+        let check = checked(&task);
+        assert!(
+            check.closest.error < 1e-6,
+            "{target:?}: {:?}",
+            check.closest
+        );
+        assert!(check.path.is_some(), "{target:?}");
+    }
 }
 
 #[test]
@@ -193,7 +257,6 @@ fn fig20_is_insoluble_and_the_check_confirms_it_with_a_and_b_both_missing_a() {
     let outcome = task.plan(false).unwrap();
     assert!(matches!(outcome.status, ReachStatus::Insoluble(_)));
     let check = checked(&task);
-    eprintln!("{:?}\n{:?}", check.closest, check.path);
     let a = task.correction.acceptable_distance;
     assert!(!check.within_a, "closest {}", check.closest.error);
     let verdict = Verdict::new(&outcome.status, &check);
@@ -207,10 +270,9 @@ fn fig20_is_insoluble_and_the_check_confirms_it_with_a_and_b_both_missing_a() {
     );
     let extremes = check.extremes.expect("the family's best posture collides");
     let (pa, pb) = (
-        extremes.a.expect("posture A"),
-        extremes.b.expect("posture B"),
+        extremes.above.expect("posture A"),
+        extremes.below.expect("posture B"),
     );
-    eprintln!("closest {:?}\nA {pa:?}\nB {pb:?}", check.closest);
     for extreme in [pa, pb] {
         assert!(extreme.error > a, "{extreme:?}");
         assert!(extreme.error >= check.closest.error - 1e-9);
@@ -218,8 +280,8 @@ fn fig20_is_insoluble_and_the_check_confirms_it_with_a_and_b_both_missing_a() {
         assert!(!line_touches(&task, &extreme.posture, &extreme.posture));
     }
     assert!(
-        pa.posture.0[0] < pb.posture.0[0],
-        "A leans farther forward than B"
+        (pa.error.min(pb.error) - check.closest.error).abs() < 1e-9,
+        "the closest posture is the better of A and B"
     );
 }
 
@@ -254,4 +316,52 @@ fn bad_input_is_an_error_naming_the_field() {
         .unwrap();
     let err = check::check(&task).unwrap_err();
     assert_eq!(err.field, "obstacles[0]", "the start's torso touches it");
+}
+
+fn kb_obstacle() -> impl Strategy<Value = ObstacleSpec> {
+    let center = (20.0..100.0f64, -10.0..100.0f64).prop_map(|(x, y)| [x, y]);
+    prop_oneof![
+        (center.clone(), 2.0..15.0f64).prop_map(|(c, r)| circle(c, r)),
+        (center, 2.0..30.0f64, 2.0..30.0f64, -90.0..90.0f64).prop_map(|(center, w, h, angle)| {
+            ObstacleSpec::Rect(RectSpec {
+                center,
+                size: [w, h],
+                angle,
+            })
+        }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// The check's closest posture is never farther from the target than any collision-free
+    /// stored posture of the knowledge base (which the check never looks at).
+    #[test]
+    fn the_closest_posture_is_never_farther_than_any_collision_free_stored_posture(
+        target in (-20.0..130.0f64, -20.0..130.0f64),
+        obstacle in kb_obstacle(),
+        seed in 0u64..1000,
+        tool in prop::option::of(0.0..20.0f64),
+    ) {
+        let mut s = scenario([target.0, target.1], vec![obstacle]);
+        s.knowledge.seed = Some(seed);
+        s.contact.tool = tool;
+        let task = s.to_task().unwrap();
+        let Ok(check) = check::check(&task) else {
+            // The start posture touches the random obstacle: an input error.
+            return Ok(());
+        };
+        assert_sound(&task, &check);
+        let stored = task
+            .knowledge
+            .postures()
+            .iter()
+            .filter(|p| !recheck::limbs(&task.body, &task.contact, p).iter().any(|&(a, b)| {
+                task.obstacles.iter().any(|o| recheck::limb_touches(a, b, o))
+            }))
+            .map(|p| task.body.contact(p, &task.contact).distance(task.target))
+            .fold(f64::INFINITY, f64::min);
+        prop_assert!(check.closest.error <= stored + 1e-9, "{} > {stored}", check.closest.error);
+    }
 }

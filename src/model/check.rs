@@ -19,12 +19,14 @@
 //! [`CheckRun`] does the work a piece at a time (the page runs it between frames); [`check`]
 //! does it at once.
 
-use std::collections::{HashMap, VecDeque};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
 
 use glam::DVec2;
 
 use super::body::{ContactPoint, JOINT_COUNT, Joints};
-use super::obstacle::Collider;
+use super::obstacle::{Collider, Obstacle};
+use super::partition::{JtoLine, Side};
 use super::task::{ReachStatus, Task};
 use super::{Body, InputError, Posture};
 
@@ -50,8 +52,6 @@ const REFINE_LAST: f64 = 1e-7;
 const REFINE_MOVES: usize = 4000;
 /// How many seeds the pattern search refines.
 const SEEDS: usize = 6;
-/// Bisections that sharpen each extreme posture's hip angle.
-const BISECTIONS: usize = 30;
 /// Grid postures expanded per step of the search.
 const SEARCH_CHUNK: usize = 50_000;
 
@@ -63,13 +63,15 @@ pub struct Closest {
     pub error: f64,
 }
 
-/// Fig. 20's postures A and B: the collision-free members of the closest analytic family at
-/// either end (A at the lower hip angle, B at the higher) of the run of colliding members that
-/// holds the family's best; `None` where the run reaches the end of the hip range.
+/// Fig. 20's postures A and B: the closest collision-free postures on either side of the
+/// obstacle that the family's best posture touches, by the partitioning rule of Fig. 9 for that
+/// obstacle's JTO line (docs/model.md §7); `None` for a side no collision-free posture is on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Extremes {
-    pub a: Option<Closest>,
-    pub b: Option<Closest>,
+    /// Posture A: the closest collision-free posture above the obstacle.
+    pub above: Option<Closest>,
+    /// Posture B: the closest collision-free posture below it.
+    pub below: Option<Closest>,
 }
 
 /// What the check found.
@@ -79,7 +81,8 @@ pub struct Check {
     pub closest: Closest,
     /// Whether a collision-free posture brings the contact point within A of the target.
     pub within_a: bool,
-    /// Fig. 20's postures A and B; `None` when the family's best member is collision-free.
+    /// Fig. 20's postures A and B; `None` when the family's best posture (the closest with
+    /// obstacles ignored) is collision-free.
     pub extremes: Option<Extremes>,
     /// A collision-free joint-space path from the start posture to a posture within A (the
     /// postures it passes through, in order, straight lines in joint space between them);
@@ -316,15 +319,23 @@ impl Grid {
         Posture(std::array::from_fn(|j| self.value(j, c[j])))
     }
 
-    /// The grid postures whose indices lie within `ring` cells of `posture`'s cell.
-    fn around(&self, posture: &Posture, ring: usize) -> Vec<usize> {
+    /// The coordinates of the cell that holds `posture` (its lowest corner).
+    fn cell_of(&self, posture: &Posture) -> [usize; JOINT_COUNT] {
         let cell = self.cell();
-        let span: [(usize, usize); JOINT_COUNT] = std::array::from_fn(|j| {
+        std::array::from_fn(|j| {
             let at = ((posture.0[j] - self.limits[j][0]) / cell[j])
                 .floor()
                 .max(0.0) as usize;
-            let low = at.saturating_sub(ring);
-            (low, (at + 1 + ring).min(self.counts[j] - 1))
+            at.min(self.counts[j] - 1)
+        })
+    }
+
+    /// The grid postures whose indices lie within `ring` cells of `posture`'s cell.
+    fn around(&self, posture: &Posture, ring: usize) -> Vec<usize> {
+        let at = self.cell_of(posture);
+        let span: [(usize, usize); JOINT_COUNT] = std::array::from_fn(|j| {
+            let low = at[j].saturating_sub(ring);
+            (low, (at[j] + 1 + ring).min(self.counts[j] - 1))
         });
         let mut nodes = Vec::new();
         for i in span[0].0..=span[0].1 {
@@ -363,7 +374,11 @@ struct Setting {
     target: DVec2,
     contact: ContactPoint,
     acceptable_distance: f64,
+    obstacles: Vec<Obstacle>,
     collider: Collider,
+    /// The JTO line that sorts postures into Fig. 20's two classes, when the family's best
+    /// posture touches an obstacle.
+    jto: Option<JtoLine>,
     lever: Lever,
     lever_arms: [f64; JOINT_COUNT],
 }
@@ -428,6 +443,23 @@ impl Setting {
     fn clear_between(&self, a: &Posture, b: &Posture) -> bool {
         let enough = self.sweep_length(a, b);
         self.line_clear((a, self.gap(a, enough)), (b, self.gap(b, enough)))
+    }
+
+    /// `path` with corners cut: from each posture, on to the farthest of the last posture and
+    /// those 64, 32, …, 2 postures ahead that a clear straight line reaches.
+    fn shortcut(&self, path: Vec<Posture>) -> Vec<Posture> {
+        let last = path.len() - 1;
+        let mut kept = vec![path[0]];
+        let mut i = 0;
+        while i < last {
+            let ahead = std::iter::once(last)
+                .chain((1..=6).rev().map(|e| (i + (1 << e)).min(last)))
+                .find(|&j| j == i + 1 || self.clear_between(&path[i], &path[j]))
+                .unwrap_or(i + 1);
+            kept.push(path[ahead]);
+            i = ahead;
+        }
+        kept
     }
 
     /// The analytic candidates at hip angle `hip`: for each, the posture; obstacles ignored.
@@ -518,44 +550,45 @@ impl Setting {
         }
     }
 
-    /// The family's member at hip angle `hip`: its best posture with obstacles ignored, and the
-    /// best collision-free posture when that is as close (`None` when the member collides).
-    fn member(&self, hip: f64) -> Member {
-        let all: Vec<Closest> = self
-            .candidates(hip)
+    /// The JTO line of the obstacle that the best of `candidates` (obstacles ignored) touches.
+    fn reference_jto<'a>(&self, candidates: impl Iterator<Item = &'a Closest>) -> Option<JtoLine> {
+        let best = candidates.min_by(|a, b| a.error.total_cmp(&b.error))?;
+        let hit = self.collider.hit(&self.segments(&best.posture))?;
+        let reach = self.lever_arms[0];
+        Some(JtoLine::new(
+            &self.body,
+            &self.obstacles[hit.obstacle],
+            reach,
+        ))
+    }
+
+    /// The hip angle's candidates with their spatial errors, obstacles ignored.
+    fn evaluated(&self, hip: f64) -> Vec<Closest> {
+        self.candidates(hip)
             .into_iter()
             .map(|p| self.closest(p))
-            .collect();
-        let best = *all
-            .iter()
-            .min_by(|a, b| a.error.total_cmp(&b.error))
-            .expect("every hip angle has candidates");
-        let mut free: Vec<&Closest> = all
-            .iter()
-            .filter(|c| c.error <= best.error + TOLERANCE)
-            .collect();
-        free.sort_by(|a, b| a.error.total_cmp(&b.error));
-        let free = free
-            .into_iter()
-            .find(|c| !self.collides(&c.posture))
-            .copied();
-        let free_any = all
-            .iter()
-            .filter(|c| !self.collides(&c.posture))
-            .min_by(|a, b| a.error.total_cmp(&b.error))
-            .copied();
-        Member {
-            hip,
-            best,
-            free,
-            free_any,
+            .collect()
+    }
+
+    /// The class of `posture` for Fig. 20's extremes: 0 above the JTO line of the obstacle
+    /// that the family's best posture touches, 1 below (Fig. 9's rule); 0 for all when that
+    /// posture touches nothing.
+    fn class(&self, posture: &Posture) -> usize {
+        let Some(jto) = &self.jto else { return 0 };
+        let joints = &self.body.joints(posture);
+        let tool = matches!(self.contact, ContactPoint::Tool { .. })
+            .then(|| self.body.contact_location(joints, &self.contact));
+        match jto.classify(joints, tool) {
+            Side::Above => 0,
+            Side::Below => 1,
         }
     }
 
     /// Pattern search from `seed`: steps along the 26 directions of the joint-space cube,
-    /// taking any that brings the contact point closer while staying within the ranges and
-    /// collision-free, halving the step when none does.
+    /// taking any that brings the contact point closer while staying within the ranges,
+    /// collision-free and in the seed's class, halving the step when none does.
     fn refine(&self, seed: Closest) -> Closest {
+        let class = self.class(&seed.posture);
         let limits = self.body.limits();
         let mut best = seed;
         let mut step = REFINE_FIRST;
@@ -567,7 +600,7 @@ impl Setting {
                     (best.posture.0[j] + step * d[j]).clamp(limits[j][0], limits[j][1])
                 }));
                 let c = self.closest(p);
-                if c.error < best.error && !self.collides(&p) {
+                if c.error < best.error && !self.collides(&p) && self.class(&p) == class {
                     best = c;
                     improved = true;
                     moves += 1;
@@ -592,59 +625,11 @@ fn cube_directions() -> impl Iterator<Item = [f64; JOINT_COUNT]> {
     })
 }
 
-/// One hip angle's member of the analytic family.
-#[derive(Clone, Copy, Debug)]
-struct Member {
-    hip: f64,
-    /// The closest of the hip angle's candidates, obstacles ignored.
-    best: Closest,
-    /// A collision-free candidate as close as `best`, if any.
-    free: Option<Closest>,
-    /// The closest collision-free candidate, if any.
-    free_any: Option<Closest>,
-}
-
-/// Fig. 20's extremes from the sweep's members: the run of colliding members around the
-/// family's best (the first colliding one among the equally best), and the collision-free
-/// members that bound it, each sharpened by bisecting the hip angle against its colliding
-/// neighbour.
-fn extremes(setting: &Setting, members: &[Member]) -> Option<Extremes> {
-    if matches!(setting.lever, Lever::Hip | Lever::Torso(_)) {
-        return None;
-    }
-    let least = members
-        .iter()
-        .map(|m| m.best.error)
-        .fold(f64::INFINITY, f64::min);
-    let best = members
-        .iter()
-        .position(|m| m.best.error <= least + TOLERANCE && m.free.is_none())?;
-    let below = members[..best].iter().rposition(|m| m.free.is_some());
-    let above = members[best..]
-        .iter()
-        .position(|m| m.free.is_some())
-        .map(|i| best + i);
-    let sharpen = |free: usize, blocked: usize| {
-        let (mut f, mut b) = (members[free].hip, members[blocked].hip);
-        let mut found = members[free].free.expect("a collision-free member");
-        for _ in 0..BISECTIONS {
-            let middle = (f + b) / 2.0;
-            match setting.member(middle).free {
-                Some(c) => (f, found) = (middle, c),
-                None => b = middle,
-            }
-        }
-        found
-    };
-    Some(Extremes {
-        a: below.map(|i| sharpen(i, i + 1)),
-        b: above.map(|i| sharpen(i, i - 1)),
-    })
-}
-
 /// Where a run is.
 enum Phase {
-    /// Filling the grid's gaps, one hip angle of the grid at a time.
+    /// Filling the grid's gaps one hip layer at a time, to seed the refinement with each
+    /// layer's best collision-free grid postures (only when the sweep leaves a class without a
+    /// collision-free candidate that meets the target exactly).
     Grid(usize),
     Refine,
     Search,
@@ -653,31 +638,39 @@ enum Phase {
 
 /// A check carried out a piece at a time: [`CheckRun::begin`] validates the task and sweeps the
 /// analytic family; each [`CheckRun::step`] fills one hip layer of the grid, refines the
-/// closest posture, or expands part of the search; [`CheckRun::finish`] gives the [`Check`].
+/// closest postures, or expands part of the search; [`CheckRun::finish`] gives the [`Check`].
 pub struct CheckRun {
     setting: Setting,
     grid: Grid,
     phase: Phase,
-    /// Each grid posture's gap to the obstacles (cm; ≤ 0 collides).
+    /// How many grid layers the run fills before refining (0 or all).
+    layers: usize,
+    /// Each grid posture's gap to the obstacles (cm; ≤ 0 collides); NaN until needed.
     gaps: Vec<f64>,
-    /// Each grid posture's spatial error.
-    errors: Vec<f64>,
-    members: Vec<Member>,
+    /// Seeds of the refinement: the sweep's best collision-free candidates per hip angle and
+    /// class, then each filled layer's best collision-free grid postures per class.
+    seeds: Vec<Closest>,
     /// Collision-free postures within A off the grid, by the grid postures around them.
     goals: HashMap<usize, Vec<usize>>,
     goal_postures: Vec<Posture>,
+    /// The grid cells of some goal postures, which the search heads for.
+    aims: Vec<[usize; JOINT_COUNT]>,
     closest: Option<Closest>,
     extremes: Option<Extremes>,
     /// The search: each reached grid posture's predecessor (`usize::MAX` for none yet,
-    /// [`FROM_START`] for one joined to the start directly).
+    /// [`FROM_START`] for one joined to the start directly) and its number of edges from the
+    /// start.
     parents: Vec<usize>,
-    queue: VecDeque<usize>,
+    steps: Vec<u32>,
+    open: BinaryHeap<Reverse<(u64, usize)>>,
     expanded: usize,
     path: Option<Vec<Posture>>,
 }
 
 /// A grid posture reached straight from the start.
 const FROM_START: usize = usize::MAX - 1;
+/// The most goal cells the search's heuristic measures the distance to.
+const AIMS: usize = 32;
 
 impl CheckRun {
     /// Validates `task` (as [`Task::plan`] does, the start posture collision-free included) and
@@ -686,7 +679,7 @@ impl CheckRun {
         task.validate()?;
         task.scene().check_start()?;
         let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
-        let setting = Setting {
+        let mut setting = Setting {
             lever: Lever::of(&task.body, &task.contact),
             lever_arms: task.body.lever_arms(&task.contact),
             body: task.body.clone(),
@@ -695,34 +688,63 @@ impl CheckRun {
             contact: task.contact,
             acceptable_distance: task.correction.acceptable_distance,
             collider,
+            obstacles: task.obstacles.clone(),
+            jto: None,
         };
-        let grid = Grid::new(setting.body.limits());
-        let members: Vec<Member> = setting
+        let sweep: Vec<Vec<Closest>> = setting
             .hip_angles()
             .into_iter()
-            .map(|hip| setting.member(hip))
+            .map(|hip| setting.evaluated(hip))
             .collect();
-        let goal_postures: Vec<Posture> = members
-            .iter()
-            .filter_map(|m| m.free_any)
-            .filter(|c| setting.within_a(c.error))
-            .map(|c| c.posture)
-            .collect();
-        let extremes = extremes(&setting, &members);
-        let len = grid.len();
+        setting.jto = setting.reference_jto(sweep.iter().flatten());
+        let mut seeds = vec![setting.closest(setting.start)];
+        let mut goal_postures = Vec::new();
+        for candidates in &sweep {
+            let mut free: Vec<&Closest> = candidates
+                .iter()
+                .filter(|c| !setting.collides(&c.posture))
+                .collect();
+            free.sort_by(|a, b| a.error.total_cmp(&b.error));
+            goal_postures.extend(
+                free.first()
+                    .filter(|c| setting.within_a(c.error))
+                    .map(|c| c.posture),
+            );
+            for class in 0..2 {
+                seeds.extend(
+                    free.iter()
+                        .find(|c| setting.class(&c.posture) == class)
+                        .copied(),
+                );
+            }
+        }
+        let grid = Grid::new(setting.body.limits());
+        let classes = if setting.jto.is_some() { 2 } else { 1 };
+        let inexact = (0..classes).any(|class| {
+            !seeds
+                .iter()
+                .any(|c| c.error <= TOLERANCE && setting.class(&c.posture) == class)
+        });
+        let layers = if inexact { grid.counts[0] } else { 0 };
         Ok(Self {
             setting,
             grid,
-            phase: Phase::Grid(0),
-            gaps: vec![0.0; len],
-            errors: vec![0.0; len],
-            members,
+            phase: if inexact {
+                Phase::Grid(0)
+            } else {
+                Phase::Refine
+            },
+            layers,
+            gaps: vec![f64::NAN; grid.len()],
+            seeds,
             goals: HashMap::new(),
             goal_postures,
+            aims: Vec::new(),
             closest: None,
-            extremes,
+            extremes: None,
             parents: Vec::new(),
-            queue: VecDeque::new(),
+            steps: Vec::new(),
+            open: BinaryHeap::new(),
             expanded: 0,
             path: None,
         })
@@ -731,13 +753,12 @@ impl CheckRun {
     /// How far the run has come: (steps done, steps in all), the search counted at its
     /// longest.
     pub fn progress(&self) -> (usize, usize) {
-        let layers = self.grid.counts[0];
         let search = self.grid.len().div_ceil(SEARCH_CHUNK);
-        let total = layers + 1 + search;
+        let total = self.layers + 1 + search;
         let done = match self.phase {
             Phase::Grid(i) => i,
-            Phase::Refine => layers,
-            Phase::Search => layers + 1 + self.expanded / SEARCH_CHUNK,
+            Phase::Refine => self.layers,
+            Phase::Search => self.layers + 1 + self.expanded / SEARCH_CHUNK,
             Phase::Done => total,
         };
         (done, total)
@@ -748,7 +769,7 @@ impl CheckRun {
         match self.phase {
             Phase::Grid(i) => {
                 self.fill_layer(i);
-                self.phase = if i + 1 < self.grid.counts[0] {
+                self.phase = if i + 1 < self.layers {
                     Phase::Grid(i + 1)
                 } else {
                     Phase::Refine
@@ -765,12 +786,11 @@ impl CheckRun {
         matches!(self.phase, Phase::Done)
     }
 
-    /// The check, once [`CheckRun::step`] has said it is over (or as far as it got).
+    /// The check, once [`CheckRun::step`] has said it is over (or as far as it got: a search
+    /// cut short has found no path).
     pub fn finish(mut self) -> Check {
-        if self.closest.is_none() {
-            while !matches!(self.phase, Phase::Search | Phase::Done) {
-                self.step();
-            }
+        while self.closest.is_none() {
+            self.step();
         }
         let closest = self.closest.expect("refined");
         Check {
@@ -782,14 +802,30 @@ impl CheckRun {
         }
     }
 
-    /// The gaps and errors of grid layer `i` (hip angle i), the torso's and upper arm's gaps
-    /// computed once for all the postures that share them.
+    /// The largest gap that needs to be exact: the longest edge's sweep.
+    fn enough(&self) -> f64 {
+        let cell = self.grid.cell();
+        (0..JOINT_COUNT)
+            .map(|j| self.setting.lever_arms[j] * cell[j].to_radians())
+            .fold(0.0, f64::max)
+    }
+
+    /// Grid posture `node`'s gap, computed when first needed.
+    fn gap(&mut self, node: usize) -> f64 {
+        if self.gaps[node].is_nan() {
+            let enough = self.enough();
+            self.gaps[node] = self.setting.gap(&self.grid.posture(node), enough);
+        }
+        self.gaps[node]
+    }
+
+    /// Fills grid layer `i` (hip angle i), the torso's and upper arm's gaps computed once for
+    /// all the postures that share them, and keeps its best collision-free posture per class
+    /// as seeds.
     fn fill_layer(&mut self, i: usize) {
         let s = &self.setting;
         let grid = self.grid;
-        let enough = (0..JOINT_COUNT)
-            .map(|j| s.lever_arms[j] * grid.cell()[j].to_radians())
-            .fold(0.0, f64::max);
+        let enough = self.enough();
         let gap = |segments: &[(DVec2, DVec2)]| {
             s.collider
                 .clearance(segments, enough)
@@ -797,51 +833,66 @@ impl CheckRun {
         };
         let rotation = |j: usize, n: usize| DVec2::from_angle(grid.value(j, n).to_radians());
         let r1 = rotation(0, i);
-        let mut torso_gap = None;
+        let torso = gap(&s.body.joints_from(&[r1, DVec2::X, DVec2::X]).segments()[..1]);
+        let mut best: [Option<Closest>; 2] = [None, None];
         for j in 0..grid.counts[1] {
             let r2 = rotation(1, j);
             let mut upper_gap = None;
             for k in 0..grid.counts[2] {
                 let joints = s.body.joints_from(&[r1, r2, rotation(2, k)]);
-                let segments = joints.segments();
-                let torso = *torso_gap.get_or_insert_with(|| gap(&segments[..1]));
-                let upper = *upper_gap.get_or_insert_with(|| gap(&segments[1..2]));
-                let node = grid.index([i, j, k]);
+                let upper = *upper_gap.get_or_insert_with(|| gap(&joints.segments()[1..2]));
                 let (distal, count) = distal(s, &joints);
-                self.gaps[node] = torso.min(upper).min(gap(&distal[..count]));
-                self.errors[node] = s
+                let node = grid.index([i, j, k]);
+                let node_gap = torso.min(upper).min(gap(&distal[..count]));
+                self.gaps[node] = node_gap;
+                let error = s
                     .body
                     .contact_location(&joints, &s.contact)
                     .distance(s.target);
+                let worst = best
+                    .iter()
+                    .map(|b| b.map_or(f64::INFINITY, |c| c.error))
+                    .fold(f64::MIN, f64::max);
+                if node_gap > 0.0 && error < worst {
+                    let found = s.closest(grid.posture(node));
+                    let class = &mut best[s.class(&found.posture)];
+                    if class.is_none_or(|c| error < c.error) {
+                        *class = Some(found);
+                    }
+                }
             }
         }
+        self.seeds.extend(best.into_iter().flatten());
     }
 
-    /// The closest posture: the best collision-free analytic candidate, the best
-    /// collision-free grid posture of each hip layer and the start, the best few refined.
+    /// The closest posture of each class, the best few seeds of each refined; the closest
+    /// posture is the better of the two, and the two are Fig. 20's A and B.
     fn refine_closest(&mut self) {
         let s = &self.setting;
-        let mut seeds: Vec<Closest> = self.members.iter().filter_map(|m| m.free_any).collect();
-        seeds.push(s.closest(s.start));
-        let layer = self.grid.counts[1] * self.grid.counts[2];
-        for i in 0..self.grid.counts[0] {
-            let nodes = i * layer..(i + 1) * layer;
-            let best = nodes
-                .filter(|&n| self.gaps[n] > 0.0)
-                .min_by(|&a, &b| self.errors[a].total_cmp(&self.errors[b]));
-            seeds.extend(best.map(|n| s.closest(self.grid.posture(n))));
-        }
+        let mut seeds = self.seeds.clone();
         seeds.sort_by(|a, b| a.error.total_cmp(&b.error));
-        let closest = seeds
+        let refined: [Option<Closest>; 2] = std::array::from_fn(|class| {
+            seeds
+                .iter()
+                .filter(|c| s.class(&c.posture) == class)
+                .take(SEEDS)
+                .map(|&seed| s.refine(seed))
+                .min_by(|a, b| a.error.total_cmp(&b.error))
+        });
+        let closest = refined
             .iter()
-            .take(SEEDS)
-            .map(|&seed| s.refine(seed))
+            .flatten()
             .min_by(|a, b| a.error.total_cmp(&b.error))
+            .copied()
             .expect("the start is a seed");
         if s.within_a(closest.error) {
             self.goal_postures.push(closest.posture);
         }
         self.closest = Some(closest);
+        self.extremes = s.jto.map(|_| Extremes {
+            above: refined[0],
+            below: refined[1],
+        });
     }
 
     /// Starts the search: nothing to search for without a posture within A; a straight line
@@ -864,25 +915,52 @@ impl CheckRun {
                 self.goals.entry(node).or_default().push(g);
             }
         }
+        let every = self.goal_postures.len().div_ceil(AIMS).max(1);
+        self.aims = self
+            .goal_postures
+            .iter()
+            .step_by(every)
+            .map(|p| self.grid.cell_of(p))
+            .collect();
         self.parents = vec![usize::MAX; self.grid.len()];
-        for node in self.grid.around(&s.start, 1) {
-            if self.gaps[node] > 0.0 && s.clear_between(&s.start, &self.grid.posture(node)) {
+        self.steps = vec![0; self.grid.len()];
+        let start = self.setting.start;
+        for node in self.grid.around(&start, 1) {
+            if self.gap(node) > 0.0 && self.setting.clear_between(&start, &self.grid.posture(node))
+            {
                 self.parents[node] = FROM_START;
-                self.queue.push_back(node);
+                self.push(node, 0);
             }
         }
     }
 
-    /// Expands up to [`SEARCH_CHUNK`] grid postures, breadth first.
+    /// Queues `node`, `steps` edges from the start, by its steps plus twice its distance in
+    /// cells to the nearest aim (a weighted A*: any order finds a path if one exists on the
+    /// grid; this one finds it sooner).
+    fn push(&mut self, node: usize, steps: u32) {
+        let c = self.grid.coordinates(node);
+        let to_aim = self
+            .aims
+            .iter()
+            .map(|a| (0..JOINT_COUNT).map(|j| c[j].abs_diff(a[j])).sum::<usize>())
+            .min()
+            .unwrap_or(0);
+        self.steps[node] = steps;
+        self.open
+            .push(Reverse((u64::from(steps) + 2 * to_aim as u64, node)));
+    }
+
+    /// Expands up to [`SEARCH_CHUNK`] grid postures.
     fn search(&mut self) {
         for _ in 0..SEARCH_CHUNK {
-            let Some(node) = self.queue.pop_front() else {
+            let Some(Reverse((_, node))) = self.open.pop() else {
                 self.phase = Phase::Done;
                 return;
             };
             self.expanded += 1;
             if let Some(goal) = self.goal_at(node) {
-                self.path = Some(self.path_to(node, goal));
+                let path = self.path_to(node, goal);
+                self.path = Some(self.setting.shortcut(path));
                 self.phase = Phase::Done;
                 return;
             }
@@ -890,7 +968,7 @@ impl CheckRun {
             for (next, joint) in neighbours {
                 if self.parents[next] == usize::MAX && self.edge_clear(node, next, joint) {
                     self.parents[next] = node;
-                    self.queue.push_back(next);
+                    self.push(next, self.steps[node] + 1);
                 }
             }
         }
@@ -900,18 +978,18 @@ impl CheckRun {
     /// A: the goal posture reached, `None` for the grid posture itself.
     fn goal_at(&self, node: usize) -> Option<Option<Posture>> {
         let s = &self.setting;
-        if s.within_a(self.errors[node]) {
+        let here = self.grid.posture(node);
+        if s.within_a(s.closest(here).error) {
             return Some(None);
         }
-        let here = self.grid.posture(node);
         self.goals.get(&node)?.iter().find_map(|&g| {
             let goal = self.goal_postures[g];
             s.clear_between(&here, &goal).then_some(Some(goal))
         })
     }
 
-    fn edge_clear(&self, a: usize, b: usize, joint: usize) -> bool {
-        let (ga, gb) = (self.gaps[a], self.gaps[b]);
+    fn edge_clear(&mut self, a: usize, b: usize, joint: usize) -> bool {
+        let (ga, gb) = (self.gap(a), self.gap(b));
         if ga <= 0.0 || gb <= 0.0 {
             return false;
         }

@@ -1,0 +1,129 @@
+//! Issue 9's sweep (docs/model.md §7): 200 random scenarios, each one obstacle across a
+//! reachable target, 600 stored postures and the defaults. Whenever the model's "insoluble" is
+//! labelled confirmed, the check's proof holds up; whenever the model reaches, the check finds
+//! a reach too; and when the check finds a collision-free posture within A and a path to it,
+//! the model reaches in at least 95 % of the cases.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::sync::OnceLock;
+
+use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use reach::model::body::DEFAULT_START;
+use reach::model::check::{self, Check, Proof, Verdict};
+use reach::model::learning::reachable_targets;
+use reach::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
+use reach::model::task::{Outcome, ReachStatus};
+use reach::model::{Body, ContactPoint, Scenario, Task};
+
+const SCENARIOS: usize = 200;
+
+/// An obstacle across the straight hand path from the start to `target`: centred 30–70 % of
+/// the way, a circle of radius 3–10 cm or a turned rectangle of sides 4–20 cm.
+fn across(rng: &mut ChaCha8Rng, target: DVec2) -> ObstacleSpec {
+    let hand = Body::default().contact(&DEFAULT_START, &ContactPoint::Fingertip);
+    let center = hand.lerp(target, rng.random_range(0.3..0.7)).to_array();
+    if rng.random_bool(0.5) {
+        ObstacleSpec::Circle(CircleSpec {
+            center,
+            radius: rng.random_range(3.0..10.0),
+        })
+    } else {
+        ObstacleSpec::Rect(RectSpec {
+            center,
+            size: [rng.random_range(4.0..20.0), rng.random_range(4.0..20.0)],
+            angle: rng.random_range(-90.0..90.0),
+        })
+    }
+}
+
+/// The sweep's tasks, with the model's outcome and the check of each, made once for both tests;
+/// scenarios whose obstacle touches the start posture are drawn again.
+fn sweep() -> &'static [(Task, Outcome, Check)] {
+    static SWEEP: OnceLock<Vec<(Task, Outcome, Check)>> = OnceLock::new();
+    SWEEP.get_or_init(draw)
+}
+
+fn draw() -> Vec<(Task, Outcome, Check)> {
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let targets = reachable_targets(&Body::default(), 4 * SCENARIOS, 9);
+    let mut done = Vec::with_capacity(SCENARIOS);
+    for target in targets {
+        if done.len() == SCENARIOS {
+            break;
+        }
+        let scenario = Scenario {
+            target: target.to_array(),
+            obstacles: vec![across(&mut rng, target)],
+            ..Scenario::default()
+        };
+        let task = scenario.to_task().unwrap();
+        let (Ok(outcome), Ok(check)) = (task.plan(false), check::check(&task)) else {
+            continue;
+        };
+        done.push((task, outcome, check));
+    }
+    assert_eq!(done.len(), SCENARIOS);
+    done
+}
+
+/// How many tasks the check finds solvable (a collision-free posture within A and a path to
+/// it), and how many of those the model reaches; printed.
+fn reach_rate(sweep: &[(Task, Outcome, Check)]) -> (usize, usize) {
+    let solvable: Vec<&Outcome> = sweep
+        .iter()
+        .filter(|(_, _, check)| check.within_a && check.path.is_some())
+        .map(|(_, outcome, _)| outcome)
+        .collect();
+    let reached = solvable
+        .iter()
+        .filter(|o| o.status == ReachStatus::Reached)
+        .count();
+    eprintln!(
+        "the model reached {reached} of the {} tasks the check finds solvable ({:.1} %), of {}",
+        solvable.len(),
+        100.0 * reached as f64 / solvable.len().max(1) as f64,
+        sweep.len()
+    );
+    (reached, solvable.len())
+}
+
+#[test]
+fn the_model_and_the_check_agree_on_every_verdict() {
+    let sweep = sweep();
+    for (task, outcome, check) in sweep {
+        let solvable = check.within_a && check.path.is_some();
+        match Verdict::new(&outcome.status, check) {
+            Verdict::Reached => assert!(check.within_a, "the model reached {:?}", task.target),
+            Verdict::Confirmed { proof, .. } => {
+                assert!(!solvable);
+                assert!(matches!(outcome.status, ReachStatus::Insoluble(_)));
+                if let Proof::NoPosture { closest } = proof {
+                    // No posture the model adopted beats the check's closest.
+                    let model = outcome.plan.as_ref().map(|p| p.final_cycle().error);
+                    assert!(
+                        model.is_none_or(|e| e >= closest - 1e-9),
+                        "{model:?} < {closest}"
+                    );
+                }
+            }
+            Verdict::Missed { .. } => assert!(solvable),
+        }
+    }
+    let (_, solvable) = reach_rate(sweep);
+    assert!(
+        solvable > SCENARIOS / 2,
+        "the sweep is mostly solvable: {solvable}"
+    );
+}
+
+#[test]
+#[ignore = "needs issue9-model: the model's instance generation and other-side fallback"]
+fn the_model_reaches_at_least_95_percent_of_what_the_check_finds_solvable() {
+    let (reached, solvable) = reach_rate(sweep());
+    assert!(
+        reached * 100 >= 95 * solvable,
+        "reached {reached} of {solvable}"
+    );
+}
