@@ -4,6 +4,8 @@
 //! stored posture.
 #![cfg(not(target_arch = "wasm32"))]
 
+// The movement re-checks are for the model's movements; the check's paths need only the limbs.
+#[allow(dead_code)]
 #[path = "support/recheck.rs"]
 mod recheck;
 
@@ -28,14 +30,6 @@ fn figure(name: &str) -> Task {
 
 fn circle(center: [f64; 2], radius: f64) -> ObstacleSpec {
     ObstacleSpec::Circle(CircleSpec { center, radius })
-}
-
-fn rect(center: [f64; 2], size: [f64; 2]) -> ObstacleSpec {
-    ObstacleSpec::Rect(RectSpec {
-        center,
-        size,
-        angle: 0.0,
-    })
 }
 
 fn scenario(target: [f64; 2], obstacles: Vec<ObstacleSpec>) -> Scenario {

@@ -331,3 +331,52 @@ fn every_example_scenario_plans() {
     }
     assert!(count >= 20, "only {count} example scenarios");
 }
+
+#[test]
+fn check_adds_the_ground_truth_and_the_verdict() {
+    let fig20 = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/figures/fig20-insoluble.json"
+    );
+    let output = reach(&["plan", "--check", fig20], None);
+    assert!(output.status.success());
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let check = &json["check"];
+    assert_eq!(check["within_a"], false);
+    assert!(check["closest"]["error"].as_f64().unwrap() > 1.9);
+    assert_eq!(check["closest"]["posture"].as_array().unwrap().len(), 3);
+    assert!(check["extremes"]["above"]["error"].as_f64().unwrap() > 1.9);
+    assert!(check["extremes"]["below"]["error"].as_f64().unwrap() > 1.9);
+    assert_eq!(check["path"]["exists"], false);
+    assert_eq!(check["verdict"], "confirmed_no_posture");
+    let sentence = check["sentence"].as_str().unwrap();
+    assert!(
+        sentence.starts_with(
+            "insoluble — confirmed: no collision-free posture comes within A (closest "
+        ),
+        "{sentence}"
+    );
+
+    let output = plan_stdin(
+        r#"{"target": [70, 20], "obstacles": [{"circle": {"center": [60, 25], "radius": 3}}]}"#,
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert!(json.get("check").is_none(), "only with --check");
+    let output = reach(
+        &["plan", "--check", "-"],
+        Some(
+            r#"{"target": [70, 20], "obstacles": [{"circle": {"center": [60, 25], "radius": 3}}]}"#,
+        ),
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let path = json["check"]["path"]["postures"].as_array().unwrap();
+    assert_eq!(json["check"]["path"]["exists"], !path.is_empty());
+    assert_eq!(json["check"]["within_a"], true);
+    assert_rejected(
+        &reach(
+            &["plan", "--check", "-"],
+            Some(r#"{"start": [90, 100, 90]}"#),
+        ),
+        "start[1]",
+    );
+}

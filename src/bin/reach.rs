@@ -8,8 +8,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use glam::DVec2;
 use indicatif::{ProgressBar, ProgressStyle};
+use reach::model::check;
 use reach::model::learning::{LearningExperiment, PosturesExperiment};
-use reach::model::report::{self, KnowledgeReport, PlanReport};
+use reach::model::report::{self, CheckReport, KnowledgeReport, PlanReport};
 use reach::model::{InputError, Scenario};
 
 #[derive(Parser)]
@@ -32,6 +33,13 @@ enum Command {
         /// Also print every stored posture's weight in the adopted cycle.
         #[arg(long)]
         weights: bool,
+        /// Also run the ground-truth check beside the model (never part of its decision): the
+        /// closest collision-free posture, whether one comes within A, Fig. 20's postures A and
+        /// B, a collision-free joint-space path from the start found on a 2° grid, and the
+        /// verdict on the model's outcome ("insoluble — confirmed: …" or "the model found no
+        /// way, but one exists"), as `check` in the JSON.
+        #[arg(long)]
+        check: bool,
     },
     /// Print a scenario's knowledge base: each stored posture and where it puts the contact point.
     Kb {
@@ -127,10 +135,18 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
-        Command::Plan { file, weights } => {
+        Command::Plan {
+            file,
+            weights,
+            check,
+        } => {
             let task = read_scenario(&file)?.to_task()?;
             let outcome = task.plan(weights)?;
-            Ok(PlanReport::new(&task, &outcome).to_json() + "\n")
+            let mut report = PlanReport::new(&task, &outcome);
+            if check {
+                report.check = Some(CheckReport::new(&outcome, &check::check(&task)?));
+            }
+            Ok(report.to_json() + "\n")
         }
         Command::Kb { file, format } => {
             let task = read_scenario(&file)?.to_task()?;

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::avoidance::{Attempt, Avoidance, Candidate, Collision, Stage, ViaStep};
 use super::body::ContactPoint;
+use super::check::{Check, Closest, Verdict};
 use super::learning::{LearningRow, PosturesRow};
 use super::movement::Trajectory;
 use super::obstacle::Hit;
@@ -47,6 +48,83 @@ pub struct PlanReport {
     /// Every via point, clearance and delay tried, in order, when there are obstacles.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub attempts: Option<Vec<AttemptReport>>,
+    /// The ground-truth check beside the model (docs/model.md §7), with `--check`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub check: Option<CheckReport>,
+}
+
+/// The ground-truth check (docs/model.md §7) and the verdict it gives the model's outcome.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CheckReport {
+    /// The closest collision-free posture to the target.
+    pub closest: ClosestReport,
+    /// Whether a collision-free posture comes within A.
+    pub within_a: bool,
+    /// Fig. 20's postures A (`above`) and B (`below`) the obstacle that the closest posture
+    /// with obstacles ignored touches; null when that posture touches nothing.
+    pub extremes: Option<ExtremesReport>,
+    pub path: PathReport,
+    /// The joint-space grid's cell (degrees), per joint.
+    pub cell: [f64; 3],
+    /// `reached`, `confirmed_no_posture`, `confirmed_no_path` or `missed`.
+    pub verdict: String,
+    /// The verdict as a sentence.
+    pub sentence: String,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ClosestReport {
+    pub posture: [f64; 3],
+    pub contact: [f64; 2],
+    /// Its distance from the target (cm).
+    pub error: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExtremesReport {
+    pub above: Option<ClosestReport>,
+    pub below: Option<ClosestReport>,
+}
+
+/// A collision-free joint-space path from the start posture to a posture within A, straight
+/// lines in joint space between its postures.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathReport {
+    pub exists: bool,
+    /// Empty when none exists.
+    pub postures: Vec<[f64; 3]>,
+}
+
+impl CheckReport {
+    pub fn new(outcome: &Outcome, check: &Check) -> Self {
+        let verdict = Verdict::new(&outcome.status, check);
+        let path = check.path.as_deref().unwrap_or_default();
+        Self {
+            closest: ClosestReport::from(&check.closest),
+            within_a: check.within_a,
+            extremes: check.extremes.map(|e| ExtremesReport {
+                above: e.above.as_ref().map(ClosestReport::from),
+                below: e.below.as_ref().map(ClosestReport::from),
+            }),
+            path: PathReport {
+                exists: check.path.is_some(),
+                postures: path.iter().map(|p| p.0).collect(),
+            },
+            cell: check.cell,
+            verdict: verdict.code().to_owned(),
+            sentence: verdict.sentence(),
+        }
+    }
+}
+
+impl From<&Closest> for ClosestReport {
+    fn from(c: &Closest) -> Self {
+        Self {
+            posture: c.posture.0,
+            contact: c.contact.to_array(),
+            error: c.error,
+        }
+    }
 }
 
 /// Why a task is insoluble.
@@ -220,6 +298,7 @@ impl PlanReport {
                 .avoidance
                 .as_ref()
                 .map(|a| a.attempts.iter().map(AttemptReport::from).collect()),
+            check: None,
         }
     }
 
