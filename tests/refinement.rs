@@ -1,23 +1,17 @@
-//! Verdicts a student can trust (docs/model.md §4, §7): instance generation brings reachable
-//! targets within A, "insoluble" comes only after every heuristic, an obstacle no posture
-//! touches changes nothing, and over a deterministic sweep of random scenarios with one
-//! obstacle across a reachable target the model reaches what can be reached, every reached
-//! movement collision-free by the independent re-check.
+//! Instance generation and the verdicts around it (docs/model.md §4, §7): instance generation
+//! brings reachable targets within A, "insoluble" comes only after every heuristic, an
+//! obstacle no posture touches changes nothing, and every figure's via point comes from the
+//! beams. (The sweep over random obstacle scenarios against the ground-truth check is in
+//! `tests/verdicts.rs`.)
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "support/recheck.rs"]
-mod recheck;
-
-use glam::DVec2;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use reach::model::learning::reachable_targets;
-use reach::model::obstacle::{Collider, Obstacle};
+use reach::model::obstacle::Collider;
 use reach::model::planning::Refine;
-use reach::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
+use reach::model::scenario::{CircleSpec, ObstacleSpec};
 use reach::model::task::{Outcome, ReachStatus};
 use reach::model::via::ViaMethod;
-use reach::model::{Body, Posture, Scenario, Task};
+use reach::model::{Body, Scenario, Task};
 
 fn solve(scenario: &Scenario) -> (Task, Outcome) {
     let task = scenario.to_task().unwrap();
@@ -166,124 +160,4 @@ fn when_the_search_fails_on_one_side_the_other_sides_target_posture_is_weighed()
     assert!(!switch.won && outcome.status != ReachStatus::Reached);
     let text = switch.explanation();
     assert!(text.contains(switch.from.name()) && text.contains(switch.candidate.side.name()));
-}
-
-/// One obstacle across the straight hand path to a reachable target: a circle or a rectangle
-/// centred 30–70 % of the way from the start hand to the target, not touching the start
-/// posture and not covering the target.
-fn obstacle_across(rng: &mut ChaCha8Rng, from: DVec2, to: DVec2) -> ObstacleSpec {
-    let along = from.lerp(to, rng.random_range(0.3..0.7));
-    let center =
-        (along + DVec2::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0))).to_array();
-    if rng.random_bool(0.5) {
-        ObstacleSpec::Circle(CircleSpec {
-            center,
-            radius: rng.random_range(3.0..10.0),
-        })
-    } else {
-        ObstacleSpec::Rect(RectSpec {
-            center,
-            size: [rng.random_range(4.0..20.0), rng.random_range(4.0..20.0)],
-            angle: rng.random_range(-90.0..90.0),
-        })
-    }
-}
-
-/// Whether a collision-free posture puts the contact point on the target exactly: the hip
-/// swept in steps of 0.25°, the arm solved analytically (the elbow bends one way only; the quick
-/// stand-in for the ground-truth check of docs/model.md §7).
-fn exact_free_posture_exists(task: &Task) -> bool {
-    let body = &task.body;
-    let [torso, upper, fore] = body.segments();
-    let limits = body.limits();
-    let collider = Collider::new(&task.obstacles, 0.0);
-    let steps = ((limits[0][1] - limits[0][0]) / 0.25) as usize;
-    (0..=steps).any(|i| {
-        let hip = limits[0][0] + 0.25 * i as f64;
-        let shoulder = body.hip() + torso * DVec2::from_angle(hip.to_radians());
-        let reach = task.target - shoulder;
-        let d = reach.length();
-        if d > upper + fore || d < (upper - fore).abs() {
-            return false;
-        }
-        // The elbow bends counter-clockwise only (θ3 ≥ 0): the upper arm turns clockwise of
-        // the shoulder-to-target line by the triangle's angle at the shoulder.
-        let inner = ((upper * upper + fore * fore - d * d) / (2.0 * upper * fore)).acos();
-        let offset = ((upper * upper + d * d - fore * fore) / (2.0 * upper * d)).acos();
-        let upper_dir = (reach.y.atan2(reach.x) - offset).to_degrees();
-        let shoulder_angle = (upper_dir - hip).rem_euclid(360.0);
-        let shoulder_angle = if shoulder_angle < limits[1][0] {
-            shoulder_angle + 360.0
-        } else {
-            shoulder_angle
-        };
-        let posture = Posture([hip, shoulder_angle, 180.0 - inner.to_degrees()]);
-        body.fits(&posture)
-            && body.contact(&posture, &task.contact).distance(task.target) < 1e-6
-            && collider
-                .hit(&Collider::segments(
-                    body,
-                    &body.joints(&posture),
-                    &task.contact,
-                ))
-                .is_none()
-    })
-}
-
-#[test]
-fn over_200_random_obstacle_scenarios_the_model_reaches_what_can_be_reached() {
-    let body = Body::default();
-    let targets = reachable_targets(&body, 400, 11);
-    let start_hand = body.contact(
-        &Scenario::default().to_task().unwrap().start,
-        &Default::default(),
-    );
-    let mut rng = ChaCha8Rng::seed_from_u64(9);
-    let (mut scenarios, mut solvable, mut reached, mut insoluble) = (0, 0, 0, 0);
-    for target in targets {
-        if scenarios == 200 {
-            break;
-        }
-        let scenario = Scenario {
-            target: target.to_array(),
-            obstacles: vec![obstacle_across(&mut rng, start_hand, target)],
-            ..Scenario::default()
-        };
-        let task = scenario.to_task().unwrap();
-        let obstacle = Obstacle::from(&scenario.obstacles[0]);
-        if obstacle.contains(target) {
-            continue;
-        }
-        let Ok(outcome) = task.plan(false) else {
-            continue; // the obstacle touches the start posture
-        };
-        scenarios += 1;
-        let can = exact_free_posture_exists(&task);
-        solvable += usize::from(can);
-        match outcome.status {
-            ReachStatus::Reached => {
-                reached += usize::from(can);
-                assert_eq!(
-                    recheck::movement_touch(&task, &outcome),
-                    None,
-                    "{scenario:?}"
-                );
-            }
-            ReachStatus::Insoluble(why) => {
-                insoluble += 1;
-                if can {
-                    println!("missed: {} {}", why.code(), why.explanation());
-                }
-            }
-            ReachStatus::NotWithinTolerance => {}
-        }
-    }
-    let rate = reached as f64 / solvable as f64;
-    println!(
-        "{scenarios} scenarios: {solvable} with a collision-free posture on the target, {reached} of them reached ({:.1} %), {insoluble} insoluble",
-        100.0 * rate
-    );
-    assert_eq!(scenarios, 200);
-    // The goal is 95 %; this guards what the model reaches now (78 %, see the report).
-    assert!(rate >= 0.75, "reached {:.1} %", 100.0 * rate);
 }

@@ -5,6 +5,9 @@
 //! the model reaches in at least 95 % of the cases.
 #![cfg(not(target_arch = "wasm32"))]
 
+#[path = "support/recheck.rs"]
+mod recheck;
+
 use std::sync::OnceLock;
 
 use glam::DVec2;
@@ -119,7 +122,28 @@ fn the_model_and_the_check_agree_on_every_verdict() {
 }
 
 #[test]
-#[ignore = "needs issue9-model: the model's instance generation and other-side fallback"]
+fn every_reached_movement_of_the_sweep_misses_the_obstacle_when_checked_ten_times_finer() {
+    for (task, outcome, _) in sweep() {
+        if outcome.status == ReachStatus::Reached {
+            let touch = recheck::movement_touch(task, outcome);
+            assert_eq!(touch, None, "{:?}", task.target);
+        }
+    }
+}
+
+/// What the model reaches today, with instance generation and the other side's try: 153 of
+/// the 186 tasks the check finds solvable (82 %); the goal of 95 % is the ignored test below.
+#[test]
+fn the_model_reaches_at_least_80_percent_of_what_the_check_finds_solvable() {
+    let (reached, solvable) = reach_rate(sweep());
+    assert!(
+        reached * 100 >= 80 * solvable,
+        "reached {reached} of {solvable}"
+    );
+}
+
+#[test]
+#[ignore = "the goal of issue 9, not met yet: 153 of 186 (82 %) with instance generation and the other side's try"]
 fn the_model_reaches_at_least_95_percent_of_what_the_check_finds_solvable() {
     let (reached, solvable) = reach_rate(sweep());
     assert!(
