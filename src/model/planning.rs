@@ -686,3 +686,136 @@ fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
     let v: f64 = rng.random::<f64>();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::body::DEFAULT_START;
+    use crate::model::knowledge::PostureSource;
+
+    /// A target eq. 12 misses at m = 600 with seed 1 (its bias runs off).
+    fn missed() -> (Body, KnowledgeBase, DVec2) {
+        let body = Body::default();
+        let kb = KnowledgeBase::random(&body, 600, &mut PostureSource::new(1)).unwrap();
+        let target = crate::model::learning::reachable_targets(&body, 300, 3)
+            .into_iter()
+            .find(|&t| {
+                Planner::new(
+                    &body,
+                    &kb,
+                    &DEFAULT_START,
+                    ContactPoint::Fingertip,
+                    &CostParams::default(),
+                )
+                .plan_unobstructed(t, &Correction::default().as_printed())
+                .status
+                    == Status::NotWithinTolerance
+            })
+            .expect("eq. 12 misses some target");
+        (body, kb, target)
+    }
+
+    fn plan(body: &Body, kb: &KnowledgeBase, target: DVec2, correction: &Correction) -> TargetPlan {
+        Planner::new(
+            body,
+            kb,
+            &DEFAULT_START,
+            ContactPoint::Fingertip,
+            &CostParams::default(),
+        )
+        .plan_unobstructed(target, correction)
+    }
+
+    #[test]
+    fn as_printed_the_last_cycle_is_adopted_and_nothing_is_generated() {
+        let (body, kb, target) = missed();
+        let printed = plan(&body, &kb, target, &Correction::default().as_printed());
+        assert_eq!(printed.final_cycle(), printed.history.last().unwrap());
+        assert!(printed.refinement.is_none());
+        assert_eq!(printed.cycles(), DEFAULT_MAX_CYCLES);
+    }
+
+    #[test]
+    fn instance_generation_starts_at_the_best_cycle_keeps_only_improvements_and_meets_a() {
+        let (body, kb, target) = missed();
+        let refined = plan(&body, &kb, target, &Correction::default());
+        let r = refined.refinement.as_ref().unwrap();
+        let (best, start) = refined.best_cycle();
+        assert_eq!(r.from_cycle, best);
+        let errors: Vec<f64> = std::iter::once(start.error)
+            .chain(
+                r.kept
+                    .iter()
+                    .map(|p| body.contact(p, &ContactPoint::Fingertip).distance(target)),
+            )
+            .collect();
+        assert!(errors.windows(2).all(|w| w[1] < w[0]), "{errors:?}");
+        assert!(r.kept.iter().all(|p| body.fits(p)));
+        assert_eq!(refined.status, Status::Reached);
+        assert_eq!(refined.final_cycle().posture, *r.kept.last().unwrap());
+        assert!(r.generated <= DEFAULT_REFINE_BUDGET);
+        assert_eq!(
+            refined,
+            plan(&body, &kb, target, &Correction::default()),
+            "seeded"
+        );
+    }
+
+    #[test]
+    fn the_budget_bounds_generation_and_rejected_postures_are_never_kept() {
+        let (body, kb, _) = missed();
+        let beyond = DVec2::new(200.0, 50.0);
+        let small = Correction {
+            refine_budget: 17,
+            ..Correction::default()
+        };
+        let r = plan(&body, &kb, beyond, &small).refinement.unwrap();
+        assert_eq!(r.generated, 17);
+        let mut planner = Planner::new(
+            &body,
+            &kb,
+            &DEFAULT_START,
+            ContactPoint::Fingertip,
+            &CostParams::default(),
+        );
+        let nothing = planner
+            .plan_accepting(beyond, &Correction::default(), Start::Closest, |_| false)
+            .unwrap();
+        assert_eq!(nothing.final_cycle(), nothing.history.last().unwrap());
+        assert!(nothing.refinement.unwrap().kept.is_empty());
+    }
+
+    #[test]
+    fn the_summary_reads_as_the_status_line_says() {
+        let summary = PlanSummary {
+            cycles: 20,
+            best_cycle: 3,
+            best_error: 3.94,
+            generated: Some((41, 6)),
+            error: 0.81,
+        };
+        assert_eq!(
+            summary.text(),
+            "eq. 12: 20 cycles, best 3.9 cm · instance generation: 41 postures (6 kept) → 0.8 cm"
+        );
+        let direct = PlanSummary {
+            cycles: 1,
+            best_cycle: 0,
+            best_error: 0.5,
+            generated: None,
+            error: 0.5,
+        };
+        assert_eq!(direct.text(), "eq. 12: 1 cycle, 0.5 cm");
+    }
+
+    #[test]
+    fn a_budget_outside_one_to_a_hundred_thousand_names_its_field() {
+        for budget in [0, MAX_REFINE_BUDGET + 1] {
+            let bad = Correction {
+                refine_budget: budget,
+                ..Correction::default()
+            };
+            assert_eq!(bad.validate().unwrap_err().field, "params.refine_budget");
+        }
+    }
+}

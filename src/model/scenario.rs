@@ -365,7 +365,14 @@ mod tests {
         scenario.params.mode = Mode::Overt;
         scenario.params.movement_time = Some(900.0);
         scenario.contact.tool = Some(12.5);
+        scenario.params.refine = Refine::None;
+        scenario.params.refine_budget = 50;
         assert_eq!(Scenario::from_json(&scenario.to_json()).unwrap(), scenario);
+        let task = scenario.to_task().unwrap();
+        assert_eq!(
+            (task.correction.refine, task.correction.refine_budget),
+            (Refine::None, 50)
+        );
     }
 
     #[test]
