@@ -51,7 +51,7 @@ pub enum Criterion {
     TotalCost,
 }
 
-/// The settings of the search (MODEL.md §7), as the scenario file's `avoidance` holds them.
+/// The settings of the search (docs/model.md §7), as the scenario file's `avoidance` holds them.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AvoidanceParams {

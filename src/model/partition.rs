@@ -1,4 +1,4 @@
-//! Partitioning the work-space (thesis Fig. 9, MODEL.md §7): the JTO line runs from the hip
+//! Partitioning the work-space (thesis Fig. 9, docs/model.md §7): the JTO line runs from the hip
 //! through the obstacle's centre (for a very large obstacle, the centre of its part within
 //! reach); a posture is "above" or "below" by the shoulder's side of that line, and each arm
 //! segment that crosses the segment from the hip to the centre flips the class.

@@ -16,7 +16,7 @@ use super::body::ContactPoint;
 use super::cost::{self, CostParams};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
-/// Default acceptable distance A (cm): the thesis's 3 px ≈ 0.45 in (MODEL.md §4).
+/// Default acceptable distance A (cm): the thesis's 3 px ≈ 0.45 in (docs/model.md §4).
 pub const DEFAULT_ACCEPTABLE_DISTANCE: f64 = 1.14;
 /// Default gain β of eq. 12.
 pub const DEFAULT_BETA: f64 = 0.5;
@@ -140,8 +140,8 @@ impl Correction {
 pub enum Status {
     /// Within A of the target.
     Reached,
-    /// Not within A after `max_cycles` target postures (MODEL.md §4: eq. 12 as written does
-    /// not always converge).
+    /// Not within A after `max_cycles` target postures and the refinement (docs/model.md §4:
+    /// eq. 12 as written does not always converge).
     NotWithinTolerance,
 }
 
@@ -288,7 +288,7 @@ pub struct Prepared {
 /// Every stored posture takes part unless [`Planner::select`] leaves it out: colliding
 /// postures ("excluded from the weighted sum", total cost 1.0 and weight 0) and, when the work
 /// space is partitioned, the other class. The normalisers MaxD and MaxV and σ are then taken
-/// over the postures that take part (MODEL.md §7).
+/// over the postures that take part (docs/model.md §7).
 pub struct Planner<'a> {
     body: &'a Body,
     knowledge: &'a KnowledgeBase,

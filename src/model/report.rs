@@ -250,7 +250,7 @@ pub struct TrajectoryReport {
     pub joint_velocity: Vec<[f64; 3]>,
 }
 
-/// The obstacle-avoidance search (MODEL.md §7).
+/// The obstacle-avoidance search (docs/model.md §7).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AvoidanceReport {
     /// Where the reach was settled: `straight` (no via point needed), `delay` (a via point at

@@ -1,4 +1,4 @@
-//! The scenario file (JSON): every field optional, with MODEL.md's defaults; unknown fields are
+//! The scenario file (JSON): every field optional, with the defaults of docs/model.md; unknown fields are
 //! errors. `reach plan` reads it, the page exports and imports it. The field names are part of
 //! the interface: scripts written against them keep working.
 //!
@@ -52,7 +52,7 @@ pub struct Scenario {
     pub knowledge: KnowledgeSpec,
     pub params: ParamsSpec,
     pub obstacles: Vec<ObstacleSpec>,
-    /// `avoidance`: the via-point search's settings (MODEL.md §7): `clearance`,
+    /// `avoidance`: the via-point search's settings (docs/model.md §7): `clearance`,
     /// `clearance_step`, `max_clearance` (cm), `delay` (0 to 1, or null to search),
     /// `limb_thickness` (cm) and `partition_by` (`"spatial_error"`, `"travel_cost"` or
     /// `"total_cost"`).

@@ -1,6 +1,6 @@
 //! A reaching task, validated, and its outcome: the target posture planned with feedforward
-//! correction (eq. 3–12) and the movement that carries it out (MODEL.md §5), around obstacles
-//! when there are any (MODEL.md §7).
+//! correction (eq. 3–12) and the movement that carries it out (docs/model.md §5), around obstacles
+//! when there are any (docs/model.md §7).
 
 use std::sync::Arc;
 
@@ -18,7 +18,7 @@ use super::{Body, InputError, KnowledgeBase, Posture};
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
 pub const MAX_TARGET_DISTANCE: f64 = 100_000.0;
 
-/// How the corrections of eq. 12 show in the movement (MODEL.md §4); `"covert"` or `"overt"` in
+/// How the corrections of eq. 12 show in the movement (docs/model.md §4); `"covert"` or `"overt"` in
 /// a scenario file.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -76,7 +76,7 @@ pub struct Outcome {
     /// The movement time (ms): the common time T* of the move to the target posture (eq. 7),
     /// or the external one; in overt mode, the sum over the successive moves.
     pub movement_time: f64,
-    /// The motor plans summed into the movement (MODEL.md §5, Fig. 13).
+    /// The motor plans summed into the movement (docs/model.md §5, Fig. 13).
     pub plans: Vec<MotorPlan>,
     pub trajectory: Trajectory,
     /// Every stored posture's weight in the adopted cycle, when asked for.
