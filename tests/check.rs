@@ -222,7 +222,9 @@ fn a_contact_on_the_torso_is_moved_by_the_hip_alone() {
 
 #[test]
 fn every_kind_of_contact_point_meets_a_reachable_target_and_paths_avoid_an_obstacle() {
-    let contacts: [(Option<usize>, Option<f64>, Option<f64>, [f64; 2]); 5] = [
+    // (segment, fraction, tool, target)
+    type Contact = (Option<usize>, Option<f64>, Option<f64>, [f64; 2]);
+    let contacts: [Contact; 5] = [
         (Some(1), Some(0.5), None, [0.0, 66.0]),
         (Some(2), Some(0.5), None, [40.0, 60.0]),
         (Some(2), Some(0.0), None, [20.0, 70.0]),
