@@ -283,8 +283,16 @@ fn fig20_is_insoluble_and_the_check_confirms_it_with_a_and_b_both_missing_a() {
 
 #[test]
 fn the_resumable_run_gives_the_one_shot_answer_with_progress_that_grows() {
-    let task = figure("fig10-straight-move-collides");
-    let mut run = CheckRun::begin(&task).unwrap();
+    // Fig. 20 fills every grid layer, one a step; behind the post that the torso cannot pass
+    // the search visits every grid posture it can reach.
+    assert_resumable(&figure("fig20-insoluble"), 40);
+    assert_resumable(&scenario([100.0, 40.0], vec![post()]).to_task().unwrap(), 1);
+}
+
+/// Checks that `task`'s run takes at least `least` steps, with progress that never falls back,
+/// and ends with the one-shot check's answer.
+fn assert_resumable(task: &Task, least: usize) {
+    let mut run = CheckRun::begin(task).unwrap();
     let mut last = run.progress();
     assert_eq!(last.0, 0);
     let mut steps = 0;
@@ -297,9 +305,9 @@ fn the_resumable_run_gives_the_one_shot_answer_with_progress_that_grows() {
         last = now;
         steps += 1;
     }
-    assert!(steps > 10, "the work is spread over steps");
+    assert!(steps >= least, "the work is spread over steps: {steps}");
     assert_eq!(run.progress().0, run.progress().1);
-    assert_eq!(run.finish(), check::check(&task).unwrap());
+    assert_eq!(run.finish(), check::check(task).unwrap());
 }
 
 #[test]

@@ -24,7 +24,7 @@ use std::collections::{BinaryHeap, HashMap};
 
 use glam::DVec2;
 
-use super::body::{ContactPoint, JOINT_COUNT, Joints};
+use super::body::{ContactPoint, JOINT_COUNT};
 use super::obstacle::{Collider, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::task::{ReachStatus, Task};
@@ -50,8 +50,10 @@ const REFINE_FIRST: f64 = 1.0;
 const REFINE_LAST: f64 = 1e-7;
 /// The most moves one pattern search makes.
 const REFINE_MOVES: usize = 4000;
-/// How many seeds the pattern search refines.
-const SEEDS: usize = 6;
+/// How many seeds of each class the pattern search refines.
+const SEEDS: usize = 4;
+/// The most grid postures of a layer tried for a seed, closest first.
+const LAYER_TRIES: usize = 1000;
 /// Grid postures expanded per step of the search.
 const SEARCH_CHUNK: usize = 50_000;
 
@@ -586,8 +588,12 @@ impl Setting {
 
     /// Pattern search from `seed`: steps along the 26 directions of the joint-space cube,
     /// taking any that brings the contact point closer while staying within the ranges,
-    /// collision-free and in the seed's class, halving the step when none does.
+    /// collision-free and in the seed's class, halving the step when none does. A seed that
+    /// meets the target already is kept.
     fn refine(&self, seed: Closest) -> Closest {
+        if seed.error <= TOLERANCE {
+            return seed;
+        }
         let class = self.class(&seed.posture);
         let limits = self.body.limits();
         let mut best = seed;
@@ -627,9 +633,9 @@ fn cube_directions() -> impl Iterator<Item = [f64; JOINT_COUNT]> {
 
 /// Where a run is.
 enum Phase {
-    /// Filling the grid's gaps one hip layer at a time, to seed the refinement with each
-    /// layer's best collision-free grid postures (only when the sweep leaves a class without a
-    /// collision-free candidate that meets the target exactly).
+    /// Seeding the refinement with each hip layer's best collision-free grid postures, one
+    /// layer at a time (only when no collision-free candidate of the sweep meets the target
+    /// exactly).
     Grid(usize),
     Refine,
     Search,
@@ -710,21 +716,17 @@ impl CheckRun {
                     .filter(|c| setting.within_a(c.error))
                     .map(|c| c.posture),
             );
-            for class in 0..2 {
-                seeds.extend(
-                    free.iter()
-                        .find(|c| setting.class(&c.posture) == class)
-                        .copied(),
-                );
+            let mut best: [Option<Closest>; 2] = [None, None];
+            for c in free {
+                best[setting.class(&c.posture)].get_or_insert(*c);
+                if best.iter().all(Option::is_some) {
+                    break;
+                }
             }
+            seeds.extend(best.into_iter().flatten());
         }
         let grid = Grid::new(setting.body.limits());
-        let classes = if setting.jto.is_some() { 2 } else { 1 };
-        let inexact = (0..classes).any(|class| {
-            !seeds
-                .iter()
-                .any(|c| c.error <= TOLERANCE && setting.class(&c.posture) == class)
-        });
+        let inexact = !seeds.iter().any(|c| c.error <= TOLERANCE);
         let layers = if inexact { grid.counts[0] } else { 0 };
         Ok(Self {
             setting,
@@ -819,46 +821,23 @@ impl CheckRun {
         self.gaps[node]
     }
 
-    /// Fills grid layer `i` (hip angle i), the torso's and upper arm's gaps computed once for
-    /// all the postures that share them, and keeps its best collision-free posture per class
-    /// as seeds.
+    /// Seeds from grid layer `i` (hip angle i): its postures in order of spatial error, the
+    /// first collision-free one of each class among the first [`LAYER_TRIES`] tried.
     fn fill_layer(&mut self, i: usize) {
-        let s = &self.setting;
         let grid = self.grid;
-        let enough = self.enough();
-        let gap = |segments: &[(DVec2, DVec2)]| {
-            s.collider
-                .clearance(segments, enough)
-                .map_or(f64::INFINITY, |(g, _)| g)
-        };
-        let rotation = |j: usize, n: usize| DVec2::from_angle(grid.value(j, n).to_radians());
-        let r1 = rotation(0, i);
-        let torso = gap(&s.body.joints_from(&[r1, DVec2::X, DVec2::X]).segments()[..1]);
+        let layer = grid.counts[1] * grid.counts[2];
+        let mut order: Vec<(f64, usize)> = (i * layer..(i + 1) * layer)
+            .map(|n| (self.setting.closest(grid.posture(n)).error, n))
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let classes = if self.setting.jto.is_some() { 2 } else { 1 };
         let mut best: [Option<Closest>; 2] = [None, None];
-        for j in 0..grid.counts[1] {
-            let r2 = rotation(1, j);
-            let mut upper_gap = None;
-            for k in 0..grid.counts[2] {
-                let joints = s.body.joints_from(&[r1, r2, rotation(2, k)]);
-                let upper = *upper_gap.get_or_insert_with(|| gap(&joints.segments()[1..2]));
-                let (distal, count) = distal(s, &joints);
-                let node = grid.index([i, j, k]);
-                let node_gap = torso.min(upper).min(gap(&distal[..count]));
-                self.gaps[node] = node_gap;
-                let error = s
-                    .body
-                    .contact_location(&joints, &s.contact)
-                    .distance(s.target);
-                let worst = best
-                    .iter()
-                    .map(|b| b.map_or(f64::INFINITY, |c| c.error))
-                    .fold(f64::MIN, f64::max);
-                if node_gap > 0.0 && error < worst {
-                    let found = s.closest(grid.posture(node));
-                    let class = &mut best[s.class(&found.posture)];
-                    if class.is_none_or(|c| error < c.error) {
-                        *class = Some(found);
-                    }
+        for (_, n) in order.into_iter().take(LAYER_TRIES) {
+            if self.gap(n) > 0.0 {
+                let found = self.setting.closest(grid.posture(n));
+                best[self.setting.class(&found.posture)].get_or_insert(found);
+                if best.iter().flatten().count() == classes {
+                    break;
                 }
             }
         }
@@ -1014,18 +993,5 @@ impl CheckRun {
         path.extend(nodes.iter().rev().map(|&n| self.grid.posture(n)));
         path.extend(goal);
         path
-    }
-}
-
-/// The forearm and, when the contact point is a tool's tip, the tool (as
-/// [`Collider::segments`] has them, without allocating, for the grid's many postures).
-fn distal(s: &Setting, joints: &Joints) -> ([(DVec2, DVec2); 2], usize) {
-    let forearm = joints.segments()[JOINT_COUNT - 1];
-    match s.contact {
-        ContactPoint::Tool { .. } => {
-            let tip = s.body.contact_location(joints, &s.contact);
-            ([forearm, (joints.fingertip(), tip)], 2)
-        }
-        _ => ([forearm, forearm], 1),
     }
 }
