@@ -1,4 +1,4 @@
-//! The scenario file (JSON): every field optional, with MODEL.md's defaults; unknown fields are
+//! The scenario file (JSON): every field optional, with the defaults of docs/model.md; unknown fields are
 //! errors. `reach plan` reads it, the page exports and imports it. The field names are part of
 //! the interface: scripts written against them keep working.
 //!
@@ -10,7 +10,8 @@
 //!   "contact": { "segment": 2, "fraction": 1.0 },
 //!   "knowledge": { "count": 600, "seed": 1 },
 //!   "params": { "w_d": 0.79, "expense": [207.2, 135.1, 196.9], "acceptable_distance": 1.14,
-//!               "beta": 0.5, "max_cycles": 20, "movement_time": null, "mode": "covert" },
+//!               "beta": 0.5, "max_cycles": 20, "refine": "instance_generation",
+//!               "refine_budget": 300, "movement_time": null, "mode": "covert" },
 //!   "obstacles": [ { "circle": { "center": [50, 60], "radius": 8 } },
 //!                  { "rect": { "center": [70, 20], "size": [10, 30], "angle": 15 } } ],
 //!   "avoidance": { "clearance": 5, "clearance_step": 5, "max_clearance": 40, "delay": null,
@@ -28,7 +29,10 @@ use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START,
 use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
 use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
 use super::obstacle::Obstacle;
-use super::planning::{Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES};
+use super::planning::{
+    Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES,
+    DEFAULT_REFINE_BUDGET, Refine,
+};
 use super::task::{Mode, Task};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
@@ -48,7 +52,7 @@ pub struct Scenario {
     pub knowledge: KnowledgeSpec,
     pub params: ParamsSpec,
     pub obstacles: Vec<ObstacleSpec>,
-    /// `avoidance`: the via-point search's settings (MODEL.md §7): `clearance`,
+    /// `avoidance`: the via-point search's settings (docs/model.md §7): `clearance`,
     /// `clearance_step`, `max_clearance` (cm), `delay` (0 to 1, or null to search),
     /// `limb_thickness` (cm) and `partition_by` (`"spatial_error"`, `"travel_cost"` or
     /// `"total_cost"`).
@@ -177,8 +181,9 @@ pub struct KnowledgeSpec {
     pub postures: Option<Vec<[f64; JOINT_COUNT]>>,
 }
 
-/// `params`: the cost weights and factors (eq. 4–8), feedforward correction (eq. 12), an
-/// optional external movement time, and covert or overt correction.
+/// `params`: the cost weights and factors (eq. 4–8), feedforward correction (eq. 12) and the
+/// refinement after it (docs/model.md §4), an optional external movement time, and covert or
+/// overt correction.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ParamsSpec {
@@ -187,6 +192,10 @@ pub struct ParamsSpec {
     pub acceptable_distance: f64,
     pub beta: f64,
     pub max_cycles: u32,
+    /// `"instance_generation"` (Reach's refinement) or `"none"` (eq. 12 as printed).
+    pub refine: Refine,
+    /// The most postures instance generation generates for one blend (1 to 100 000).
+    pub refine_budget: u32,
     pub movement_time: Option<f64>,
     /// `"covert"` or `"overt"`.
     pub mode: Mode,
@@ -200,6 +209,8 @@ impl Default for ParamsSpec {
             acceptable_distance: DEFAULT_ACCEPTABLE_DISTANCE,
             beta: DEFAULT_BETA,
             max_cycles: DEFAULT_MAX_CYCLES,
+            refine: Refine::InstanceGeneration,
+            refine_budget: DEFAULT_REFINE_BUDGET,
             movement_time: None,
             mode: Mode::Covert,
         }
@@ -260,6 +271,8 @@ impl Scenario {
                 acceptable_distance: p.acceptable_distance,
                 beta: p.beta,
                 max_cycles: p.max_cycles,
+                refine: p.refine,
+                refine_budget: p.refine_budget,
             },
             mode: p.mode,
             obstacles: self.obstacles.iter().map(Obstacle::from).collect(),
@@ -352,7 +365,14 @@ mod tests {
         scenario.params.mode = Mode::Overt;
         scenario.params.movement_time = Some(900.0);
         scenario.contact.tool = Some(12.5);
+        scenario.params.refine = Refine::None;
+        scenario.params.refine_budget = 50;
         assert_eq!(Scenario::from_json(&scenario.to_json()).unwrap(), scenario);
+        let task = scenario.to_task().unwrap();
+        assert_eq!(
+            (task.correction.refine, task.correction.refine_budget),
+            (Refine::None, 50)
+        );
     }
 
     #[test]
@@ -366,6 +386,10 @@ mod tests {
         assert_eq!(field(r#"{"params": {"wd": 0.5}}"#), "params.wd");
         assert_eq!(field(r#"{"obstacle": 1}"#), "obstacle");
         assert_eq!(field("3"), "scenario");
+        assert_eq!(
+            field(r#"{"params": {"refine": "annealing"}}"#),
+            "params.refine"
+        );
         assert_eq!(field("{not json"), "scenario");
         let err = Scenario::from_json(r#"{"params": {"wd": 0.5}}"#).unwrap_err();
         assert!(
@@ -405,5 +429,9 @@ mod tests {
             "params.max_cycles"
         );
         assert_eq!(field(r#"{"target": [1e9, 0]}"#), "target");
+        assert_eq!(
+            field(r#"{"params": {"refine_budget": 0}}"#),
+            "params.refine_budget"
+        );
     }
 }

@@ -1,6 +1,6 @@
 //! A reaching task, validated, and its outcome: the target posture planned with feedforward
-//! correction (eq. 3–12) and the movement that carries it out (MODEL.md §5), around obstacles
-//! when there are any (MODEL.md §7).
+//! correction (eq. 3–12) and the movement that carries it out (docs/model.md §5), around obstacles
+//! when there are any (docs/model.md §7).
 
 use std::sync::Arc;
 
@@ -18,7 +18,7 @@ use super::{Body, InputError, KnowledgeBase, Posture};
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
 pub const MAX_TARGET_DISTANCE: f64 = 100_000.0;
 
-/// How the corrections of eq. 12 show in the movement (MODEL.md §4); `"covert"` or `"overt"` in
+/// How the corrections of eq. 12 show in the movement (docs/model.md §4); `"covert"` or `"overt"` in
 /// a scenario file.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -59,7 +59,9 @@ pub enum Planning {
 pub enum ReachStatus {
     /// The contact point ends within A of the target, touching no obstacle on the way.
     Reached,
-    /// No obstacles, but A was not met in `max_cycles` cycles (MODEL.md §4).
+    /// A was not met by eq. 12 and the refinement (docs/model.md §4), with no obstacles or
+    /// with obstacles that no stored posture touches, which leave the target posture as it
+    /// would be without them (docs/model.md §7); the body still moves to it.
     NotWithinTolerance,
     /// Among obstacles, no collision-free reach within A exists (Fig. 20); nothing moves.
     Insoluble(Insoluble),
@@ -74,7 +76,7 @@ pub struct Outcome {
     /// The movement time (ms): the common time T* of the move to the target posture (eq. 7),
     /// or the external one; in overt mode, the sum over the successive moves.
     pub movement_time: f64,
-    /// The motor plans summed into the movement (MODEL.md §5, Fig. 13).
+    /// The motor plans summed into the movement (docs/model.md §5, Fig. 13).
     pub plans: Vec<MotorPlan>,
     pub trajectory: Trajectory,
     /// Every stored posture's weight in the adopted cycle, when asked for.
@@ -138,10 +140,10 @@ impl Task {
             &self.params,
         );
         let plan = planner.plan_unobstructed(self.target, &self.correction);
-        let weights = with_weights.then(|| planner.weights());
+        let weights = with_weights.then(|| planner.weights_of(&plan));
         let stops: Vec<Posture> = match self.mode {
             Mode::Covert => vec![plan.final_cycle().posture],
-            Mode::Overt => plan.history.iter().map(|c| c.posture).collect(),
+            Mode::Overt => overt_stops(&plan),
         };
         let status = match plan.status {
             Status::Reached => ReachStatus::Reached,
@@ -192,8 +194,14 @@ impl Task {
     }
 
     fn solved(&self, solution: avoidance::Solution) -> Outcome {
+        let within = solution
+            .plan
+            .as_ref()
+            .is_some_and(|p| p.status == Status::Reached);
         let status = match solution.result {
-            Ok(()) => ReachStatus::Reached,
+            Ok(()) if within => ReachStatus::Reached,
+            // Only when no stored posture touches an obstacle (docs/model.md §7).
+            Ok(()) => ReachStatus::NotWithinTolerance,
             Err(insoluble) => ReachStatus::Insoluble(insoluble),
         };
         let avoidance = Some(solution.avoidance);
@@ -243,4 +251,14 @@ impl Task {
             })
             .collect()
     }
+}
+
+/// The postures overt correction moves through: every cycle's, then the one instance
+/// generation found, if it found one.
+fn overt_stops(plan: &TargetPlan) -> Vec<Posture> {
+    let mut stops: Vec<Posture> = plan.history.iter().map(|c| c.posture).collect();
+    if plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty()) {
+        stops.push(plan.final_cycle().posture);
+    }
+    stops
 }
