@@ -1,5 +1,5 @@
-//! One reach planned with feedforward correction (eq. 3–12), for knowledge bases of 600 to a
-//! million stored postures: `cargo bench --bench plan`.
+//! One reach planned with feedforward correction (eq. 3–12), for knowledge bases of 600 to
+//! 500,000 stored postures (the most accepted): `cargo bench --bench plan`.
 //!
 //! - `from scratch`: each iteration builds the planner (every stored posture's contact location
 //!   by forward kinematics, and its travel cost from the start, eq. 4–7) and runs every
@@ -23,7 +23,7 @@ fn plan(c: &mut Criterion) {
     let params = CostParams::default();
     let correction = Correction::default();
     let mut group = c.benchmark_group("plan with feedforward");
-    for count in [600, 10_000, 100_000, 1_000_000] {
+    for count in [600, 10_000, 100_000, 500_000] {
         let kb = KnowledgeBase::random(&body, count, &mut PostureSource::new(1)).unwrap();
         group.throughput(Throughput::Elements(count as u64));
         if count >= 100_000 {

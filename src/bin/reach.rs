@@ -16,7 +16,8 @@ use reach::model::{InputError, Scenario};
 #[command(
     name = "reach",
     version,
-    about = "The Knowledge Model of human reaching (Rosenbaum et al. 1993; Loukopoulos 1994)"
+    about = "The Knowledge Model of human reaching (Rosenbaum et al. 1993; Loukopoulos 1994)",
+    arg_required_else_help = false
 )]
 struct Cli {
     #[command(subcommand)]
@@ -32,6 +33,10 @@ enum Command {
         /// Also print every stored posture's weight in the adopted cycle.
         #[arg(long)]
         weights: bool,
+        /// Also print the full trajectory of attempt N (numbered from 0); the others keep
+        /// their first contact and a short path.
+        #[arg(long, value_name = "N")]
+        attempt: Option<usize>,
     },
     /// Print a scenario's knowledge base: each stored posture and where it puts the contact point.
     Kb {
@@ -41,6 +46,7 @@ enum Command {
         format: Format,
     },
     /// Run a learning experiment and print its data as CSV.
+    #[command(arg_required_else_help = false)]
     Experiment {
         #[command(subcommand)]
         experiment: Experiment,
@@ -88,7 +94,7 @@ enum Experiment {
         #[arg(long, default_value_t = 50)]
         every: usize,
         /// The practised target, x,y in cm.
-        #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [78.0, 50.0])]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_value = "78,50")]
         target: Vec<f64>,
         /// Print the stored hand locations before and after practice instead (phase,x,y).
         #[arg(long)]
@@ -101,13 +107,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
             // One line, like every other bad input; `reach help` has the rest.
-            let text = e.to_string();
-            let problem = text.split("\n\n").next().unwrap_or_default();
-            let problem = problem.split_whitespace().collect::<Vec<_>>().join(" ");
-            eprintln!(
-                "reach: arguments: {}",
-                problem.trim_start_matches("error: ")
-            );
+            eprintln!("reach: {}", argument_error(&e.to_string()));
             return ExitCode::from(2);
         }
         Err(e) => e.exit(),
@@ -125,12 +125,33 @@ fn main() -> ExitCode {
     }
 }
 
+/// Clap's message as one line: its first paragraph (what is wrong) and the list of what is
+/// allowed when it gives one, without the usage and the pointer to `--help`.
+fn argument_error(text: &str) -> InputError {
+    let problem = text
+        .lines()
+        .take_while(|line| !line.starts_with("Usage:"))
+        .flat_map(str::split_whitespace)
+        .collect::<Vec<_>>()
+        .join(" ");
+    InputError::new("arguments", problem.trim_start_matches("error: "))
+}
+
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
-        Command::Plan { file, weights } => {
+        Command::Plan {
+            file,
+            weights,
+            attempt,
+        } => {
             let task = read_scenario(&file)?.to_task()?;
             let outcome = task.plan(weights)?;
-            Ok(PlanReport::new(&task, &outcome).to_json() + "\n")
+            let report = PlanReport::new(&task, &outcome);
+            let report = match attempt {
+                Some(index) => report.with_attempt_trajectory(&task, &outcome, index)?,
+                None => report,
+            };
+            Ok(report.to_json() + "\n")
         }
         Command::Kb { file, format } => {
             let task = read_scenario(&file)?.to_task()?;
@@ -194,8 +215,14 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
             locations,
         } => {
             bar.set_message("practising");
+            let &[x, y] = target.as_slice() else {
+                return Err(InputError::new(
+                    "target",
+                    format!("give the target as x,y in cm, got {} numbers", target.len()),
+                ));
+            };
             let result = LearningExperiment {
-                target: DVec2::new(target[0], target[1]),
+                target: DVec2::new(x, y),
                 presentations: trials,
                 targets,
                 spread,

@@ -15,8 +15,9 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::body::ContactPoint;
+use super::bounds::SearchSize;
 use super::cost::{self, CostParams};
-use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
+use super::movement::{self, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::planning::{Correction, Planner, Prepared, Status, TargetPlan};
@@ -240,10 +241,29 @@ pub struct Attempt {
     /// The via posture, or `None` when none could be found that misses every obstacle.
     pub via_posture: Option<Posture>,
     pub delay: Option<f64>,
-    /// The movement tried (empty when there was no via posture).
-    pub trajectory: Trajectory,
+    /// The motor plans of the movement tried (none when there was no via posture): its full
+    /// trajectory is [`Trajectory::sum_of`] them, rebuilt only on request, so that a search of
+    /// thousands of attempts keeps kilobytes each (docs/model.md §7).
+    pub plans: Vec<MotorPlan>,
+    /// The contact point's path, cut to at most [`ATTEMPT_PATH_POINTS`] samples spread evenly
+    /// over the movement, for drawing.
+    pub path: Vec<DVec2>,
     /// The first contact, `None` for a collision-free movement.
     pub collision: Option<Collision>,
+}
+
+/// The most points of an attempt's contact path kept for drawing.
+pub const ATTEMPT_PATH_POINTS: usize = 64;
+
+/// `trajectory`'s contact path cut to at most [`ATTEMPT_PATH_POINTS`] samples, the first and
+/// the last among them.
+fn sparse_path(trajectory: &Trajectory) -> Vec<DVec2> {
+    let samples = &trajectory.samples;
+    let last = samples.len().saturating_sub(1);
+    let points = samples.len().min(ATTEMPT_PATH_POINTS);
+    (0..points)
+        .map(|i| samples[i * last / (points - 1).max(1)].contact)
+        .collect()
 }
 
 /// A via point the final movement goes through.
@@ -347,6 +367,11 @@ impl Scene<'_> {
         }
     }
 
+    /// The movement `plans` make from the start posture, in at most `samples` samples.
+    fn sampled(&self, plans: &[MotorPlan], samples: usize) -> Trajectory {
+        Trajectory::sampled(self.body, &self.contact, self.start, plans, samples)
+    }
+
     /// Motor plans through `stops` (the start first, the target posture last), each starting
     /// `delays[i]` of the way into the one before it.
     fn chain(&self, stops: &[Posture], delays: &[f64]) -> Vec<MotorPlan> {
@@ -381,7 +406,8 @@ impl Scene<'_> {
                 .expect("there are obstacles")
         };
         let samples = &trajectory.samples;
-        let mut gaps = samples.iter().map(|s| gap_at(&s.joints, MAX_SAMPLE_STEP));
+        let step = trajectory.max_step;
+        let mut gaps = samples.iter().map(|s| gap_at(&s.joints, step));
         let mut previous = gaps.next()?;
         if previous.0 <= 0.0 {
             return Some(Collision {
@@ -396,7 +422,7 @@ impl Scene<'_> {
                 plans,
                 (a.t_ms, previous),
                 (b.t_ms, next),
-                MAX_SAMPLE_STEP,
+                step,
                 &gap_at,
             ) {
                 return Some(Collision {
@@ -455,6 +481,8 @@ pub struct Search {
     hits: Vec<Option<Hit>>,
     clearances: Vec<f64>,
     delays: Vec<f64>,
+    /// The most samples of each movement tried (docs/model.md §9).
+    samples: usize,
     plan: Option<TargetPlan>,
     weights: Option<Vec<f64>>,
     avoidance: Avoidance,
@@ -498,6 +526,8 @@ impl Search {
             hits,
             clearances: scene.avoidance.clearances(),
             delays: scene.avoidance.delays(),
+            samples: SearchSize::new(scene.obstacles.len(), scene.avoidance)
+                .samples_per_movement(scene.obstacles.len()),
             plan: None,
             weights: None,
             avoidance: Avoidance {
@@ -542,7 +572,7 @@ impl Search {
             })
             .collect();
         let straight = scene.chain(&[*scene.start, goal], &[]);
-        let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &straight);
+        let trajectory = scene.sampled(&straight, self.samples);
         let collision = scene.first_collision(&self.collider, &straight, &trajectory);
         self.avoidance.straight = Some((trajectory, collision));
         match collision {
@@ -626,9 +656,8 @@ impl Search {
                 via,
                 via_posture: None,
                 delay: None,
-                trajectory: Trajectory {
-                    samples: Vec::new(),
-                },
+                plans: Vec::new(),
+                path: Vec::new(),
                 collision: None,
             });
             return false;
@@ -639,7 +668,7 @@ impl Search {
             let mut overlaps = self.chosen_delays.clone();
             overlaps.push(delay);
             let plans = scene.chain(&through, &overlaps);
-            let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &plans);
+            let trajectory = scene.sampled(&plans, self.samples);
             let collision = scene.first_collision(&self.collider, &plans, &trajectory);
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
@@ -647,7 +676,8 @@ impl Search {
                 via,
                 via_posture: Some(posture),
                 delay: Some(delay),
-                trajectory,
+                path: sparse_path(&trajectory),
+                plans: plans.clone(),
                 collision,
             });
             let step = ViaStep {

@@ -65,9 +65,15 @@ pub enum ContactPoint {
 
 /// The longest hand-held tool accepted (cm).
 pub const MAX_TOOL_LENGTH: f64 = 500.0;
-/// The longest segment accepted (cm): a body several times a person's size, but not so large
-/// that sampling its movements 0.5 cm apart could exhaust memory.
+/// The longest segment accepted (cm): a body several times a person's size.
 pub const MAX_SEGMENT: f64 = 500.0;
+/// The shortest segment accepted (cm): a tool's tip is found by extending the forearm by the
+/// tool's length over the forearm's, a ratio that must stay finite.
+pub const MIN_SEGMENT: f64 = 1.0;
+/// The hip must lie within this distance of the origin (cm), as obstacles' centres must
+/// (docs/model.md §1): far out, every coordinate of the body would round to the same few
+/// values of f64, and distances between them to nothing.
+pub const MAX_HIP_DISTANCE: f64 = 100_000.0;
 /// Joint ranges must lie within ±this many degrees (two turns each way), so that a movement
 /// turns each joint a bounded amount.
 pub const MAX_ANGLE: f64 = 720.0;
@@ -121,11 +127,11 @@ impl Body {
         hip: [f64; 2],
     ) -> Result<Self, InputError> {
         for (k, &length) in segments.iter().enumerate() {
-            if !(length.is_finite() && length > 0.0 && length <= MAX_SEGMENT) {
+            if !(length.is_finite() && (MIN_SEGMENT..=MAX_SEGMENT).contains(&length)) {
                 return Err(InputError::new(
                     format!("body.segments[{k}]"),
                     format!(
-                        "the {} length must be a number of cm greater than 0 and at most \
+                        "the {} length must be a number of cm from {MIN_SEGMENT} to \
                          {MAX_SEGMENT}, got {length}",
                         SEGMENT_NAMES[k]
                     ),
@@ -145,10 +151,15 @@ impl Body {
                 ));
             }
         }
-        if !(hip[0].is_finite() && hip[1].is_finite()) {
+        if !(hip[0].is_finite() && hip[1].is_finite())
+            || DVec2::from_array(hip).length() > MAX_HIP_DISTANCE
+        {
             return Err(InputError::new(
                 "body.hip",
-                format!("the hip position must be two finite numbers of cm, got {hip:?}"),
+                format!(
+                    "the hip position must be two finite numbers of cm within \
+                     {MAX_HIP_DISTANCE} cm of the origin, got {hip:?}"
+                ),
             ));
         }
         Ok(Self {
@@ -355,6 +366,12 @@ mod tests {
         assert_eq!(err.field, "body.hip");
         let huge = Body::new([50.0, 1e300, 45.0], DEFAULT_LIMITS, [0.0, 0.0]).unwrap_err();
         assert_eq!(huge.field, "body.segments[1]");
+        let tiny = Body::new([50.0, 33.0, 5e-324], DEFAULT_LIMITS, [0.0, 0.0]).unwrap_err();
+        assert_eq!(tiny.field, "body.segments[2]");
+        let far = Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [1e300, 0.0]).unwrap_err();
+        assert_eq!(far.field, "body.hip");
+        assert!(far.problem.contains("within 100000 cm"), "{}", far.problem);
+        assert!(Body::new(DEFAULT_SEGMENTS, DEFAULT_LIMITS, [-1e5, 0.0]).is_ok());
         let mut wide = DEFAULT_LIMITS;
         wide[1] = [-1e6, 1e6];
         let err = Body::new(DEFAULT_SEGMENTS, wide, [0.0, 0.0]).unwrap_err();

@@ -3,6 +3,7 @@
 //! stopping together.
 
 use super::body::JOINT_COUNT;
+use super::movement::MIN_MOVEMENT_TIME;
 use super::{InputError, Posture};
 
 /// The unit of angular displacement r in eq. 5 (1 degree).
@@ -68,12 +69,12 @@ impl CostParams {
             }
         }
         if let Some(mt) = self.movement_time
-            && !(mt.is_finite() && mt > 0.0 && mt <= MAX_MOVEMENT_TIME)
+            && !(mt.is_finite() && (MIN_MOVEMENT_TIME..=MAX_MOVEMENT_TIME).contains(&mt))
         {
             return Err(InputError::new(
                 "params.movement_time",
                 format!(
-                    "the movement time must be a number of ms greater than 0 and at most \
+                    "the movement time must be a number of ms from {MIN_MOVEMENT_TIME} to \
                      {MAX_MOVEMENT_TIME}, or null for the model's own, got {mt}"
                 ),
             ));

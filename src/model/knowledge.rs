@@ -12,9 +12,9 @@ use super::{Body, InputError, Posture};
 pub const DEFAULT_COUNT: usize = 600;
 /// Default seed of the generator.
 pub const DEFAULT_SEED: u64 = 1;
-/// The most stored postures accepted: beyond this the knowledge base and a plan's working
-/// memory (about 150 bytes per posture) would crowd a browser tab.
-pub const MAX_COUNT: usize = 1_000_000;
+/// The most stored postures accepted: the knowledge base and a plan's working memory take
+/// about 120 bytes a posture, so that a plan stays under 100 MB (docs/model.md §9).
+pub const MAX_COUNT: usize = 500_000;
 
 /// Draws postures uniformly within a body's joint ranges, reproducibly from a seed.
 #[derive(Clone, Debug)]
@@ -168,7 +168,7 @@ mod tests {
         let err = KnowledgeBase::random(&body, 0, &mut PostureSource::new(1)).unwrap_err();
         assert_eq!(err.field, "knowledge.count");
         let err = KnowledgeBase::random(&body, MAX_COUNT + 1, &mut PostureSource::new(1));
-        assert!(err.unwrap_err().problem.contains("1000000"));
+        assert!(err.unwrap_err().problem.contains("500000"));
     }
 
     #[test]

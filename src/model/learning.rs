@@ -25,6 +25,25 @@ pub const NEAR_RADIUS: f64 = 15.0;
 pub const DEFAULT_SPREAD: f64 = 5.0;
 /// The most targets, trials or presentations an experiment accepts.
 pub const MAX_RUNS: usize = 100_000;
+/// The most stored-posture costs one experiment may compute (one posture in one correction
+/// cycle, counting every cycle a plan may take): about a minute natively, so that no accepted
+/// experiment runs for hours (docs/model.md §6).
+pub const MAX_EXPERIMENT_COSTS: f64 = 3e9;
+
+/// Checks that an experiment of `costs` stored-posture costs at most is within
+/// [`MAX_EXPERIMENT_COSTS`]; `field` names what to lower.
+fn check_costs(costs: f64, field: &str, what: &str) -> Result<(), InputError> {
+    if costs <= MAX_EXPERIMENT_COSTS {
+        return Ok(());
+    }
+    Err(InputError::new(
+        field,
+        format!(
+            "the experiment would compute up to {costs:.1e} posture costs ({what}), more than \
+             {MAX_EXPERIMENT_COSTS:e} (about a minute); make it smaller"
+        ),
+    ))
+}
 
 /// How planning time and accuracy depend on the number of stored postures (Fig. 5).
 #[derive(Clone, Debug, PartialEq)]
@@ -141,6 +160,14 @@ impl PosturesRun {
                 format!("each size must be from 1 to {max}, got {count}"),
             ));
         }
+        let postures: usize = experiment.counts.iter().sum();
+        let cycles = f64::from(Correction::default().max_cycles);
+        let plans = (experiment.trials * experiment.targets) as f64;
+        check_costs(
+            postures as f64 * plans * cycles,
+            "trials",
+            "sizes × trials × targets × cycles",
+        )?;
         let body = Body::default();
         Ok(Self {
             targets: reachable_targets(&body, experiment.targets, experiment.seed),
@@ -447,16 +474,25 @@ impl LearningRun {
                 ),
             ));
         }
-        if !(experiment.spread.is_finite() && experiment.spread >= 0.0) {
+        if !(experiment.spread.is_finite()
+            && (0.0..=MAX_TARGET_DISTANCE).contains(&experiment.spread))
+        {
             return Err(InputError::new(
                 "spread",
                 format!(
-                    "the spread must be a number of cm ≥ 0, got {}",
+                    "the spread must be a number of cm from 0 to {MAX_TARGET_DISTANCE}, got {}",
                     experiment.spread
                 ),
             ));
         }
         let practice = Practice::new(experiment.count, experiment.lambda, experiment.seed)?;
+        let cycles = f64::from(practice.correction.max_cycles);
+        let measures = (experiment.presentations / experiment.every + 1) as f64;
+        check_costs(
+            experiment.count as f64 * (experiment.presentations as f64 * cycles + measures),
+            "trials",
+            "presentations × postures × cycles",
+        )?;
         let mut run = Self {
             targets: spread_around(experiment.target, experiment.targets, experiment.spread),
             locations_before: practice.hand_locations(),

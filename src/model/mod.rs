@@ -3,6 +3,7 @@
 
 pub mod avoidance;
 pub mod blend;
+pub mod bounds;
 pub mod body;
 pub mod cost;
 pub mod error;

@@ -11,8 +11,19 @@ use glam::DVec2;
 use super::body::{ContactPoint, JOINT_COUNT, Joints};
 use super::{Body, Posture};
 
-/// No point of the body moves farther than this between two samples (cm).
+/// No point of the body moves farther than this between two samples (cm), unless the movement
+/// would then need more than [`MAX_SAMPLES`] samples.
 pub const MAX_SAMPLE_STEP: f64 = 0.5;
+
+/// The most samples of one movement (docs/model.md §5): a movement that would need more at
+/// [`MAX_SAMPLE_STEP`] (a big body turning its joints far) is sampled with a longer step,
+/// which its [`Trajectory::max_step`] says, so that a plan's memory and output stay bounded.
+pub const MAX_SAMPLES: usize = 10_000;
+
+/// The shortest time a motor plan takes (ms, docs/model.md §5): eq. 7 gives 0 when every
+/// expense factor is 0, and a movement in no time would jump from its start to its end;
+/// shorter plans are stretched to this.
+pub const MIN_MOVEMENT_TIME: f64 = 1.0;
 
 /// The largest value of the minimum-jerk profile's slope ds/dτ, reached at τ = ½.
 pub const PEAK_SLOPE: f64 = 1.875;
@@ -42,12 +53,13 @@ pub struct MotorPlan {
 }
 
 impl MotorPlan {
-    /// The plan that moves from `from` to `to` in `duration_ms`, starting at `start_ms`.
+    /// The plan that moves from `from` to `to` in `duration_ms`, but no less than
+    /// [`MIN_MOVEMENT_TIME`], starting at `start_ms`.
     pub fn between(from: &Posture, to: &Posture, start_ms: f64, duration_ms: f64) -> Self {
         Self {
             delta: std::array::from_fn(|j| to.0[j] - from.0[j]),
             start_ms,
-            duration_ms,
+            duration_ms: duration_ms.max(MIN_MOVEMENT_TIME),
         }
     }
 
@@ -94,11 +106,14 @@ pub struct Sample {
     pub contact_velocity: DVec2,
 }
 
-/// A movement sampled finely enough that no point of the body moves more than
-/// [`MAX_SAMPLE_STEP`] between two samples.
+/// A movement sampled finely enough that no point of the body moves more than `max_step`
+/// between two samples.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory {
     pub samples: Vec<Sample>,
+    /// The farthest any point of the body moves between two samples (cm):
+    /// [`MAX_SAMPLE_STEP`], or more for a movement capped at [`MAX_SAMPLES`].
+    pub max_step: f64,
 }
 
 impl Trajectory {
@@ -110,13 +125,32 @@ impl Trajectory {
         start: &Posture,
         plans: &[MotorPlan],
     ) -> Self {
+        Self::sampled(body, contact, start, plans, MAX_SAMPLES)
+    }
+
+    /// [`Trajectory::sum_of`] in at most `max_samples` samples (at least 2 are taken).
+    pub fn sampled(
+        body: &Body,
+        contact: &ContactPoint,
+        start: &Posture,
+        plans: &[MotorPlan],
+        max_samples: usize,
+    ) -> Self {
         let levers = body.lever_arms(contact);
-        let times = sample_times(plans, &levers);
+        let (times, max_step) = sample_times(plans, &levers, max_samples);
         let samples = times
             .into_iter()
             .map(|t| sample_at(body, contact, start, plans, t))
             .collect();
-        Self { samples }
+        Self { samples, max_step }
+    }
+
+    /// No movement at all: no samples.
+    pub fn empty() -> Self {
+        Self {
+            samples: Vec::new(),
+            max_step: MAX_SAMPLE_STEP,
+        }
     }
 
     /// A straight joint-space move from `from` to `to` in `duration_ms`.
@@ -166,27 +200,46 @@ impl Trajectory {
     }
 }
 
-/// Sample times from 0 to the end of the last plan: between consecutive plan starts and ends
-/// the spacing is uniform and small enough for the plans active there.
-fn sample_times(plans: &[MotorPlan], levers: &[f64; JOINT_COUNT]) -> Vec<f64> {
+/// Sample times from 0 to the end of the last plan, and the farthest any point moves between
+/// two of them: between consecutive plan starts and ends the spacing is uniform and small
+/// enough for the plans active there that no point moves more than [`MAX_SAMPLE_STEP`], or,
+/// when that would take more than `max_samples` samples, every spacing is widened by the
+/// same factor.
+fn sample_times(
+    plans: &[MotorPlan],
+    levers: &[f64; JOINT_COUNT],
+    max_samples: usize,
+) -> (Vec<f64>, f64) {
     let mut breaks: Vec<f64> = std::iter::once(0.0)
         .chain(plans.iter().flat_map(|p| [p.start_ms, p.end_ms()]))
         .filter(|t| *t >= 0.0)
         .collect();
     breaks.sort_by(f64::total_cmp);
     breaks.dedup();
+    let windows: Vec<(f64, f64, f64)> = breaks
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let speed: f64 = plans
+                .iter()
+                .filter(|p| p.start_ms < b && p.end_ms() > a)
+                .map(|p| p.peak_point_speed(levers))
+                .sum();
+            (a, b, speed * (b - a))
+        })
+        .collect();
+    let sweep: f64 = windows.iter().map(|w| w.2 / MAX_SAMPLE_STEP).sum();
+    let room = max_samples.saturating_sub(1 + windows.len()).max(1) as f64;
+    let step = MAX_SAMPLE_STEP * (sweep / room).max(1.0);
     let mut times = vec![0.0];
-    for window in breaks.windows(2) {
-        let (a, b) = (window[0], window[1]);
-        let speed: f64 = plans
-            .iter()
-            .filter(|p| p.start_ms < b && p.end_ms() > a)
-            .map(|p| p.peak_point_speed(levers))
-            .sum();
-        let steps = ((speed * (b - a)) / MAX_SAMPLE_STEP).ceil().max(1.0) as usize;
+    let mut max_step = MAX_SAMPLE_STEP;
+    for (a, b, distance) in windows {
+        let steps = (distance / step).ceil().max(1.0);
+        max_step = max_step.max(distance / steps);
+        let steps = steps as usize;
         times.extend((1..=steps).map(|i| a + (b - a) * i as f64 / steps as f64));
     }
-    times
+    (times, max_step)
 }
 
 /// The body at `t_ms` under `plans` summed onto `start`.

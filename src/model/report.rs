@@ -12,7 +12,7 @@ use super::obstacle::Hit;
 use super::planning::{Cycle, TargetPlan};
 use super::task::{Outcome, ReachStatus, Task};
 use super::via::ViaMethod;
-use super::{Body, KnowledgeBase};
+use super::{Body, InputError, KnowledgeBase};
 
 /// The outcome of `reach plan`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -164,7 +164,11 @@ pub struct AttemptReport {
     pub delay: Option<f64>,
     /// The first contact; null for the collision-free attempt.
     pub collision: Option<CollisionReport>,
-    pub trajectory: TrajectoryReport,
+    /// The contact point's path, at most 64 points spread over the movement (for drawing).
+    pub path: Vec<[f64; 2]>,
+    /// The full movement, only for the attempt asked for (`reach plan --attempt N`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<TrajectoryReport>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -221,6 +225,32 @@ impl PlanReport {
                 .as_ref()
                 .map(|a| a.attempts.iter().map(AttemptReport::from).collect()),
         }
+    }
+
+    /// Adds attempt `index`'s full movement, rebuilt from its motor plans; the error says
+    /// how many attempts there are.
+    pub fn with_attempt_trajectory(
+        mut self,
+        task: &Task,
+        outcome: &Outcome,
+        index: usize,
+    ) -> Result<Self, InputError> {
+        let tried = outcome.avoidance.as_ref().map_or(&[][..], |a| &a.attempts[..]);
+        let (Some(attempt), Some(report)) = (
+            tried.get(index),
+            self.attempts.as_mut().and_then(|a| a.get_mut(index)),
+        ) else {
+            return Err(InputError::new(
+                "attempt",
+                format!(
+                    "there are {} attempts (numbered from 0), got {index}",
+                    tried.len()
+                ),
+            ));
+        };
+        let trajectory = Trajectory::sum_of(&task.body, &task.contact, &task.start, &attempt.plans);
+        report.trajectory = Some(TrajectoryReport::from(&trajectory));
+        Ok(self)
     }
 
     /// The report as pretty JSON.
@@ -316,7 +346,8 @@ impl From<&Attempt> for AttemptReport {
             via_posture: a.via_posture.map(|p| p.0),
             delay: a.delay,
             collision: a.collision.as_ref().map(CollisionReport::from),
-            trajectory: TrajectoryReport::from(&a.trajectory),
+            path: a.path.iter().map(|p| p.to_array()).collect(),
+            trajectory: None,
         }
     }
 }

@@ -21,6 +21,7 @@
 use std::sync::Arc;
 
 use glam::DVec2;
+use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 
 use super::avoidance::AvoidanceParams;
@@ -207,10 +208,13 @@ impl Default for ParamsSpec {
 }
 
 impl Scenario {
-    /// Reads a scenario from JSON text; the error names the field (e.g. `params.w_d`).
+    /// Reads a scenario from JSON text; the error names the field (e.g. `params.w_d`). Every
+    /// part written as an object in the file must be one: serde would also read an array into
+    /// a struct, field by field in order, so that `[{}, [90, 180, 90], [70, 20]]` would be a
+    /// scenario; such an array is refused, naming the part.
     pub fn from_json(text: &str) -> Result<Self, InputError> {
         let mut deserializer = serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
+        let scenario = serde_path_to_error::deserialize(&mut deserializer).map_err(|e| {
             let path = e.path().to_string();
             let field = if path == "." || path == "?" {
                 "scenario".to_owned()
@@ -218,7 +222,9 @@ impl Scenario {
                 path
             };
             InputError::new(field, e.into_inner().to_string())
-        })
+        })?;
+        objects_where_expected(text)?;
+        Ok(scenario)
     }
 
     /// The scenario as pretty JSON, in the same format [`Scenario::from_json`] reads.
@@ -269,6 +275,107 @@ impl Scenario {
         task.validate()?;
         Ok(task)
     }
+}
+
+/// What kind of JSON value a part of a scenario is, read without keeping the value (a
+/// knowledge base of explicit postures can be megabytes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Object,
+    Other(&'static str),
+}
+
+impl<'de> Deserialize<'de> for Kind {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(KindVisitor)
+    }
+}
+
+struct KindVisitor;
+
+impl<'de> serde::de::Visitor<'de> for KindVisitor {
+    type Value = Kind;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("any JSON value")
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Kind, A::Error> {
+        while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+        Ok(Kind::Object)
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Kind, A::Error> {
+        while seq.next_element::<IgnoredAny>()?.is_some() {}
+        Ok(Kind::Other("an array"))
+    }
+
+    fn visit_bool<E>(self, _: bool) -> Result<Kind, E> {
+        Ok(Kind::Other("a boolean"))
+    }
+
+    fn visit_i64<E>(self, _: i64) -> Result<Kind, E> {
+        Ok(Kind::Other("a number"))
+    }
+
+    fn visit_u64<E>(self, _: u64) -> Result<Kind, E> {
+        Ok(Kind::Other("a number"))
+    }
+
+    fn visit_f64<E>(self, _: f64) -> Result<Kind, E> {
+        Ok(Kind::Other("a number"))
+    }
+
+    fn visit_str<E>(self, _: &str) -> Result<Kind, E> {
+        Ok(Kind::Other("a string"))
+    }
+
+    fn visit_unit<E>(self) -> Result<Kind, E> {
+        Ok(Kind::Other("null"))
+    }
+}
+
+/// The kinds of the parts of a scenario that are objects: its sections, each obstacle's
+/// shape. Read only after the scenario itself was, so the other keys, which serde skips
+/// unread, are known ones.
+#[derive(Deserialize)]
+struct Shape {
+    body: Option<Kind>,
+    contact: Option<Kind>,
+    knowledge: Option<Kind>,
+    params: Option<Kind>,
+    avoidance: Option<Kind>,
+    obstacles: Option<Vec<std::collections::BTreeMap<String, Kind>>>,
+}
+
+/// Checks that the scenario `text`, already read as a [`Scenario`], is an object, and so are
+/// its sections and each obstacle's shape.
+fn objects_where_expected(text: &str) -> Result<(), InputError> {
+    let object = |kind: Option<Kind>, field: &str| match kind {
+        Some(Kind::Other(what)) => Err(InputError::new(
+            field,
+            format!("must be an object {{\"name\": value, …}}, got {what}"),
+        )),
+        _ => Ok(()),
+    };
+    let unreadable = |e: serde_json::Error| InputError::new("scenario", e.to_string());
+    object(Some(serde_json::from_str(text).map_err(unreadable)?), "scenario")?;
+    let shape: Shape = serde_json::from_str(text).map_err(unreadable)?;
+    for (kind, section) in [
+        (shape.body, "body"),
+        (shape.contact, "contact"),
+        (shape.knowledge, "knowledge"),
+        (shape.params, "params"),
+        (shape.avoidance, "avoidance"),
+    ] {
+        object(kind, section)?;
+    }
+    for (i, obstacle) in shape.obstacles.into_iter().flatten().enumerate() {
+        for (name, kind) in obstacle {
+            object(Some(kind), &format!("obstacles[{i}].{name}"))?;
+        }
+    }
+    Ok(())
 }
 
 /// What a knowledge base is built from: its description and the joint ranges.
@@ -366,6 +473,19 @@ mod tests {
         assert_eq!(field(r#"{"params": {"wd": 0.5}}"#), "params.wd");
         assert_eq!(field(r#"{"obstacle": 1}"#), "obstacle");
         assert_eq!(field("3"), "scenario");
+        assert_eq!(field("[]"), "scenario");
+        assert_eq!(field("[{}, [90, 180, 90], [70, 20]]"), "scenario");
+        assert_eq!(field(r#"{"params": [0.5]}"#), "params");
+        assert_eq!(field(r#"{"contact": [2, 0.5]}"#), "contact");
+        assert_eq!(field(r#"{"body": [[50, 33, 45]]}"#), "body");
+        assert_eq!(field(r#"{"avoidance": [5]}"#), "avoidance");
+        assert_eq!(field(r#"{"knowledge": [600]}"#), "knowledge");
+        assert_eq!(
+            field(r#"{"obstacles": [{"circle": [[50, 60], 8]}]}"#),
+            "obstacles[0].circle"
+        );
+        let err = Scenario::from_json("[]").unwrap_err();
+        assert!(err.problem.contains("got an array"), "{}", err.problem);
         assert_eq!(field("{not json"), "scenario");
         let err = Scenario::from_json(r#"{"params": {"wd": 0.5}}"#).unwrap_err();
         assert!(

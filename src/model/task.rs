@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene, Search};
 use super::body::ContactPoint;
+use super::bounds;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
@@ -105,7 +106,13 @@ impl Task {
         self.params.validate()?;
         self.correction.validate()?;
         obstacle::validate_all(&self.obstacles)?;
-        self.avoidance.validate()
+        self.avoidance.validate()?;
+        bounds::check(
+            self.knowledge.len(),
+            self.correction.max_cycles,
+            self.obstacles.len(),
+            &self.avoidance,
+        )
     }
 
     fn scene(&self) -> Scene<'_> {

@@ -169,7 +169,7 @@ pub fn scene(input: &ReachInput) -> Scene {
         if layers.attempts {
             for attempt in &avoidance.attempts {
                 scene.path(
-                    &attempt.trajectory.contact_path(),
+                    &attempt.path,
                     1.0 * px,
                     palette::ATTEMPT,
                 );

@@ -1,0 +1,136 @@
+//! The bounds on one plan's work (docs/model.md §9): what a task may ask for so that planning
+//! it takes well under a second natively and a few tens of megabytes, whatever the input. A
+//! task beyond them is refused, the error saying how far it may go, rather than planned on
+//! luck.
+//!
+//! Two quantities are bounded, each by its worst case, counted before anything is planned:
+//! the stored postures' costs computed (every target and via posture blends every stored
+//! posture once per correction cycle), and the movements checked against obstacles, each
+//! movement against each obstacle. The samples of each movement the search tries are then
+//! spread so that the whole search checks at most [`MAX_SEARCH_SAMPLES`] samples.
+
+use super::InputError;
+use super::avoidance::{AvoidanceParams, DELAYS, MAX_VIA_POINTS};
+use super::movement::MAX_SAMPLES;
+
+/// The most stored-posture costs one plan may compute (one posture in one correction cycle
+/// of one target or via posture, or one of its limbs, a tool too, tested against one
+/// obstacle): about 25 ns each on a busy 2-core machine, so under a second in all. The
+/// 100,000-posture reach around an obstacle that the page's tests plan is just within.
+pub const MAX_POSTURE_COSTS: f64 = 3.7e7;
+/// The most (movement, obstacle) pairs the avoidance search may check.
+pub const MAX_MOVEMENT_CHECKS: usize = 20_000;
+/// The most samples, each checked against each obstacle, of all the movements one search
+/// tries together.
+pub const MAX_SEARCH_SAMPLES: usize = 4_000_000;
+
+/// The most a search can do for `obstacles` obstacles with these settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SearchSize {
+    /// Target and via postures planned, each over every stored posture: 1 with no obstacles;
+    /// with obstacles, the first blend and the two classes' (Fig. 9, together one blend of
+    /// every posture), then up to two per via point.
+    pub postures: usize,
+    /// Movements tried: the straight one, then every clearance and delay around each of up
+    /// to [`MAX_VIA_POINTS`] obstacles.
+    pub movements: usize,
+}
+
+impl SearchSize {
+    pub fn new(obstacles: usize, avoidance: &AvoidanceParams) -> Self {
+        if obstacles == 0 {
+            return Self {
+                postures: 1,
+                movements: 1,
+            };
+        }
+        let via_points = avoidance.clearances().len() * obstacles.min(MAX_VIA_POINTS);
+        let delays = avoidance.delay.map_or(DELAYS.len(), |_| 1);
+        Self {
+            postures: 2 + 2 * via_points,
+            movements: 1 + delays * via_points,
+        }
+    }
+
+    /// The most samples of each movement the search tries: [`MAX_SEARCH_SAMPLES`] shared
+    /// among every (movement, obstacle) pair, and no more than [`MAX_SAMPLES`].
+    pub fn samples_per_movement(&self, obstacles: usize) -> usize {
+        let pairs = (self.movements * obstacles).max(1);
+        (MAX_SEARCH_SAMPLES / pairs).min(MAX_SAMPLES)
+    }
+}
+
+/// Checks that a task of `postures` stored postures, `max_cycles` correction cycles and
+/// `obstacles` obstacles searched with `avoidance` stays within the bounds.
+pub fn check(
+    postures: usize,
+    max_cycles: u32,
+    obstacles: usize,
+    avoidance: &AvoidanceParams,
+) -> Result<(), InputError> {
+    let size = SearchSize::new(obstacles, avoidance);
+    let limbs = 4 * obstacles;
+    let per_posture = f64::from(max_cycles) * size.postures as f64 + limbs as f64;
+    if postures as f64 * per_posture > MAX_POSTURE_COSTS {
+        let most = (MAX_POSTURE_COSTS / per_posture).floor();
+        return Err(InputError::new(
+            "knowledge.count",
+            format!(
+                "with {max_cycles} correction cycles and up to {} target and via postures to \
+                 plan, at most {most} stored postures are allowed (a plan computes at most \
+                 {MAX_POSTURE_COSTS:e} posture costs), got {postures}; allow fewer cycles, \
+                 fewer clearances or fewer postures",
+                size.postures
+            ),
+        ));
+    }
+    if size.movements * obstacles > MAX_MOVEMENT_CHECKS {
+        return Err(InputError::new(
+            "avoidance.clearance_step",
+            format!(
+                "the search would check up to {} movements against {obstacles} obstacles, \
+                 more than {MAX_MOVEMENT_CHECKS} checks in all; take a larger clearance step, \
+                 a smaller largest clearance, a fixed delay or fewer obstacles",
+                size.movements
+            ),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_search_is_well_within_the_bounds() {
+        let avoidance = AvoidanceParams::default();
+        let size = SearchSize::new(1, &avoidance);
+        assert_eq!(size, SearchSize { postures: 18, movements: 81 });
+        assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
+        assert!(check(100_000, 20, 1, &avoidance).is_ok());
+        assert!(check(250_000, 20, 0, &avoidance).is_ok());
+    }
+
+    #[test]
+    fn a_search_beyond_the_bounds_is_refused_naming_what_to_change() {
+        let wide = AvoidanceParams {
+            clearance: 0.0,
+            clearance_step: 10.1,
+            max_clearance: 1000.0,
+            ..AvoidanceParams::default()
+        };
+        let err = check(3000, 20, 32, &wide).unwrap_err();
+        assert_eq!(err.field, "knowledge.count");
+        assert!(err.problem.contains("at most 2288 stored postures"), "{}", err.problem);
+        let err = check(20, 20, 32, &wide).unwrap_err();
+        assert_eq!(err.field, "avoidance.clearance_step");
+        let fixed = AvoidanceParams {
+            delay: Some(0.5),
+            ..wide
+        };
+        assert!(check(20, 20, 32, &fixed).is_ok());
+        let size = SearchSize::new(32, &fixed);
+        assert!(size.samples_per_movement(32) * size.movements * 32 <= MAX_SEARCH_SAMPLES);
+    }
+}
