@@ -10,6 +10,7 @@ use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
 use reach::model::avoidance::{ATTEMPT_PATH_POINTS, Stage};
+use reach::model::bounds::SearchSize;
 use reach::model::movement::{MAX_SAMPLE_STEP, MAX_SAMPLES};
 use reach::model::report::PlanReport;
 use reach::model::task::ReachStatus;
@@ -52,21 +53,37 @@ fn corpus(name: &str) -> String {
     std::fs::read_to_string(path).unwrap()
 }
 
-/// The worst body the ranges allow (500 cm segments and tool, ±720° joints) around one
-/// obstacle: every movement is capped at the documented number of samples, attempts keep a
-/// short path, and the whole report stays a few megabytes.
+/// The worst body the ranges allow (500 cm segments and tool, ±720° joints) turning every
+/// joint two full turns: the movement is capped at the documented number of samples, with a
+/// longer step that it records.
 #[test]
-fn the_largest_body_plans_in_bounded_samples_and_output() {
+fn the_largest_movement_is_capped_at_the_documented_samples() {
+    let (_, outcome) = plan(
+        r#"{"body": {"segments": [500, 500, 500], "limits": [[-720, 720], [-720, 720], [-720, 720]]},
+            "start": [-720, -720, -720], "target": [2000, 0], "contact": {"tool": 500},
+            "params": {"acceptable_distance": 100000}}"#,
+    );
+    let trajectory = &outcome.trajectory;
+    let samples = trajectory.samples.len();
+    assert!(samples <= MAX_SAMPLES && samples > MAX_SAMPLES - 10, "{samples}: the cap was needed");
+    assert!(trajectory.max_step > 10.0 * MAX_SAMPLE_STEP);
+    let last = trajectory.samples.last().unwrap();
+    assert!((last.t_ms - outcome.movement_time).abs() < 1e-6);
+}
+
+/// The same body searching a hundred clearances around an obstacle, insoluble (the input
+/// that took 3.5 GB): every movement tried shares the search's samples, attempts keep a short
+/// path, and the whole report stays a few megabytes.
+#[test]
+fn the_largest_search_plans_in_bounded_samples_and_output() {
     let (task, outcome) = plan(&corpus("big-body-one-obstacle"));
     let avoidance = outcome.avoidance.as_ref().unwrap();
+    let size = SearchSize::new(task.obstacles.len(), &task.avoidance);
+    assert_eq!(size.movements, 1001);
     let straight = &avoidance.straight.as_ref().unwrap().0;
-    for trajectory in [&outcome.trajectory, straight] {
-        assert!(trajectory.samples.len() <= MAX_SAMPLES);
-        assert!(trajectory.max_step >= MAX_SAMPLE_STEP);
-    }
-    assert_eq!(straight.samples.len(), MAX_SAMPLES, "the cap was needed");
+    assert!(straight.samples.len() <= size.samples_per_movement(1));
     assert!(straight.max_step > MAX_SAMPLE_STEP);
-    assert!(!avoidance.attempts.is_empty());
+    assert_eq!(avoidance.attempts.len(), 1000);
     assert!(
         avoidance
             .attempts
@@ -75,9 +92,6 @@ fn the_largest_body_plans_in_bounded_samples_and_output() {
     );
     let json = PlanReport::new(&task, &outcome).to_json();
     assert!(json.len() < 20_000_000, "{} bytes", json.len());
-    if outcome.status == ReachStatus::Reached {
-        assert_eq!(recheck::movement_touch(&task, &outcome), None);
-    }
 }
 
 /// A clearance search of 100 via points around the obstacle of Fig. 10 keeps each attempt's
@@ -172,9 +186,9 @@ fn messages_are_one_short_printable_line() {
         "\\u{1b}[31mred\\0",
     );
     assert!(!line.contains('\u{1b}'));
-    let line = reach(&["plan", "-"], &corpus("key-100000-chars"));
-    let line = assert_refused(&line, "kkkk");
-    assert!(line.contains('…'));
+    let cut = format!("{}…", "k".repeat(80));
+    let line = assert_refused(&reach(&["plan", "-"], &corpus("key-100000-chars")), &cut);
+    assert!(line.contains(&format!("unknown field `{cut}`")), "{line}");
     let line = assert_refused(&reach(&["plan", "a\nb\u{1b}.json"], ""), "a\\nb\\u{1b}.json");
     assert!(line.contains("could not be read"));
     let long = "9".repeat(5000);

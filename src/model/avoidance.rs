@@ -90,7 +90,7 @@ impl AvoidanceParams {
             } else {
                 Err(InputError::new(
                     format!("avoidance.{field}"),
-                    format!("{what} must be a number of cm from 0 to 1000, got {value}"),
+                    format!("{what} must be a number of cm from 0 to 1000, got {value:?}"),
                 ))
             }
         };
@@ -129,7 +129,7 @@ impl AvoidanceParams {
             return Err(InputError::new(
                 "avoidance.delay",
                 format!(
-                    "the delay must be a number from 0 to 1 (a share of the first movement), or null to search, got {d}"
+                    "the delay must be a number from 0 to 1 (a share of the first movement), or null to search, got {d:?}"
                 ),
             ));
         }

@@ -132,7 +132,7 @@ impl Body {
                     format!("body.segments[{k}]"),
                     format!(
                         "the {} length must be a number of cm from {MIN_SEGMENT} to \
-                         {MAX_SEGMENT}, got {length}",
+                         {MAX_SEGMENT}, got {length:?}",
                         SEGMENT_NAMES[k]
                     ),
                 ));
@@ -215,7 +215,7 @@ impl Body {
                     format!("{field}[{k}]"),
                     format!(
                         "the {} angle must be a finite number of degrees within [{low}, {high}], \
-                         got {angle}",
+                         got {angle:?}",
                         JOINT_NAMES[k]
                     ),
                 ));
@@ -241,7 +241,7 @@ impl Body {
                 if !(fraction.is_finite() && (0.0..=1.0).contains(&fraction)) {
                     return Err(InputError::new(
                         "contact.fraction",
-                        format!("the fraction of the segment must be from 0 to 1, got {fraction}"),
+                        format!("the fraction of the segment must be from 0 to 1, got {fraction:?}"),
                     ));
                 }
                 Ok(())
@@ -251,7 +251,7 @@ impl Body {
                     return Err(InputError::new(
                         "contact.tool",
                         format!(
-                            "the tool length must be from 0 to {MAX_TOOL_LENGTH} cm, got {length}"
+                            "the tool length must be from 0 to {MAX_TOOL_LENGTH} cm, got {length:?}"
                         ),
                     ));
                 }

@@ -64,7 +64,7 @@ impl CostParams {
             if !(e.is_finite() && (0.0..=MAX_EXPENSE).contains(&e)) {
                 return Err(InputError::new(
                     format!("params.expense[{k}]"),
-                    format!("expense factors must be numbers from 0 to {MAX_EXPENSE}, got {e}"),
+                    format!("expense factors must be numbers from 0 to {MAX_EXPENSE}, got {e:?}"),
                 ));
             }
         }
@@ -75,7 +75,7 @@ impl CostParams {
                 "params.movement_time",
                 format!(
                     "the movement time must be a number of ms from {MIN_MOVEMENT_TIME} to \
-                     {MAX_MOVEMENT_TIME}, or null for the model's own, got {mt}"
+                     {MAX_MOVEMENT_TIME}, or null for the model's own, got {mt:?}"
                 ),
             ));
         }

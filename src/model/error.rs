@@ -100,7 +100,7 @@ mod tests {
         assert!(err.problem.starts_with("unknown field `x\\0kkk"));
         assert!(err.problem.ends_with("…`, expected `w_d`"), "{}", err.problem);
         assert!(line.chars().count() < 4 * MAX_QUOTED, "{}", line.len());
-        let number = InputError::new("body.hip", format!("got {}", 1e300));
+        let number = InputError::new("body.hip", format!("got [{}, {}]", 1e300, 1e300));
         assert_eq!(number.problem.chars().count(), MAX_PROBLEM + 1);
     }
 

@@ -27,7 +27,7 @@ pub const DEFAULT_SPREAD: f64 = 5.0;
 pub const MAX_RUNS: usize = 100_000;
 /// The most stored-posture costs one experiment may compute (one posture in one correction
 /// cycle, counting every cycle a plan may take): about a minute natively, so that no accepted
-/// experiment runs for hours (docs/model.md §6).
+/// experiment runs for hours (docs/model.md §9).
 pub const MAX_EXPERIMENT_COSTS: f64 = 3e9;
 
 /// Checks that an experiment of `costs` stored-posture costs at most is within
@@ -324,7 +324,7 @@ impl Practice {
         if !(lambda.is_finite() && (0.0..=1.0).contains(&lambda)) {
             return Err(InputError::new(
                 "lambda",
-                format!("λ must be a number from 0 to 1, got {lambda}"),
+                format!("λ must be a number from 0 to 1, got {lambda:?}"),
             ));
         }
         let body = Body::default();

@@ -77,7 +77,7 @@ impl Obstacle {
                     return Err(InputError::new(
                         format!("{field}.radius"),
                         format!(
-                            "the radius must be a number of cm greater than 0 and at most {MAX_EXTENT}, got {radius}"
+                            "the radius must be a number of cm greater than 0 and at most {MAX_EXTENT}, got {radius:?}"
                         ),
                     ));
                 }
@@ -99,7 +99,7 @@ impl Obstacle {
                     return Err(InputError::new(
                         format!("{field}.angle"),
                         format!(
-                            "the angle must be a number of degrees from -360 to 360, got {angle}"
+                            "the angle must be a number of degrees from -360 to 360, got {angle:?}"
                         ),
                     ));
                 }

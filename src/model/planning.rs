@@ -50,7 +50,7 @@ impl Correction {
         if !(a.is_finite() && a >= 0.0) {
             return Err(InputError::new(
                 "params.acceptable_distance",
-                format!("the acceptable distance must be a number of cm ≥ 0, got {a}"),
+                format!("the acceptable distance must be a number of cm ≥ 0, got {a:?}"),
             ));
         }
         if !(self.beta.is_finite() && (0.0..=10.0).contains(&self.beta)) {
