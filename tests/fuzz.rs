@@ -163,8 +163,23 @@ fn number() -> impl Strategy<Value = Value> {
 fn text() -> impl Strategy<Value = String> {
     prop_oneof![
         prop::sample::select(vec![
-            "covert", "overt", "circle", "rect", "total_cost", "spatial_error", "w_d", "params",
-            "body", "segments", "\n", "a\nb", "\u{1b}[31m", "\0", "\u{7f}", "\u{202e}", "",
+            "covert",
+            "overt",
+            "circle",
+            "rect",
+            "total_cost",
+            "spatial_error",
+            "w_d",
+            "params",
+            "body",
+            "segments",
+            "\n",
+            "a\nb",
+            "\u{1b}[31m",
+            "\0",
+            "\u{7f}",
+            "\u{202e}",
+            "",
         ])
         .prop_map(str::to_owned),
         "[a-z_]{0,12}",
@@ -212,7 +227,11 @@ fn places(value: &Value, at: &mut Vec<String>, into: &mut Vec<Vec<String>>) {
     into.push(at.clone());
     let children: Vec<(String, &Value)> = match value {
         Value::Object(map) => map.iter().map(|(k, v)| (k.clone(), v)).collect(),
-        Value::Array(items) => items.iter().enumerate().map(|(i, v)| (i.to_string(), v)).collect(),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (i.to_string(), v))
+            .collect(),
         _ => Vec::new(),
     };
     for (key, child) in children {

@@ -37,7 +37,10 @@ fn assert_refused(output: &Output, field: &str) -> String {
     let line = stderr.strip_suffix('\n').expect("a line");
     assert!(!line.chars().any(char::is_control), "{line:.500?}");
     assert!(line.chars().count() <= 600, "{} characters", line.len());
-    assert!(line.starts_with(&format!("reach: {field}: ")), "{line:.500}");
+    assert!(
+        line.starts_with(&format!("reach: {field}: ")),
+        "{line:.500}"
+    );
     assert!(output.stdout.is_empty());
     line.to_owned()
 }
@@ -49,7 +52,10 @@ fn plan(text: &str) -> (Task, reach::model::task::Outcome) {
 }
 
 fn corpus(name: &str) -> String {
-    let path = format!("{}/tests/fuzz-corpus/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/tests/fuzz-corpus/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read_to_string(path).unwrap()
 }
 
@@ -65,7 +71,10 @@ fn the_largest_movement_is_capped_at_the_documented_samples() {
     );
     let trajectory = &outcome.trajectory;
     let samples = trajectory.samples.len();
-    assert!(samples <= MAX_SAMPLES && samples > MAX_SAMPLES - 10, "{samples}: the cap was needed");
+    assert!(
+        samples <= MAX_SAMPLES && samples > MAX_SAMPLES - 10,
+        "{samples}: the cap was needed"
+    );
     assert!(trajectory.max_step > 10.0 * MAX_SAMPLE_STEP);
     let last = trajectory.samples.last().unwrap();
     assert!((last.t_ms - outcome.movement_time).abs() < 1e-6);
@@ -109,7 +118,10 @@ fn a_long_clearance_search_keeps_attempts_small_and_prints_one_on_request() {
     let samples = first["trajectory"]["t_ms"].as_array().unwrap().len();
     assert!(samples > first["path"].as_array().unwrap().len());
     assert!(report["attempts"][1].get("trajectory").is_none());
-    let line = assert_refused(&reach(&["plan", "--attempt", "99999", "-"], &scenario), "attempt");
+    let line = assert_refused(
+        &reach(&["plan", "--attempt", "99999", "-"], &scenario),
+        "attempt",
+    );
     assert!(line.contains(&format!("there are {} attempts", attempts.len())));
 }
 
@@ -125,7 +137,14 @@ fn tiny_movement_times_are_refused_with_the_range() {
 #[test]
 fn a_practice_spread_beyond_the_targets_range_is_refused() {
     let output = reach(
-        &["experiment", "learning", "--targets", "20", "--spread", "1e154"],
+        &[
+            "experiment",
+            "learning",
+            "--targets",
+            "20",
+            "--spread",
+            "1e154",
+        ],
         "",
     );
     assert_refused(&output, "spread");
@@ -189,7 +208,10 @@ fn messages_are_one_short_printable_line() {
     let cut = format!("{}…", "k".repeat(80));
     let line = assert_refused(&reach(&["plan", "-"], &corpus("key-100000-chars")), &cut);
     assert!(line.contains(&format!("unknown field `{cut}`")), "{line}");
-    let line = assert_refused(&reach(&["plan", "a\nb\u{1b}.json"], ""), "a\\nb\\u{1b}.json");
+    let line = assert_refused(
+        &reach(&["plan", "a\nb\u{1b}.json"], ""),
+        "a\\nb\\u{1b}.json",
+    );
     assert!(line.contains("could not be read"));
     let long = "9".repeat(5000);
     assert_refused(
@@ -209,13 +231,40 @@ fn the_target_option_takes_the_form_help_shows() {
     let help = String::from_utf8(reach(&["experiment", "learning", "--help"], "").stdout).unwrap();
     assert!(help.contains("78,50"), "{help}");
     let output = reach(
-        &["experiment", "learning", "--trials", "10", "--every", "5", "--target", "70,40"],
+        &[
+            "experiment",
+            "learning",
+            "--trials",
+            "10",
+            "--every",
+            "5",
+            "--target",
+            "70,40",
+        ],
         "",
     );
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     assert_eq!(String::from_utf8(output.stdout).unwrap().lines().count(), 4);
-    let output = reach(&["experiment", "learning", "--target", "-20,-5", "--trials", "5"], "");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let output = reach(
+        &[
+            "experiment",
+            "learning",
+            "--target",
+            "-20,-5",
+            "--trials",
+            "5",
+        ],
+        "",
+    );
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     assert_refused(
         &reach(&["experiment", "learning", "--target", "70"], ""),
         "target",
@@ -225,7 +274,13 @@ fn the_target_option_takes_the_form_help_shows() {
 #[test]
 fn an_experiment_without_its_subcommand_says_what_is_missing() {
     let line = assert_refused(&reach(&["experiment"], ""), "arguments");
-    assert!(line.contains("subcommand") && line.contains("postures"), "{line}");
+    assert!(
+        line.contains("subcommand") && line.contains("postures"),
+        "{line}"
+    );
     let line = assert_refused(&reach(&[], ""), "arguments");
-    assert!(line.contains("subcommand") && line.contains("plan"), "{line}");
+    assert!(
+        line.contains("subcommand") && line.contains("plan"),
+        "{line}"
+    );
 }

@@ -94,7 +94,12 @@ enum Experiment {
         #[arg(long, default_value_t = 50)]
         every: usize,
         /// The practised target, x,y in cm.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_value = "78,50")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            default_value = "78,50"
+        )]
         target: Vec<f64>,
         /// Print the stored hand locations before and after practice instead (phase,x,y).
         #[arg(long)]

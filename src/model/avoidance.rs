@@ -418,13 +418,9 @@ impl Scene<'_> {
         }
         for (i, next) in gaps.enumerate() {
             let (a, b) = (&samples[i], &samples[i + 1]);
-            if let Some((t_ms, hit)) = self.refine(
-                plans,
-                (a.t_ms, previous),
-                (b.t_ms, next),
-                step,
-                &gap_at,
-            ) {
+            if let Some((t_ms, hit)) =
+                self.refine(plans, (a.t_ms, previous), (b.t_ms, next), step, &gap_at)
+            {
                 return Some(Collision {
                     sample: i,
                     t_ms,

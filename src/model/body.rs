@@ -241,7 +241,9 @@ impl Body {
                 if !(fraction.is_finite() && (0.0..=1.0).contains(&fraction)) {
                     return Err(InputError::new(
                         "contact.fraction",
-                        format!("the fraction of the segment must be from 0 to 1, got {fraction:?}"),
+                        format!(
+                            "the fraction of the segment must be from 0 to 1, got {fraction:?}"
+                        ),
                     ));
                 }
                 Ok(())

@@ -106,7 +106,13 @@ mod tests {
     fn the_default_search_is_well_within_the_bounds() {
         let avoidance = AvoidanceParams::default();
         let size = SearchSize::new(1, &avoidance);
-        assert_eq!(size, SearchSize { postures: 18, movements: 81 });
+        assert_eq!(
+            size,
+            SearchSize {
+                postures: 18,
+                movements: 81
+            }
+        );
         assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
         assert!(check(100_000, 20, 1, &avoidance).is_ok());
         assert!(check(250_000, 20, 0, &avoidance).is_ok());
@@ -122,7 +128,11 @@ mod tests {
         };
         let err = check(3000, 20, 32, &wide).unwrap_err();
         assert_eq!(err.field, "knowledge.count");
-        assert!(err.problem.contains("at most 2288 stored postures"), "{}", err.problem);
+        assert!(
+            err.problem.contains("at most 2288 stored postures"),
+            "{}",
+            err.problem
+        );
         let err = check(20, 20, 32, &wide).unwrap_err();
         assert_eq!(err.field, "avoidance.clearance_step");
         let fixed = AvoidanceParams {

@@ -25,10 +25,15 @@ pub struct InputError {
 
 impl InputError {
     /// An error about `field`, saying `problem`; both made printable and short (see the
-    /// module's documentation).
+    /// module's documentation). A field with no name (a key `""`) is written `""`.
     pub fn new(field: impl Into<String>, problem: impl Into<String>) -> Self {
+        let field = field.into();
         Self {
-            field: quoted(&field.into()),
+            field: if field.is_empty() {
+                "\"\"".to_owned()
+            } else {
+                quoted(&field)
+            },
             problem: cut(with_short_quotes(&problem.into()), MAX_PROBLEM),
         }
     }
@@ -98,7 +103,11 @@ mod tests {
         assert_eq!(err.field.chars().count(), MAX_QUOTED + 1);
         assert!(err.field.ends_with('…'));
         assert!(err.problem.starts_with("unknown field `x\\0kkk"));
-        assert!(err.problem.ends_with("…`, expected `w_d`"), "{}", err.problem);
+        assert!(
+            err.problem.ends_with("…`, expected `w_d`"),
+            "{}",
+            err.problem
+        );
         assert!(line.chars().count() < 4 * MAX_QUOTED, "{}", line.len());
         let number = InputError::new("body.hip", format!("got [{}, {}]", 1e300, 1e300));
         assert_eq!(number.problem.chars().count(), MAX_PROBLEM + 1);
@@ -107,6 +116,10 @@ mod tests {
     #[test]
     fn short_printable_text_is_kept_as_it_is() {
         let err = InputError::new("body.segments[1]", "must be `positive`, got -3");
-        assert_eq!(err.to_string(), "body.segments[1]: must be `positive`, got -3");
+        assert_eq!(
+            err.to_string(),
+            "body.segments[1]: must be `positive`, got -3"
+        );
+        assert_eq!(InputError::new("", "unknown field ``").field, "\"\"");
     }
 }

@@ -3,8 +3,8 @@
 
 pub mod avoidance;
 pub mod blend;
-pub mod bounds;
 pub mod body;
+pub mod bounds;
 pub mod cost;
 pub mod error;
 pub mod knowledge;

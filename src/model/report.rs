@@ -235,7 +235,10 @@ impl PlanReport {
         outcome: &Outcome,
         index: usize,
     ) -> Result<Self, InputError> {
-        let tried = outcome.avoidance.as_ref().map_or(&[][..], |a| &a.attempts[..]);
+        let tried = outcome
+            .avoidance
+            .as_ref()
+            .map_or(&[][..], |a| &a.attempts[..]);
         let (Some(attempt), Some(report)) = (
             tried.get(index),
             self.attempts.as_mut().and_then(|a| a.get_mut(index)),

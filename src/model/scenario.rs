@@ -359,7 +359,10 @@ fn objects_where_expected(text: &str) -> Result<(), InputError> {
         _ => Ok(()),
     };
     let unreadable = |e: serde_json::Error| InputError::new("scenario", e.to_string());
-    object(Some(serde_json::from_str(text).map_err(unreadable)?), "scenario")?;
+    object(
+        Some(serde_json::from_str(text).map_err(unreadable)?),
+        "scenario",
+    )?;
     let shape: Shape = serde_json::from_str(text).map_err(unreadable)?;
     for (kind, section) in [
         (shape.body, "body"),

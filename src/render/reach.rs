@@ -168,11 +168,7 @@ pub fn scene(input: &ReachInput) -> Scene {
         }
         if layers.attempts {
             for attempt in &avoidance.attempts {
-                scene.path(
-                    &attempt.path,
-                    1.0 * px,
-                    palette::ATTEMPT,
-                );
+                scene.path(&attempt.path, 1.0 * px, palette::ATTEMPT);
             }
         }
         if layers.straight {
