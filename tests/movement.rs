@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use reach::model::movement::MAX_SAMPLE_STEP;
+use reach::model::movement::{MAX_SAMPLE_STEP, MAX_SAMPLES};
 use reach::model::scenario::Scenario;
 use reach::model::task::Mode;
 use reach::model::task::Outcome;
@@ -131,7 +131,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     #[test]
-    fn no_point_of_the_body_moves_more_than_half_a_centimetre_between_samples(
+    fn no_point_of_the_body_moves_more_than_half_a_centimetre_between_samples_below_the_cap(
         seed in any::<u64>(),
         target in prop::array::uniform2(-100.0..150.0f64),
         segments in prop::array::uniform3(10.0..80.0f64),
@@ -146,11 +146,17 @@ proptest! {
         scenario.params.mode = if overt { Mode::Overt } else { Mode::Covert };
         let (task, outcome) = plan(&scenario);
         let samples = &outcome.trajectory.samples;
+        let step = outcome.trajectory.max_step;
+        prop_assert!(samples.len() <= MAX_SAMPLES);
+        prop_assert!(
+            step == MAX_SAMPLE_STEP || samples.len() > MAX_SAMPLES - 50,
+            "a longer step only at the cap: {} cm in {} samples", step, samples.len()
+        );
         for pair in samples.windows(2) {
             let a = extreme_points(&task.body, &task.contact, &pair[0].posture);
             let b = extreme_points(&task.body, &task.contact, &pair[1].posture);
             for (p, q) in a.iter().zip(&b) {
-                prop_assert!(p.distance(*q) <= MAX_SAMPLE_STEP + 1e-9, "{} cm", p.distance(*q));
+                prop_assert!(p.distance(*q) <= step + 1e-9, "{} cm", p.distance(*q));
             }
             prop_assert!(pair[1].t_ms > pair[0].t_ms);
         }
