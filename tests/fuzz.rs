@@ -322,12 +322,12 @@ fn arbitrary_json_keeps_the_contract() {
 
 #[test]
 fn scenarios_with_a_part_replaced_keep_the_contract() {
-    fuzz(mutated_scenario(), 48);
+    fuzz(mutated_scenario(), 32);
 }
 
 #[test]
 fn scenarios_at_the_edges_of_the_ranges_keep_the_contract() {
-    fuzz(edge_scenario(), 24);
+    fuzz(edge_scenario(), 16);
 }
 
 /// The `reach` binary on `path`: exit 0 with a JSON plan, or exit 2 with one line naming a

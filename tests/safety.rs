@@ -5,9 +5,10 @@
 
 #[path = "support/recheck.rs"]
 mod recheck;
+#[path = "support/run.rs"]
+mod run;
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 use reach::model::avoidance::{ATTEMPT_PATH_POINTS, Stage};
 use reach::model::bounds::SearchSize;
@@ -16,18 +17,9 @@ use reach::model::report::PlanReport;
 use reach::model::task::ReachStatus;
 use reach::model::{Scenario, Task};
 
+/// `reach` with `args`, given `stdin` on standard input.
 fn reach(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_reach"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the reach binary runs");
-    let mut input = child.stdin.take().unwrap();
-    input.write_all(stdin.as_bytes()).unwrap();
-    drop(input);
-    child.wait_with_output().unwrap()
+    run::reach(args, Some(stdin))
 }
 
 /// Exit status 2 and one short printable line of stderr naming `field`; returns the line.
@@ -283,4 +275,28 @@ fn an_experiment_without_its_subcommand_says_what_is_missing() {
         line.contains("subcommand") && line.contains("plan"),
         "{line}"
     );
+}
+
+#[test]
+fn experiments_that_would_run_for_hours_are_refused() {
+    let line = assert_refused(
+        &reach(&["experiment", "postures", "--trials", "100000"], ""),
+        "trials",
+    );
+    assert!(line.contains("more than 3e9"), "{line}");
+    let line = assert_refused(
+        &reach(
+            &[
+                "experiment",
+                "postures",
+                "--counts",
+                "500000",
+                "--targets",
+                "1000",
+            ],
+            "",
+        ),
+        "trials",
+    );
+    assert!(line.contains("posture costs"), "{line}");
 }
