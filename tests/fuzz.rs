@@ -24,7 +24,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use reach::model::report::PlanReport;
 use reach::model::task::ReachStatus;
-use reach::model::{InputError, Scenario};
+use reach::model::{Body, ContactPoint, InputError, Posture, Scenario};
 use serde_json::{Value, json};
 
 /// The longest error line accepted (characters).
@@ -92,15 +92,23 @@ fn check_finite(value: &Value, key: &str) -> Result<(), String> {
     }
 }
 
+/// What became of one input that kept the contract.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Verdict {
+    Refused,
+    Planned,
+    Reached,
+}
+
 /// Plans `text` as `reach plan` does and checks the contract.
-fn check(text: &str) -> Result<(), String> {
+fn check(text: &str) -> Result<Verdict, String> {
     let task = match Scenario::from_json(text).and_then(|s| s.to_task()) {
         Ok(task) => task,
-        Err(error) => return check_refusal(&error),
+        Err(error) => return check_refusal(&error).map(|()| Verdict::Refused),
     };
     let outcome = match task.plan(false) {
         Ok(outcome) => outcome,
-        Err(error) => return check_refusal(&error),
+        Err(error) => return check_refusal(&error).map(|()| Verdict::Refused),
     };
     let report = PlanReport::new(&task, &outcome);
     let value: Value = serde_json::from_str(&report.to_json()).map_err(|e| e.to_string())?;
@@ -111,7 +119,7 @@ fn check(text: &str) -> Result<(), String> {
         return Err("target posture, contact and spatial error are not all known".into());
     }
     if outcome.status != ReachStatus::Reached {
-        return Ok(());
+        return Ok(Verdict::Planned);
     }
     let samples = &outcome.trajectory.samples;
     let (first, last) = (samples.first(), samples.last());
@@ -131,17 +139,27 @@ fn check(text: &str) -> Result<(), String> {
     if let Some(t) = recheck::movement_touch(&task, &outcome) {
         return Err(format!("touches an obstacle at {t} ms"));
     }
-    Ok(())
+    Ok(Verdict::Reached)
 }
 
-fn fuzz(strategy: impl Strategy<Value = Value>, short: u32) {
+/// Checks `short` cases of `strategy` (or `REACH_FUZZ_CASES`), and says how many were
+/// refused, planned and reached (`--nocapture` shows it).
+fn fuzz(name: &str, strategy: impl Strategy<Value = Value>, short: u32) {
+    let tally = std::cell::RefCell::new(std::collections::BTreeMap::new());
     let result = runner(short).run(&strategy, |value| {
         let text = value.to_string();
-        check(&text).map_err(|e| TestCaseError::fail(format!("{e}\n  input: {text:.2000}")))
+        let verdict =
+            check(&text).map_err(|e| TestCaseError::fail(format!("{e}\n  input: {text:.2000}")))?;
+        *tally
+            .borrow_mut()
+            .entry(format!("{verdict:?}"))
+            .or_insert(0) += 1;
+        Ok(())
     });
     if let Err(failure) = result {
         panic!("{failure}");
     }
+    eprintln!("{name}: {:?}", tally.borrow());
 }
 
 /// Numbers at and beyond the edges of every range, and some ordinary ones.
@@ -270,7 +288,7 @@ fn edge(low: f64, high: f64) -> impl Strategy<Value = f64> {
 
 /// Valid scenarios at the edges of the accepted ranges: big and small bodies, wide joint
 /// ranges, far hips, zero and largest expense, the shortest and longest movement times, long
-/// searches.
+/// searches; the target is where some posture within the ranges puts the contact point.
 fn edge_scenario() -> impl Strategy<Value = Value> {
     let body = (
         prop::array::uniform3(edge(1.0, 500.0)),
@@ -280,32 +298,41 @@ fn edge_scenario() -> impl Strategy<Value = Value> {
     let params = (
         prop::array::uniform3(edge(0.0, 222.0)),
         prop::option::of(edge(1.0, 600_000.0)),
-        edge(0.0, 10.0),
+        prop_oneof![Just(0.5), edge(0.0, 10.0)],
         1u32..60,
-        edge(0.0, 1.0),
+        prop_oneof![Just(0.79), edge(0.0, 1.0)],
         any::<bool>(),
     );
     let scene = (
-        prop::array::uniform2(-1.0..1.0f64),
-        prop::collection::vec((prop::array::uniform2(-1.0..1.0f64), 0.01..0.3f64), 0..4),
+        (
+            prop::array::uniform3(0.0..=1.0f64),
+            prop_oneof![Just(0.01), edge(0.0, 0.05)],
+        ),
+        prop::collection::vec((prop::array::uniform2(-1.0..1.0f64), 0.01..0.2f64), 0..4),
         prop::option::of(edge(0.0, 500.0)),
         (edge(0.0, 20.0), edge(0.5, 50.0), edge(0.0, 1.0)),
     );
     (body, params, scene, 1usize..300, any::<u64>()).prop_map(
         |((segments, limits, hip), params, scene, count, seed)| {
             let (expense, movement_time, beta, max_cycles, w_d, overt) = params;
-            let (aim, obstacles, tool, (clearance, step, thickness)) = scene;
+            let ((aim, tolerance), obstacles, tool, (clearance, step, thickness)) = scene;
             let reach: f64 = segments.iter().sum();
             let at = |p: [f64; 2]| [hip[0] + p[0] * reach, hip[1] + p[1] * reach];
             let limits = limits.map(|(low, high)| [low, high]);
             let start = limits.map(|[low, high]| (low + high) / 2.0);
+            let within = Posture(std::array::from_fn(|j| {
+                limits[j][0] + aim[j] * (limits[j][1] - limits[j][0])
+            }));
+            let contact = tool.map_or(ContactPoint::Fingertip, |length| ContactPoint::Tool { length });
+            let body = Body::new(segments, limits, hip).expect("a body within the ranges");
             json!({
                 "body": { "segments": segments, "limits": limits, "hip": hip },
                 "start": start,
-                "target": at(aim),
+                "target": body.contact(&within, &contact).to_array(),
                 "contact": tool.map_or(json!({}), |t| json!({ "tool": t })),
                 "knowledge": { "count": count, "seed": seed },
                 "params": { "w_d": w_d, "expense": expense, "beta": beta, "max_cycles": max_cycles,
+                            "acceptable_distance": tolerance * reach,
                             "movement_time": movement_time, "mode": if overt { "overt" } else { "covert" } },
                 "obstacles": obstacles.iter().map(|(c, r)| json!({ "circle": { "center": at(*c), "radius": r * reach } })).collect::<Vec<_>>(),
                 "avoidance": { "clearance": clearance, "clearance_step": step,
@@ -317,17 +344,17 @@ fn edge_scenario() -> impl Strategy<Value = Value> {
 
 #[test]
 fn arbitrary_json_keeps_the_contract() {
-    fuzz(any_json(), 128);
+    fuzz("arbitrary JSON", any_json(), 128);
 }
 
 #[test]
 fn scenarios_with_a_part_replaced_keep_the_contract() {
-    fuzz(mutated_scenario(), 32);
+    fuzz("a part replaced", mutated_scenario(), 32);
 }
 
 #[test]
 fn scenarios_at_the_edges_of_the_ranges_keep_the_contract() {
-    fuzz(edge_scenario(), 16);
+    fuzz("range edges", edge_scenario(), 16);
 }
 
 /// The `reach` binary on `path`: exit 0 with a JSON plan, or exit 2 with one line naming a
