@@ -18,7 +18,8 @@ use reach::model::{InputError, Scenario};
 #[command(
     name = "reach",
     version,
-    about = "The Knowledge Model of human reaching (Rosenbaum et al. 1993; Loukopoulos 1994)"
+    about = "The Knowledge Model of human reaching (Rosenbaum et al. 1993; Loukopoulos 1994)",
+    arg_required_else_help = false
 )]
 struct Cli {
     #[command(subcommand)]
@@ -41,6 +42,10 @@ enum Command {
         /// way, but one exists"), as `check` in the JSON.
         #[arg(long)]
         check: bool,
+        /// Also print the full trajectory of attempt N (numbered from 0); the others keep
+        /// their first contact and a short path.
+        #[arg(long, value_name = "N")]
+        attempt: Option<usize>,
     },
     /// Print a scenario's knowledge base: each stored posture and where it puts the contact point.
     Kb {
@@ -50,6 +55,7 @@ enum Command {
         format: Format,
     },
     /// Run a learning experiment and print its data as CSV.
+    #[command(arg_required_else_help = false)]
     Experiment {
         #[command(subcommand)]
         experiment: Experiment,
@@ -116,7 +122,12 @@ enum Experiment {
         #[arg(long, default_value_t = 50)]
         every: usize,
         /// The practised target, x,y in cm.
-        #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [78.0, 50.0])]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            default_value = "78,50"
+        )]
         target: Vec<f64>,
         /// Print the stored hand locations before and after practice instead (phase,x,y).
         #[arg(long)]
@@ -129,13 +140,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
             // One line, like every other bad input; `reach help` has the rest.
-            let text = e.to_string();
-            let problem = text.split("\n\n").next().unwrap_or_default();
-            let problem = problem.split_whitespace().collect::<Vec<_>>().join(" ");
-            eprintln!(
-                "reach: arguments: {}",
-                problem.trim_start_matches("error: ")
-            );
+            eprintln!("reach: {}", argument_error(&e.to_string()));
             return ExitCode::from(2);
         }
         Err(e) => e.exit(),
@@ -153,16 +158,32 @@ fn main() -> ExitCode {
     }
 }
 
+/// Clap's message as one line: its first paragraph (what is wrong) and the list of what is
+/// allowed when it gives one, without the usage and the pointer to `--help`.
+fn argument_error(text: &str) -> InputError {
+    let problem = text
+        .lines()
+        .take_while(|line| !line.starts_with("Usage:"))
+        .flat_map(str::split_whitespace)
+        .collect::<Vec<_>>()
+        .join(" ");
+    InputError::new("arguments", problem.trim_start_matches("error: "))
+}
+
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
         Command::Plan {
             file,
             weights,
             check,
+            attempt,
         } => {
             let task = read_scenario(&file)?.to_task()?;
             let outcome = task.plan(weights)?;
             let mut report = PlanReport::new(&task, &outcome);
+            if let Some(index) = attempt {
+                report = report.with_attempt_trajectory(&task, &outcome, index)?;
+            }
             if check {
                 report.check = Some(CheckReport::new(&outcome, &check::check(&task)?));
             }
@@ -232,8 +253,14 @@ fn run_experiment(experiment: Experiment) -> Result<String, InputError> {
             locations,
         } => {
             bar.set_message("practising");
+            let &[x, y] = target.as_slice() else {
+                return Err(InputError::new(
+                    "target",
+                    format!("give the target as x,y in cm, got {} numbers", target.len()),
+                ));
+            };
             let result = LearningExperiment {
-                target: DVec2::new(target[0], target[1]),
+                target: DVec2::new(x, y),
                 presentations: trials,
                 targets,
                 spread,

@@ -16,8 +16,9 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::body::ContactPoint;
+use super::bounds::SearchSize;
 use super::cost::{self, CostParams};
-use super::movement::{self, MAX_SAMPLE_STEP, MotorPlan, Trajectory};
+use super::movement::{self, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::planning::{Correction, PlanSummary, Planner, Prepared, Start, Status, TargetPlan};
@@ -90,7 +91,7 @@ impl AvoidanceParams {
             } else {
                 Err(InputError::new(
                     format!("avoidance.{field}"),
-                    format!("{what} must be a number of cm from 0 to 1000, got {value}"),
+                    format!("{what} must be a number of cm from 0 to 1000, got {value:?}"),
                 ))
             }
         };
@@ -129,7 +130,7 @@ impl AvoidanceParams {
             return Err(InputError::new(
                 "avoidance.delay",
                 format!(
-                    "the delay must be a number from 0 to 1 (a share of the first movement), or null to search, got {d}"
+                    "the delay must be a number from 0 to 1 (a share of the first movement), or null to search, got {d:?}"
                 ),
             ));
         }
@@ -241,10 +242,29 @@ pub struct Attempt {
     /// The via posture, or `None` when none could be found that misses every obstacle.
     pub via_posture: Option<Posture>,
     pub delay: Option<f64>,
-    /// The movement tried (empty when there was no via posture).
-    pub trajectory: Trajectory,
+    /// The motor plans of the movement tried (none when there was no via posture): its full
+    /// trajectory is [`Trajectory::sum_of`] them, rebuilt only on request, so that a search of
+    /// thousands of attempts keeps kilobytes each (docs/model.md §7).
+    pub plans: Vec<MotorPlan>,
+    /// The contact point's path, cut to at most [`ATTEMPT_PATH_POINTS`] samples spread evenly
+    /// over the movement, for drawing.
+    pub path: Vec<DVec2>,
     /// The first contact, `None` for a collision-free movement.
     pub collision: Option<Collision>,
+}
+
+/// The most points of an attempt's contact path kept for drawing.
+pub const ATTEMPT_PATH_POINTS: usize = 64;
+
+/// `trajectory`'s contact path cut to at most [`ATTEMPT_PATH_POINTS`] samples, the first and
+/// the last among them.
+fn sparse_path(trajectory: &Trajectory) -> Vec<DVec2> {
+    let samples = &trajectory.samples;
+    let last = samples.len().saturating_sub(1);
+    let points = samples.len().min(ATTEMPT_PATH_POINTS);
+    (0..points)
+        .map(|i| samples[i * last / (points - 1).max(1)].contact)
+        .collect()
 }
 
 /// A via point the final movement goes through.
@@ -396,6 +416,11 @@ impl Scene<'_> {
         }
     }
 
+    /// The movement `plans` make from the start posture, in at most `samples` samples.
+    fn sampled(&self, plans: &[MotorPlan], samples: usize) -> Trajectory {
+        Trajectory::sampled(self.body, &self.contact, self.start, plans, samples)
+    }
+
     /// Motor plans through `stops` (the start first, the target posture last), each starting
     /// `delays[i]` of the way into the one before it.
     fn chain(&self, stops: &[Posture], delays: &[f64]) -> Vec<MotorPlan> {
@@ -430,7 +455,8 @@ impl Scene<'_> {
                 .expect("there are obstacles")
         };
         let samples = &trajectory.samples;
-        let mut gaps = samples.iter().map(|s| gap_at(&s.joints, MAX_SAMPLE_STEP));
+        let step = trajectory.max_step;
+        let mut gaps = samples.iter().map(|s| gap_at(&s.joints, step));
         let mut previous = gaps.next()?;
         if previous.0 <= 0.0 {
             return Some(Collision {
@@ -441,13 +467,9 @@ impl Scene<'_> {
         }
         for (i, next) in gaps.enumerate() {
             let (a, b) = (&samples[i], &samples[i + 1]);
-            if let Some((t_ms, hit)) = self.refine(
-                plans,
-                (a.t_ms, previous),
-                (b.t_ms, next),
-                MAX_SAMPLE_STEP,
-                &gap_at,
-            ) {
+            if let Some((t_ms, hit)) =
+                self.refine(plans, (a.t_ms, previous), (b.t_ms, next), step, &gap_at)
+            {
                 return Some(Collision {
                     sample: i,
                     t_ms,
@@ -505,6 +527,8 @@ pub struct Search {
     hits: Vec<Option<Hit>>,
     clearances: Vec<f64>,
     delays: Vec<f64>,
+    /// The most samples of each movement tried (docs/model.md §9).
+    samples: usize,
     plan: Option<TargetPlan>,
     weights: Option<Vec<f64>>,
     avoidance: Avoidance,
@@ -549,6 +573,8 @@ impl Search {
             hits,
             clearances: scene.avoidance.clearances(),
             delays: scene.avoidance.delays(),
+            samples: SearchSize::new(scene.obstacles.len(), scene.avoidance)
+                .samples_per_movement(scene.obstacles.len()),
             plan: None,
             weights: None,
             avoidance: Avoidance {
@@ -598,7 +624,7 @@ impl Search {
             })
             .collect();
         let straight = scene.chain(&[*scene.start, goal], &[]);
-        let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &straight);
+        let trajectory = scene.sampled(&straight, self.samples);
         let collision = scene.first_collision(&self.collider, &straight, &trajectory);
         self.avoidance.straight = Some((trajectory, collision));
         match collision {
@@ -684,9 +710,8 @@ impl Search {
                 via,
                 via_posture: None,
                 delay: None,
-                trajectory: Trajectory {
-                    samples: Vec::new(),
-                },
+                plans: Vec::new(),
+                path: Vec::new(),
                 collision: None,
             });
             return false;
@@ -697,7 +722,7 @@ impl Search {
             let mut overlaps = self.chosen_delays.clone();
             overlaps.push(delay);
             let plans = scene.chain(&through, &overlaps);
-            let trajectory = Trajectory::sum_of(scene.body, &scene.contact, scene.start, &plans);
+            let trajectory = scene.sampled(&plans, self.samples);
             let collision = scene.first_collision(&self.collider, &plans, &trajectory);
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
@@ -705,7 +730,8 @@ impl Search {
                 via,
                 via_posture: Some(posture),
                 delay: Some(delay),
-                trajectory,
+                path: sparse_path(&trajectory),
+                plans: plans.clone(),
                 collision,
             });
             let step = ViaStep {
