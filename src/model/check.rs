@@ -5,16 +5,18 @@
 //! - **Postures.** The closest collision-free posture to the target within the joint ranges:
 //!   the hip angle is swept finely and the joints that move the contact point are solved
 //!   analytically for the rest (both elbow branches, and the arm's best postures at its joint
-//!   limits); the collision-free postures of a joint-space grid join them as seeds, and the best
-//!   seeds are refined locally by a pattern search that stays collision-free. Fig. 20's
-//!   postures A and B are the collision-free ends of the run of colliding postures around the
-//!   best member of that analytic family.
-//! - **Movement.** A breadth-first search over a grid of about 2° cells of joint space
-//!   (Lozano-Pérez's configuration space, which the thesis's chapter 3 reviews) from the start
-//!   posture to a posture within A. Every edge between two grid postures is checked like a
-//!   movement of the model (`Scene::first_collision`): where the gap at its ends is less than
-//!   half the most any point of the body can move along it, it is halved until the gap proves
-//!   clear or a contact is found, so no contact hides between grid postures.
+//!   limits); when none of those that are collision-free meets the target, the closest
+//!   collision-free postures of a joint-space grid join them as seeds; the best seeds are
+//!   refined locally by a pattern search that stays collision-free. Fig. 20's postures A and B
+//!   are the closest collision-free postures above and below the obstacle that the sweep's best
+//!   posture (obstacles ignored) touches, by Fig. 9's partitioning rule.
+//! - **Movement.** The straight joint-space line from the start to the closest posture, or else
+//!   a weighted A* search over a grid of about 2° cells of joint space (Lozano-Pérez's
+//!   configuration space, which the thesis's chapter 3 reviews) from the start posture to a
+//!   posture within A. Every line between two postures is checked like a movement of the model
+//!   (`Scene::first_collision`): where the gap at its ends is less than half the most any point
+//!   of the body can move along it, it is halved until the gap proves clear or a contact is
+//!   found, so no contact hides between grid postures.
 //!
 //! [`CheckRun`] does the work a piece at a time (the page runs it between frames); [`check`]
 //! does it at once.
@@ -25,7 +27,7 @@ use std::collections::{BinaryHeap, HashMap};
 use glam::DVec2;
 
 use super::body::{ContactPoint, JOINT_COUNT};
-use super::obstacle::{Collider, Obstacle};
+use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::task::{ReachStatus, Task};
 use super::{Body, InputError, Posture};
@@ -45,9 +47,10 @@ const TOLERANCE: f64 = 1e-9;
 /// An edge whose halves are this short (cm of body movement) and still too close counts as a
 /// contact, as between a movement's samples.
 const FINEST_STEP: f64 = 1e-3;
-/// The pattern search's first and last step (degrees).
+/// The pattern search's first and last step (degrees): the last moves no point of a
+/// default body more than 3·10⁻⁶ cm.
 const REFINE_FIRST: f64 = 1.0;
-const REFINE_LAST: f64 = 1e-7;
+const REFINE_LAST: f64 = 1e-6;
 /// The most moves one pattern search makes.
 const REFINE_MOVES: usize = 4000;
 /// How many seeds of each class the pattern search refines.
@@ -399,19 +402,38 @@ impl Setting {
         error <= self.acceptable_distance + TOLERANCE
     }
 
-    fn segments(&self, posture: &Posture) -> Vec<(DVec2, DVec2)> {
-        Collider::segments(&self.body, &self.body.joints(posture), &self.contact)
+    /// The moving segments at `posture`, the tool's included, as [`Collider::segments`] has
+    /// them but without allocating: the check asks for them hundreds of thousands of times.
+    fn segments(&self, posture: &Posture) -> ([(DVec2, DVec2); JOINT_COUNT + 1], usize) {
+        let joints = self.body.joints(posture);
+        let [torso, upper, forearm] = joints.segments();
+        match self.contact {
+            ContactPoint::Tool { .. } => {
+                let tip = self.body.contact_location(&joints, &self.contact);
+                (
+                    [torso, upper, forearm, (joints.fingertip(), tip)],
+                    JOINT_COUNT + 1,
+                )
+            }
+            _ => ([torso, upper, forearm, forearm], JOINT_COUNT),
+        }
     }
 
     fn collides(&self, posture: &Posture) -> bool {
-        self.collider.hit(&self.segments(posture)).is_some()
+        self.collides_with(posture).is_some()
+    }
+
+    fn collides_with(&self, posture: &Posture) -> Option<Hit> {
+        let (segments, count) = self.segments(posture);
+        self.collider.hit(&segments[..count])
     }
 
     /// The smallest gap between the body at `posture` and any obstacle (cm; ≤ 0 is a contact;
     /// values above `enough` need not be exact).
     fn gap(&self, posture: &Posture, enough: f64) -> f64 {
+        let (segments, count) = self.segments(posture);
         self.collider
-            .clearance(&self.segments(posture), enough)
+            .clearance(&segments[..count], enough)
             .map_or(f64::INFINITY, |(gap, _)| gap)
     }
 
@@ -555,7 +577,7 @@ impl Setting {
     /// The JTO line of the obstacle that the best of `candidates` (obstacles ignored) touches.
     fn reference_jto<'a>(&self, candidates: impl Iterator<Item = &'a Closest>) -> Option<JtoLine> {
         let best = candidates.min_by(|a, b| a.error.total_cmp(&b.error))?;
-        let hit = self.collider.hit(&self.segments(&best.posture))?;
+        let hit = self.collides_with(&best.posture)?;
         let reach = self.lever_arms[0];
         Some(JtoLine::new(
             &self.body,
@@ -829,10 +851,14 @@ impl CheckRun {
         let mut order: Vec<(f64, usize)> = (i * layer..(i + 1) * layer)
             .map(|n| (self.setting.closest(grid.posture(n)).error, n))
             .collect();
+        if order.len() > LAYER_TRIES {
+            order.select_nth_unstable_by(LAYER_TRIES, |a, b| a.0.total_cmp(&b.0));
+            order.truncate(LAYER_TRIES);
+        }
         order.sort_by(|a, b| a.0.total_cmp(&b.0));
         let classes = if self.setting.jto.is_some() { 2 } else { 1 };
         let mut best: [Option<Closest>; 2] = [None, None];
-        for (_, n) in order.into_iter().take(LAYER_TRIES) {
+        for (_, n) in order {
             if self.gap(n) > 0.0 {
                 let found = self.setting.closest(grid.posture(n));
                 best[self.setting.class(&found.posture)].get_or_insert(found);
