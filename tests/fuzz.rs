@@ -63,7 +63,7 @@ fn check_refusal(error: &InputError) -> Result<(), String> {
 
 /// Keys whose value may be null in a plan's report; any other null is a number that was not
 /// finite (serde_json writes NaN and infinities as null).
-const NULLABLE: [&str; 13] = [
+const NULLABLE: [&str; 15] = [
     "reason",
     "target_posture",
     "contact",
@@ -77,6 +77,8 @@ const NULLABLE: [&str; 13] = [
     "via_posture",
     "touching",
     "intersection",
+    "refinement",
+    "fallback",
 ];
 
 fn check_finite(value: &Value, key: &str) -> Result<(), String> {

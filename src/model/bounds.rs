@@ -29,10 +29,11 @@ pub const MAX_SEARCH_SAMPLES: usize = 4_000_000;
 pub struct SearchSize {
     /// Target and via postures planned, each over every stored posture: 1 with no obstacles;
     /// with obstacles, the first blend and the two classes' (Fig. 9, together one blend of
-    /// every posture), then up to two per via point.
+    /// every posture), the other side's class once more, then up to two per via point on
+    /// each side (docs/model.md §7: the other side is searched when the first fails).
     pub postures: usize,
-    /// Movements tried: the straight one, then every clearance and delay around each of up
-    /// to [`MAX_VIA_POINTS`] obstacles.
+    /// Movements tried on each of the two sides: the straight one, then every clearance and
+    /// delay around each of up to [`MAX_VIA_POINTS`] obstacles.
     pub movements: usize,
 }
 
@@ -47,8 +48,8 @@ impl SearchSize {
         let via_points = avoidance.clearances().len() * obstacles.min(MAX_VIA_POINTS);
         let delays = avoidance.delay.map_or(DELAYS.len(), |_| 1);
         Self {
-            postures: 2 + 2 * via_points,
-            movements: 1 + delays * via_points,
+            postures: 3 + 4 * via_points,
+            movements: 2 * (1 + delays * via_points),
         }
     }
 
@@ -109,12 +110,12 @@ mod tests {
         assert_eq!(
             size,
             SearchSize {
-                postures: 18,
-                movements: 81
+                postures: 35,
+                movements: 162
             }
         );
         assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
-        assert!(check(100_000, 20, 1, &avoidance).is_ok());
+        assert!(check(50_000, 20, 1, &avoidance).is_ok());
         assert!(check(250_000, 20, 0, &avoidance).is_ok());
     }
 
@@ -129,7 +130,7 @@ mod tests {
         let err = check(3000, 20, 32, &wide).unwrap_err();
         assert_eq!(err.field, "knowledge.count");
         assert!(
-            err.problem.contains("at most 2288 stored postures"),
+            err.problem.contains("at most 1149 stored postures"),
             "{}",
             err.problem
         );
@@ -139,8 +140,8 @@ mod tests {
             delay: Some(0.5),
             ..wide
         };
-        assert!(check(20, 20, 32, &fixed).is_ok());
-        let size = SearchSize::new(32, &fixed);
-        assert!(size.samples_per_movement(32) * size.movements * 32 <= MAX_SEARCH_SAMPLES);
+        assert!(check(20, 20, 24, &fixed).is_ok());
+        let size = SearchSize::new(24, &fixed);
+        assert!(size.samples_per_movement(24) * size.movements * 24 <= MAX_SEARCH_SAMPLES);
     }
 }

@@ -66,10 +66,12 @@ pub struct RefinementReport {
     /// The most accurate cycle (0-based index into `history`) and its error (cm).
     pub best_cycle: usize,
     pub best_error: f64,
-    /// Postures instance generation generated and kept; null when it did not run (eq. 12
-    /// met A, `params.refine` is `"none"`, or no cycle's posture passed the checks).
-    pub generated: Option<u32>,
-    pub kept: Option<u32>,
+    /// Whether instance generation ran (not when eq. 12 met A, `params.refine` is `"none"`,
+    /// or no cycle's posture passed the checks).
+    pub refined: bool,
+    /// Postures instance generation generated and kept (0 when it did not run).
+    pub generated: u32,
+    pub kept: u32,
     /// The adopted posture's error (cm).
     pub error: f64,
     /// The same in a line, e.g. "eq. 12: 20 cycles, best 3.9 cm · instance generation:
@@ -86,8 +88,9 @@ impl From<&PlanSummary> for RefinementReport {
             cycles: s.cycles,
             best_cycle: s.best_cycle,
             best_error: s.best_error,
-            generated: s.generated.map(|(generated, _)| generated),
-            kept: s.generated.map(|(_, kept)| kept),
+            refined: s.generated.is_some(),
+            generated: s.generated.map_or(0, |(generated, _)| generated),
+            kept: s.generated.map_or(0, |(_, kept)| kept),
             error: s.error,
             summary: s.text(),
             kept_postures: Vec::new(),
