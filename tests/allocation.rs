@@ -39,7 +39,9 @@ fn a_plan_allocates_the_same_whether_it_takes_one_cycle_or_twenty() {
     let mut planner = Planner::new(&body, &kb, &DEFAULT_START, ContactPoint::Fingertip, &params);
     let mut allocations_for = |target: DVec2| {
         let before = ALLOCATIONS.load(Ordering::SeqCst);
-        let plan = planner.plan_unobstructed(target, &Correction::default());
+        // Eq. 12's cycles alone: instance generation, which follows a miss, allocates the list
+        // of the postures it keeps.
+        let plan = planner.plan_unobstructed(target, &Correction::default().as_printed());
         (ALLOCATIONS.load(Ordering::SeqCst) - before, plan.cycles())
     };
     let (one, one_cycles) = allocations_for(DVec2::new(60.0, 45.0));
