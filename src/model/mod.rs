@@ -6,6 +6,7 @@ pub mod blend;
 pub mod body;
 pub mod cost;
 pub mod error;
+pub mod job;
 pub mod knowledge;
 pub mod learning;
 pub mod movement;

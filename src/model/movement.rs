@@ -140,6 +140,13 @@ impl Trajectory {
         self.samples.last().map_or(0.0, |s| s.t_ms)
     }
 
+    /// The sample at or just before `time_ms` (the first before the start, the last after the
+    /// end): what the figure shows at that time.
+    pub fn sample_at(&self, time_ms: f64) -> Option<&Sample> {
+        let after = self.samples.partition_point(|s| s.t_ms <= time_ms);
+        self.samples.get(after.saturating_sub(1))
+    }
+
     /// The contact point's path.
     pub fn contact_path(&self) -> Vec<DVec2> {
         self.samples.iter().map(|s| s.contact).collect()

@@ -10,6 +10,16 @@ impl Color {
         Self([(rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8, 255])
     }
 
+    /// The colour as CSS writes it: `#rrggbb` when opaque, else `rgba(r, g, b, a)`.
+    pub fn css(self) -> String {
+        let [r, g, b, a] = self.0;
+        if a == 255 {
+            format!("#{r:02x}{g:02x}{b:02x}")
+        } else {
+            format!("rgba({r}, {g}, {b}, {})", f64::from(a) / 255.0)
+        }
+    }
+
     /// The colour as the shader must write it into a target of the given kind, premultiplied by
     /// alpha: an sRGB target encodes on write, so it is given linear values; a plain (unorm)
     /// target stores what it is given, so it gets the sRGB values themselves.
@@ -49,6 +59,12 @@ mod tests {
     #[test]
     fn hex_splits_the_channels() {
         assert_eq!(Color::hex(0x2b4c7e).0, [0x2b, 0x4c, 0x7e, 255]);
+    }
+
+    #[test]
+    fn css_writes_hex_codes_and_rgba() {
+        assert_eq!(Color::hex(0x2b4c7e).css(), "#2b4c7e");
+        assert_eq!(Color([255, 0, 0, 51]).css(), "rgba(255, 0, 0, 0.2)");
     }
 
     #[test]

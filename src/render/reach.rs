@@ -6,10 +6,10 @@
 
 use glam::DVec2;
 
-use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, LIMB, LIMB_RADIUS, Scene};
+use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
-use crate::model::movement::{Sample, Trajectory};
+use crate::model::movement::Trajectory;
 use crate::model::obstacle::{Collider, Obstacle};
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
@@ -33,6 +33,23 @@ pub mod palette {
     pub const CONSTRUCTION: Color = Color([155, 89, 182, 200]);
     pub const JTO: Color = Color([92, 98, 112, 170]);
     pub const FOCUS: Color = Color([255, 183, 3, 255]);
+    /// Text and axes of the plots, and the page's muted text.
+    pub const MUTED: Color = Color::hex(0x5c6270);
+    /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's).
+    pub const JOINT_LINES: [Color; 3] = [super::LIMB, Color::hex(0xe07a1f), Color::hex(0x2a9d8f)];
+
+    /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
+    /// that the page, the plots and the scene share one palette.
+    pub const CSS_PROPERTIES: [(&str, Color); 8] = [
+        ("--paper", super::BACKGROUND),
+        ("--ink", super::JOINT),
+        ("--muted", MUTED),
+        ("--accent", super::LIMB),
+        ("--hip", JOINT_LINES[0]),
+        ("--shoulder", JOINT_LINES[1]),
+        ("--elbow", JOINT_LINES[2]),
+        ("--focus", FOCUS),
+    ];
 }
 
 /// Which layers to draw.
@@ -194,7 +211,7 @@ pub fn scene(input: &ReachInput) -> Scene {
         );
     }
     if layers.figure {
-        let sample = sample_at(&input.outcome.trajectory, input.time_ms);
+        let sample = input.outcome.trajectory.sample_at(input.time_ms);
         let posture = sample.map_or(task.start, |s| s.posture);
         scene.figure_at(&task.body.joints(&posture), FigureStyle::SOLID);
         let contact = task.body.contact(&posture, &task.contact);
@@ -222,15 +239,24 @@ pub fn scene(input: &ReachInput) -> Scene {
     scene
 }
 
+/// The most stored hand locations drawn: beyond it, an even selection of them is drawn (with
+/// every posture of noticeable weight), so that a large knowledge base costs a frame no more
+/// than this many dots.
+pub const MAX_DRAWN_POSTURES: usize = 4000;
+
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
 /// in the adopted cycle (Fig. 3) when weights are known.
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
     let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+    let stride = task.knowledge.len().div_ceil(MAX_DRAWN_POSTURES);
     for (i, rotations) in task.knowledge.rotations().iter().enumerate() {
+        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
+        if i % stride != 0 && share < 0.01 {
+            continue;
+        }
         let location = task
             .body
             .contact_location(&task.body.joints_from(rotations), &task.contact);
-        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
         let radius = (1.5 + 6.0 * share.sqrt()) * px;
         scene.disc(location, radius, palette::KNOWLEDGE);
     }
@@ -335,20 +361,13 @@ fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
         return;
     }
     for i in 0..=8 {
-        if let Some(sample) = sample_at(trajectory, duration * f64::from(i) / 8.0) {
+        if let Some(sample) = trajectory.sample_at(duration * f64::from(i) / 8.0) {
             scene.figure_at(
                 &task.body.joints(&sample.posture),
                 FigureStyle::ghost(palette::STROBE),
             );
         }
     }
-}
-
-/// The sample at or just before `time_ms` (the last one after the end).
-pub fn sample_at(trajectory: &Trajectory, time_ms: f64) -> Option<&Sample> {
-    let samples = &trajectory.samples;
-    let after = samples.partition_point(|s| s.t_ms <= time_ms);
-    samples.get(after.saturating_sub(1))
 }
 
 #[cfg(test)]
@@ -397,12 +416,28 @@ mod tests {
     }
 
     #[test]
+    fn the_style_sheet_takes_its_colours_from_the_palette() {
+        let css = include_str!("../../web/style.css");
+        for (name, colour) in palette::CSS_PROPERTIES {
+            let declared = css
+                .lines()
+                .find_map(|l| l.trim().strip_prefix(&format!("{name}:")))
+                .unwrap_or_else(|| panic!("web/style.css declares no {name}"));
+            assert_eq!(
+                declared.trim().trim_end_matches(';'),
+                colour.css(),
+                "{name}"
+            );
+        }
+    }
+
+    #[test]
     fn the_figure_follows_the_time() {
         let (_, outcome) = solved("{}");
         let t = &outcome.trajectory;
-        assert_eq!(sample_at(t, -5.0).unwrap().t_ms, 0.0);
-        assert_eq!(sample_at(t, 1e9).unwrap().t_ms, t.duration_ms());
-        let middle = sample_at(t, t.duration_ms() / 2.0).unwrap();
+        assert_eq!(t.sample_at(-5.0).unwrap().t_ms, 0.0);
+        assert_eq!(t.sample_at(1e9).unwrap().t_ms, t.duration_ms());
+        let middle = t.sample_at(t.duration_ms() / 2.0).unwrap();
         assert!(middle.t_ms <= t.duration_ms() / 2.0);
     }
 }

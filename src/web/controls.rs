@@ -1,9 +1,7 @@
-//! The HTML controls, built from [`CONTROLS`] and friends: each labelled, operable with the
-//! keyboard, its value and unit shown; and the playback bar. Every control edits the scenario
-//! through [`App::change`] (or the layers and playback), and [`Controls::sync`] shows the
-//! scenario's values again after every change.
+//! The HTML controls, built from [`CONTROLS`], [`LAYERS`] and friends: each labelled, operable
+//! with the keyboard, its value and unit shown; and the playback bar. Every control only sends
+//! a [`Msg`]; [`Controls::sync`] shows the state's values again after every change.
 
-use std::cell::RefCell;
 use std::rc::Rc;
 
 use wasm_bindgen::JsCast;
@@ -11,15 +9,19 @@ use web_sys::{
     Element, Event, HtmlButtonElement, HtmlElement, HtmlInputElement, HtmlSelectElement,
 };
 
-use super::app::App;
 use super::dom::{self, append, element, listen, typed};
-use super::interaction::{self, CONTROLS, ControlKind, LAYER_NAMES, layer_mut};
+use super::inbox::Inbox;
+use super::interaction::{CONTROLS, ControlKind};
 use super::presets::{PRESETS, Panel};
+use super::state::{
+    Choice, Export, Msg, ObstacleSlider, State, contact_name, handle_id, handle_name,
+};
 use crate::model::Scenario;
 use crate::model::avoidance::Criterion;
-use crate::model::scenario::{ContactSpec, ObstacleSpec};
+use crate::model::scenario::ObstacleSpec;
 use crate::model::task::Mode;
-use crate::render::reach::{Handle, handles, palette};
+use crate::render::layer::LAYERS;
+use crate::render::reach::handles;
 
 /// A slider and the text that shows its value.
 struct Slider {
@@ -57,12 +59,12 @@ pub struct Controls {
     contact: HtmlSelectElement,
     obstacles: ObstacleControls,
     focus: HtmlSelectElement,
-    layers: Vec<(&'static str, HtmlInputElement)>,
+    layers: Vec<HtmlInputElement>,
     play: HtmlButtonElement,
     time: Slider,
 }
 
-type Shared = Rc<RefCell<App>>;
+type Shared = Rc<Inbox>;
 
 impl Controls {
     /// Builds the panel into `#controls` and the playback bar into `#playback`.
@@ -105,21 +107,13 @@ impl Controls {
                 ("overt", "overt: move through each cycle"),
             ],
         );
-        on_change(app, &mode, |s, v| {
-            s.params.mode = if v == "overt" {
-                Mode::Overt
-            } else {
-                Mode::Covert
-            }
-        });
+        on_choice(app, &mode, Choice::Mode);
 
         let knowledge = fields("Knowledge base");
         numeric(&knowledge, "count");
         numeric(&knowledge, "seed");
         let renew = button(&knowledge, "new-knowledge", "New knowledge base");
-        on_click(app, &renew, |a| {
-            a.change(|s| s.knowledge.seed = Some(s.knowledge.seed.unwrap_or(1) + 1))
-        });
+        on_click(app, &renew, Msg::NewKnowledge);
 
         let contact_set = fields("Contact point");
         let contact = select(
@@ -133,26 +127,7 @@ impl Controls {
                 ("elbow", "the elbow"),
             ],
         );
-        on_change(app, &contact, |s, v| {
-            let tool = s.contact.tool.unwrap_or(20.0);
-            s.contact = match v.as_str() {
-                "tool" => ContactSpec {
-                    tool: Some(tool),
-                    ..ContactSpec::default()
-                },
-                "forearm" => ContactSpec {
-                    segment: Some(2),
-                    fraction: Some(0.5),
-                    tool: None,
-                },
-                "elbow" => ContactSpec {
-                    segment: Some(1),
-                    fraction: Some(1.0),
-                    tool: None,
-                },
-                _ => ContactSpec::default(),
-            };
-        });
+        on_choice(app, &contact, Choice::Contact);
         numeric(&contact_set, "tool");
 
         let obstacles = obstacle_controls(app, &fields("Obstacles"));
@@ -166,13 +141,7 @@ impl Controls {
             "delay",
             &[("search", "search 10 % … 100 %"), ("fixed", "fixed")],
         );
-        on_change(app, &delay_mode, |s, v| {
-            s.avoidance.delay = if v == "fixed" {
-                Some(s.avoidance.delay.unwrap_or(0.1))
-            } else {
-                None
-            }
-        });
+        on_choice(app, &delay_mode, Choice::DelayMode);
         numeric(&avoidance, "delay");
         numeric(&avoidance, "limb_thickness");
         let criterion = select(
@@ -185,13 +154,7 @@ impl Controls {
                 ("travel_cost", "travel cost"),
             ],
         );
-        on_change(app, &criterion, |s, v| {
-            s.avoidance.partition_by = match v.as_str() {
-                "spatial_error" => Criterion::SpatialError,
-                "travel_cost" => Criterion::TravelCost,
-                _ => Criterion::TotalCost,
-            }
-        });
+        on_choice(app, &criterion, Choice::Criterion);
 
         let keys = fields("Move with the keys");
         let focus = select(&keys, "focus", "object", &[]);
@@ -199,14 +162,7 @@ impl Controls {
             let a = Rc::clone(app);
             let list = focus.clone();
             listen(&focus, "change", move |_: Event| {
-                let mut app = a.borrow_mut();
-                if let Some(h) = handles(app.task())
-                    .into_iter()
-                    .map(|(h, _)| h)
-                    .find(|h| handle_id(*h) == list.value())
-                {
-                    app.focus = h;
-                }
+                a.send(Msg::Focus(list.value()))
             });
         }
         append(
@@ -222,15 +178,14 @@ impl Controls {
 
         let layers_set = fields("Layers");
         let _ = layers_set.class_list().add_1("layers");
-        let layers = LAYER_NAMES
-            .iter()
-            .map(|&name| (name, layer_box(app, &layers_set, name)))
+        let layers = (0..LAYERS.len())
+            .map(|index| layer_box(app, &layers_set, index))
             .collect();
 
         let share = fields("Share");
         share_buttons(app, &share);
         let reset = button(&panel, "reset", "Reset all");
-        on_click(app, &reset, App::reset);
+        on_click(app, &reset, Msg::Reset);
 
         let (play, time) = playback_bar(app, &playback);
         Ok(Self {
@@ -248,8 +203,8 @@ impl Controls {
         })
     }
 
-    /// Shows the app's scenario, focus and layers in the controls.
-    pub fn sync(&self, app: &App) {
+    /// Shows the state's scenario, focus and layers in the controls.
+    pub fn sync(&self, app: &State) {
         self.sync_tour(app);
         let scenario = app.scenario();
         for (index, slider) in &self.sliders {
@@ -287,25 +242,16 @@ impl Controls {
                 "search"
             },
         );
-        dom::set_choice(
-            &self.contact,
-            match (scenario.contact.tool, scenario.contact.segment) {
-                (Some(_), _) => "tool",
-                (None, Some(2)) => "forearm",
-                (None, Some(_)) => "elbow",
-                _ => "fingertip",
-            },
-        );
+        dom::set_choice(&self.contact, contact_name(&scenario.contact));
         self.sync_obstacles(app);
         self.sync_focus(app);
-        for (name, input) in &self.layers {
-            let mut layers = app.layers;
-            dom::set_checked(input, layer_mut(&mut layers, name).is_some_and(|on| *on));
+        for (layer, input) in LAYERS.iter().zip(&self.layers) {
+            dom::set_checked(input, (layer.get)(&app.layers()));
         }
         self.sync_playback(app);
     }
 
-    fn sync_obstacles(&self, app: &App) {
+    fn sync_obstacles(&self, app: &State) {
         let o = &self.obstacles;
         let scenario = app.scenario();
         let selected = app.selected_obstacle();
@@ -371,9 +317,9 @@ impl Controls {
         }
     }
 
-    fn sync_tour(&self, app: &App) {
+    fn sync_tour(&self, app: &State) {
         let t = &self.tour;
-        let (value, caption) = match app.preset {
+        let (value, caption) = match app.preset() {
             Some((i, _)) => (i.to_string(), PRESETS[i].caption),
             None => (
                 "none".to_owned(),
@@ -382,7 +328,7 @@ impl Controls {
         };
         dom::set_choice(&t.list, &value);
         dom::set_text(&t.caption, caption);
-        let labels: Vec<&str> = app.preset.map_or(Vec::new(), |(i, _)| {
+        let labels: Vec<&str> = app.preset().map_or(Vec::new(), |(i, _)| {
             PRESETS[i]
                 .scenarios
                 .iter()
@@ -404,28 +350,33 @@ impl Controls {
         let hip = app.space_hip_angle();
         dom::set_number(&t.hip.input, hip);
         dom::set_text(&t.hip.output, &format!("{hip:.0}°"));
-        dom::set_checked(&t.follow, app.space_follows);
+        dom::set_checked(&t.follow, app.space_follows());
         for (panel, b) in &t.panels {
             let _ = b.set_attribute(
                 "aria-pressed",
-                if app.panel == *panel { "true" } else { "false" },
+                if app.panel() == *panel {
+                    "true"
+                } else {
+                    "false"
+                },
             );
         }
     }
 
-    fn sync_focus(&self, app: &App) {
+    fn sync_focus(&self, app: &State) {
         let options: Vec<(String, String)> = handles(app.task())
             .into_iter()
             .map(|(h, _)| (handle_id(h), handle_name(h)))
             .collect();
         replace_options(&self.focus, &options);
-        dom::set_choice(&self.focus, &handle_id(app.focus));
+        dom::set_choice(&self.focus, &handle_id(app.focus()));
     }
 
     /// Shows the time and whether the movement is playing.
-    pub fn sync_playback(&self, app: &App) {
-        let (time, duration) = app.time();
-        dom::set_text(&self.play, if app.playing() { "Pause" } else { "Play" });
+    pub fn sync_playback(&self, app: &State) {
+        let playback = app.playback();
+        let (time, duration) = (playback.time_ms, app.outcome().movement_time);
+        dom::set_text(&self.play, if playback.playing { "Pause" } else { "Play" });
         let fraction = if duration > 0.0 { time / duration } else { 1.0 };
         dom::set_number(&self.time.input, (fraction * 1000.0).round());
         dom::set_text(&self.time.output, &format!("{time:.0} / {duration:.0} ms"));
@@ -446,8 +397,8 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         let a = Rc::clone(app);
         let l = list.clone();
         listen(&list, "change", move |_: Event| {
-            if let Ok(i) = l.value().parse::<usize>() {
-                a.borrow_mut().open_preset(i, 0);
+            if let Ok(index) = l.value().parse::<usize>() {
+                a.send(Msg::Preset { index, variant: 0 });
             }
         });
     }
@@ -457,14 +408,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
     let next = button(&row, "preset-next", "Next ▶");
     for (b, step) in [(previous, -1isize), (next, 1)] {
         let a = Rc::clone(app);
-        listen(&b, "click", move |_: Event| {
-            let mut app = a.borrow_mut();
-            let count = PRESETS.len() as isize;
-            let at = app
-                .preset
-                .map_or(if step > 0 { -1 } else { count }, |(i, _)| i as isize);
-            app.open_preset((at + step).rem_euclid(count) as usize, 0);
-        });
+        listen(&b, "click", move |_: Event| a.send(Msg::PresetStep(step)));
     }
     let variants = element("span", &[("id", "preset-variants"), ("class", "row")], None);
     append(&row, &variants);
@@ -475,11 +419,8 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
                 .target()
                 .and_then(|t| t.dyn_into::<Element>().ok())
                 .and_then(|t| t.get_attribute("data-variant"));
-            let mut app = a.borrow_mut();
-            if let (Some(k), Some((i, _))) =
-                (chosen.and_then(|k| k.parse::<usize>().ok()), app.preset)
-            {
-                app.open_preset(i, k);
+            if let Some(k) = chosen.and_then(|k| k.parse::<usize>().ok()) {
+                a.send(Msg::PresetVariant(k));
             }
         });
     }
@@ -498,16 +439,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
     .map(|(panel, id, text)| {
         let b = button(&panels_row, id, text);
         let a = Rc::clone(app);
-        listen(&b, "click", move |_: Event| {
-            let mut app = a.borrow_mut();
-            let open = if app.panel == panel {
-                Panel::None
-            } else {
-                panel
-            };
-            app.set_panel(open);
-            app.sync_controls();
-        });
+        listen(&b, "click", move |_: Event| a.send(Msg::TogglePanel(panel)));
         (panel, b)
     });
     let hip = slider(
@@ -522,11 +454,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         let a = Rc::clone(app);
         let i = hip.input.clone();
         listen(&hip.input, "input", move |_: Event| {
-            let mut app = a.borrow_mut();
-            app.space_hip = i.value_as_number();
-            app.space_follows = false;
-            app.sync_controls();
-            app.redraw();
+            a.send(Msg::SpaceHip(i.value_as_number()))
         });
     }
     let follow_label = element("label", &[], None);
@@ -545,10 +473,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         let a = Rc::clone(app);
         let f = follow.clone();
         listen(&follow, "change", move |_: Event| {
-            let mut app = a.borrow_mut();
-            app.space_follows = f.checked();
-            app.sync_controls();
-            app.redraw();
+            a.send(Msg::SpaceFollows(f.checked()))
         });
     }
     Tour {
@@ -592,12 +517,10 @@ fn scenario_slider(app: &Shared, parent: &Element, index: usize) -> Slider {
         &slider.input,
         if number { "change" } else { "input" },
         move |_: Event| {
-            let position = input.value_as_number();
-            let mut app = a.borrow_mut();
-            match control.from_position(position) {
-                Ok(value) => app.change(|s| (control.set)(s, value)),
-                Err(problem) => app.refuse_input(&problem),
-            }
+            a.send(Msg::Control {
+                control: index,
+                position: input.value_as_number(),
+            })
         },
     );
     slider
@@ -673,37 +596,38 @@ fn set_disabled(e: &HtmlElement, disabled: bool) {
     }
 }
 
-/// Edits the scenario with the select's new value.
-fn on_change(app: &Shared, select: &HtmlSelectElement, edit: fn(&mut Scenario, String)) {
+/// Sends the select's new value as `choice`.
+fn on_choice(app: &Shared, select: &HtmlSelectElement, choice: Choice) {
     let a = Rc::clone(app);
     let s = select.clone();
     listen(select, "change", move |_: Event| {
-        let value = s.value();
-        a.borrow_mut().change(|scenario| edit(scenario, value));
+        a.send(Msg::Choice {
+            choice,
+            value: s.value(),
+        })
     });
 }
 
-fn on_click(app: &Shared, button: &HtmlButtonElement, action: fn(&mut App)) {
+/// Sends `msg` on every click.
+fn on_click(app: &Shared, button: &HtmlButtonElement, msg: Msg) {
     let a = Rc::clone(app);
-    listen(button, "click", move |_: Event| action(&mut a.borrow_mut()));
+    listen(button, "click", move |_: Event| a.send(msg.clone()));
 }
 
 fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
     let row = element("div", &[("class", "row")], None);
     append(set, &row);
     let add_circle = button(&row, "add-circle", "Add circle");
-    on_click(app, &add_circle, |a| a.add_obstacle(false));
+    on_click(app, &add_circle, Msg::AddObstacle { rectangle: false });
     let add_rect = button(&row, "add-rect", "Add rectangle");
-    on_click(app, &add_rect, |a| a.add_obstacle(true));
+    on_click(app, &add_rect, Msg::AddObstacle { rectangle: true });
     let list = select(set, "obstacle", "obstacle", &[]);
     {
         let a = Rc::clone(app);
         let l = list.clone();
         listen(&list, "change", move |_: Event| {
             if let Ok(i) = l.value().parse::<usize>() {
-                let mut app = a.borrow_mut();
-                app.focus = Handle::Obstacle(i);
-                app.change(|_| {});
+                a.send(Msg::SelectObstacle(i));
             }
         });
     }
@@ -713,27 +637,14 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
         "shape",
         &[("circle", "circle"), ("rect", "rectangle")],
     );
-    {
-        let a = Rc::clone(app);
-        let s = shape.clone();
-        listen(&shape, "change", move |_: Event| {
-            let mut app = a.borrow_mut();
-            if let Some(i) = app.selected_obstacle() {
-                let rect = s.value() == "rect";
-                app.change(|scenario| interaction::reshape(scenario, i, rect));
-            }
-        });
-    }
+    on_choice(app, &shape, Choice::ObstacleShape);
     let size = obstacle_slider(
         app,
         set,
         "obstacle-size",
         "radius",
         (1.0, 80.0, 0.5),
-        |spec, v| match spec {
-            ObstacleSpec::Circle(c) => c.radius = v,
-            ObstacleSpec::Rect(r) => r.size[0] = v,
-        },
+        ObstacleSlider::Size,
     );
     let height = obstacle_slider(
         app,
@@ -741,11 +652,7 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
         "obstacle-height",
         "height",
         (1.0, 200.0, 0.5),
-        |spec, v| {
-            if let ObstacleSpec::Rect(r) = spec {
-                r.size[1] = v;
-            }
-        },
+        ObstacleSlider::Height,
     );
     let angle = obstacle_slider(
         app,
@@ -753,22 +660,10 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
         "obstacle-angle",
         "angle",
         (-180.0, 180.0, 1.0),
-        |spec, v| {
-            if let ObstacleSpec::Rect(r) = spec {
-                r.angle = v;
-            }
-        },
+        ObstacleSlider::Angle,
     );
     let remove = button(set, "remove-obstacle", "Remove this obstacle");
-    {
-        let a = Rc::clone(app);
-        listen(&remove, "click", move |_: Event| {
-            let mut app = a.borrow_mut();
-            if let Some(i) = app.selected_obstacle() {
-                app.remove_obstacle(i);
-            }
-        });
-    }
+    on_click(app, &remove, Msg::RemoveObstacle);
     ObstacleControls {
         list,
         shape,
@@ -785,151 +680,73 @@ fn obstacle_slider(
     id: &str,
     label: &str,
     (min, max, step): (f64, f64, f64),
-    edit: fn(&mut ObstacleSpec, f64),
+    which: ObstacleSlider,
 ) -> Slider {
     let slider = slider(parent, id, label, min, max, step);
     let a = Rc::clone(app);
     let input = slider.input.clone();
     listen(&slider.input, "input", move |_: Event| {
-        let value = input.value_as_number();
-        let mut app = a.borrow_mut();
-        if let (true, Some(i)) = (value.is_finite(), app.selected_obstacle()) {
-            app.change(|s| edit(&mut s.obstacles[i], value));
-        }
+        a.send(Msg::ObstacleSlider {
+            slider: which,
+            value: input.value_as_number(),
+        })
     });
     slider
 }
 
-fn layer_box(app: &Shared, parent: &Element, name: &'static str) -> HtmlInputElement {
+fn layer_box(app: &Shared, parent: &Element, index: usize) -> HtmlInputElement {
+    let layer = &LAYERS[index];
     let label = element("label", &[], None);
     let input: HtmlInputElement = typed(
         "input",
-        &[("type", "checkbox"), ("id", &format!("layer-{name}"))],
+        &[
+            ("type", "checkbox"),
+            ("id", &format!("layer-{}", layer.name)),
+        ],
         None,
     );
     append(&label, &input);
-    let colour = layer_colour(name);
+    let swatch = format!("background: {}", layer.colour.css());
     append(
         &label,
-        &element(
-            "span",
-            &[
-                ("class", "swatch"),
-                (
-                    "style",
-                    &format!(
-                        "background: rgba({}, {}, {}, {})",
-                        colour.0[0],
-                        colour.0[1],
-                        colour.0[2],
-                        f64::from(colour.0[3]) / 255.0
-                    ),
-                ),
-            ],
-            None,
-        ),
+        &element("span", &[("class", "swatch"), ("style", &swatch)], None),
     );
-    append(&label, &element("span", &[], Some(layer_label(name))));
+    append(&label, &element("span", &[], Some(layer.label)));
     append(parent, &label);
     let a = Rc::clone(app);
     let i = input.clone();
     listen(&input, "change", move |_: Event| {
-        let mut app = a.borrow_mut();
-        let mut layers = app.layers;
-        if let Some(flag) = layer_mut(&mut layers, name) {
-            *flag = i.checked();
-        }
-        app.set_layers(layers);
+        a.send(Msg::Layer {
+            index,
+            on: i.checked(),
+        })
     });
     input
-}
-
-fn layer_label(name: &str) -> &'static str {
-    match name {
-        "knowledge" => "stored hand locations (size: weight)",
-        "obstacles" => "obstacles",
-        "construction" => "JTO lines, beams, via points",
-        "attempts" => "every movement tried",
-        "straight" => "straight move and its collision",
-        "ghosts" => "start, via and target postures",
-        "strobe" => "strobe of the movement",
-        "path" => "hand path",
-        "target" => "target",
-        _ => "figure",
-    }
-}
-
-fn layer_colour(name: &str) -> crate::render::Color {
-    match name {
-        "knowledge" => palette::KNOWLEDGE,
-        "obstacles" => palette::OBSTACLE_EDGE,
-        "construction" => palette::CONSTRUCTION,
-        "attempts" => palette::ATTEMPT,
-        "straight" => palette::STRAIGHT,
-        "ghosts" => palette::GOAL,
-        "strobe" => palette::STROBE,
-        "path" => palette::PATH,
-        "target" => palette::TARGET,
-        _ => crate::render::scene::LIMB,
-    }
-}
-
-/// The focus list's value and name of a handle.
-fn handle_id(handle: Handle) -> String {
-    match handle {
-        Handle::Target => "target".into(),
-        Handle::Obstacle(i) => format!("obstacle-{i}"),
-        Handle::ObstacleSize(i) => format!("obstacle-{i}-size"),
-        Handle::ObstacleAngle(i) => format!("obstacle-{i}-angle"),
-        Handle::Joint(k) => format!("joint-{k}"),
-    }
-}
-
-fn handle_name(handle: Handle) -> String {
-    match handle {
-        Handle::Target => "the target".into(),
-        Handle::Obstacle(i) => format!("obstacle {}", i + 1),
-        Handle::ObstacleSize(i) => format!("obstacle {}'s size", i + 1),
-        Handle::ObstacleAngle(i) => format!("obstacle {}'s angle", i + 1),
-        Handle::Joint(1) => "the hip (by the shoulder)".into(),
-        Handle::Joint(2) => "the shoulder (by the elbow)".into(),
-        Handle::Joint(_) => "the elbow (by the fingertip)".into(),
-    }
 }
 
 fn share_buttons(app: &Shared, set: &Element) {
     let row = element("div", &[("class", "row")], None);
     append(set, &row);
-    let export = button(&row, "export-scenario", "Export scenario");
-    on_click(app, &export, |a| {
-        report(
-            a,
-            dom::download(
-                "reach-scenario.json",
-                "application/json",
-                &a.scenario().to_json(),
-            ),
-        )
-    });
-    let result = button(&row, "export-result", "Export result (JSON)");
-    on_click(app, &result, |a| {
-        report(
-            a,
-            dom::download("reach-result.json", "application/json", &a.report_json()),
-        )
-    });
-    let csv = button(&row, "export-csv", "Export trajectory (CSV)");
-    on_click(app, &csv, |a| {
-        report(
-            a,
-            dom::download("reach-trajectory.csv", "text/csv", &a.trajectory_csv()),
-        )
-    });
-    let png = button(&row, "save-png", "Save picture (PNG)");
-    on_click(app, &png, |a| {
-        let saved = a.snapshot().map(|url| dom::download_url("reach.png", &url));
-        report(a, saved);
-    });
+    for (id, text, msg) in [
+        (
+            "export-scenario",
+            "Export scenario",
+            Msg::Export(Export::Scenario),
+        ),
+        (
+            "export-result",
+            "Export result (JSON)",
+            Msg::Export(Export::Result),
+        ),
+        (
+            "export-csv",
+            "Export trajectory (CSV)",
+            Msg::Export(Export::Trajectory),
+        ),
+        ("save-png", "Save picture (PNG)", Msg::SavePng),
+    ] {
+        on_click(app, &button(&row, id, text), msg);
+    }
     let label = element(
         "label",
         &[("for", "import-scenario")],
@@ -956,29 +773,19 @@ fn share_buttons(app: &Shared, set: &Element) {
         let reading = chosen.text();
         wasm_bindgen_futures::spawn_local(async move {
             let text = wasm_bindgen_futures::JsFuture::from(reading).await;
-            let mut app = a.borrow_mut();
-            match text.ok().and_then(|t| t.as_string()) {
-                Some(text) => app.import(&text),
-                None => app.import(""),
-            }
+            a.send(Msg::Import(text.ok().and_then(|t| t.as_string())));
         });
         f.set_value("");
     });
 }
 
-fn report(app: &mut App, result: Result<(), String>) {
-    if let Err(problem) = result {
-        app.page.show_error(&problem);
-    }
-}
-
 fn playback_bar(app: &Shared, bar: &Element) -> (HtmlButtonElement, Slider) {
     let play = button(bar, "play", "Play");
-    on_click(app, &play, App::toggle_play);
+    on_click(app, &play, Msg::TogglePlay);
     let step = button(bar, "step", "Step");
-    on_click(app, &step, App::step);
+    on_click(app, &step, Msg::Step);
     let replay = button(bar, "replay", "Replay");
-    on_click(app, &replay, App::replay);
+    on_click(app, &replay, Msg::Replay);
     let speed = select(
         bar,
         "speed",
@@ -996,7 +803,7 @@ fn playback_bar(app: &Shared, bar: &Element) -> (HtmlButtonElement, Slider) {
         let s = speed.clone();
         listen(&speed, "change", move |_: Event| {
             if let Ok(v) = s.value().parse::<f64>() {
-                a.borrow_mut().set_speed(v);
+                a.send(Msg::Speed(v));
             }
         });
     }
@@ -1005,7 +812,7 @@ fn playback_bar(app: &Shared, bar: &Element) -> (HtmlButtonElement, Slider) {
         let a = Rc::clone(app);
         let i = time.input.clone();
         listen(&time.input, "input", move |_: Event| {
-            a.borrow_mut().scrub(i.value_as_number() / 1000.0)
+            a.send(Msg::Scrub(i.value_as_number() / 1000.0))
         });
     }
     (play, time)

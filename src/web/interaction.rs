@@ -1,6 +1,6 @@
 //! What the page's controls, pointer and keys do to the scenario, free of the DOM so that it is
 //! tested natively: picking a handle, dragging it, nudging it with the keyboard, the numeric
-//! controls and their ranges, adding and removing obstacles, and the scenario's place in the URL.
+//! controls and their ranges, adding and removing obstacles.
 
 use glam::DVec2;
 
@@ -8,7 +8,7 @@ use crate::model::Scenario;
 use crate::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
 use crate::model::task::Task;
 use crate::render::View;
-use crate::render::reach::{Handle, Layers, handles};
+use crate::render::reach::{Handle, handles};
 
 /// How near (in CSS pixels) a pointer must come to a handle to pick it up.
 pub const PICK_RADIUS_PX: f64 = 14.0;
@@ -460,78 +460,6 @@ pub const CONTROLS: &[Control] = &[
     },
 ];
 
-/// Which layers are on, as a string of 0s and 1s in [`LAYER_NAMES`] order, for the URL.
-pub fn encode_layers(layers: &Layers) -> String {
-    layer_flags(layers)
-        .iter()
-        .map(|&on| if on { '1' } else { '0' })
-        .collect()
-}
-
-/// The layers named by [`encode_layers`]'s string; `None` if it is not one.
-pub fn decode_layers(text: &str) -> Option<Layers> {
-    let flags: Vec<bool> = text.chars().map(|c| c == '1').collect();
-    if flags.len() != LAYER_NAMES.len() || !text.chars().all(|c| c == '0' || c == '1') {
-        return None;
-    }
-    let mut layers = Layers::ALL;
-    for (name, on) in LAYER_NAMES.iter().zip(flags) {
-        *layer_mut(&mut layers, name)? = on;
-    }
-    Some(layers)
-}
-
-/// The layers' names, as the page's checkboxes and the URL know them.
-pub const LAYER_NAMES: [&str; 10] = [
-    "knowledge",
-    "obstacles",
-    "construction",
-    "attempts",
-    "straight",
-    "ghosts",
-    "strobe",
-    "path",
-    "target",
-    "figure",
-];
-
-fn layer_flags(l: &Layers) -> [bool; 10] {
-    [
-        l.knowledge,
-        l.obstacles,
-        l.construction,
-        l.attempts,
-        l.straight,
-        l.ghosts,
-        l.strobe,
-        l.path,
-        l.target,
-        l.figure,
-    ]
-}
-
-/// The flag of layer `name`.
-pub fn layer_mut<'a>(layers: &'a mut Layers, name: &str) -> Option<&'a mut bool> {
-    Some(match name {
-        "knowledge" => &mut layers.knowledge,
-        "obstacles" => &mut layers.obstacles,
-        "construction" => &mut layers.construction,
-        "attempts" => &mut layers.attempts,
-        "straight" => &mut layers.straight,
-        "ghosts" => &mut layers.ghosts,
-        "strobe" => &mut layers.strobe,
-        "path" => &mut layers.path,
-        "target" => &mut layers.target,
-        "figure" => &mut layers.figure,
-        _ => return None,
-    })
-}
-
-/// The scenario as compact JSON, for the URL's fragment.
-pub fn scenario_for_url(scenario: &Scenario) -> String {
-    serde_json::to_string(scenario).expect("a scenario always serialises")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -697,27 +625,5 @@ mod tests {
         );
         assert!(seed.from_position(2.5).is_err());
         assert_eq!(seed.from_position(7.0), Ok(7.0));
-    }
-
-    #[test]
-    fn layers_survive_the_url() {
-        let layers = Layers {
-            attempts: true,
-            knowledge: false,
-            ..Layers::FIRST
-        };
-        assert_eq!(decode_layers(&encode_layers(&layers)), Some(layers));
-        assert_eq!(decode_layers("10x"), None);
-    }
-
-    #[test]
-    fn the_scenario_survives_the_url() {
-        let mut scenario = Scenario::default();
-        add_obstacle(&mut scenario, true);
-        scenario.params.w_d = 0.123456789;
-        assert_eq!(
-            Scenario::from_json(&scenario_for_url(&scenario)).unwrap(),
-            scenario
-        );
     }
 }

@@ -1,21 +1,103 @@
-//! The learning panel: the Fig. 5 experiment (cycles and first-cycle error against the number
-//! of stored postures) and the Fig. 6 practice (hand locations migrating toward a practised
-//! target), run in the page a step at a time between frames, with a progress bar, a cancel
-//! button, a plot and the same CSV that `reach experiment` prints.
-
-use std::cell::RefCell;
-use std::rc::Rc;
+//! The learning panel's runs, free of the DOM: the Fig. 5 experiment (cycles and first-cycle
+//! error against the number of stored postures) and the Fig. 6 practice (hand locations
+//! migrating toward a practised target), their inputs and ranges, and what the panel shows of
+//! a run: progress, the same CSV that `reach experiment` prints, and the plot's data.
 
 use glam::DVec2;
-use web_sys::{
-    Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
-};
 
-use super::app::App;
-use super::dom::{self, append, element, listen, typed};
-use super::plots::Plot;
+use crate::model::job::Job;
 use crate::model::learning::{LearningExperiment, LearningRun, PosturesExperiment, PosturesRun};
 use crate::model::report;
+
+/// A whole-number input of the panel.
+pub struct Field {
+    pub id: &'static str,
+    /// The label, which also names the field in messages.
+    pub label: &'static str,
+    pub value: u32,
+    pub min: u32,
+    pub max: u32,
+}
+
+/// Which run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Run {
+    /// Fig. 5: targets, knowledge bases per size, seed.
+    Postures,
+    /// Fig. 6 at the scenario's target: presentations, practice targets, seed.
+    Practice,
+}
+
+impl Run {
+    /// The run's three inputs.
+    pub fn fields(self) -> &'static [Field; 3] {
+        match self {
+            Run::Postures => &POSTURES_FIELDS,
+            Run::Practice => &PRACTICE_FIELDS,
+        }
+    }
+}
+
+const POSTURES_FIELDS: [Field; 3] = [
+    Field {
+        id: "learning-targets",
+        label: "targets",
+        value: 100,
+        min: 1,
+        max: 100_000,
+    },
+    Field {
+        id: "learning-trials",
+        label: "knowledge bases per size",
+        value: 3,
+        min: 1,
+        max: 1000,
+    },
+    Field {
+        id: "learning-seed",
+        label: "seed",
+        value: 1,
+        min: 0,
+        max: 1_000_000,
+    },
+];
+
+const PRACTICE_FIELDS: [Field; 3] = [
+    Field {
+        id: "learning-presentations",
+        label: "presentations",
+        value: 600,
+        min: 1,
+        max: 100_000,
+    },
+    Field {
+        id: "learning-practice-targets",
+        label: "practice targets",
+        value: 1,
+        min: 1,
+        max: 1000,
+    },
+    Field {
+        id: "learning-practice-seed",
+        label: "seed",
+        value: 1,
+        min: 0,
+        max: 1_000_000,
+    },
+];
+
+/// A whole number within the field's range, or a message naming the field.
+fn read(field: &Field, value: f64) -> Result<usize, String> {
+    let (min, max) = (f64::from(field.min), f64::from(field.max));
+    if value.is_finite() && value.fract() == 0.0 && (min..=max).contains(&value) {
+        Ok(value as usize)
+    } else {
+        Err(format!(
+            "{}: must be a whole number from {min} to {max}, got {value}",
+            field.label
+        ))
+    }
+}
 
 /// A learning run under way.
 pub enum LearningJob {
@@ -24,341 +106,157 @@ pub enum LearningJob {
 }
 
 impl LearningJob {
-    /// One step; whether the run is over.
-    pub fn step(&mut self) -> bool {
-        match self {
-            LearningJob::Postures(run) => run.step(),
-            LearningJob::Practice(run) => run.step(),
+    /// The run `values` (the run's fields, in order) describe; Fig. 6 practises at `target`.
+    pub fn new(run: Run, values: [f64; 3], target: DVec2) -> Result<Self, String> {
+        let [a, b, seed] = [0, 1, 2].map(|i| read(&run.fields()[i], values[i]));
+        let (a, b, seed) = (a?, b?, seed? as u64);
+        match run {
+            Run::Postures => PosturesRun::new(&PosturesExperiment {
+                targets: a,
+                trials: b,
+                seed,
+                ..PosturesExperiment::default()
+            })
+            .map(|r| LearningJob::Postures(Box::new(r))),
+            Run::Practice => LearningRun::new(&LearningExperiment {
+                target,
+                presentations: a,
+                targets: b,
+                seed,
+                ..LearningExperiment::default()
+            })
+            .map(|r| LearningJob::Practice(Box::new(r))),
         }
+        .map_err(|e| e.to_string())
+    }
+
+    fn job(&mut self) -> &mut dyn Job {
+        match self {
+            LearningJob::Postures(run) => run.as_mut(),
+            LearningJob::Practice(run) => run.as_mut(),
+        }
+    }
+
+    /// What the panel shows of the run so far.
+    pub fn shown(&mut self, finished: bool) -> Shown {
+        let (done, total) = self.job().progress();
+        let state = if finished {
+            format!("done: {total} of {total}")
+        } else {
+            format!("{done} of {total}…")
+        };
+        let (csv, plot) = match self {
+            LearningJob::Postures(run) => {
+                let rows = run.rows();
+                let points = rows
+                    .iter()
+                    .map(|r| (r.count as f64, r.mean_cycles, r.mean_first_error))
+                    .collect();
+                (report::postures_csv(&rows), Plot::Postures(points))
+            }
+            LearningJob::Practice(run) => {
+                let (before, now) = run.locations();
+                let plot = Plot::Practice {
+                    before: before.to_vec(),
+                    now,
+                    target: run.target(),
+                };
+                (report::learning_csv(run.rows()), plot)
+            }
+        };
+        Shown {
+            state,
+            progress: (done, total),
+            csv,
+            plot,
+        }
+    }
+}
+
+impl Job for LearningJob {
+    fn step(&mut self) -> bool {
+        self.job().step()
     }
 
     fn progress(&self) -> (usize, usize) {
         match self {
-            LearningJob::Postures(run) => run.progress(),
-            LearningJob::Practice(run) => run.progress(),
+            LearningJob::Postures(run) => Job::progress(run.as_ref()),
+            LearningJob::Practice(run) => Job::progress(run.as_ref()),
         }
     }
 }
 
-/// The panel's elements.
-pub struct LearningPanel {
-    section: HtmlElement,
-    progress: Element,
-    state: Element,
-    data: Element,
-    plot: Plot,
-    targets: HtmlInputElement,
-    trials: HtmlInputElement,
-    seed: HtmlInputElement,
-    presentations: HtmlInputElement,
-    practice_targets: HtmlInputElement,
-    practice_seed: HtmlInputElement,
+/// The learning plot's data.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum Plot {
+    #[default]
+    None,
+    /// Fig. 5: (stored postures, mean cycles, mean first-cycle error) per size.
+    Postures(Vec<(f64, f64, f64)>),
+    /// Fig. 6: stored hand locations before practice and now, and the practised target.
+    Practice {
+        before: Vec<DVec2>,
+        now: Vec<DVec2>,
+        target: DVec2,
+    },
 }
 
-type Shared = Rc<RefCell<App>>;
-
-fn number(
-    parent: &Element,
-    id: &str,
-    label: &str,
-    value: u32,
-    min: u32,
-    max: u32,
-) -> HtmlInputElement {
-    append(parent, &element("label", &[("for", id)], Some(label)));
-    let input: HtmlInputElement = typed(
-        "input",
-        &[
-            ("type", "number"),
-            ("id", id),
-            ("min", &min.to_string()),
-            ("max", &max.to_string()),
-            ("value", &value.to_string()),
-        ],
-        None,
-    );
-    append(parent, &input);
-    input
+/// What the learning panel shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shown {
+    /// The state line: ready, progress, done, cancelled or why a run did not start.
+    pub state: String,
+    pub progress: (usize, usize),
+    /// The data so far, as `reach experiment` prints it.
+    pub csv: String,
+    pub plot: Plot,
 }
 
-/// A whole number from `input`, within its `min`…`max`, or a message naming it.
-fn read(input: &HtmlInputElement, name: &str) -> Result<usize, String> {
-    let v = input.value_as_number();
-    let (min, max) = (
-        input.min().parse::<f64>().unwrap_or(1.0),
-        input.max().parse::<f64>().unwrap_or(f64::MAX),
-    );
-    if v.is_finite() && v.fract() == 0.0 && (min..=max).contains(&v) {
-        Ok(v as usize)
-    } else {
-        Err(format!(
-            "{name}: must be a whole number from {min} to {max}, got {}",
-            input.value()
-        ))
+impl Default for Shown {
+    fn default() -> Self {
+        Self {
+            state: "ready".into(),
+            progress: (0, 1),
+            csv: String::new(),
+            plot: Plot::None,
+        }
     }
 }
 
-impl LearningPanel {
-    /// Builds the panel into `#learning`.
-    pub fn build(app: &Shared) -> Result<Self, String> {
-        let section: HtmlElement = dom::by_id("learning")?;
-        let runs = element("div", &[("class", "runs")], None);
-        append(&section, &runs);
-        let five = element("div", &[("class", "row")], None);
-        append(&runs, &element("strong", &[], Some("Fig. 5")));
-        append(&runs, &five);
-        let targets = number(&five, "learning-targets", "targets", 100, 1, 100_000);
-        let trials = number(
-            &five,
-            "learning-trials",
-            "knowledge bases per size",
-            3,
-            1,
-            1000,
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inputs_out_of_range_are_refused_naming_the_field() {
+        let target = DVec2::new(78.0, 50.0);
+        let refused = LearningJob::new(Run::Practice, [0.0, 1.0, 1.0], target).err();
+        assert_eq!(
+            refused.as_deref(),
+            Some("presentations: must be a whole number from 1 to 100000, got 0")
         );
-        let seed = number(&five, "learning-seed", "seed", 1, 0, 1_000_000);
-        let run5: HtmlButtonElement = typed(
-            "button",
-            &[("type", "button"), ("id", "run-fig5")],
-            Some("Run Fig. 5"),
-        );
-        append(&five, &run5);
-        let six = element("div", &[("class", "row")], None);
-        append(
-            &runs,
-            &element("strong", &[], Some("Fig. 6 (at the target)")),
-        );
-        append(&runs, &six);
-        let presentations = number(
-            &six,
-            "learning-presentations",
-            "presentations",
-            600,
-            1,
-            100_000,
-        );
-        let practice_targets = number(
-            &six,
-            "learning-practice-targets",
-            "practice targets",
-            1,
-            1,
-            1000,
-        );
-        let practice_seed = number(&six, "learning-practice-seed", "seed", 1, 0, 1_000_000);
-        let run6: HtmlButtonElement = typed(
-            "button",
-            &[("type", "button"), ("id", "run-fig6")],
-            Some("Run Fig. 6"),
-        );
-        append(&six, &run6);
-        let controls = element("div", &[("class", "row")], None);
-        append(&runs, &controls);
-        let cancel: HtmlButtonElement = typed(
-            "button",
-            &[("type", "button"), ("id", "cancel-learning")],
-            Some("Cancel"),
-        );
-        append(&controls, &cancel);
-        let progress = element(
-            "progress",
-            &[("id", "learning-progress"), ("max", "1"), ("value", "0")],
-            None,
-        );
-        append(&controls, &progress);
-        let state = element(
-            "span",
-            &[("id", "learning-state"), ("aria-live", "polite")],
-            Some("ready"),
-        );
-        append(&controls, &state);
-        let canvas: HtmlCanvasElement = typed(
-            "canvas",
-            &[
-                ("id", "learning-plot"),
-                ("aria-label", "The learning run's plot"),
-            ],
-            None,
-        );
-        append(&section, &canvas);
-        let data = element(
-            "pre",
-            &[
-                ("id", "learning-data"),
-                (
-                    "aria-label",
-                    "The learning run's data, as reach experiment prints it",
-                ),
-            ],
-            None,
-        );
-        append(&section, &data);
-        let plot = Plot::on(canvas)?;
-        let a = Rc::clone(app);
-        listen(&run5, "click", move |_: Event| {
-            a.borrow_mut().start_learning(true)
-        });
-        let a = Rc::clone(app);
-        listen(&run6, "click", move |_: Event| {
-            a.borrow_mut().start_learning(false)
-        });
-        let a = Rc::clone(app);
-        listen(&cancel, "click", move |_: Event| {
-            a.borrow_mut().cancel_learning()
-        });
-        Ok(Self {
-            section,
-            progress,
-            state,
-            data,
-            plot,
-            targets,
-            trials,
-            seed,
-            presentations,
-            practice_targets,
-            practice_seed,
-        })
+        assert!(LearningJob::new(Run::Postures, [10.0, 2.5, 1.0], target).is_err());
+        assert!(LearningJob::new(Run::Postures, [10.0, 1.0, f64::NAN], target).is_err());
+        assert!(LearningJob::new(Run::Postures, [10.0, 1.0, 1.0], target).is_ok());
     }
 
-    /// Shows or hides the panel.
-    pub fn show(&self, shown: bool) {
-        self.section.set_hidden(!shown);
-    }
-
-    /// The run its inputs describe: Fig. 5 or, at `target`, Fig. 6.
-    pub fn job(&self, fig5: bool, target: DVec2) -> Result<LearningJob, String> {
-        if fig5 {
-            let experiment = PosturesExperiment {
-                targets: read(&self.targets, "targets")?,
-                trials: read(&self.trials, "knowledge bases per size")?,
-                seed: read(&self.seed, "seed")? as u64,
-                ..PosturesExperiment::default()
-            };
-            PosturesRun::new(&experiment)
-                .map(|r| LearningJob::Postures(Box::new(r)))
-                .map_err(|e| e.to_string())
-        } else {
-            let experiment = LearningExperiment {
-                target,
-                presentations: read(&self.presentations, "presentations")?,
-                targets: read(&self.practice_targets, "practice targets")?,
-                seed: read(&self.practice_seed, "seed")? as u64,
-                ..LearningExperiment::default()
-            };
-            LearningRun::new(&experiment)
-                .map(|r| LearningJob::Practice(Box::new(r)))
-                .map_err(|e| e.to_string())
-        }
-    }
-
-    /// Shows a message in the panel's state line.
-    pub fn say(&self, text: &str) {
-        dom::set_text(&self.state, text);
-    }
-
-    /// Shows how far `job` has come: the progress bar, the plot and the data so far.
-    pub fn show_job(&self, job: &LearningJob, finished: bool) {
-        let (done, total) = job.progress();
-        let _ = self.progress.set_attribute("max", &total.to_string());
-        let _ = self.progress.set_attribute("value", &done.to_string());
-        self.say(&if finished {
-            format!("done: {total} of {total}")
-        } else {
-            format!("{done} of {total}…")
-        });
-        match job {
-            LearningJob::Postures(run) => {
-                let rows = run.rows();
-                dom::set_text(&self.data, &report::postures_csv(&rows));
-                self.plot_postures(
-                    &rows
-                        .iter()
-                        .map(|r| (r.count as f64, r.mean_cycles, r.mean_first_error))
-                        .collect::<Vec<_>>(),
-                );
-            }
-            LearningJob::Practice(run) => {
-                dom::set_text(&self.data, &report::learning_csv(run.rows()));
-                let (before, now) = run.locations();
-                self.plot_scatter(before, &now, run.target());
-            }
-        }
-    }
-
-    fn begin(&self) -> (f64, f64) {
-        let size = self.plot.begin();
-        self.plot.context().set_font("11px system-ui, sans-serif");
-        size
-    }
-
-    /// Fig. 5: mean cycles (blue) and first-cycle error (orange) against log m.
-    fn plot_postures(&self, rows: &[(f64, f64, f64)]) {
-        let (w, h) = self.begin();
-        let c = self.plot.context();
-        let (left, right, top, bottom) = (34.0, w - 34.0, 14.0, h - 18.0);
-        let (lo, hi) = (10f64.log10(), 10_000f64.log10());
-        let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
-        let top_cycles = rows.iter().map(|r| r.1).fold(1.0, f64::max);
-        let top_error = rows.iter().map(|r| r.2).fold(1.0, f64::max);
-        c.set_fill_style_str("#5c6270");
-        let _ = c.fill_text("mean cycles", left, top - 2.0);
-        let _ = c.fill_text("first-cycle error (cm)", right - 110.0, top - 2.0);
-        for m in [10.0, 100.0, 1000.0, 10_000.0] {
-            let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, h - 4.0);
-        }
-        for (value, top_value, colour) in [(1, top_cycles, "#2b4c7e"), (2, top_error, "#e07a1f")] {
-            c.set_stroke_style_str(colour);
-            c.set_fill_style_str(colour);
-            c.set_line_width(2.0);
-            c.begin_path();
-            for (i, row) in rows.iter().enumerate() {
-                let v = if value == 1 { row.1 } else { row.2 };
-                let (px, py) = (x(row.0), bottom - (bottom - top) * v / top_value);
-                if i == 0 {
-                    c.move_to(px, py);
-                } else {
-                    c.line_to(px, py);
-                }
-                c.fill_rect(px - 3.0, py - 3.0, 6.0, 6.0);
-            }
-            c.stroke();
-        }
-    }
-
-    /// Fig. 6: the stored hand locations before practice (grey) and now (orange), and the
-    /// practised target (red ring).
-    fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
-        let (w, h) = self.begin();
-        let c = self.plot.context();
-        let scale = (w / 170.0).min(h / 180.0);
-        let to = |p: DVec2| {
-            (
-                w / 2.0 + (p.x - 40.0) * scale,
-                h / 2.0 - (p.y - 40.0) * scale,
-            )
+    #[test]
+    fn the_panel_shows_progress_then_the_experiments_csv() {
+        let mut job = LearningJob::new(Run::Postures, [5.0, 1.0, 3.0], DVec2::ZERO).unwrap();
+        job.step();
+        let part = job.shown(false);
+        assert_eq!(part.state, "1 of 20…");
+        while !job.step() {}
+        let whole = job.shown(true);
+        assert_eq!(whole.state, "done: 20 of 20");
+        let experiment = PosturesExperiment {
+            targets: 5,
+            trials: 1,
+            seed: 3,
+            ..PosturesExperiment::default()
         };
-        for (points, colour) in [
-            (before, "rgba(92, 110, 140, 0.45)"),
-            (now, "rgba(224, 122, 31, 0.8)"),
-        ] {
-            c.set_fill_style_str(colour);
-            for &p in points {
-                let (x, y) = to(p);
-                c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
-            }
-        }
-        let (x, y) = to(target);
-        c.set_stroke_style_str("#e63946");
-        c.set_line_width(2.0);
-        c.begin_path();
-        let _ = c.arc(x, y, 15.0 * scale, 0.0, std::f64::consts::TAU);
-        c.stroke();
-        c.set_fill_style_str("#5c6270");
-        let _ = c.fill_text(
-            "hand locations: grey before practice, orange now; red: 15 cm around the target",
-            6.0,
-            12.0,
-        );
+        let rows = experiment.run(|_, _| {}).unwrap();
+        assert_eq!(whole.csv, report::postures_csv(&rows));
+        assert!(matches!(whole.plot, Plot::Postures(ref p) if p.len() == 4));
     }
 }

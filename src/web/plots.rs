@@ -7,10 +7,11 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::dom;
 use crate::model::movement::Trajectory;
+use crate::render::Color;
+use crate::render::reach::palette;
+use crate::render::scene::{JOINT, SCENERY};
 
-const JOINT_COLOURS: [&str; 3] = ["#2b4c7e", "#e07a1f", "#2a9d8f"];
-const SPEED_COLOUR: &str = "#e07a1f";
-const CURSOR_COLOUR: &str = "#14213d";
+const SPEED_COLOUR: Color = palette::JOINT_LINES[1];
 
 /// A plot canvas and its context.
 pub struct Plot {
@@ -70,7 +71,7 @@ impl Plot {
         );
         frame.axes(&self.context, &format!("{top:.0} cm/s"));
         frame.line(&self.context, &times, &speed, SPEED_COLOUR);
-        self.context.set_stroke_style_str(SPEED_COLOUR);
+        self.context.set_stroke_style_str(&SPEED_COLOUR.css());
         for i in trajectory.speed_peaks() {
             let (x, y) = frame.at(times[i], speed[i]);
             self.context.begin_path();
@@ -108,7 +109,7 @@ impl Plot {
             high,
         );
         frame.axes(&self.context, &format!("{low:.0}° … {high:.0}°"));
-        for (j, colour) in JOINT_COLOURS.iter().enumerate() {
+        for (j, colour) in palette::JOINT_LINES.into_iter().enumerate() {
             let values: Vec<f64> = angles.iter().map(|a| a[j]).collect();
             frame.line(&self.context, &times, &values, colour);
         }
@@ -147,14 +148,14 @@ impl Frame {
     }
 
     fn axes(&self, c: &CanvasRenderingContext2d, scale: &str) {
-        c.set_stroke_style_str("#b8b2a7");
+        c.set_stroke_style_str(&SCENERY.css());
         c.set_line_width(1.0);
         c.begin_path();
         c.move_to(self.left, self.top);
         c.line_to(self.left, self.bottom);
         c.line_to(self.right, self.bottom);
         c.stroke();
-        c.set_fill_style_str("#5c6270");
+        c.set_fill_style_str(&palette::MUTED.css());
         c.set_font("11px system-ui, sans-serif");
         let _ = c.fill_text(scale, self.left + 4.0, self.top - 3.0);
         let _ = c.fill_text(
@@ -166,7 +167,7 @@ impl Frame {
 
     /// The line through the values, one point per pixel column at most, handed to the canvas
     /// as one SVG path rather than a call per point.
-    fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: &str) {
+    fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: Color) {
         let mut d = String::with_capacity(16 * times.len().min(2048));
         let mut last_x = f64::NEG_INFINITY;
         for (i, (&t, &v)) in times.iter().zip(values).enumerate() {
@@ -177,7 +178,7 @@ impl Frame {
             }
         }
         if let Ok(path) = web_sys::Path2d::new_with_path_string(&d) {
-            c.set_stroke_style_str(colour);
+            c.set_stroke_style_str(&colour.css());
             c.set_line_width(1.5);
             c.stroke_with_path(&path);
         }
@@ -185,7 +186,7 @@ impl Frame {
 
     fn cursor(&self, c: &CanvasRenderingContext2d, time_ms: f64) {
         let (x, _) = self.at(time_ms.clamp(0.0, self.duration), self.low);
-        c.set_stroke_style_str(CURSOR_COLOUR);
+        c.set_stroke_style_str(&JOINT.css());
         c.set_line_width(1.0);
         c.begin_path();
         c.move_to(x, self.top);

@@ -1,0 +1,245 @@
+//! The learning panel's elements: the inputs of the Fig. 5 and Fig. 6 runs (from
+//! [`Run::fields`]), the run and cancel buttons, which only send messages, and the progress
+//! bar, state line, data and plot, which show [`learning::Shown`].
+
+use std::rc::Rc;
+
+use glam::DVec2;
+use web_sys::{
+    Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
+};
+
+use super::dom::{self, append, element, listen, typed};
+use super::inbox::Inbox;
+use super::learning::{self, Plot as Data, Run};
+use super::plots::Plot;
+use super::state::Msg;
+use crate::render::reach::palette;
+use crate::render::{Color, scene::LIMB};
+
+/// The panel's elements.
+pub struct LearningPanel {
+    section: HtmlElement,
+    progress: Element,
+    state: Element,
+    data: Element,
+    plot: Plot,
+    shown: Option<learning::Shown>,
+}
+
+/// A row of a run's inputs and its button, which sends the inputs' values.
+fn run_row(inbox: &Rc<Inbox>, runs: &Element, run: Run, title: &str, id: &str, text: &str) {
+    let row = element("div", &[("class", "row")], None);
+    append(runs, &element("strong", &[], Some(title)));
+    append(runs, &row);
+    let inputs: Vec<HtmlInputElement> = run
+        .fields()
+        .iter()
+        .map(|f| {
+            append(&row, &element("label", &[("for", f.id)], Some(f.label)));
+            let input: HtmlInputElement = typed(
+                "input",
+                &[
+                    ("type", "number"),
+                    ("id", f.id),
+                    ("min", &f.min.to_string()),
+                    ("max", &f.max.to_string()),
+                    ("value", &f.value.to_string()),
+                ],
+                None,
+            );
+            append(&row, &input);
+            input
+        })
+        .collect();
+    let button: HtmlButtonElement = typed("button", &[("type", "button"), ("id", id)], Some(text));
+    append(&row, &button);
+    let inbox = Rc::clone(inbox);
+    listen(&button, "click", move |_: Event| {
+        let values = [0, 1, 2].map(|i| inputs[i].value_as_number());
+        inbox.send(Msg::RunLearning { run, values });
+    });
+}
+
+impl LearningPanel {
+    /// Builds the panel into `#learning`.
+    pub fn build(inbox: &Rc<Inbox>) -> Result<Self, String> {
+        let section: HtmlElement = dom::by_id("learning")?;
+        let runs = element("div", &[("class", "runs")], None);
+        append(&section, &runs);
+        run_row(
+            inbox,
+            &runs,
+            Run::Postures,
+            "Fig. 5",
+            "run-fig5",
+            "Run Fig. 5",
+        );
+        run_row(
+            inbox,
+            &runs,
+            Run::Practice,
+            "Fig. 6 (at the target)",
+            "run-fig6",
+            "Run Fig. 6",
+        );
+        let controls = element("div", &[("class", "row")], None);
+        append(&runs, &controls);
+        let cancel: HtmlButtonElement = typed(
+            "button",
+            &[("type", "button"), ("id", "cancel-learning")],
+            Some("Cancel"),
+        );
+        append(&controls, &cancel);
+        let i = Rc::clone(inbox);
+        listen(&cancel, "click", move |_: Event| {
+            i.send(Msg::CancelLearning)
+        });
+        let progress = element(
+            "progress",
+            &[("id", "learning-progress"), ("max", "1"), ("value", "0")],
+            None,
+        );
+        append(&controls, &progress);
+        let state = element(
+            "span",
+            &[("id", "learning-state"), ("aria-live", "polite")],
+            Some("ready"),
+        );
+        append(&controls, &state);
+        let canvas: HtmlCanvasElement = typed(
+            "canvas",
+            &[
+                ("id", "learning-plot"),
+                ("aria-label", "The learning run's plot"),
+            ],
+            None,
+        );
+        append(&section, &canvas);
+        let data = element(
+            "pre",
+            &[
+                ("id", "learning-data"),
+                (
+                    "aria-label",
+                    "The learning run's data, as reach experiment prints it",
+                ),
+            ],
+            None,
+        );
+        append(&section, &data);
+        Ok(Self {
+            section,
+            progress,
+            state,
+            data,
+            plot: Plot::on(canvas)?,
+            shown: None,
+        })
+    }
+
+    /// Shows the panel (or hides it) and what `shown` says, redrawing only what changed.
+    pub fn sync(&mut self, open: bool, shown: &learning::Shown) {
+        self.section.set_hidden(!open);
+        if self.shown.as_ref() == Some(shown) {
+            return;
+        }
+        let (done, total) = shown.progress;
+        let _ = self.progress.set_attribute("max", &total.to_string());
+        let _ = self.progress.set_attribute("value", &done.to_string());
+        dom::set_text(&self.state, &shown.state);
+        let plot_changed = self.shown.as_ref().is_none_or(|s| s.plot != shown.plot);
+        if self.shown.as_ref().is_none_or(|s| s.csv != shown.csv) {
+            dom::set_text(&self.data, &shown.csv);
+        }
+        if plot_changed {
+            match &shown.plot {
+                Data::None => {}
+                Data::Postures(rows) => self.plot_postures(rows),
+                Data::Practice {
+                    before,
+                    now,
+                    target,
+                } => self.plot_scatter(before, now, *target),
+            }
+        }
+        self.shown = Some(shown.clone());
+    }
+
+    fn begin(&self) -> (f64, f64) {
+        let size = self.plot.begin();
+        self.plot.context().set_font("11px system-ui, sans-serif");
+        size
+    }
+
+    /// Fig. 5: mean cycles and first-cycle error against log m.
+    fn plot_postures(&self, rows: &[(f64, f64, f64)]) {
+        let (w, h) = self.begin();
+        let c = self.plot.context();
+        let (left, right, top, bottom) = (34.0, w - 34.0, 14.0, h - 18.0);
+        let (lo, hi) = (10f64.log10(), 10_000f64.log10());
+        let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
+        let top_cycles = rows.iter().map(|r| r.1).fold(1.0, f64::max);
+        let top_error = rows.iter().map(|r| r.2).fold(1.0, f64::max);
+        c.set_fill_style_str(&palette::MUTED.css());
+        let _ = c.fill_text("mean cycles", left, top - 2.0);
+        let _ = c.fill_text("first-cycle error (cm)", right - 110.0, top - 2.0);
+        for m in [10.0, 100.0, 1000.0, 10_000.0] {
+            let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, h - 4.0);
+        }
+        for (value, top_value, colour) in [(1, top_cycles, LIMB), (2, top_error, palette::PATH)] {
+            c.set_stroke_style_str(&colour.css());
+            c.set_fill_style_str(&colour.css());
+            c.set_line_width(2.0);
+            c.begin_path();
+            for (i, row) in rows.iter().enumerate() {
+                let v = if value == 1 { row.1 } else { row.2 };
+                let (px, py) = (x(row.0), bottom - (bottom - top) * v / top_value);
+                if i == 0 {
+                    c.move_to(px, py);
+                } else {
+                    c.line_to(px, py);
+                }
+                c.fill_rect(px - 3.0, py - 3.0, 6.0, 6.0);
+            }
+            c.stroke();
+        }
+    }
+
+    /// Fig. 6: the stored hand locations before practice (grey) and now (orange), and the
+    /// practised target (red ring).
+    fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
+        let (w, h) = self.begin();
+        let c = self.plot.context();
+        let scale = (w / 170.0).min(h / 180.0);
+        let to = |p: DVec2| {
+            (
+                w / 2.0 + (p.x - 40.0) * scale,
+                h / 2.0 - (p.y - 40.0) * scale,
+            )
+        };
+        let [r, g, b, _] = palette::PATH.0;
+        for (points, colour) in [
+            (before, Color([92, 110, 140, 115])),
+            (now, Color([r, g, b, 204])),
+        ] {
+            c.set_fill_style_str(&colour.css());
+            for &p in points {
+                let (x, y) = to(p);
+                c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
+            }
+        }
+        let (x, y) = to(target);
+        c.set_stroke_style_str(&palette::TARGET.css());
+        c.set_line_width(2.0);
+        c.begin_path();
+        let _ = c.arc(x, y, 15.0 * scale, 0.0, std::f64::consts::TAU);
+        c.stroke();
+        c.set_fill_style_str(&palette::MUTED.css());
+        let _ = c.fill_text(
+            "hand locations: grey before practice, orange now; red: 15 cm around the target",
+            6.0,
+            12.0,
+        );
+    }
+}

@@ -1,0 +1,397 @@
+//! The thin wasm shell around [`State`]: it owns the GPU, the renderer, the DOM controls and the
+//! [`Inbox`]. Listeners only send messages; one pump drains the inbox, updates the state,
+//! carries out its effects, shows the state in the controls and draws. No borrow of the state
+//! is held while an effect runs, so an event an effect dispatches (a focus, a click) only
+//! queues its message. JavaScript holds the page through the [`Reach`] handle (after the
+//! Rust-and-WebAssembly book's `Universe`), not through globals.
+
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{HtmlCanvasElement, HtmlElement};
+
+use super::controls::Controls;
+use super::dom;
+use super::gpu::{Gpu, Preference};
+use super::inbox::Inbox;
+use super::learning_panel::LearningPanel;
+use super::plots::Plot;
+use super::presets::Panel;
+use super::state::{Effect, Msg, State, status_code};
+use super::{input, panic};
+use crate::render::cspace::{self, Slice, SpaceMap};
+use crate::render::reach as reach_scene;
+use crate::render::{Renderer, View};
+
+/// What the page draws with and shows the state in.
+struct Page {
+    status: HtmlElement,
+    gpu: Gpu,
+    renderer: Renderer,
+    space_map: SpaceMap,
+    plots: Option<(Plot, Plot)>,
+    controls: Controls,
+    learning: LearningPanel,
+    frames: u32,
+}
+
+/// The state, the page, and the inbox between them.
+struct Shell {
+    inbox: Rc<Inbox>,
+    state: RefCell<State>,
+    page: RefCell<Page>,
+    pumping: Cell<bool>,
+}
+
+/// The running page, as JavaScript holds it (`web/main.js`, the benchmark page and the tests).
+#[wasm_bindgen]
+pub struct Reach {
+    shell: Rc<Shell>,
+}
+
+/// Starts Reach in the page: draws into the canvas with id `canvas_id` and reports in the
+/// element with id `status_id`. Any failure is shown in the status line and also returned.
+#[wasm_bindgen]
+pub async fn start(canvas_id: String, status_id: String) -> Result<Reach, JsValue> {
+    let canvas: HtmlCanvasElement = dom::by_id(&canvas_id).map_err(|e| JsValue::from_str(&e))?;
+    let status: HtmlElement = dom::by_id(&status_id).map_err(|e| JsValue::from_str(&e))?;
+    panic::install(status.clone());
+    match launch(canvas, status.clone()).await {
+        Ok(shell) => Ok(Reach { shell }),
+        Err(message) => {
+            show(&status, &message, true);
+            Err(JsValue::from_str(&message))
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl Reach {
+    /// Moves the target to (x, y) cm, replans and redraws at once, as a drag does; whether the
+    /// scenario took it.
+    pub fn set_target(&self, x: f64, y: f64) -> bool {
+        self.shell.inbox.send(Msg::SetTarget([x, y]));
+        self.shell.state.borrow().scenario().target == [x, y]
+    }
+
+    /// Replaces the scenario with the one in `json`, as an import does; whether it was taken
+    /// (or is being planned).
+    pub fn load_scenario(&self, json: &str) -> bool {
+        let before = self.shell.state.borrow().scenario().clone();
+        self.shell.inbox.send(Msg::Import(Some(json.to_owned())));
+        let state = self.shell.state.borrow();
+        state.scenario() != &before || state.progress().is_some()
+    }
+
+    /// The current result, as `reach plan` prints it.
+    pub fn result_json(&self) -> String {
+        self.shell.state.borrow().report_json()
+    }
+
+    /// The current scenario, in the scenario file format.
+    pub fn scenario_json(&self) -> String {
+        self.shell.state.borrow().scenario().to_json()
+    }
+
+    /// What the page shows, as JSON (see [`State::shown_json`]).
+    pub fn shown(&self) -> String {
+        self.shell.state.borrow().shown_json()
+    }
+
+    /// Frames drawn so far.
+    pub fn frames(&self) -> u32 {
+        self.shell.page.borrow().frames
+    }
+}
+
+/// Milliseconds since the page opened, for the stepped work's budget.
+fn now() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// Connects to the GPU, opens the state at the link, builds the controls and starts the
+/// listeners and the frame loop.
+async fn launch(canvas: HtmlCanvasElement, status: HtmlElement) -> Result<Rc<Shell>, String> {
+    let preference = Preference::parse(&query_parameter("backend").unwrap_or_default())?;
+    let gpu = Gpu::connect(canvas, preference).await?;
+    let renderer = Renderer::new(&gpu.device, gpu.config.format);
+    let space_map = SpaceMap::new(&gpu.device, gpu.config.format);
+    let hash = web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    let state = State::open(&hash, gpu.backend, now);
+    let inbox = Rc::new(Inbox::default());
+    let page = Page {
+        status,
+        plots: Plot::find("speed-plot")
+            .ok()
+            .zip(Plot::find("angle-plot").ok()),
+        controls: Controls::build(&inbox)?,
+        learning: LearningPanel::build(&inbox)?,
+        gpu,
+        renderer,
+        space_map,
+        frames: 0,
+    };
+    let canvas = page.gpu.canvas.clone();
+    let shell = Rc::new(Shell {
+        inbox: Rc::clone(&inbox),
+        state: RefCell::new(state),
+        page: RefCell::new(page),
+        pumping: Cell::new(false),
+    });
+    let pumped = Rc::clone(&shell);
+    inbox.wake_with(Box::new(move || pumped.pump()));
+    let keys = Rc::clone(&shell);
+    let uses_key = move |key: &str| keys.state.try_borrow().is_ok_and(|s| s.uses_key(key));
+    input::attach(&canvas, &inbox, Rc::new(uses_key));
+    observe_resizes(&canvas, &inbox)?;
+    inbox.send(resize_msg(&canvas));
+    start_loop(&inbox);
+    Ok(shell)
+}
+
+impl Shell {
+    /// Drains the inbox, then shows the state; a call from inside a pump returns at once (its
+    /// message is drained by the pump under way).
+    fn pump(&self) {
+        if panic::happened() || self.pumping.replace(true) {
+            return;
+        }
+        while let Some(msg) = self.inbox.next() {
+            let effects = self.state.borrow_mut().update(msg);
+            for effect in effects {
+                self.carry_out(effect);
+            }
+        }
+        self.show();
+        self.pumping.set(false);
+    }
+
+    fn carry_out(&self, effect: Effect) {
+        let failed = match effect {
+            Effect::Download {
+                name,
+                mime,
+                contents,
+            } => dom::download(name, mime, &contents).err(),
+            Effect::SavePng => {
+                let saved = self.snapshot();
+                saved.map(|url| dom::download_url("reach.png", &url)).err()
+            }
+            Effect::WriteUrl(hash) => {
+                write_url(&hash);
+                None
+            }
+            Effect::FocusCanvas => {
+                let canvas = self.page.borrow().gpu.canvas.clone();
+                let _ = canvas.focus();
+                None
+            }
+        };
+        if let Some(problem) = failed {
+            self.inbox.send(Msg::Failed(problem));
+        }
+    }
+
+    /// Draws now and returns the canvas as a PNG data URL (drawn and read in one task, so that
+    /// WebGL's drawing buffer is still there).
+    fn snapshot(&self) -> Result<String, String> {
+        let state = self.state.borrow();
+        let mut page = self.page.borrow_mut();
+        page.draw(&state);
+        page.gpu
+            .canvas
+            .to_data_url_with_type("image/png")
+            .map_err(|_| "the browser refused to save the canvas".to_owned())
+    }
+
+    /// Shows the state in the controls and draws it, if anything changed.
+    fn show(&self) {
+        if !self.state.borrow_mut().take_dirty() {
+            return;
+        }
+        let state = self.state.borrow();
+        let mut page = self.page.borrow_mut();
+        page.controls.sync(&state);
+        page.learning
+            .sync(state.panel() == Panel::Learning, state.learning());
+        page.fit(state.size());
+        page.draw(&state);
+    }
+}
+
+impl Page {
+    /// Sizes the drawing buffer to `size` physical pixels, if it is not that size.
+    fn fit(&mut self, [width, height]: [u32; 2]) {
+        let config = &self.gpu.config;
+        if (config.width, config.height) != (width, height) {
+            self.gpu.resize(width, height);
+        }
+    }
+
+    fn draw(&mut self, state: &State) {
+        if panic::happened() {
+            return;
+        }
+        let frame = match self.gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            other => {
+                let problem = format!("the canvas gave no frame to draw into ({other:?})");
+                show(&self.status, &problem, true);
+                return;
+            }
+        };
+        let target = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let view = state.view();
+        let scene = reach_scene::scene(&state.reach_input(&view));
+        self.renderer
+            .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, &view);
+        if state.panel() == Panel::ConfigurationSpace {
+            self.draw_space(state, &target);
+        }
+        self.gpu.queue.present(frame);
+        if let Some((speed, angles)) = &self.plots {
+            let time = state.playback().time_ms;
+            speed.speed(&state.outcome().trajectory, time);
+            angles.angles(&state.outcome().trajectory, time);
+        }
+        self.frames += 1;
+        self.publish(state, &view);
+    }
+
+    /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
+    fn draw_space(&mut self, state: &State, target: &wgpu::TextureView) {
+        let size = [self.gpu.config.width, self.gpu.config.height];
+        let rect = state.space_rect();
+        let task = state.task();
+        let slice = Slice {
+            body: &task.body,
+            contact: task.contact,
+            hip_angle: state.space_hip_angle(),
+            obstacles: &task.obstacles,
+            limb_thickness: task.avoidance.limb_thickness,
+        };
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
+        self.space_map
+            .draw(device, queue, target, size, rect, &slice);
+        let (view, stretch) = cspace::angle_view(&task.body, size, rect);
+        let outcome = state.outcome();
+        let overlay = cspace::overlay(
+            task,
+            outcome,
+            outcome.weights.as_deref(),
+            stretch,
+            1.0 / view.scale,
+        );
+        self.renderer
+            .draw_over(device, queue, target, &overlay, &view, rect);
+    }
+
+    /// Tells the status line, and tests, what is shown: the status line, the backend, the
+    /// frame count and the view's world-to-pixel map (as `data-` attributes of the canvas).
+    fn publish(&self, state: &State, view: &View) {
+        let (line, error) = state.status_line();
+        show(&self.status, &line, error);
+        let canvas = &self.gpu.canvas;
+        let _ = canvas.set_attribute("data-backend", self.gpu.backend);
+        let _ = canvas.set_attribute("data-frames", &self.frames.to_string());
+        let _ = canvas.set_attribute("data-status", status_code(&state.outcome().status));
+        let _ = canvas.set_attribute(
+            "data-view",
+            &format!(
+                "{{\"scale\":{},\"originX\":{},\"originY\":{}}}",
+                view.scale, view.origin_px.x, view.origin_px.y
+            ),
+        );
+        let time = state.playback().time_ms;
+        let _ = canvas.set_attribute("data-time", &time.to_string());
+        let space = if state.panel() == Panel::ConfigurationSpace {
+            let [x, y, w, h] = state.space_rect();
+            format!(
+                "{{\"rect\":[{x},{y},{w},{h}],\"hip\":{}}}",
+                state.space_hip_angle()
+            )
+        } else {
+            "null".to_owned()
+        };
+        let _ = canvas.set_attribute("data-space", &space);
+    }
+}
+
+/// Writes the status line (only when it changes, so that a steady one costs no layout).
+fn show(status: &HtmlElement, message: &str, error: bool) {
+    if status.text_content().as_deref() != Some(message) {
+        status.set_text_content(Some(message));
+    }
+    let _ = status.class_list().toggle_with_force("error", error);
+}
+
+fn write_url(hash: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    if let Ok(history) = window.history() {
+        let search = window.location().search().unwrap_or_default();
+        let _ =
+            history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("{search}{hash}")));
+    }
+}
+
+/// The canvas's displayed size in physical pixels, as a message.
+fn resize_msg(canvas: &HtmlCanvasElement) -> Msg {
+    let (width, height) = dom::physical_size(canvas);
+    Msg::Resize {
+        size: [width, height],
+        pixel_ratio: dom::pixel_ratio(),
+    }
+}
+
+/// Sends the canvas's size whenever it changes, for the life of the page.
+fn observe_resizes(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>) -> Result<(), String> {
+    let (i, c) = (Rc::clone(inbox), canvas.clone());
+    let on_resize = Closure::<dyn FnMut()>::new(move || i.send(resize_msg(&c)));
+    let observer = web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref())
+        .map_err(|_| "this browser has no ResizeObserver")?;
+    observer.observe(canvas);
+    on_resize.forget();
+    Ok(())
+}
+
+/// What the browser calls on every animation frame.
+type FrameCallback = Closure<dyn FnMut(f64)>;
+
+/// Sends a tick on every animation frame, for the life of the page (until a panic).
+fn start_loop(inbox: &Rc<Inbox>) {
+    let next: Rc<RefCell<Option<FrameCallback>>> = Rc::new(RefCell::new(None));
+    let again = Rc::clone(&next);
+    let inbox = Rc::clone(inbox);
+    *next.borrow_mut() = Some(Closure::new(move |now: f64| {
+        if panic::happened() {
+            return;
+        }
+        inbox.send(Msg::Tick { now });
+        request_frame(again.borrow().as_ref().expect("the loop closure is set"));
+    }));
+    request_frame(next.borrow().as_ref().expect("the loop closure is set"));
+}
+
+fn request_frame(callback: &FrameCallback) {
+    if let Some(window) = web_sys::window() {
+        let _ = window.request_animation_frame(callback.as_ref().unchecked_ref());
+    }
+}
+
+fn query_parameter(name: &str) -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    web_sys::UrlSearchParams::new_with_str(&search)
+        .ok()?
+        .get(name)
+}

@@ -1,0 +1,1127 @@
+//! The page's whole state and everything that can happen to it, free of the DOM and the GPU so
+//! that it is tested natively (after iced's `game_of_life`: an `enum Msg`, one `update`, work
+//! in progress tagged with a version so that stale results are dropped).
+//!
+//! The scenario is the one source of truth, mirrored in the link. Only a change of the scenario
+//! replans; selection, layers, camera and playback never do. Every plan goes through one
+//! stepped [`PlanJob`]: a light one is over within the message that asked for it, a heavy one
+//! (a long obstacle-avoidance search) goes on a frame's budget at a time, with progress, as do
+//! the learning runs. The shell ([`super::shell`], wasm only) turns DOM events into [`Msg`]s,
+//! carries out the [`Effect`]s and draws what [`State`] shows.
+
+use glam::DVec2;
+
+use super::interaction::{self, CONTROLS, Nudge};
+use super::learning::{self, LearningJob, Run};
+use super::link;
+use super::presets::{PRESETS, Panel};
+use crate::model::avoidance::{Criterion, Stage};
+use crate::model::job::{self, Job, PlanJob};
+use crate::model::report::PlanReport;
+use crate::model::scenario::{ContactSpec, KnowledgeCache, ObstacleSpec};
+use crate::model::task::{Mode, Outcome, ReachStatus, Task};
+use crate::model::{InputError, Scenario};
+use crate::render::reach::{Handle, Layers, ReachInput, handles};
+use crate::render::{Scene, View};
+
+/// Free room around the work-space, in CSS pixels.
+const MARGIN_CSS_PX: f64 = 12.0;
+/// Time a frame, or a message, may spend on stepped work (ms).
+pub const FRAME_BUDGET_MS: f64 = 12.0;
+/// The link is rewritten at most this often (ms): each rewrite costs the browser a millisecond
+/// or two, and browsers throttle pages that rewrite it on every frame.
+const URL_INTERVAL_MS: f64 = 250.0;
+/// The most stored postures the page plans. Planning, and finding which stored postures touch
+/// an obstacle, take one main-thread task each, linear in this number; past it one task would
+/// hold the page up for longer than 100 ms. `reach plan` takes up to 1,000,000.
+pub const PAGE_MAX_POSTURES: usize = 100_000;
+/// Among obstacles, the most stored postures × obstacles the page plans, for the same reason:
+/// the collision test of every stored posture against every obstacle is one task.
+pub const PAGE_MAX_POSTURE_OBSTACLES: usize = 200_000;
+
+/// Something that happened in the page.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Msg {
+    /// The canvas's size in physical pixels and the device pixel ratio.
+    Resize {
+        size: [u32; 2],
+        pixel_ratio: f64,
+    },
+    /// A pointer went down, moved (with a button held) or came up, at a canvas pixel.
+    PointerDown(DVec2),
+    PointerMove(DVec2),
+    PointerUp,
+    /// The wheel: zoom by `factor` about the canvas pixel `at`.
+    Wheel {
+        factor: f64,
+        at: DVec2,
+    },
+    /// The canvas gained or lost the keyboard focus.
+    CanvasFocus(bool),
+    /// A key pressed while the canvas has the focus.
+    Key {
+        key: String,
+        shift: bool,
+    },
+    /// `CONTROLS[control]` moved to `position`.
+    Control {
+        control: usize,
+        position: f64,
+    },
+    /// A choice among named values.
+    Choice {
+        choice: Choice,
+        value: String,
+    },
+    /// An obstacle slider of the selected obstacle.
+    ObstacleSlider {
+        slider: ObstacleSlider,
+        value: f64,
+    },
+    /// The obstacle list's choice.
+    SelectObstacle(usize),
+    /// The object the keys move (a value of [`handle_id`]).
+    Focus(String),
+    AddObstacle {
+        rectangle: bool,
+    },
+    RemoveObstacle,
+    NewKnowledge,
+    /// Layer `LAYERS[index]` switched on or off.
+    Layer {
+        index: usize,
+        on: bool,
+    },
+    /// Figure preset `index`, its scenario `variant`.
+    Preset {
+        index: usize,
+        variant: usize,
+    },
+    /// The tour's Previous (-1) or Next (+1).
+    PresetStep(isize),
+    /// Another scenario of the open preset.
+    PresetVariant(usize),
+    /// Opens `panel`, or closes it if it is open.
+    TogglePanel(Panel),
+    SpaceHip(f64),
+    SpaceFollows(bool),
+    TogglePlay,
+    Step,
+    Replay,
+    /// Shows the movement at this fraction of its duration.
+    Scrub(f64),
+    Speed(f64),
+    /// An animation frame at `now` (ms): playback, stepped work, the link.
+    Tick {
+        now: f64,
+    },
+    /// A scenario file's text (or `None` when it could not be read).
+    Import(Option<String>),
+    /// The target moved to (x, y) cm, as a drag does (the benchmark and tests).
+    SetTarget([f64; 2]),
+    Reset,
+    Export(Export),
+    SavePng,
+    /// Starts a learning run with its fields' values.
+    RunLearning {
+        run: Run,
+        values: [f64; 3],
+    },
+    CancelLearning,
+    /// The shell could not carry out an effect.
+    Failed(String),
+}
+
+/// The page's choices among named values (the select elements).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Choice {
+    Mode,
+    Contact,
+    DelayMode,
+    Criterion,
+    ObstacleShape,
+}
+
+/// The selected obstacle's sliders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ObstacleSlider {
+    /// A circle's radius or a rectangle's width.
+    Size,
+    Height,
+    Angle,
+}
+
+/// A file to export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Export {
+    Scenario,
+    Result,
+    Trajectory,
+}
+
+/// What the shell must do for the state.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Effect {
+    /// Offer `contents` as a file to download.
+    Download {
+        name: &'static str,
+        mime: &'static str,
+        contents: String,
+    },
+    /// Draw now and offer the canvas as `reach.png`.
+    SavePng,
+    /// Replace the address's fragment.
+    WriteUrl(String),
+    /// Give the canvas the keyboard focus.
+    FocusCanvas,
+}
+
+/// How the pointer is moving things.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Dragging {
+    Handle(Handle),
+    Pan { last_px: DVec2 },
+}
+
+/// Stepped work and the version of the state it was begun for.
+struct Running<J> {
+    job: J,
+    version: u64,
+}
+
+/// The movement shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Playback {
+    pub time_ms: f64,
+    pub playing: bool,
+    pub speed: f64,
+    last_tick: Option<f64>,
+}
+
+/// The page's state.
+pub struct State {
+    scenario: Scenario,
+    cache: KnowledgeCache,
+    task: Task,
+    outcome: Outcome,
+    layers: Layers,
+    /// The camera, or `None` to fit the work-space.
+    camera: Option<(DVec2, f64)>,
+    size: [u32; 2],
+    pixel_ratio: f64,
+    playback: Playback,
+    focus: Handle,
+    canvas_focused: bool,
+    dragging: Option<Dragging>,
+    /// The figure preset open, and which of its scenarios.
+    preset: Option<(usize, usize)>,
+    panel: Panel,
+    /// The configuration-space panel's hip angle, and whether it follows the movement instead.
+    space_hip: f64,
+    space_follows: bool,
+    /// Bumped by every scenario change and learning start or cancel: stepped work begun for an
+    /// older version is dropped.
+    version: u64,
+    /// The plan under way and the scenario it is for.
+    plan: Option<Running<(PlanJob, Scenario)>>,
+    learning: Option<Running<LearningJob>>,
+    learning_shown: learning::Shown,
+    /// An error to keep showing in the status line until the next successful change.
+    notice: Option<String>,
+    /// Whether the link lags behind the scenario or layers, when it was last written, and
+    /// whether the last one was too long to write.
+    url_due: bool,
+    url_written: f64,
+    link_too_long: bool,
+    backend: &'static str,
+    clock: fn() -> f64,
+    dirty: bool,
+}
+
+impl State {
+    /// The page opened at the link fragment `hash`, drawing with `backend`, timing stepped work
+    /// with `clock` (ms). The link's scenario is planned like any change, so a heavy one goes
+    /// on between frames; one that cannot be read or is refused leaves the default, with a
+    /// notice saying why.
+    pub fn open(hash: &str, backend: &'static str, clock: fn() -> f64) -> Self {
+        let scenario = Scenario::default();
+        let mut cache = KnowledgeCache::default();
+        let task = scenario
+            .to_task_cached(&mut cache)
+            .expect("the default scenario is valid");
+        let outcome = task.plan(true).expect("the default scenario plans");
+        let fragment = link::read(hash);
+        let mut state = Self {
+            playback: Playback {
+                time_ms: outcome.movement_time,
+                playing: true,
+                speed: 1.0,
+                last_tick: None,
+            },
+            scenario,
+            cache,
+            task,
+            outcome,
+            layers: fragment.layers.unwrap_or(Layers::FIRST),
+            camera: None,
+            size: [1, 1],
+            pixel_ratio: 1.0,
+            focus: Handle::Target,
+            canvas_focused: false,
+            dragging: None,
+            preset: None,
+            panel: Panel::None,
+            space_hip: 90.0,
+            space_follows: true,
+            version: 0,
+            plan: None,
+            learning: None,
+            learning_shown: learning::Shown::default(),
+            notice: fragment.problem,
+            url_due: fragment.scenario.is_none(),
+            url_written: f64::NEG_INFINITY,
+            link_too_long: false,
+            backend,
+            clock,
+            dirty: true,
+        };
+        if let Some(text) = fragment.scenario {
+            state.open_link(&text);
+        }
+        state.playback.playing = true;
+        state.playback.time_ms = 0.0;
+        state
+    }
+
+    fn open_link(&mut self, text: &str) {
+        let refused = match Scenario::from_json(text) {
+            Ok(scenario) => self.replace(scenario).err().map(|e| {
+                format!("the link's scenario was refused ({e}); showing the default instead")
+            }),
+            Err(e) => Some(format!(
+                "the link's scenario could not be read ({e}); showing the default instead"
+            )),
+        };
+        if let Some(notice) = refused {
+            self.notice = Some(notice);
+            self.url_due = true;
+        } else {
+            self.url_due = false;
+        }
+    }
+
+    /// Carries out `msg`; what the shell must do for it.
+    pub fn update(&mut self, msg: Msg) -> Vec<Effect> {
+        let mut effects = Vec::new();
+        match msg {
+            Msg::Resize { size, pixel_ratio } => {
+                self.size = size.map(|s| s.max(1));
+                self.pixel_ratio = pixel_ratio;
+            }
+            Msg::PointerDown(px) => {
+                self.press(px);
+                effects.push(Effect::FocusCanvas);
+            }
+            Msg::PointerMove(px) => self.move_to(px),
+            Msg::PointerUp => self.dragging = None,
+            Msg::Wheel { factor, at } => self.zoom(factor, at),
+            Msg::CanvasFocus(focused) => self.canvas_focused = focused,
+            Msg::Key { key, shift } => self.key(&key, shift),
+            Msg::Control { control, position } => self.control(control, position),
+            Msg::Choice { choice, value } => self.choose(choice, &value),
+            Msg::ObstacleSlider { slider, value } => self.obstacle_slider(slider, value),
+            Msg::SelectObstacle(i) if i < self.scenario.obstacles.len() => {
+                self.focus = Handle::Obstacle(i);
+            }
+            Msg::SelectObstacle(_) => {}
+            Msg::Focus(id) => {
+                if let Some(h) = handles(&self.task)
+                    .into_iter()
+                    .map(|(h, _)| h)
+                    .find(|h| handle_id(*h) == id)
+                {
+                    self.focus = h;
+                }
+            }
+            Msg::AddObstacle { rectangle } => {
+                let mut next = self.scenario.clone();
+                let index = interaction::add_obstacle(&mut next, rectangle);
+                if self.change_to(next) {
+                    self.focus = Handle::Obstacle(index);
+                }
+            }
+            Msg::RemoveObstacle => {
+                if let Some(i) = self.selected_obstacle() {
+                    self.remove_obstacle(i);
+                }
+            }
+            Msg::NewKnowledge => {
+                self.change(|s| s.knowledge.seed = Some(s.knowledge.seed.unwrap_or(1) + 1));
+            }
+            Msg::Layer { index, on } => {
+                if let Some(layer) = crate::render::layer::LAYERS.get(index) {
+                    (layer.set)(&mut self.layers, on);
+                    self.url_due = true;
+                }
+            }
+            Msg::Preset { index, variant } => self.open_preset(index, variant),
+            Msg::PresetStep(step) => {
+                let count = PRESETS.len() as isize;
+                let at = self
+                    .preset
+                    .map_or(if step > 0 { -1 } else { count }, |(i, _)| i as isize);
+                self.open_preset((at + step).rem_euclid(count) as usize, 0);
+            }
+            Msg::PresetVariant(k) => {
+                if let Some((i, _)) = self.preset {
+                    self.open_preset(i, k);
+                }
+            }
+            Msg::TogglePanel(panel) => {
+                self.panel = if self.panel == panel {
+                    Panel::None
+                } else {
+                    panel
+                };
+            }
+            Msg::SpaceHip(hip) if hip.is_finite() => {
+                self.space_hip = hip;
+                self.space_follows = false;
+            }
+            Msg::SpaceHip(_) => {}
+            Msg::SpaceFollows(follows) => self.space_follows = follows,
+            Msg::TogglePlay => self.toggle_play(),
+            Msg::Step => self.step(),
+            Msg::Replay => self.play_from_start(),
+            Msg::Scrub(fraction) => {
+                self.playback.playing = false;
+                let fraction = if fraction.is_finite() { fraction } else { 0.0 };
+                self.playback.time_ms = fraction.clamp(0.0, 1.0) * self.outcome.movement_time;
+            }
+            Msg::Speed(speed) if speed.is_finite() => self.playback.speed = speed.clamp(0.25, 2.0),
+            Msg::Speed(_) => {}
+            Msg::Tick { now } => return self.tick(now),
+            Msg::Import(Some(text)) => self.import(&text),
+            Msg::Import(None) => self.import(""),
+            Msg::SetTarget(target) => {
+                self.change(|s| s.target = target);
+            }
+            Msg::Reset => self.reset(),
+            Msg::Export(export) => effects.push(self.export(export)),
+            Msg::SavePng => effects.push(Effect::SavePng),
+            Msg::RunLearning { run, values } => self.start_learning(run, values),
+            Msg::CancelLearning => {
+                if self.learning.take().is_some() {
+                    self.version += 1;
+                    self.learning_shown.state = "cancelled".into();
+                }
+            }
+            Msg::Failed(problem) => self.notice = Some(problem),
+        }
+        self.dirty = true;
+        effects
+    }
+
+    /// Applies `edit` to a copy of the scenario and plans it; if the result is invalid, says so
+    /// in the status line and keeps everything as it was. Whether it was accepted.
+    fn change(&mut self, edit: impl FnOnce(&mut Scenario)) -> bool {
+        let mut next = self.scenario.clone();
+        edit(&mut next);
+        self.change_to(next)
+    }
+
+    fn change_to(&mut self, next: Scenario) -> bool {
+        match self.replace(next) {
+            Ok(()) => true,
+            Err(e) => {
+                self.refuse(&e.to_string());
+                false
+            }
+        }
+    }
+
+    /// Makes `next` the scenario: plans it through a [`PlanJob`], at once if it is over within
+    /// a frame's budget, else between frames (the scenario shown stays until then).
+    fn replace(&mut self, next: Scenario) -> Result<(), InputError> {
+        check_page_limits(&next)?;
+        let task = next.to_task_cached(&mut self.cache)?;
+        let job = PlanJob::begin(task, true)?;
+        self.version += 1;
+        self.plan = Some(Running {
+            job: (job, next),
+            version: self.version,
+        });
+        self.work_on_plan();
+        Ok(())
+    }
+
+    /// Carries the plan under way on for a frame's budget; commits it when it is over.
+    fn work_on_plan(&mut self) {
+        let Some(running) = self.plan.as_mut() else {
+            return;
+        };
+        if !run_for_budget(&mut running.job.0, self.clock) {
+            return;
+        }
+        let Some(Running { job, version }) = self.plan.take() else {
+            return;
+        };
+        if version != self.version {
+            return;
+        }
+        let (plan, scenario) = job;
+        let (task, outcome) = plan.finish();
+        self.notice = None;
+        self.scenario = scenario;
+        self.task = task;
+        self.outcome = outcome;
+        self.playback.playing = false;
+        self.playback.time_ms = self.outcome.movement_time;
+        self.url_due = true;
+        if self.selected_obstacle().is_none() && !matches!(self.focus, Handle::Target) {
+            self.focus = Handle::Target;
+        }
+    }
+
+    fn refuse(&mut self, problem: &str) {
+        self.notice = Some(format!(
+            "Not applied: {problem}. The previous scenario is kept."
+        ));
+    }
+
+    fn import(&mut self, json: &str) {
+        match Scenario::from_json(json) {
+            Ok(scenario) => {
+                self.change_to(scenario);
+            }
+            Err(e) => self.refuse(&format!("the file is not a scenario ({e})")),
+        }
+    }
+
+    /// Back to the default scenario, layers and view.
+    fn reset(&mut self) {
+        self.layers = Layers::FIRST;
+        self.camera = None;
+        self.focus = Handle::Target;
+        self.preset = None;
+        self.panel = Panel::None;
+        self.url_due = true;
+        self.change_to(Scenario::default());
+    }
+
+    /// Opens figure preset `index` with its scenario `variant`: the scenario, the layers and
+    /// the panel of that figure, and its caption; the movement plays from its start.
+    fn open_preset(&mut self, index: usize, variant: usize) {
+        let Some(preset) = PRESETS.get(index) else {
+            return;
+        };
+        let Some((_, json)) = preset.scenarios.get(variant) else {
+            return;
+        };
+        let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
+        self.preset = Some((index, variant));
+        self.layers = preset.layers;
+        self.camera = None;
+        self.focus = Handle::Target;
+        self.panel = preset.panel;
+        self.url_due = true;
+        self.change_to(scenario);
+        self.play_from_start();
+    }
+
+    fn remove_obstacle(&mut self, index: usize) {
+        if self.change(|s| {
+            if index < s.obstacles.len() {
+                s.obstacles.remove(index);
+            }
+        }) {
+            self.focus = Handle::Target;
+        }
+    }
+
+    /// A numeric control moved: a slider's position, or a number typed into a field (refused
+    /// with a message naming the control when out of range).
+    fn control(&mut self, index: usize, position: f64) {
+        let Some(control) = CONTROLS.get(index) else {
+            return;
+        };
+        match control.from_position(position) {
+            Ok(value) => {
+                self.change(|s| (control.set)(s, value));
+            }
+            Err(problem) => self.refuse(&problem),
+        }
+    }
+
+    fn choose(&mut self, choice: Choice, value: &str) {
+        match choice {
+            Choice::Mode => self.change(|s| {
+                s.params.mode = if value == "overt" {
+                    Mode::Overt
+                } else {
+                    Mode::Covert
+                }
+            }),
+            Choice::Contact => self.change(|s| s.contact = contact_named(value, &s.contact)),
+            Choice::DelayMode => self.change(|s| {
+                s.avoidance.delay = (value == "fixed").then(|| s.avoidance.delay.unwrap_or(0.1))
+            }),
+            Choice::Criterion => self.change(|s| {
+                s.avoidance.partition_by = match value {
+                    "spatial_error" => Criterion::SpatialError,
+                    "travel_cost" => Criterion::TravelCost,
+                    _ => Criterion::TotalCost,
+                }
+            }),
+            Choice::ObstacleShape => match self.selected_obstacle() {
+                Some(i) => self.change(|s| interaction::reshape(s, i, value == "rect")),
+                None => false,
+            },
+        };
+    }
+
+    fn obstacle_slider(&mut self, slider: ObstacleSlider, value: f64) {
+        let (true, Some(i)) = (value.is_finite(), self.selected_obstacle()) else {
+            return;
+        };
+        self.change(|s| match (&mut s.obstacles[i], slider) {
+            (ObstacleSpec::Circle(c), ObstacleSlider::Size) => c.radius = value,
+            (ObstacleSpec::Rect(r), ObstacleSlider::Size) => r.size[0] = value,
+            (ObstacleSpec::Rect(r), ObstacleSlider::Height) => r.size[1] = value,
+            (ObstacleSpec::Rect(r), ObstacleSlider::Angle) => r.angle = value,
+            (ObstacleSpec::Circle(_), _) => {}
+        });
+    }
+
+    /// Starts dragging whatever is under the canvas pixel `px`, or panning.
+    fn press(&mut self, px: DVec2) {
+        let radius = interaction::PICK_RADIUS_PX * self.pixel_ratio;
+        self.dragging = Some(
+            match interaction::pick(&self.task, &self.view(), px, radius) {
+                Some(handle) => {
+                    self.focus = handle;
+                    Dragging::Handle(handle)
+                }
+                None => Dragging::Pan { last_px: px },
+            },
+        );
+    }
+
+    /// Moves what is being dragged to the canvas pixel `px`.
+    fn move_to(&mut self, px: DVec2) {
+        match self.dragging {
+            Some(Dragging::Handle(handle)) => {
+                let world = self.view().to_world(px);
+                let task = self.task.clone();
+                self.change(|s| interaction::drag(s, &task, handle, world));
+            }
+            Some(Dragging::Pan { last_px }) => {
+                let view = self.view();
+                let zoom = self.camera.map_or(1.0, |(_, z)| z);
+                let shift = view.to_world(last_px) - view.to_world(px);
+                self.camera = Some((view.centre() + shift, zoom));
+                self.dragging = Some(Dragging::Pan { last_px: px });
+            }
+            None => {}
+        }
+    }
+
+    /// Zooms by `factor` about the canvas pixel `at`.
+    fn zoom(&mut self, factor: f64, at: DVec2) {
+        if !(factor.is_finite() && factor > 0.0) {
+            return;
+        }
+        let view = self.view();
+        let fit_scale = view.scale / self.camera.map_or(1.0, |(_, z)| z);
+        let zoomed = view.zoomed(factor, at);
+        let zoom = (zoomed.scale / fit_scale).clamp(0.25, 20.0);
+        self.camera = Some((zoomed.centre(), zoom));
+    }
+
+    /// A key pressed while the canvas has the focus.
+    fn key(&mut self, key: &str, big: bool) {
+        if key == "Delete" || key == "Backspace" {
+            if let Handle::Obstacle(i) | Handle::ObstacleSize(i) | Handle::ObstacleAngle(i) =
+                self.focus
+            {
+                self.remove_obstacle(i);
+            }
+            return;
+        }
+        let Some(nudge) = Nudge::from_key(key) else {
+            return;
+        };
+        let (task, focus) = (self.task.clone(), self.focus);
+        self.change(|s| interaction::nudge(s, &task, focus, nudge, big));
+    }
+
+    /// Whether the canvas uses `key` (so that the page must not scroll or leave for it).
+    pub fn uses_key(&self, key: &str) -> bool {
+        let deletes = key == "Delete" || key == "Backspace";
+        let obstacle = matches!(
+            self.focus,
+            Handle::Obstacle(_) | Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)
+        );
+        Nudge::from_key(key).is_some() || (deletes && obstacle)
+    }
+
+    /// Starts or pauses the movement; starting at the end replays it.
+    fn toggle_play(&mut self) {
+        let p = &mut self.playback;
+        if !p.playing && p.time_ms >= self.outcome.movement_time {
+            p.time_ms = 0.0;
+        }
+        p.playing = !p.playing;
+        p.last_tick = None;
+    }
+
+    fn play_from_start(&mut self) {
+        self.playback.time_ms = 0.0;
+        self.playback.playing = true;
+        self.playback.last_tick = None;
+    }
+
+    /// Moves on by a twentieth of the movement, paused.
+    fn step(&mut self) {
+        let duration = self.outcome.movement_time;
+        let p = &mut self.playback;
+        p.playing = false;
+        p.time_ms = if p.time_ms >= duration {
+            0.0
+        } else {
+            (p.time_ms + duration / 20.0).min(duration)
+        };
+    }
+
+    /// One animation frame: stepped work, the link, the playback.
+    fn tick(&mut self, now: f64) -> Vec<Effect> {
+        let mut effects = Vec::new();
+        if self.plan.is_some() {
+            self.work_on_plan();
+            self.dirty = true;
+        }
+        if self.learning.is_some() {
+            self.work_on_learning();
+        }
+        if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
+            let hash = link::write(&self.scenario, &self.layers);
+            self.link_too_long = hash.is_none();
+            effects.extend(hash.map(Effect::WriteUrl));
+            self.url_due = false;
+            self.url_written = now;
+        }
+        let p = &mut self.playback;
+        if p.playing {
+            let elapsed = p.last_tick.map_or(0.0, |last| now - last);
+            p.time_ms += elapsed * p.speed;
+            if p.time_ms >= self.outcome.movement_time {
+                p.time_ms = self.outcome.movement_time;
+                p.playing = false;
+            }
+            p.last_tick = Some(now);
+            self.dirty = true;
+        }
+        effects
+    }
+
+    fn start_learning(&mut self, run: Run, values: [f64; 3]) {
+        match LearningJob::new(run, values, DVec2::from_array(self.scenario.target)) {
+            Ok(mut job) => {
+                self.version += 1;
+                self.learning_shown = job.shown(false);
+                self.learning = Some(Running {
+                    job,
+                    version: self.version,
+                });
+            }
+            Err(problem) => self.learning_shown.state = format!("not started: {problem}"),
+        }
+    }
+
+    /// Carries the learning run on for a frame's budget.
+    fn work_on_learning(&mut self) {
+        let Some(running) = self.learning.as_mut() else {
+            return;
+        };
+        let done = run_for_budget(&mut running.job, self.clock);
+        if running.version == self.version {
+            self.learning_shown = running.job.shown(done);
+        }
+        if done {
+            self.learning = None;
+        }
+    }
+
+    fn export(&self, export: Export) -> Effect {
+        let (name, mime, contents) = match export {
+            Export::Scenario => (
+                "reach-scenario.json",
+                "application/json",
+                self.scenario.to_json(),
+            ),
+            Export::Result => ("reach-result.json", "application/json", self.report_json()),
+            Export::Trajectory => ("reach-trajectory.csv", "text/csv", self.trajectory_csv()),
+        };
+        Effect::Download {
+            name,
+            mime,
+            contents,
+        }
+    }
+
+    /// The result as `reach plan` prints it.
+    pub fn report_json(&self) -> String {
+        PlanReport::new(&self.task, &self.outcome).to_json()
+    }
+
+    /// The trajectory as CSV: time, posture, joint positions, contact point and speed.
+    pub fn trajectory_csv(&self) -> String {
+        let mut csv = String::from(
+            "t_ms,hip,shoulder,elbow,shoulder_x,shoulder_y,elbow_x,elbow_y,fingertip_x,fingertip_y,contact_x,contact_y,contact_speed\n",
+        );
+        for s in &self.outcome.trajectory.samples {
+            let [h, sh, e] = s.posture.0;
+            let j = s.joints.0;
+            csv.push_str(&format!(
+                "{},{h},{sh},{e},{},{},{},{},{},{},{},{},{}\n",
+                s.t_ms,
+                j[1].x,
+                j[1].y,
+                j[2].x,
+                j[2].y,
+                j[3].x,
+                j[3].y,
+                s.contact.x,
+                s.contact.y,
+                s.contact_velocity.length()
+            ));
+        }
+        csv
+    }
+
+    /// Whether something changed that must be drawn; clears the flag.
+    pub fn take_dirty(&mut self) -> bool {
+        std::mem::take(&mut self.dirty)
+    }
+
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    pub fn task(&self) -> &Task {
+        &self.task
+    }
+
+    pub fn outcome(&self) -> &Outcome {
+        &self.outcome
+    }
+
+    pub fn layers(&self) -> Layers {
+        self.layers
+    }
+
+    pub fn playback(&self) -> Playback {
+        self.playback
+    }
+
+    pub fn focus(&self) -> Handle {
+        self.focus
+    }
+
+    pub fn preset(&self) -> Option<(usize, usize)> {
+        self.preset
+    }
+
+    pub fn panel(&self) -> Panel {
+        self.panel
+    }
+
+    pub fn space_follows(&self) -> bool {
+        self.space_follows
+    }
+
+    pub fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    pub fn learning(&self) -> &learning::Shown {
+        &self.learning_shown
+    }
+
+    /// Whether a learning run is under way.
+    pub fn learning_running(&self) -> bool {
+        self.learning.is_some()
+    }
+
+    /// How far the plan under way has come, if one is.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        self.plan.as_ref().map(|r| r.job.0.progress())
+    }
+
+    /// The notice shown as an error, if any.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
+    }
+
+    /// The view of the world on the canvas now.
+    pub fn view(&self) -> View {
+        let (min, max) = Scene::workspace(&self.task.body);
+        let fit = View::fit(min, max, self.size, MARGIN_CSS_PX * self.pixel_ratio);
+        match self.camera {
+            None => fit,
+            Some((centre, zoom)) => View::centered(self.size, centre, fit.scale * zoom),
+        }
+    }
+
+    /// What to draw now, in `view`.
+    pub fn reach_input<'a>(&'a self, view: &'a View) -> ReachInput<'a> {
+        ReachInput {
+            task: &self.task,
+            outcome: &self.outcome,
+            time_ms: self.playback.time_ms,
+            layers: self.layers,
+            view,
+            weights: self.outcome.weights.as_deref(),
+            focus: (self.canvas_focused || self.dragging.is_some()).then_some(self.focus),
+        }
+    }
+
+    /// The configuration-space panel's square in the canvas (pixels: x, y, width, height).
+    pub fn space_rect(&self) -> [u32; 4] {
+        let [w, h] = self.size;
+        let margin = (8.0 * self.pixel_ratio) as u32;
+        let side = (f64::from(w.min(h)) * 0.45) as u32;
+        [w.saturating_sub(side + margin), margin, side, side]
+    }
+
+    /// The hip angle the configuration-space map shows.
+    pub fn space_hip_angle(&self) -> f64 {
+        if self.space_follows {
+            let sample = self.outcome.trajectory.sample_at(self.playback.time_ms);
+            sample.map_or(self.task.start.0[0], |s| s.posture.0[0])
+        } else {
+            self.space_hip
+        }
+    }
+
+    /// The obstacle the obstacle controls act on: the focused one, else the first.
+    pub fn selected_obstacle(&self) -> Option<usize> {
+        match self.focus {
+            Handle::Obstacle(i) | Handle::ObstacleSize(i) | Handle::ObstacleAngle(i)
+                if i < self.scenario.obstacles.len() =>
+            {
+                Some(i)
+            }
+            _ => (!self.scenario.obstacles.is_empty()).then_some(0),
+        }
+    }
+
+    /// The status line and whether it is an error: the plan under way, else the notice, else
+    /// the outcome's summary.
+    pub fn status_line(&self) -> (String, bool) {
+        match (&self.notice, self.progress()) {
+            (_, Some((done, total))) => (
+                format!(
+                    "{} · planning around the obstacle: via point {} of at most {total}…",
+                    self.backend,
+                    done + 1
+                ),
+                false,
+            ),
+            (Some(notice), None) => (notice.clone(), true),
+            (None, None) => (self.summary(), false),
+        }
+    }
+
+    /// The outcome and its numbers, then the backend.
+    fn summary(&self) -> String {
+        let outcome = &self.outcome;
+        let mut parts = Vec::new();
+        match &outcome.status {
+            ReachStatus::Reached => parts.push("reached".to_owned()),
+            ReachStatus::NotWithinTolerance => parts.push("not within tolerance".to_owned()),
+            ReachStatus::Insoluble(why) => parts.push(format!(
+                "insoluble: {} (at the {} step)",
+                why.explanation(),
+                why.failed_step().replace('_', " ")
+            )),
+        }
+        if let Some(plan) = &outcome.plan {
+            let cycles = plan.cycles();
+            parts.push(format!(
+                "{cycles} cycle{}",
+                if cycles == 1 { "" } else { "s" }
+            ));
+            parts.push(format!("spatial error {:.2} cm", plan.final_cycle().error));
+            if let Some(shown) = self.overt_cycle() {
+                parts.push(format!("showing cycle {shown} of {cycles}"));
+            }
+        }
+        if let Some(avoidance) = &outcome.avoidance {
+            if let Some(step) = avoidance.via_steps.first() {
+                parts.push(format!("avoidance side {}", step.side.name()));
+            }
+            if let Some(step) = avoidance.via_steps.last() {
+                parts.push(format!("delay {:.0} %", step.delay * 100.0));
+                parts.push(format!("clearance {} cm", step.clearance));
+            }
+            if avoidance.stage == Some(Stage::Straight) {
+                parts.push("straight move clears the obstacles".to_owned());
+            }
+        }
+        parts.push(format!("movement {:.0} ms", outcome.movement_time));
+        if self.link_too_long {
+            parts.push(format!(
+                "too large for a link (over {} characters): export the scenario to share it",
+                link::MAX_LINK_CHARS
+            ));
+        }
+        parts.push(self.backend.to_owned());
+        parts.join(" · ")
+    }
+
+    /// In overt correction without obstacles, the cycle whose movement is under way (1-based):
+    /// the movement is one motor plan per cycle, one after the other.
+    fn overt_cycle(&self) -> Option<usize> {
+        let overt = self.task.mode == Mode::Overt && self.outcome.avoidance.is_none();
+        let plans = &self.outcome.plans;
+        (overt && plans.len() > 1).then(|| {
+            plans
+                .iter()
+                .take_while(|p| p.end_ms() < self.playback.time_ms)
+                .count()
+                .min(plans.len() - 1)
+                + 1
+        })
+    }
+
+    /// What the page shows, as JSON for the handle that tests and the benchmark use:
+    /// `status` (the outcome's code), `pending` (a plan under way), `progress`, `notice`,
+    /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `learning`.
+    pub fn shown_json(&self) -> String {
+        let (line, error) = self.status_line();
+        serde_json::json!({
+            "status": status_code(&self.outcome.status),
+            "pending": self.plan.is_some(),
+            "progress": self.progress().map(|(d, t)| [d, t]),
+            "notice": self.notice,
+            "summary": line,
+            "error": error,
+            "time_ms": self.playback.time_ms,
+            "movement_ms": self.outcome.movement_time,
+            "playing": self.playback.playing,
+            "learning": {
+                "running": self.learning.is_some(),
+                "state": self.learning_shown.state,
+                "progress": [self.learning_shown.progress.0, self.learning_shown.progress.1],
+            },
+        })
+        .to_string()
+    }
+}
+
+/// Steps `job` for one frame's budget of `clock`; whether it is over.
+fn run_for_budget(job: &mut dyn Job, clock: fn() -> f64) -> bool {
+    let begun = clock();
+    job::run(job, || clock() - begun >= FRAME_BUDGET_MS)
+}
+
+/// The outcome's code, as `reach plan` names it.
+pub fn status_code(status: &ReachStatus) -> &'static str {
+    match status {
+        ReachStatus::Reached => "reached",
+        ReachStatus::NotWithinTolerance => "not_within_tolerance",
+        ReachStatus::Insoluble(_) => "insoluble",
+    }
+}
+
+/// Refuses a scenario the page cannot plan without holding itself up (see
+/// [`PAGE_MAX_POSTURES`]).
+fn check_page_limits(scenario: &Scenario) -> Result<(), InputError> {
+    let knowledge = &scenario.knowledge;
+    let (field, count) = match &knowledge.postures {
+        Some(list) => ("knowledge.postures", list.len()),
+        None => ("knowledge.count", knowledge.count.unwrap_or(600)),
+    };
+    if count > PAGE_MAX_POSTURES {
+        return Err(InputError::new(
+            field,
+            format!(
+                "the page plans at most {PAGE_MAX_POSTURES} stored postures, got {count}; \
+                 `reach plan` takes up to 1000000"
+            ),
+        ));
+    }
+    let obstacles = scenario.obstacles.len();
+    if count * obstacles > PAGE_MAX_POSTURE_OBSTACLES {
+        return Err(InputError::new(
+            field,
+            format!(
+                "among {obstacles} obstacles the page plans at most {} stored postures \
+                 ({PAGE_MAX_POSTURE_OBSTACLES} postures × obstacles), got {count}; `reach \
+                 plan` takes more",
+                PAGE_MAX_POSTURE_OBSTACLES / obstacles
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The contact point a choice of the contact list names (`tool` keeps the tool's length).
+fn contact_named(name: &str, now: &ContactSpec) -> ContactSpec {
+    match name {
+        "tool" => ContactSpec {
+            tool: Some(now.tool.unwrap_or(20.0)),
+            ..ContactSpec::default()
+        },
+        "forearm" => ContactSpec {
+            segment: Some(2),
+            fraction: Some(0.5),
+            tool: None,
+        },
+        "elbow" => ContactSpec {
+            segment: Some(1),
+            fraction: Some(1.0),
+            tool: None,
+        },
+        _ => ContactSpec::default(),
+    }
+}
+
+/// The contact list's value for a contact point.
+pub fn contact_name(contact: &ContactSpec) -> &'static str {
+    match (contact.tool, contact.segment) {
+        (Some(_), _) => "tool",
+        (None, Some(2)) => "forearm",
+        (None, Some(_)) => "elbow",
+        _ => "fingertip",
+    }
+}
+
+/// The focus list's value of a handle.
+pub fn handle_id(handle: Handle) -> String {
+    match handle {
+        Handle::Target => "target".into(),
+        Handle::Obstacle(i) => format!("obstacle-{i}"),
+        Handle::ObstacleSize(i) => format!("obstacle-{i}-size"),
+        Handle::ObstacleAngle(i) => format!("obstacle-{i}-angle"),
+        Handle::Joint(k) => format!("joint-{k}"),
+    }
+}
+
+/// The focus list's name of a handle.
+pub fn handle_name(handle: Handle) -> String {
+    match handle {
+        Handle::Target => "the target".into(),
+        Handle::Obstacle(i) => format!("obstacle {}", i + 1),
+        Handle::ObstacleSize(i) => format!("obstacle {}'s size", i + 1),
+        Handle::ObstacleAngle(i) => format!("obstacle {}'s angle", i + 1),
+        Handle::Joint(1) => "the hip (by the shoulder)".into(),
+        Handle::Joint(2) => "the shoulder (by the elbow)".into(),
+        Handle::Joint(_) => "the elbow (by the fingertip)".into(),
+    }
+}
+
+#[cfg(test)]
+#[path = "state_tests.rs"]
+mod tests;

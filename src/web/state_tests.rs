@@ -1,0 +1,535 @@
+//! The page's behaviour, natively: what the browser tests check through Chromium, here
+//! through [`State::update`].
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use super::*;
+use crate::render::layer::LAYERS;
+
+/// A clock that never moves: stepped work always finishes within the message.
+fn still() -> f64 {
+    0.0
+}
+
+/// A clock that jumps a second at each reading: stepped work does one step per frame.
+fn racing() -> f64 {
+    static NOW: AtomicU64 = AtomicU64::new(0);
+    NOW.fetch_add(1000, Ordering::Relaxed) as f64
+}
+
+fn hash(scenario: &str) -> String {
+    format!("#s={}&l=figure", link::encode_component(scenario))
+}
+
+fn sized(hash: &str, clock: fn() -> f64) -> State {
+    let mut state = State::open(hash, "WebGL2", clock);
+    state.update(Msg::Resize {
+        size: [1000, 700],
+        pixel_ratio: 1.0,
+    });
+    state
+}
+
+fn index_of(id: &str) -> usize {
+    CONTROLS.iter().position(|c| c.id == id).unwrap()
+}
+
+const AROUND: &str = r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#;
+
+#[test]
+fn dragging_the_target_replans_and_the_figure_reaches_for_it() {
+    let mut state = sized("", still);
+    let view = state.view();
+    state.update(Msg::PointerDown(view.to_px(DVec2::new(60.0, 45.0))));
+    for i in 1..=5 {
+        let at = DVec2::new(60.0, 45.0) + DVec2::new(15.0, -25.0) * f64::from(i) / 5.0;
+        state.update(Msg::PointerMove(view.to_px(at)));
+    }
+    state.update(Msg::PointerUp);
+    let target = DVec2::from_array(state.scenario().target);
+    assert!(target.distance(DVec2::new(75.0, 20.0)) < 1e-6, "{target}");
+    let contact = state.outcome().trajectory.samples.last().unwrap().contact;
+    assert!(contact.distance(target) < 3.0, "{contact}");
+    assert_eq!(state.status_line().0.split(" · ").next(), Some("reached"));
+}
+
+#[test]
+fn dragging_the_background_pans_and_the_wheel_zooms_without_replanning() {
+    let mut state = sized("", still);
+    let before = state.view();
+    let version = state.version;
+    state.update(Msg::PointerDown(DVec2::new(5.0, 5.0)));
+    state.update(Msg::PointerMove(DVec2::new(55.0, 5.0)));
+    state.update(Msg::PointerUp);
+    let panned = state.view();
+    assert!((panned.to_px(DVec2::ZERO).x - before.to_px(DVec2::ZERO).x - 50.0).abs() < 1e-9);
+    state.update(Msg::Wheel {
+        factor: 2.0,
+        at: DVec2::new(500.0, 350.0),
+    });
+    assert!((state.view().scale / panned.scale - 2.0).abs() < 1e-9);
+    assert_eq!(state.version, version, "nothing was replanned");
+}
+
+#[test]
+fn a_slider_replans_and_a_refused_number_keeps_the_state_and_names_the_control() {
+    let mut state = sized("", still);
+    let posture = state.outcome().plan.as_ref().unwrap().final_cycle().posture;
+    state.update(Msg::Control {
+        control: index_of("w_d"),
+        position: 0.21,
+    });
+    assert_eq!(state.scenario().params.w_d, 0.21);
+    assert_ne!(
+        state.outcome().plan.as_ref().unwrap().final_cycle().posture,
+        posture
+    );
+    let before = state.report_json();
+    state.update(Msg::Control {
+        control: index_of("seed"),
+        position: -5.0,
+    });
+    let (line, error) = state.status_line();
+    assert!(error);
+    assert!(
+        line.starts_with("Not applied: seed: must be a whole number from 0 to 1000000, got -5"),
+        "{line}"
+    );
+    assert_eq!(state.report_json(), before, "the previous state is kept");
+    state.update(Msg::Control {
+        control: index_of("seed"),
+        position: 4.0,
+    });
+    assert!(!state.status_line().1, "a good change clears the notice");
+}
+
+#[test]
+fn a_change_the_model_refuses_is_undone_and_explained() {
+    let mut state = sized("", still);
+    let before = state.scenario().clone();
+    // An obstacle over the start posture's forearm.
+    state.update(Msg::AddObstacle { rectangle: false });
+    let added = state.scenario().clone();
+    assert_eq!(added.obstacles.len(), 1);
+    state.update(Msg::Focus("obstacle-0".into()));
+    let forearm = state.task().body.joints(&state.task().start).0[2];
+    state.update(Msg::PointerDown(state.view().to_px(DVec2::from_array(
+        match &added.obstacles[0] {
+            ObstacleSpec::Circle(c) => c.center,
+            ObstacleSpec::Rect(r) => r.center,
+        },
+    ))));
+    state.update(Msg::PointerMove(state.view().to_px(forearm)));
+    state.update(Msg::PointerUp);
+    assert_eq!(state.scenario(), &added, "the refused drag is undone");
+    let (line, error) = state.status_line();
+    assert!(error && line.contains("touches this obstacle"), "{line}");
+    state.update(Msg::RemoveObstacle);
+    assert_eq!(state.scenario(), &before);
+}
+
+#[test]
+fn imports_that_are_not_scenarios_or_are_invalid_are_refused_and_the_state_kept() {
+    let mut state = sized(&hash(AROUND), still);
+    let before = state.report_json();
+    for (contents, problem) in [
+        (
+            r#"{"params": {"w_d": 7}}"#,
+            "Not applied: params.w_d: the spatial error weight must be a number from 0 to 1, got 7",
+        ),
+        (
+            r#"{"target": [1, 2"#,
+            "Not applied: the file is not a scenario (target: EOF while parsing",
+        ),
+        (
+            r#"{"obstacles": [{"circle": {"center": [20, 17], "radius": 3}}]}"#,
+            "Not applied: obstacles[0]: the start posture's forearm already touches this obstacle",
+        ),
+    ] {
+        state.update(Msg::Import(Some(contents.into())));
+        let (line, error) = state.status_line();
+        assert!(error && line.starts_with(problem), "{line}");
+        assert_eq!(state.report_json(), before);
+    }
+    state.update(Msg::Import(None));
+    assert!(state.status_line().1);
+    state.update(Msg::Import(Some(r#"{"target": [70, 30]}"#.into())));
+    assert!(!state.status_line().1);
+    assert_eq!(state.scenario().target, [70.0, 30.0]);
+}
+
+#[test]
+fn a_link_that_cannot_be_read_or_is_refused_opens_the_default_and_says_why() {
+    let state = sized("#s=%7Bnot%20json", still);
+    assert_eq!(state.scenario(), &Scenario::default());
+    let (line, error) = state.status_line();
+    assert!(error);
+    assert!(
+        line.starts_with("the link's scenario could not be read (scenario: "),
+        "{line}"
+    );
+    assert!(line.ends_with("showing the default instead"), "{line}");
+    let state = sized(&hash(r#"{"params": {"w_d": 7}}"#), still);
+    assert!(
+        state
+            .status_line()
+            .0
+            .starts_with("the link's scenario was refused (params.w_d")
+    );
+    let state = sized("#l=knowledge,warp", still);
+    assert_eq!(state.layers(), Layers::FIRST);
+    assert!(state.status_line().0.contains("layers could not be read"));
+}
+
+#[test]
+fn a_link_is_not_rewritten_until_something_changes() {
+    let mut state = sized(&hash(r#"{"target": [70, 30]}"#), still);
+    assert_eq!(state.update(Msg::Tick { now: 1000.0 }), vec![]);
+    state.update(Msg::Layer { index: 0, on: true });
+    let written = state.update(Msg::Tick { now: 1100.0 });
+    let [Effect::WriteUrl(hash)] = written.as_slice() else {
+        panic!("{written:?}")
+    };
+    assert!(
+        hash.contains(&link::encode_component(r#""target":[70,30]"#)),
+        "{hash}"
+    );
+    assert!(hash.ends_with("&l=knowledge,figure"), "{hash}");
+    state.update(Msg::SetTarget([71.0, 30.0]));
+    assert_eq!(
+        state.update(Msg::Tick { now: 1200.0 }),
+        vec![],
+        "at most every 250 ms"
+    );
+    assert_eq!(state.update(Msg::Tick { now: 1400.0 }).len(), 1);
+}
+
+#[test]
+fn the_page_refuses_more_postures_than_it_can_plan_without_holding_up() {
+    let million = hash(r#"{"knowledge": {"count": 1000000}}"#);
+    let state = sized(&million, still);
+    assert_eq!(state.scenario(), &Scenario::default());
+    let line = state.status_line().0;
+    assert!(
+        line.contains("knowledge.count: the page plans at most 100000"),
+        "{line}"
+    );
+    let crowded = format!(
+        r#"{{"knowledge": {{"count": 20000}}, "obstacles": [{}]}}"#,
+        vec![r#"{"circle": {"center": [-60, 100], "radius": 1}}"#; 32].join(",")
+    );
+    let line = sized(&hash(&crowded), still).status_line().0;
+    assert!(
+        line.contains("among 32 obstacles the page plans at most 6250"),
+        "{line}"
+    );
+}
+
+#[test]
+fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_once() {
+    let text = include_str!("../../scenarios/insoluble-after-search.json");
+    let mut state = sized("", racing);
+    state.update(Msg::Import(Some(text.into())));
+    assert_eq!(
+        state.scenario(),
+        &Scenario::default(),
+        "shown until planned"
+    );
+    let mut seen = Vec::new();
+    while let Some(progress) = state.progress() {
+        let line = state.status_line().0;
+        assert!(
+            line.contains("planning around the obstacle: via point"),
+            "{line}"
+        );
+        seen.push(progress);
+        state.update(Msg::Tick {
+            now: 16.0 * seen.len() as f64,
+        });
+    }
+    assert!(seen.len() > 3, "{seen:?}");
+    let task = Scenario::from_json(text).unwrap().to_task().unwrap();
+    assert_eq!(state.outcome(), &task.plan(true).unwrap());
+    assert!(state.status_line().0.starts_with("insoluble"));
+}
+
+#[test]
+fn a_change_while_a_search_is_under_way_drops_the_stale_one() {
+    let text = include_str!("../../scenarios/insoluble-after-search.json");
+    let mut state = sized("", racing);
+    state.update(Msg::Import(Some(text.into())));
+    assert!(state.progress().is_some());
+    state.update(Msg::Import(Some(r#"{"target": [70, 30]}"#.into())));
+    for now in 0..100 {
+        state.update(Msg::Tick {
+            now: f64::from(now) * 16.0,
+        });
+    }
+    assert_eq!(state.scenario().target, [70.0, 30.0]);
+    assert!(state.scenario().obstacles.is_empty());
+}
+
+#[test]
+fn choosing_an_obstacle_or_a_layer_never_replans() {
+    let mut state = sized(&hash(AROUND), still);
+    state.update(Msg::AddObstacle { rectangle: true });
+    let version = state.version;
+    state.update(Msg::SelectObstacle(0));
+    assert_eq!(state.selected_obstacle(), Some(0));
+    state.update(Msg::Focus("obstacle-1-size".into()));
+    assert_eq!(state.selected_obstacle(), Some(1));
+    for (index, _) in LAYERS.iter().enumerate() {
+        state.update(Msg::Layer { index, on: false });
+    }
+    assert_eq!(state.layers(), Layers::NONE);
+    state.update(Msg::TogglePanel(Panel::ConfigurationSpace));
+    state.update(Msg::SpaceHip(40.0));
+    assert_eq!(state.space_hip_angle(), 40.0);
+    assert_eq!(state.version, version);
+}
+
+#[test]
+fn the_obstacle_controls_act_on_the_selected_obstacle() {
+    let mut state = sized("", still);
+    state.update(Msg::AddObstacle { rectangle: false });
+    state.update(Msg::AddObstacle { rectangle: true });
+    assert_eq!(
+        state.selected_obstacle(),
+        Some(1),
+        "a new obstacle is selected"
+    );
+    state.update(Msg::ObstacleSlider {
+        slider: ObstacleSlider::Angle,
+        value: 30.0,
+    });
+    state.update(Msg::SelectObstacle(0));
+    state.update(Msg::ObstacleSlider {
+        slider: ObstacleSlider::Size,
+        value: 9.0,
+    });
+    state.update(Msg::Choice {
+        choice: Choice::ObstacleShape,
+        value: "rect".into(),
+    });
+    let obstacles = &state.scenario().obstacles;
+    assert!(matches!(&obstacles[1], ObstacleSpec::Rect(r) if r.angle == 30.0));
+    assert!(matches!(&obstacles[0], ObstacleSpec::Rect(r) if r.size == [18.0, 18.0]));
+    state.update(Msg::Focus("target".into()));
+    state.update(Msg::Key {
+        key: "Delete".into(),
+        shift: false,
+    });
+    assert_eq!(
+        state.scenario().obstacles.len(),
+        2,
+        "the canvas has the key only when focused on an obstacle"
+    );
+    state.update(Msg::Focus("obstacle-1".into()));
+    state.update(Msg::Key {
+        key: "Delete".into(),
+        shift: false,
+    });
+    assert_eq!(state.scenario().obstacles.len(), 1);
+    assert_eq!(state.focus(), Handle::Target);
+}
+
+#[test]
+fn keys_move_the_focused_object_and_selects_change_the_scenario() {
+    let mut state = sized("", still);
+    state.update(Msg::Key {
+        key: "ArrowRight".into(),
+        shift: false,
+    });
+    state.update(Msg::Key {
+        key: "ArrowUp".into(),
+        shift: true,
+    });
+    assert_eq!(state.scenario().target, [61.0, 50.0]);
+    assert!(state.uses_key("ArrowUp") && !state.uses_key("Delete") && !state.uses_key("q"));
+    for (choice, value) in [
+        (Choice::Mode, "overt"),
+        (Choice::Contact, "tool"),
+        (Choice::DelayMode, "fixed"),
+        (Choice::Criterion, "travel_cost"),
+    ] {
+        state.update(Msg::Choice {
+            choice,
+            value: value.into(),
+        });
+    }
+    let s = state.scenario();
+    assert_eq!(s.params.mode, Mode::Overt);
+    assert_eq!(contact_name(&s.contact), "tool");
+    assert_eq!(s.avoidance.delay, Some(0.1));
+    assert_eq!(s.avoidance.partition_by, Criterion::TravelCost);
+    state.update(Msg::NewKnowledge);
+    assert_eq!(state.scenario().knowledge.seed, Some(2));
+}
+
+#[test]
+fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
+    let mut state = sized("", still);
+    state.update(Msg::PresetStep(1));
+    assert_eq!(state.preset(), Some((0, 0)));
+    assert_eq!(state.layers(), PRESETS[0].layers);
+    assert!(state.playback().playing && state.playback().time_ms == 0.0);
+    state.update(Msg::PresetStep(-1));
+    assert_eq!(state.preset(), Some((19, 0)));
+    assert!(state.status_line().0.starts_with("insoluble"));
+    state.update(Msg::PresetStep(1));
+    assert_eq!(state.preset(), Some((0, 0)));
+    state.update(Msg::Preset {
+        index: 16,
+        variant: 0,
+    });
+    state.update(Msg::PresetVariant(1));
+    assert_eq!(state.preset(), Some((16, 1)));
+    assert_eq!(
+        state.scenario(),
+        &Scenario::from_json(PRESETS[16].scenarios[1].1).unwrap()
+    );
+    state.update(Msg::Preset {
+        index: 7,
+        variant: 0,
+    });
+    assert_eq!(state.panel(), Panel::ConfigurationSpace);
+    state.update(Msg::Reset);
+    assert_eq!(
+        (state.preset(), state.panel(), state.layers()),
+        (None, Panel::None, Layers::FIRST)
+    );
+    assert_eq!(state.scenario(), &Scenario::default());
+}
+
+#[test]
+fn playback_plays_pauses_steps_scrubs_and_replays_at_the_chosen_speed() {
+    let mut state = sized("", still);
+    state.update(Msg::SetTarget([70.0, 30.0]));
+    let duration = state.outcome().movement_time;
+    assert_eq!(
+        state.playback().time_ms,
+        duration,
+        "after a change the end is shown"
+    );
+    state.update(Msg::Speed(0.25));
+    state.update(Msg::Replay);
+    state.update(Msg::Tick { now: 1000.0 });
+    state.update(Msg::Tick { now: 1100.0 });
+    assert!((state.playback().time_ms - 25.0).abs() < 1e-9);
+    state.update(Msg::TogglePlay);
+    state.update(Msg::Tick { now: 1300.0 });
+    assert!((state.playback().time_ms - 25.0).abs() < 1e-9, "paused");
+    state.update(Msg::Scrub(0.5));
+    assert_eq!(state.playback().time_ms, duration / 2.0);
+    state.update(Msg::Step);
+    assert!((state.playback().time_ms - duration * 0.55).abs() < 1e-9);
+    state.update(Msg::Scrub(1.0));
+    state.update(Msg::TogglePlay);
+    assert!(
+        state.playback().playing && state.playback().time_ms == 0.0,
+        "play at the end replays"
+    );
+    state.update(Msg::Tick { now: 2000.0 });
+    state.update(Msg::Tick {
+        now: 2000.0 + 5.0 * duration,
+    });
+    assert!(!state.playback().playing && state.playback().time_ms == duration);
+}
+
+#[test]
+fn overt_correction_says_which_cycle_is_shown() {
+    let mut state = sized(
+        &hash(r#"{"target": [30, 44], "params": {"mode": "overt"}}"#),
+        still,
+    );
+    let cycles = state.outcome().plan.as_ref().unwrap().cycles();
+    assert!(cycles > 2);
+    state.update(Msg::Scrub(1.0));
+    let line = state.status_line().0;
+    assert!(
+        line.contains(&format!("showing cycle {cycles} of {cycles}")),
+        "{line}"
+    );
+    state.update(Msg::Scrub(0.001));
+    assert!(state.status_line().0.contains("showing cycle 1 of"));
+}
+
+#[test]
+fn exports_are_the_scenario_the_result_and_the_trajectory() {
+    let mut state = sized(&hash(AROUND), still);
+    let effects = state.update(Msg::Export(Export::Scenario));
+    let [Effect::Download { name, contents, .. }] = effects.as_slice() else {
+        panic!("{effects:?}")
+    };
+    assert_eq!(*name, "reach-scenario.json");
+    assert_eq!(&Scenario::from_json(contents).unwrap(), state.scenario());
+    let effects = state.update(Msg::Export(Export::Trajectory));
+    let [Effect::Download { contents, .. }] = effects.as_slice() else {
+        panic!("{effects:?}")
+    };
+    assert_eq!(
+        contents.lines().count() - 1,
+        state.outcome().trajectory.samples.len()
+    );
+    assert_eq!(state.update(Msg::SavePng), vec![Effect::SavePng]);
+    assert_eq!(
+        state.update(Msg::PointerDown(DVec2::ZERO)),
+        vec![Effect::FocusCanvas]
+    );
+}
+
+#[test]
+fn learning_runs_step_between_frames_and_can_be_cancelled() {
+    let mut state = sized("", racing);
+    state.update(Msg::RunLearning {
+        run: Run::Postures,
+        values: [1000.0, 5.0, 1.0],
+    });
+    state.update(Msg::Tick { now: 16.0 });
+    let (done, total) = state.learning().progress;
+    assert!(
+        done > 0 && done < total && total == 20_000,
+        "{done} of {total}"
+    );
+    state.update(Msg::CancelLearning);
+    assert_eq!(state.learning().state, "cancelled");
+    state.update(Msg::Tick { now: 32.0 });
+    assert_eq!(
+        state.learning().progress.0,
+        done,
+        "nothing runs after cancel"
+    );
+    state.update(Msg::RunLearning {
+        run: Run::Practice,
+        values: [0.0, 1.0, 1.0],
+    });
+    assert!(
+        state
+            .learning()
+            .state
+            .starts_with("not started: presentations")
+    );
+    state.update(Msg::RunLearning {
+        run: Run::Practice,
+        values: [50.0, 1.0, 2.0],
+    });
+    for now in 0..1000 {
+        if !state.learning_running() {
+            break;
+        }
+        state.update(Msg::Tick {
+            now: f64::from(now),
+        });
+    }
+    assert_eq!(state.learning().state, "done: 50 of 50");
+}
+
+#[test]
+fn the_handle_reports_what_is_shown_as_data() {
+    let state = sized(&hash(AROUND), still);
+    let shown: serde_json::Value = serde_json::from_str(&state.shown_json()).unwrap();
+    assert_eq!(shown["status"], "reached");
+    assert_eq!(shown["pending"], false);
+    assert_eq!(shown["playing"], true);
+    assert_eq!(shown["learning"]["state"], "ready");
+}
