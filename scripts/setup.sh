@@ -104,7 +104,7 @@ build_site() {
   say "building the release wasm bundle"
   rm -rf dist
   wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
-    -- --no-default-features --config 'profile.release.opt-level="s"' >/dev/null
+    -- --no-default-features --features render --config 'profile.release.opt-level="s"' >/dev/null
   rm -f dist/pkg/.gitignore
   cp index.html bench.html dist/
   cp -r web dist/web

@@ -3,7 +3,7 @@
 // then plans a worst case (every via point tried, then insoluble) with 100,000 stored postures
 // and records the gaps between frames while that plan is carried out between them. The results
 // go to #results as JSON.
-import init, { start, set_target, load_scenario } from '../pkg/reach.js';
+import init, { start } from '../pkg/reach.js';
 
 const scenario = {
   target: [53.1, 55.6],
@@ -44,14 +44,14 @@ function frames(count, each) {
 }
 
 async function main() {
-  location.hash = `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=1111100111`;
+  location.hash = `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=knowledge,obstacles,construction,attempts,straight,path,target,figure`;
   await init();
-  await start('scene', 'status');
+  const reach = await start('scene', 'status');
   const work = [];
   const intervals = await frames(FRAMES, (i) => {
     const angle = (2 * Math.PI * i) / 60;
     const t0 = performance.now();
-    set_target(53.1 + 6 * Math.cos(angle), 55.6 + 6 * Math.sin(angle));
+    reach.set_target(53.1 + 6 * Math.cos(angle), 55.6 + 6 * Math.sin(angle));
     work.push(performance.now() - t0);
   });
   // The worst case: every via point and delay is tried before the task is found insoluble.
@@ -73,10 +73,10 @@ async function main() {
     knowledge: { count: 100000, seed: 1 },
   };
   const t0 = performance.now();
-  load_scenario(JSON.stringify(heavy));
+  reach.load_scenario(JSON.stringify(heavy));
   const blocking = performance.now() - t0;
   const status = document.getElementById('status');
-  const heavyIntervals = await frames(100000, () => !/^(reached|insoluble|not within)/.test(status.textContent));
+  const heavyIntervals = await frames(100000, () => JSON.parse(reach.shown()).pending);
   const results = {
     drag: { frames: FRAMES, plan_and_draw: summary(work), frame_interval: summary(intervals) },
     browser: { redraw_only_interval: redrawOnly, redraw_plus_2ms_interval: redrawPlus2ms },
@@ -86,7 +86,8 @@ async function main() {
       frames: heavyIntervals.length,
       total_ms: performance.now() - t0,
       frame_interval: summary(heavyIntervals),
-      status: status.textContent,
+      status: JSON.parse(reach.shown()).status,
+      status_line: status.textContent,
     },
   };
   document.getElementById('results').textContent = JSON.stringify(results, null, 2);

@@ -1,5 +1,6 @@
 // Loads the wasm module and starts Reach. Everything else happens in Rust (src/web/); this file
 // only reports what Rust cannot: a module that fails to load, or a browser without WebAssembly.
+// The running page's handle (see src/web/shell.rs) is kept as window.reach, for the tests.
 import init, { start } from '../pkg/reach.js';
 
 const status = document.getElementById('status');
@@ -20,8 +21,10 @@ async function main() {
     showError(`Reach could not load its WebAssembly module: ${error}`);
     return;
   }
+  // The tests measure the page's longest tasks from here on (tests/e2e/freeze.test.mjs).
+  performance.mark('reach-loaded');
   // start() shows its own errors in the status line; the rejection is kept for the console.
-  await start('scene', 'status').catch((error) => console.error(error));
+  window.reach = await start('scene', 'status').catch((error) => console.error(error));
 }
 
 main();

@@ -15,8 +15,9 @@ use crate::model::{Body, Posture, Task};
 use bytemuck::{Pod, Zeroable};
 use glam::DVec2;
 
-/// The most obstacles the map shows (the shader's array holds this many).
-pub const MAX_OBSTACLES: usize = 32;
+/// The most obstacles the map shows: as many as a scenario may have (the shader's array holds
+/// two entries each; a test checks that `shaders/cspace.wgsl` says the same).
+pub use crate::model::obstacle::MAX_OBSTACLES;
 /// Colour of postures that collide.
 pub const BLOCKED: Color = Color::hex(0xc9a7a7);
 /// Colour of collision-free postures.
@@ -195,20 +196,13 @@ pub fn overlay(
         .obstacles
         .first()
         .map(|o| JtoLine::new(&task.body, o, task.body.lever_arms(&task.contact)[0]));
-    let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
-    for (i, (posture, rotations)) in task
-        .knowledge
-        .postures()
-        .iter()
-        .zip(task.knowledge.rotations())
-        .enumerate()
-    {
-        let colour = match jto.map(|j| j.classify(&task.body.joints_from(rotations), None)) {
+    let (postures, rotations) = (task.knowledge.postures(), task.knowledge.rotations());
+    for (i, share) in super::reach::drawn_postures(postures.len(), weights) {
+        let colour = match jto.map(|j| j.classify(&task.body.joints_from(&rotations[i]), None)) {
             Some(Side::Below) => BELOW,
             _ => ABOVE,
         };
-        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
-        scene.disc(at(posture), (1.2 + 5.0 * share.sqrt()) * px, colour);
+        scene.disc(at(&postures[i]), (1.2 + 5.0 * share.sqrt()) * px, colour);
     }
     let path: Vec<DVec2> = outcome
         .trajectory
@@ -242,4 +236,27 @@ pub fn overlay(
         );
     }
     scene
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shader_and_its_uniform_block_hold_as_many_obstacles_as_the_model_allows() {
+        let shader = include_str!("../../shaders/cspace.wgsl");
+        assert!(
+            shader.contains(&format!("const MAX_OBSTACLES: u32 = {MAX_OBSTACLES}u;")),
+            "shaders/cspace.wgsl's MAX_OBSTACLES"
+        );
+        assert!(
+            shader.contains(&format!(
+                "obstacles: array<vec4<f32>, {}>",
+                2 * MAX_OBSTACLES
+            )),
+            "shaders/cspace.wgsl's obstacle array"
+        );
+        // Seven vec4s, then two per obstacle, 16 bytes each, as WGSL lays the block out.
+        assert_eq!(size_of::<Uniforms>(), 16 * (7 + 2 * MAX_OBSTACLES));
+    }
 }

@@ -244,19 +244,26 @@ pub fn scene(input: &ReachInput) -> Scene {
 /// than this many dots.
 pub const MAX_DRAWN_POSTURES: usize = 4000;
 
+/// The stored postures to draw, with each one's weight as a share of the largest (0 without
+/// weights): all of them up to [`MAX_DRAWN_POSTURES`], else an even selection and every one of
+/// noticeable weight (a share of at least 1 %).
+pub fn drawn_postures(count: usize, weights: Option<&[f64]>) -> impl Iterator<Item = (usize, f64)> {
+    let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+    let stride = count.div_ceil(MAX_DRAWN_POSTURES).max(1);
+    (0..count).filter_map(move |i| {
+        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
+        (i % stride == 0 || share >= 0.01).then_some((i, share))
+    })
+}
+
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
 /// in the adopted cycle (Fig. 3) when weights are known.
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
-    let largest = weights.map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
-    let stride = task.knowledge.len().div_ceil(MAX_DRAWN_POSTURES);
-    for (i, rotations) in task.knowledge.rotations().iter().enumerate() {
-        let share = weights.map_or(0.0, |w| if largest > 0.0 { w[i] / largest } else { 0.0 });
-        if i % stride != 0 && share < 0.01 {
-            continue;
-        }
+    let rotations = task.knowledge.rotations();
+    for (i, share) in drawn_postures(rotations.len(), weights) {
         let location = task
             .body
-            .contact_location(&task.body.joints_from(rotations), &task.contact);
+            .contact_location(&task.body.joints_from(&rotations[i]), &task.contact);
         let radius = (1.5 + 6.0 * share.sqrt()) * px;
         scene.disc(location, radius, palette::KNOWLEDGE);
     }
@@ -413,6 +420,18 @@ mod tests {
             scene(&input(Layers::NONE)).primitives.len() < 10,
             "only the scenery and handles are left"
         );
+    }
+
+    #[test]
+    fn a_large_knowledge_base_draws_an_even_selection_and_every_heavy_posture() {
+        assert_eq!(drawn_postures(600, None).count(), 600);
+        assert_eq!(drawn_postures(1_000_000, None).count(), MAX_DRAWN_POSTURES);
+        let mut weights = vec![1e-6; 100_000];
+        weights[12_345] = 1.0;
+        weights[54_321] = 0.5;
+        let drawn: Vec<(usize, f64)> = drawn_postures(weights.len(), Some(&weights)).collect();
+        assert!(drawn.len() <= MAX_DRAWN_POSTURES + 2, "{}", drawn.len());
+        assert!(drawn.contains(&(12_345, 1.0)) && drawn.contains(&(54_321, 0.5)));
     }
 
     #[test]

@@ -13,7 +13,6 @@ use super::state::Msg;
 /// Listens to the canvas for the life of the page; `uses_key` says whether a key is the
 /// canvas's (then the browser's own use of it is prevented).
 pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn(&str) -> bool>) {
-    let at = |x: i32, y: i32| DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio();
     let send = |msg: fn(&PointerEvent) -> Option<Msg>| {
         let inbox = Rc::clone(inbox);
         move |e: PointerEvent| {
@@ -61,4 +60,9 @@ pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn
             shift: e.shift_key(),
         });
     });
+}
+
+/// A pointer's position in the canvas, in physical pixels.
+fn at(x: i32, y: i32) -> DVec2 {
+    DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio()
 }

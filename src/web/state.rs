@@ -702,6 +702,7 @@ impl State {
         }
         if self.learning.is_some() {
             self.work_on_learning();
+            self.dirty = true;
         }
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
             let hash = link::write(&self.scenario, &self.layers);

@@ -76,7 +76,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
   test('moving a slider updates the scene, the read-out and the URL', async () => {
     const { page } = await open(hashFor({}, ALL));
     const before = await page.locator('#scene').screenshot();
-    const weightsBefore = (await page.evaluate(async () => JSON.parse((await import('./pkg/reach.js')).result_json()))).target_posture;
+    const weightsBefore = (await result(page)).target_posture;
     await setRange(page, 'w_d', 0.21);
     await page.waitForFunction(() => document.getElementById('w_d-value').textContent === '0.21 (wv 0.79)');
     assert.equal((await urlScenario(page, (s) => s.params.w_d === 0.21)).params.w_d, 0.21);
@@ -276,13 +276,13 @@ describe('the interactive page', { timeout: 180_000 }, () => {
       knowledge: { count: 100000, seed: 1 },
     };
     const seen = await page.evaluate(async (scenario) => {
-      const reach = await import('./pkg/reach.js');
+      const { reach } = window;
       const canvas = document.getElementById('scene');
       const status = document.getElementById('status');
       reach.load_scenario(JSON.stringify(scenario));
       const frames = [];
       const texts = new Set();
-      while (!/^insoluble|^reached/.test(status.textContent) || frames.length === 0) {
+      while (JSON.parse(reach.shown()).pending || frames.length === 0) {
         await new Promise((r) => requestAnimationFrame(r));
         frames.push(Number(canvas.dataset.frames));
         texts.add(status.textContent.replace(/\d+/g, '#'));

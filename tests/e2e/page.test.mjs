@@ -140,8 +140,8 @@ describe('the page', { timeout: 120_000 }, () => {
       const { page } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: VIEWPORT });
       await waitForFrames(page);
       await page.evaluate(async () => {
-        const reach = await import('./pkg/reach.js');
-        try { reach.panic_for_test(); } catch { /* the wasm trap after the hook has run */ }
+        const module = await import('./pkg/reach.js');
+        try { module.panic_for_test(); } catch { /* the wasm trap after the hook has run */ }
       });
       const status = page.locator('#status.error');
       await status.waitFor({ timeout: 10_000 });

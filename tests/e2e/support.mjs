@@ -96,7 +96,7 @@ export async function openPage(browser, url, options = {}) {
 
 export async function waitForFrames(page, atLeast = 1) {
   await page.waitForFunction(
-    (n) => Number(document.getElementById('scene')?.dataset.frames ?? 0) >= n,
+    (n) => window.reach !== undefined && Number(document.getElementById('scene')?.dataset.frames ?? 0) >= n,
     atLeast,
     { timeout: 30_000 },
   );
@@ -120,16 +120,19 @@ export async function waitForStill(page) {
   await page.waitForFunction(() => document.getElementById('play')?.textContent === 'Play', null, { timeout: 30_000 });
 }
 
-/** The current result, as `reach plan` prints it, from the page's wasm module. */
+/** The current result, as `reach plan` prints it, from the page's handle (src/web/shell.rs). */
 export async function result(page) {
-  return JSON.parse(await page.evaluate(async () => (await import('./pkg/reach.js')).result_json()));
+  return JSON.parse(await page.evaluate(() => window.reach.result_json()));
 }
 
-/** The hash that opens `scenario` with only the named layers on (see src/web/interaction.rs). */
+/** What the page shows, as data, from its handle (State::shown_json in src/web/state.rs). */
+export async function shown(page) {
+  return JSON.parse(await page.evaluate(() => window.reach.shown()));
+}
+
+/** The hash that opens `scenario` with only the named layers on (see src/web/link.rs). */
 export function hashFor(scenario, layers = ['figure']) {
-  const names = ['knowledge', 'obstacles', 'construction', 'attempts', 'straight', 'ghosts', 'strobe', 'path', 'target', 'figure'];
-  const flags = names.map((n) => (layers.includes(n) ? '1' : '0')).join('');
-  return `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=${flags}`;
+  return `#s=${encodeURIComponent(JSON.stringify(scenario))}&l=${layers.join(',')}`;
 }
 
 /** The colours the scene uses (src/render/scene.rs), as sRGB bytes. */

@@ -41,8 +41,8 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
       captions.add(caption);
       const status = page.locator('#status');
       assert.ok(!(await status.getAttribute('class') ?? '').includes('error'), `Fig. ${i + 1}: ${await status.textContent()}`);
-      const expected = i === 19 ? /^insoluble/ : /^reached/;
-      await page.waitForFunction((source) => new RegExp(source).test(document.getElementById('status').textContent), expected.source);
+      const expected = i === 19 ? 'insoluble' : 'reached';
+      await page.waitForFunction((status) => JSON.parse(window.reach.shown()).status === status, expected);
     }
     assert.equal(captions.size, 20, 'each figure has its own caption');
     assert.deepEqual(problems, []);
