@@ -83,7 +83,7 @@ ensure_wasm_tools() {
   [ -n "$wanted" ] || fail "Cargo.lock names no wasm-bindgen version"
   if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $wanted" ]; then
     say "installing wasm-bindgen-cli $wanted (about 4 minutes)"
-    # Not --locked: a dependency version it locks is missing from the registry (TOOLCHAIN.md).
+    # Not --locked: a dependency version it locks is missing from the registry (docs/toolchain.md).
     cargo install wasm-bindgen-cli --version "=$wanted" --force
   fi
 }

@@ -98,7 +98,8 @@ impl Controls {
         for id in ["acceptable_distance", "beta", "max_cycles"] {
             numeric(&correction, id);
         }
-        let mode = select(
+        let mode = choice(
+            app,
             &correction,
             "mode",
             "correction shown",
@@ -106,8 +107,8 @@ impl Controls {
                 ("covert", "covert: move to the final posture"),
                 ("overt", "overt: move through each cycle"),
             ],
+            Choice::Mode,
         );
-        on_choice(app, &mode, Choice::Mode);
 
         let knowledge = fields("Knowledge base");
         numeric(&knowledge, "count");
@@ -116,7 +117,8 @@ impl Controls {
         on_click(app, &renew, Msg::NewKnowledge);
 
         let contact_set = fields("Contact point");
-        let contact = select(
+        let contact = choice(
+            app,
             &contact_set,
             "contact",
             "reach with",
@@ -126,8 +128,8 @@ impl Controls {
                 ("forearm", "the middle of the forearm"),
                 ("elbow", "the elbow"),
             ],
+            Choice::Contact,
         );
-        on_choice(app, &contact, Choice::Contact);
         numeric(&contact_set, "tool");
 
         let obstacles = obstacle_controls(app, &fields("Obstacles"));
@@ -135,16 +137,18 @@ impl Controls {
         let avoidance = fields("Obstacle avoidance");
         numeric(&avoidance, "clearance");
         numeric(&avoidance, "max_clearance");
-        let delay_mode = select(
+        let delay_mode = choice(
+            app,
             &avoidance,
             "delay-mode",
             "delay",
             &[("search", "search 10 % … 100 %"), ("fixed", "fixed")],
+            Choice::DelayMode,
         );
-        on_choice(app, &delay_mode, Choice::DelayMode);
         numeric(&avoidance, "delay");
         numeric(&avoidance, "limb_thickness");
-        let criterion = select(
+        let criterion = choice(
+            app,
             &avoidance,
             "partition-by",
             "above or below chosen by",
@@ -153,8 +157,8 @@ impl Controls {
                 ("spatial_error", "spatial error"),
                 ("travel_cost", "travel cost"),
             ],
+            Choice::Criterion,
         );
-        on_choice(app, &criterion, Choice::Criterion);
 
         let keys = fields("Move with the keys");
         let focus = select(&keys, "focus", "object", &[]);
@@ -596,22 +600,33 @@ fn set_disabled(e: &HtmlElement, disabled: bool) {
     }
 }
 
-/// Sends the select's new value as `choice`.
-fn on_choice(app: &Shared, select: &HtmlSelectElement, choice: Choice) {
-    let a = Rc::clone(app);
-    let s = select.clone();
-    listen(select, "change", move |_: Event| {
-        a.send(Msg::Choice {
-            choice,
-            value: s.value(),
-        })
+/// A labelled select that sends its new value as `choice`.
+fn choice(
+    app: &Shared,
+    parent: &Element,
+    id: &str,
+    label: &str,
+    options: &[(&str, &str)],
+    choice: Choice,
+) -> HtmlSelectElement {
+    let list = select(parent, id, label, options);
+    let s = list.clone();
+    on(app, &list, "change", move || Msg::Choice {
+        choice,
+        value: s.value(),
     });
+    list
+}
+
+/// Sends what `msg` makes on every `event` at `target`.
+fn on(app: &Shared, target: &web_sys::EventTarget, event: &str, msg: impl Fn() -> Msg + 'static) {
+    let a = Rc::clone(app);
+    listen(target, event, move |_: Event| a.send(msg()));
 }
 
 /// Sends `msg` on every click.
 fn on_click(app: &Shared, button: &HtmlButtonElement, msg: Msg) {
-    let a = Rc::clone(app);
-    listen(button, "click", move |_: Event| a.send(msg.clone()));
+    on(app, button, "click", move || msg.clone());
 }
 
 fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
@@ -631,37 +646,15 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
             }
         });
     }
-    let shape = select(
+    let shape = choice(
+        app,
         set,
         "obstacle-shape",
         "shape",
         &[("circle", "circle"), ("rect", "rectangle")],
+        Choice::ObstacleShape,
     );
-    on_choice(app, &shape, Choice::ObstacleShape);
-    let size = obstacle_slider(
-        app,
-        set,
-        "obstacle-size",
-        "radius",
-        (1.0, 80.0, 0.5),
-        ObstacleSlider::Size,
-    );
-    let height = obstacle_slider(
-        app,
-        set,
-        "obstacle-height",
-        "height",
-        (1.0, 200.0, 0.5),
-        ObstacleSlider::Height,
-    );
-    let angle = obstacle_slider(
-        app,
-        set,
-        "obstacle-angle",
-        "angle",
-        (-180.0, 180.0, 1.0),
-        ObstacleSlider::Angle,
-    );
+    let [size, height, angle] = ObstacleSlider::ALL.map(|which| obstacle_slider(app, set, which));
     let remove = button(set, "remove-obstacle", "Remove this obstacle");
     on_click(app, &remove, Msg::RemoveObstacle);
     ObstacleControls {
@@ -674,22 +667,13 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
     }
 }
 
-fn obstacle_slider(
-    app: &Shared,
-    parent: &Element,
-    id: &str,
-    label: &str,
-    (min, max, step): (f64, f64, f64),
-    which: ObstacleSlider,
-) -> Slider {
+fn obstacle_slider(app: &Shared, parent: &Element, which: ObstacleSlider) -> Slider {
+    let (id, label, [min, max, step]) = which.control();
     let slider = slider(parent, id, label, min, max, step);
-    let a = Rc::clone(app);
     let input = slider.input.clone();
-    listen(&slider.input, "input", move |_: Event| {
-        a.send(Msg::ObstacleSlider {
-            slider: which,
-            value: input.value_as_number(),
-        })
+    on(app, &slider.input, "input", move || Msg::ObstacleSlider {
+        slider: which,
+        value: input.value_as_number(),
     });
     slider
 }
@@ -713,13 +697,10 @@ fn layer_box(app: &Shared, parent: &Element, index: usize) -> HtmlInputElement {
     );
     append(&label, &element("span", &[], Some(layer.label)));
     append(parent, &label);
-    let a = Rc::clone(app);
     let i = input.clone();
-    listen(&input, "change", move |_: Event| {
-        a.send(Msg::Layer {
-            index,
-            on: i.checked(),
-        })
+    on(app, &input, "change", move || Msg::Layer {
+        index,
+        on: i.checked(),
     });
     input
 }

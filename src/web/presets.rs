@@ -3,6 +3,7 @@
 //! that makes it live. The scenarios are the files in `scenarios/figures/`, compiled in, which
 //! the native figure tests read too, so that a preset cannot drift from what is tested.
 
+use crate::render::layer::layer_named;
 use crate::render::reach::Layers;
 
 /// A panel that a preset opens beside the drawing.
@@ -23,20 +24,28 @@ pub struct Preset {
     /// The scenarios, as (label, JSON); the first opens with the preset, the others are the
     /// figure's other panels.
     pub scenarios: &'static [(&'static str, &'static str)],
-    pub layers: Layers,
+    /// The layers the figure is seen with: their names in [`LAYERS`](crate::render::layer::LAYERS),
+    /// separated by spaces.
+    pub layer_names: &'static str,
     pub panel: Panel,
 }
-
-/// The layers every preset starts from: the figure alone.
-const FIGURE_ONLY: Layers = Layers {
-    figure: true,
-    ..Layers::NONE
-};
 
 macro_rules! scenario {
     ($file:literal) => {
         include_str!(concat!("../../scenarios/figures/", $file, ".json"))
     };
+}
+
+impl Preset {
+    /// The layers the figure is seen with.
+    pub fn layers(&self) -> Layers {
+        let mut layers = Layers::NONE;
+        for name in self.layer_names.split_whitespace() {
+            let layer = layer_named(name).expect("the presets name known layers");
+            (layer.set)(&mut layers, true);
+        }
+        layers
+    }
 }
 
 /// The presets, Fig. 1 to 20 in order.
@@ -46,13 +55,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "The degrees of freedom problem",
         caption: "Many postures bring the hand to the same point. The dots are where the 600 stored postures put the hand, larger the more each weighs in this reach: several quite different postures near the target all bid, and the target posture blends them. Drag the target to the edge of reach, where only one posture will do.",
         scenarios: &[("", scenario!("fig01-many-postures-one-point"))],
-        layers: Layers {
-            knowledge: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge ghosts path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -60,10 +63,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Conventions for joint angles",
         caption: "Each angle turns a segment counter-clockwise from the extension of the one before: the hip θ1 from the thigh (90° upright), the shoulder θ2 from the torso's line (180° hangs the arm down), the elbow θ3 from the upper arm's line (90° points the forearm forward). Forward kinematics adds up the angles along the chain (eq. 1–2). Drag the joints to see the angles change.",
         scenarios: &[("", scenario!("fig02-conventions"))],
-        layers: Layers {
-            ghosts: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "ghosts figure",
         panel: Panel::None,
     },
     Preset {
@@ -71,12 +71,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Weights follow the task demands",
         caption: "Only three stored postures: A (cheap, 4 cm short of the target), B (exactly on it but costlier) and C (far off). With the spatial error weight wd = 0.79 B weighs most; set wd to 0.21 and the cheaper A takes over. C gets almost nothing either way. The dot sizes are the weights.",
         scenarios: &[("", scenario!("fig03-task-demands"))],
-        layers: Layers {
-            knowledge: true,
-            ghosts: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge ghosts target figure",
         panel: Panel::None,
     },
     Preset {
@@ -84,10 +79,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Hand locations of 600 random postures",
         caption: "Stored postures are drawn uniformly in joint space, but their hand locations are not spread evenly: they crowd near the body and thin out toward the edge of reach. Targets out there are harder to hit with a blend, which is why feedforward correction is needed. Try another seed.",
         scenarios: &[("", scenario!("fig04-hand-locations"))],
-        layers: Layers {
-            knowledge: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge figure",
         panel: Panel::None,
     },
     Preset {
@@ -95,11 +87,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "More stored postures, faster and more accurate planning",
         caption: "Run Fig. 5 in the learning panel: for knowledge bases of 50 to 2000 postures it plans reaches to targets in front of the body and plots the mean number of correction cycles (planning time) and the mean error after the first cycle. Both fall as the knowledge base grows.",
         scenarios: &[("", scenario!("fig05-number-of-postures"))],
-        layers: Layers {
-            knowledge: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge target figure",
         panel: Panel::Learning,
     },
     Preset {
@@ -107,11 +95,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "The development of expertise",
         caption: "Run Fig. 6 in the learning panel: the target at arm's length and shoulder height is presented again and again; postures that help are strengthened and weak ones replaced. Watch stored hand locations gather near the target and the first-cycle error there fall. (The strength rule is the project's reading of eq. 13, labelled as a guess.)",
         scenarios: &[("", scenario!("fig06-expertise"))],
-        layers: Layers {
-            knowledge: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge target figure",
         panel: Panel::Learning,
     },
     Preset {
@@ -119,13 +103,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "An obstacle reduces the choice of postures",
         caption: "Stored postures that would touch the obstacle take no part in the blend (their dots shrink to the smallest size): the obstacle constrains which postures the figure can choose from. Drag the obstacle across the dots and watch the choice change.",
         scenarios: &[("", scenario!("fig07-obstacle-reduces-choice"))],
-        layers: Layers {
-            knowledge: true,
-            obstacles: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge obstacles path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -133,13 +111,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Configuration space",
         caption: "The panel shows every shoulder × elbow combination at the hip angle chosen by its slider: shaded where some segment would touch the obstacle. Dots are the stored postures (colour: above or below the obstacle; size: weight); the line is the movement's path through joint space, which must stay out of the shaded regions.",
         scenarios: &[("", scenario!("fig08-configuration-space"))],
-        layers: Layers {
-            obstacles: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles ghosts path target figure",
         panel: Panel::ConfigurationSpace,
     },
     Preset {
@@ -147,15 +119,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Partitioning the work-space",
         caption: "The line from the hip through the obstacle (the JTO line) splits the postures into those passing above and below it: the shoulder's side decides, and each arm segment crossing the line flips it. Here the blend of all postures would hit the obstacle, so each side is blended apart and the better one wins.",
         scenarios: &[("", scenario!("fig09-partitioning"))],
-        layers: Layers {
-            knowledge: true,
-            obstacles: true,
-            construction: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge obstacles construction ghosts path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -163,14 +127,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "A straight joint-space move collides",
         caption: "The target posture is free of the obstacle, but moving straight there in joint space would pass through it: the faint red path and the red forearm show the first contact. The figure goes through a via point instead.",
         scenarios: &[("", scenario!("fig10-straight-move-collides"))],
-        layers: Layers {
-            obstacles: true,
-            straight: true,
-            construction: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles straight construction path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -181,14 +138,7 @@ pub const PRESETS: [Preset; 20] = [
             ("circle", scenario!("fig11-via-line-circle")),
             ("rectangle", scenario!("fig11-via-line-rect")),
         ],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction ghosts path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -196,14 +146,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Anticipation in sequential reaching",
         caption: "The via posture is chosen for the whole reach: its travel cost is the mean of moving to it from the start and moving on from it to the target posture (eq. 20), so it leans toward what comes next. The purple ghost is the via posture.",
         scenarios: &[("", scenario!("fig12-anticipation"))],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction ghosts path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -211,14 +154,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "The delay between two motor plans",
         caption: "Two minimum-jerk movements, start → via and via → target, are summed; the second starts after a delay. Fix the delay (Obstacle avoidance panel) and compare: at 10 % the hand path is nearly straight with one speed peak; at 60 % it curves through the via point and the speed plot shows two peaks.",
         scenarios: &[("", scenario!("fig13-delay"))],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            ghosts: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction ghosts path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -226,14 +162,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Changing the delay can avoid the obstacle",
         caption: "The first delays tried still collide (switch on 'every movement tried' to see them); a later, larger delay curves the movement enough to miss the obstacle. The status line gives the delay that worked.",
         scenarios: &[("", scenario!("fig14-changing-the-delay"))],
-        layers: Layers {
-            obstacles: true,
-            attempts: true,
-            construction: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles attempts construction path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -241,14 +170,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Moving the via point away from the obstacle",
         caption: "Here no delay works with the first via point: every one of its ten movements collides (faint lines). The via point then moves out along its line, a clearance step at a time, until a movement misses the obstacle.",
         scenarios: &[("", scenario!("fig15-moving-the-via-point"))],
-        layers: Layers {
-            obstacles: true,
-            attempts: true,
-            construction: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles attempts construction path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -259,13 +181,7 @@ pub const PRESETS: [Preset; 20] = [
             ("large", scenario!("fig16-large-obstacle")),
             ("small", scenario!("fig16-small-obstacle")),
         ],
-        layers: Layers {
-            obstacles: true,
-            strobe: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles strobe path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -276,14 +192,7 @@ pub const PRESETS: [Preset; 20] = [
             ("circle", scenario!("fig17-circle")),
             ("rectangle", scenario!("fig17-rect")),
         ],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            strobe: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction strobe path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -291,14 +200,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Reaching under an obstacle",
         caption: "The target posture passes below the obstacle, so the avoidance side is 'below' (the mark on the JTO line) and the via point is placed on that side.",
         scenarios: &[("", scenario!("fig18-reaching-under"))],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            strobe: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction strobe path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -306,14 +208,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "Reaching over an obstacle",
         caption: "Here the target posture passes above the obstacle: the avoidance side is 'above' and the movement goes over it.",
         scenarios: &[("", scenario!("fig19-reaching-over"))],
-        layers: Layers {
-            obstacles: true,
-            construction: true,
-            strobe: true,
-            path: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "obstacles construction strobe path target figure",
         panel: Panel::None,
     },
     Preset {
@@ -321,13 +216,7 @@ pub const PRESETS: [Preset; 20] = [
         title: "An insoluble task",
         caption: "Near the edge of reach, every posture that would get the hand within the acceptable distance touches the obstacle. The model says so before moving at all: the figure stays in its start posture and the status line explains why. Move the obstacle a little to make the task soluble.",
         scenarios: &[("", scenario!("fig20-insoluble"))],
-        layers: Layers {
-            knowledge: true,
-            obstacles: true,
-            ghosts: true,
-            target: true,
-            ..FIGURE_ONLY
-        },
+        layer_names: "knowledge obstacles ghosts target figure",
         panel: Panel::None,
     },
 ];
@@ -344,7 +233,12 @@ mod tests {
         assert_eq!(figures, (1..=20).collect::<Vec<_>>());
         for p in &PRESETS {
             assert!(!p.scenarios.is_empty() && p.caption.len() > 80 && !p.title.is_empty());
-            assert!(p.layers.figure, "Fig. {} shows the figure", p.figure);
+            assert!(p.layers().figure, "Fig. {} shows the figure", p.figure);
+            assert!(
+                p.layer_names
+                    .split_whitespace()
+                    .all(|n| layer_named(n).is_some())
+            );
         }
     }
 

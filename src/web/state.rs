@@ -17,6 +17,7 @@ use super::link;
 use super::presets::{PRESETS, Panel};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::job::{self, Job, PlanJob};
+use crate::model::knowledge::DEFAULT_COUNT;
 use crate::model::report::PlanReport;
 use crate::model::scenario::{ContactSpec, KnowledgeCache, ObstacleSpec};
 use crate::model::task::{Mode, Outcome, ReachStatus, Task};
@@ -35,6 +36,9 @@ const URL_INTERVAL_MS: f64 = 250.0;
 /// an obstacle, take one main-thread task each, linear in this number; past it one task would
 /// hold the page up for longer than 100 ms. `reach plan` takes up to 1,000,000.
 pub const PAGE_MAX_POSTURES: usize = 100_000;
+/// Up to this many stored postures × obstacles a plan is begun and stepped within the message
+/// that asks for it, so that a drag is answered at once; heavier ones wait for the next frame.
+const LIGHT_POSTURE_OBSTACLES: usize = 20_000;
 /// Among obstacles, the most stored postures × obstacles the page plans, for the same reason:
 /// the collision test of every stored posture against every obstacle is one task.
 pub const PAGE_MAX_POSTURE_OBSTACLES: usize = 200_000;
@@ -151,6 +155,20 @@ pub enum ObstacleSlider {
     Angle,
 }
 
+impl ObstacleSlider {
+    /// The three, in the order the page shows them.
+    pub const ALL: [Self; 3] = [Self::Size, Self::Height, Self::Angle];
+
+    /// The element id, the label and the range (min, max, step: cm, or degrees for the angle).
+    pub fn control(self) -> (&'static str, &'static str, [f64; 3]) {
+        match self {
+            Self::Size => ("obstacle-size", "radius", [1.0, 80.0, 0.5]),
+            Self::Height => ("obstacle-height", "height", [1.0, 200.0, 0.5]),
+            Self::Angle => ("obstacle-angle", "angle", [-180.0, 180.0, 1.0]),
+        }
+    }
+}
+
 /// A file to export.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Export {
@@ -233,6 +251,9 @@ pub struct State {
     url_due: bool,
     url_written: f64,
     link_too_long: bool,
+    /// The scenario the address holds: a committed plan of the same scenario does not rewrite
+    /// it (a link opens without being rewritten, so never longer).
+    in_link: Option<Scenario>,
     backend: &'static str,
     clock: fn() -> f64,
     dirty: bool,
@@ -281,6 +302,7 @@ impl State {
             url_due: fragment.scenario.is_none(),
             url_written: f64::NEG_INFINITY,
             link_too_long: false,
+            in_link: None,
             backend,
             clock,
             dirty: true,
@@ -295,18 +317,20 @@ impl State {
 
     fn open_link(&mut self, text: &str) {
         let refused = match Scenario::from_json(text) {
-            Ok(scenario) => self.replace(scenario).err().map(|e| {
-                format!("the link's scenario was refused ({e}); showing the default instead")
-            }),
+            Ok(scenario) => {
+                self.in_link = Some(scenario.clone());
+                self.replace(scenario).err().map(|e| {
+                    format!("the link's scenario was refused ({e}); showing the default instead")
+                })
+            }
             Err(e) => Some(format!(
                 "the link's scenario could not be read ({e}); showing the default instead"
             )),
         };
         if let Some(notice) = refused {
             self.notice = Some(notice);
+            self.in_link = None;
             self.url_due = true;
-        } else {
-            self.url_due = false;
         }
     }
 
@@ -440,18 +464,21 @@ impl State {
         }
     }
 
-    /// Makes `next` the scenario: plans it through a [`PlanJob`], at once if it is over within
-    /// a frame's budget, else between frames (the scenario shown stays until then).
+    /// Makes `next` the scenario: plans it through a [`PlanJob`], at once if it is light and
+    /// over within a frame's budget, else between frames (the scenario shown stays until then).
     fn replace(&mut self, next: Scenario) -> Result<(), InputError> {
         check_page_limits(&next)?;
         let task = next.to_task_cached(&mut self.cache)?;
+        let light = posture_count(&next).1 * next.obstacles.len().max(1) <= LIGHT_POSTURE_OBSTACLES;
         let job = PlanJob::begin(task, true)?;
         self.version += 1;
         self.plan = Some(Running {
             job: (job, next),
             version: self.version,
         });
-        self.work_on_plan();
+        if light {
+            self.work_on_plan();
+        }
         Ok(())
     }
 
@@ -477,7 +504,7 @@ impl State {
         self.outcome = outcome;
         self.playback.playing = false;
         self.playback.time_ms = self.outcome.movement_time;
-        self.url_due = true;
+        self.url_due |= self.in_link.as_ref() != Some(&self.scenario);
         if self.selected_obstacle().is_none() && !matches!(self.focus, Handle::Target) {
             self.focus = Handle::Target;
         }
@@ -520,7 +547,7 @@ impl State {
         };
         let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
         self.preset = Some((index, variant));
-        self.layers = preset.layers;
+        self.layers = preset.layers();
         self.camera = None;
         self.focus = Handle::Target;
         self.panel = preset.panel;
@@ -707,6 +734,7 @@ impl State {
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
             let hash = link::write(&self.scenario, &self.layers);
             self.link_too_long = hash.is_none();
+            self.in_link = hash.is_some().then(|| self.scenario.clone());
             effects.extend(hash.map(Effect::WriteUrl));
             self.url_due = false;
             self.url_written = now;
@@ -1039,11 +1067,7 @@ pub fn status_code(status: &ReachStatus) -> &'static str {
 /// Refuses a scenario the page cannot plan without holding itself up (see
 /// [`PAGE_MAX_POSTURES`]).
 fn check_page_limits(scenario: &Scenario) -> Result<(), InputError> {
-    let knowledge = &scenario.knowledge;
-    let (field, count) = match &knowledge.postures {
-        Some(list) => ("knowledge.postures", list.len()),
-        None => ("knowledge.count", knowledge.count.unwrap_or(600)),
-    };
+    let (field, count) = posture_count(scenario);
     if count > PAGE_MAX_POSTURES {
         return Err(InputError::new(
             field,
@@ -1066,6 +1090,15 @@ fn check_page_limits(scenario: &Scenario) -> Result<(), InputError> {
         ));
     }
     Ok(())
+}
+
+/// How many stored postures `scenario` has, and the field that says so.
+fn posture_count(scenario: &Scenario) -> (&'static str, usize) {
+    let knowledge = &scenario.knowledge;
+    match &knowledge.postures {
+        Some(list) => ("knowledge.postures", list.len()),
+        None => ("knowledge.count", knowledge.count.unwrap_or(DEFAULT_COUNT)),
+    }
 }
 
 /// The contact point a choice of the contact list names (`tool` keeps the tool's length).

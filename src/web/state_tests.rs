@@ -371,7 +371,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     let mut state = sized("", still);
     state.update(Msg::PresetStep(1));
     assert_eq!(state.preset(), Some((0, 0)));
-    assert_eq!(state.layers(), PRESETS[0].layers);
+    assert_eq!(state.layers(), PRESETS[0].layers());
     assert!(state.playback().playing && state.playback().time_ms == 0.0);
     state.update(Msg::PresetStep(-1));
     assert_eq!(state.preset(), Some((19, 0)));

@@ -1,6 +1,6 @@
 // Helpers for the end-to-end tests: a static server for dist/, Debian's Chromium launched
-// headless the way TOOLCHAIN.md found to work, PNG decoding, and the figure's geometry worked
-// out independently of the wasm code (thesis eq. 1-2, MODEL.md §1).
+// headless the way docs/toolchain.md found to work, PNG decoding, and the figure's geometry worked
+// out independently of the wasm code (thesis eq. 1-2, docs/model.md §1).
 import { after, before } from 'node:test';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
@@ -46,7 +46,7 @@ export async function serveDist() {
 }
 
 /**
- * Debian's Chromium, headless, with the flags TOOLCHAIN.md lists and any `extra` ones. Playwright
+ * Debian's Chromium, headless, with the flags docs/toolchain.md lists and any `extra` ones. Playwright
  * gives each launch a new, empty profile of its own.
  */
 export async function launchChromium(extra = []) {
