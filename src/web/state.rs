@@ -254,6 +254,8 @@ pub struct State {
     /// The scenario the address holds: a committed plan of the same scenario does not rewrite
     /// it (a link opens without being rewritten, so never longer).
     in_link: Option<Scenario>,
+    /// The link's scenario, read at start-up, to plan at the first frame.
+    linked: Option<Scenario>,
     backend: &'static str,
     clock: fn() -> f64,
     dirty: bool,
@@ -303,6 +305,7 @@ impl State {
             url_written: f64::NEG_INFINITY,
             link_too_long: false,
             in_link: None,
+            linked: None,
             backend,
             clock,
             dirty: true,
@@ -315,22 +318,36 @@ impl State {
         state
     }
 
+    /// Reads the link's scenario and checks the page's limits at once (so a notice shows from
+    /// the first frame); its planning waits for the first frame, so that start-up is quick.
     fn open_link(&mut self, text: &str) {
-        let refused = match Scenario::from_json(text) {
-            Ok(scenario) => {
-                self.in_link = Some(scenario.clone());
-                self.replace(scenario).err().map(|e| {
-                    format!("the link's scenario was refused ({e}); showing the default instead")
-                })
-            }
-            Err(e) => Some(format!(
-                "the link's scenario could not be read ({e}); showing the default instead"
-            )),
-        };
-        if let Some(notice) = refused {
-            self.notice = Some(notice);
-            self.in_link = None;
-            self.url_due = true;
+        let read = Scenario::from_json(text)
+            .map_err(|e| format!("could not be read ({e})"))
+            .and_then(|s| {
+                check_page_limits(&s)
+                    .map(|()| s)
+                    .map_err(|e| format!("was refused ({e})"))
+            });
+        match read {
+            Ok(scenario) => self.linked = Some(scenario),
+            Err(problem) => self.refuse_link(&problem),
+        }
+    }
+
+    fn refuse_link(&mut self, problem: &str) {
+        self.notice = Some(format!(
+            "the link's scenario {problem}; showing the default instead"
+        ));
+        self.in_link = None;
+        self.url_due = true;
+    }
+
+    /// Plans the link's scenario, read by [`State::open`], and plays its movement.
+    fn plan_link(&mut self, scenario: Scenario) {
+        self.in_link = Some(scenario.clone());
+        match self.replace(scenario) {
+            Ok(()) => self.play_from_start(),
+            Err(e) => self.refuse_link(&format!("was refused ({e})")),
         }
     }
 
@@ -723,6 +740,10 @@ impl State {
     /// One animation frame: stepped work, the link, the playback.
     fn tick(&mut self, now: f64) -> Vec<Effect> {
         let mut effects = Vec::new();
+        if let Some(scenario) = self.linked.take() {
+            self.plan_link(scenario);
+            self.dirty = true;
+        }
         if self.plan.is_some() {
             self.work_on_plan();
             self.dirty = true;

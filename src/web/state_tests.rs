@@ -27,6 +27,7 @@ fn sized(hash: &str, clock: fn() -> f64) -> State {
         size: [1000, 700],
         pixel_ratio: 1.0,
     });
+    state.update(Msg::Tick { now: 0.0 });
     state
 }
 

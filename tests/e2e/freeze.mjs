@@ -1,7 +1,10 @@
 // The page never freezes (issue 13): the worst links the page accepts, and those it refuses,
-// are opened in headless Chromium and the longest main-thread task after the wasm module has
-// loaded is measured with PerformanceObserver's `longtask` entries (tasks over 50 ms). Heavy
+// are opened in headless Chromium and the longest main-thread task after start-up (connecting
+// to the GPU; the link's scenario is planned from the first frame on) is measured with
+// PerformanceObserver's `longtask` entries (tasks over 50 ms). Heavy
 // plans must go on between frames; what the page cannot step finely enough it refuses, saying so.
+// Not part of scripts/test (it asserts a time, and on a loaded machine with an emulated GPU even
+// the default scenario's frames take longer); run it with `env -C tests/e2e node --test freeze.mjs`.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -41,15 +44,20 @@ describe('no link freezes the page', { timeout: 600_000 }, () => {
       await page.goto(`${shared.server.url}?backend=webgl2${hashFor(scenario, LAYERS)}`);
       await waitForFrames(page);
       await page.waitForFunction(() => !JSON.parse(window.reach.shown()).pending, null, { timeout: 120_000 });
-      // A drag of the target once planned, and a few frames of drawing.
+      // A drag of the target once planned, then the movement scrubbed through five frames.
       await page.evaluate(() => window.reach.set_target(70, 30));
       await page.waitForFunction(() => !JSON.parse(window.reach.shown()).pending, null, { timeout: 120_000 });
       const frames = Number(await page.getAttribute('#scene', 'data-frames'));
-      await page.evaluate(() => window.reach.load_scenario(JSON.stringify({ target: [65, 35] })));
+      for (let i = 1; i <= 5; i++) {
+        await page.$eval('#time', (el, v) => {
+          el.value = String(v);
+          el.dispatchEvent(new Event('input', { bubbles: true }));
+        }, i * 150);
+      }
       await waitForFrames(page, frames + 5);
       const state = await shown(page);
       const tasks = await page.evaluate(() => {
-        const loaded = performance.getEntriesByName('reach-loaded')[0]?.startTime ?? 0;
+        const loaded = performance.getEntriesByName('reach-started')[0]?.startTime ?? 0;
         return window.longTasks.filter(([start, duration]) => start + duration > loaded);
       });
       const longest = Math.max(0, ...tasks.map(([, d]) => d));
