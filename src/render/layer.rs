@@ -18,78 +18,43 @@ pub struct Layer {
     pub set: fn(&mut Layers, bool),
 }
 
+/// A row of the table: the layer whose flag is `Layers::$name`.
+macro_rules! layer {
+    ($name:ident, $label:literal, $colour:expr) => {
+        Layer {
+            name: stringify!($name),
+            label: $label,
+            colour: $colour,
+            get: |l| l.$name,
+            set: |l, on| l.$name = on,
+        }
+    };
+}
+
 /// Every layer, in the order the page lists them.
 pub const LAYERS: [Layer; 10] = [
-    Layer {
-        name: "knowledge",
-        label: "stored hand locations (size: weight)",
-        colour: palette::KNOWLEDGE,
-        get: |l| l.knowledge,
-        set: |l, on| l.knowledge = on,
-    },
-    Layer {
-        name: "obstacles",
-        label: "obstacles",
-        colour: palette::OBSTACLE_EDGE,
-        get: |l| l.obstacles,
-        set: |l, on| l.obstacles = on,
-    },
-    Layer {
-        name: "construction",
-        label: "JTO lines, beams, via points",
-        colour: palette::CONSTRUCTION,
-        get: |l| l.construction,
-        set: |l, on| l.construction = on,
-    },
-    Layer {
-        name: "attempts",
-        label: "every movement tried",
-        colour: palette::ATTEMPT,
-        get: |l| l.attempts,
-        set: |l, on| l.attempts = on,
-    },
-    Layer {
-        name: "straight",
-        label: "straight move and its collision",
-        colour: palette::STRAIGHT,
-        get: |l| l.straight,
-        set: |l, on| l.straight = on,
-    },
-    Layer {
-        name: "ghosts",
-        label: "start, via and target postures",
-        colour: palette::GOAL,
-        get: |l| l.ghosts,
-        set: |l, on| l.ghosts = on,
-    },
-    Layer {
-        name: "strobe",
-        label: "strobe of the movement",
-        colour: palette::STROBE,
-        get: |l| l.strobe,
-        set: |l, on| l.strobe = on,
-    },
-    Layer {
-        name: "path",
-        label: "hand path",
-        colour: palette::PATH,
-        get: |l| l.path,
-        set: |l, on| l.path = on,
-    },
-    Layer {
-        name: "target",
-        label: "target",
-        colour: palette::TARGET,
-        get: |l| l.target,
-        set: |l, on| l.target = on,
-    },
-    Layer {
-        name: "figure",
-        label: "figure",
-        colour: LIMB,
-        get: |l| l.figure,
-        set: |l, on| l.figure = on,
-    },
+    layer!(
+        knowledge,
+        "stored hand locations (size: weight)",
+        palette::KNOWLEDGE
+    ),
+    layer!(obstacles, "obstacles", palette::OBSTACLE_EDGE),
+    layer!(
+        construction,
+        "JTO lines, beams, via points",
+        palette::CONSTRUCTION
+    ),
+    layer!(attempts, "every movement tried", palette::ATTEMPT),
+    layer!(
+        straight,
+        "straight move and its collision",
+        palette::STRAIGHT
+    ),
+    layer!(ghosts, "start, via and target postures", palette::GOAL),
+    layer!(strobe, "strobe of the movement", palette::STROBE),
+    layer!(path, "hand path", palette::PATH),
+    layer!(target, "target", palette::TARGET),
+    layer!(figure, "figure", LIMB),
 ];
 
 /// The layer called `name`.
