@@ -8,6 +8,7 @@ pub mod bounds;
 pub mod check;
 pub mod cost;
 pub mod error;
+pub mod job;
 pub mod knowledge;
 pub mod learning;
 pub mod movement;

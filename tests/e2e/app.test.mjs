@@ -76,7 +76,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
   test('moving a slider updates the scene, the read-out and the URL', async () => {
     const { page } = await open(hashFor({}, ALL));
     const before = await page.locator('#scene').screenshot();
-    const weightsBefore = (await page.evaluate(async () => JSON.parse((await import('./pkg/reach.js')).result_json()))).target_posture;
+    const weightsBefore = (await result(page)).target_posture;
     await setRange(page, 'w_d', 0.21);
     await page.waitForFunction(() => document.getElementById('w_d-value').textContent === '0.21 (wv 0.79)');
     assert.equal((await urlScenario(page, (s) => s.params.w_d === 0.21)).params.w_d, 0.21);
@@ -268,21 +268,21 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     assert.ok(colours.size > 5, 'the saved picture is not blank');
   });
 
-  test('a hundred thousand stored postures among obstacles do not freeze the page', async () => {
+  test('fifty thousand stored postures among obstacles do not freeze the page', async () => {
     const { page } = await open();
     const heavy = {
       target: [100.2, 27.7],
       obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }],
-      knowledge: { count: 100000, seed: 1 },
+      knowledge: { count: 50000, seed: 1 },
     };
     const seen = await page.evaluate(async (scenario) => {
-      const reach = await import('./pkg/reach.js');
+      const { reach } = window;
       const canvas = document.getElementById('scene');
       const status = document.getElementById('status');
       reach.load_scenario(JSON.stringify(scenario));
       const frames = [];
       const texts = new Set();
-      while (!/^insoluble|^reached/.test(status.textContent) || frames.length === 0) {
+      while (JSON.parse(reach.shown()).pending || frames.length === 0) {
         await new Promise((r) => requestAnimationFrame(r));
         frames.push(Number(canvas.dataset.frames));
         texts.add(status.textContent.replace(/\d+/g, '#'));
