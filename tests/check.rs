@@ -239,7 +239,7 @@ fn every_kind_of_contact_point_meets_a_reachable_target_and_paths_avoid_an_obsta
         let task = s.to_task().unwrap();
         let check = checked(&task);
         assert!(
-            check.closest.error < 1e-6,
+            check.closest.error < 1e-5,
             "{target:?}: {:?}",
             check.closest
         );

@@ -1004,7 +1004,11 @@ impl State {
             ));
             parts.push(format!("spatial error {:.2} cm", plan.final_cycle().error));
             if let Some(shown) = self.overt_cycle() {
-                parts.push(format!("showing cycle {shown} of {cycles}"));
+                parts.push(if shown as u32 > cycles {
+                    "showing instance generation's posture".to_owned()
+                } else {
+                    format!("showing cycle {shown} of {cycles}")
+                });
             }
         }
         if let Some(avoidance) = &outcome.avoidance {
@@ -1032,6 +1036,8 @@ impl State {
 
     /// In overt correction without obstacles, the cycle whose movement is under way (1-based):
     /// the movement is one motor plan per cycle, one after the other.
+    /// The overt movement's stop being shown, from 1: each cycle's posture in turn, then the
+    /// posture instance generation found, if it kept one (docs/model.md §4).
     fn overt_cycle(&self) -> Option<usize> {
         let overt = self.task.mode == Mode::Overt && self.outcome.avoidance.is_none();
         let plans = &self.outcome.plans;

@@ -443,14 +443,18 @@ fn overt_correction_says_which_cycle_is_shown() {
         &hash(r#"{"target": [30, 44], "params": {"mode": "overt"}}"#),
         still,
     );
-    let cycles = state.outcome().plan.as_ref().unwrap().cycles();
+    let plan = state.outcome().plan.as_ref().unwrap();
+    let cycles = plan.cycles();
+    let refined = plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty());
     assert!(cycles > 2);
     state.update(Msg::Scrub(1.0));
     let line = state.status_line().0;
-    assert!(
-        line.contains(&format!("showing cycle {cycles} of {cycles}")),
-        "{line}"
-    );
+    let last = if refined {
+        "showing instance generation's posture".to_owned()
+    } else {
+        format!("showing cycle {cycles} of {cycles}")
+    };
+    assert!(line.contains(&last), "{line}");
     state.update(Msg::Scrub(0.001));
     assert!(state.status_line().0.contains("showing cycle 1 of"));
 }
