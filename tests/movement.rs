@@ -1,4 +1,4 @@
-//! Movement execution (MODEL.md §5): synchronized minimum-jerk joint trajectories, sampled so
+//! Movement execution (docs/model.md §5): synchronized minimum-jerk joint trajectories, sampled so
 //! that no point of the body moves more than 0.5 cm between samples.
 #![cfg(not(target_arch = "wasm32"))]
 

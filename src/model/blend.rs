@@ -1,4 +1,4 @@
-//! Weights and the target posture (thesis eq. 9–11, MODEL.md §3): every evaluated posture's
+//! Weights and the target posture (thesis eq. 9–11, docs/model.md §3): every evaluated posture's
 //! total cost is placed on a Gaussian with μ = 0 and σ = the smallest total cost; the weights
 //! are the Gaussian values normalised to sum to 1, and the blended posture is the weighted sum.
 //!

@@ -1,4 +1,4 @@
-//! The seated stick figure (thesis Fig. 2, MODEL.md §1) and its forward kinematics (eq. 1–2).
+//! The seated stick figure (thesis Fig. 2, docs/model.md §1) and its forward kinematics (eq. 1–2).
 //!
 //! The figure is seen from its right side, facing +x. The hip joint is at `hip`; the thigh lies
 //! along +x and does not move. Three segments move: torso (hip → shoulder), upper arm
@@ -17,13 +17,13 @@ pub const JOINT_NAMES: [&str; JOINT_COUNT] = ["hip", "shoulder", "elbow"];
 /// The moving segments' names, in posture order.
 pub const SEGMENT_NAMES: [&str; JOINT_COUNT] = ["torso", "upper arm", "forearm"];
 
-/// Default segment lengths in cm: torso, upper arm, forearm + hand (MODEL.md §1).
+/// Default segment lengths in cm: torso, upper arm, forearm + hand (docs/model.md §1).
 pub const DEFAULT_SEGMENTS: [f64; JOINT_COUNT] = [50.0, 33.0, 45.0];
 
-/// Default joint ranges in degrees, `[low, high]` for hip, shoulder, elbow (MODEL.md §1).
+/// Default joint ranges in degrees, `[low, high]` for hip, shoulder, elbow (docs/model.md §1).
 pub const DEFAULT_LIMITS: [[f64; 2]; JOINT_COUNT] = [[30.0, 110.0], [120.0, 360.0], [0.0, 150.0]];
 
-/// Default start posture: upright, upper arm hanging, forearm forward (MODEL.md §1).
+/// Default start posture: upright, upper arm hanging, forearm forward (docs/model.md §1).
 pub const DEFAULT_START: Posture = Posture([90.0, 180.0, 90.0]);
 
 /// Length of the thigh drawn as scenery along +x from the hip (cm). The thesis gives none; the
@@ -35,7 +35,7 @@ pub const SHANK_LENGTH: f64 = 45.0;
 
 /// A posture P = (θ1, θ2, θ3) in degrees: hip, shoulder, elbow. Each angle is the
 /// counter-clockwise rotation of a segment from the extension of the segment before it; θ1 is
-/// measured from the thigh, i.e. from +x (MODEL.md §1).
+/// measured from the thigh, i.e. from +x (docs/model.md §1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Posture(pub [f64; JOINT_COUNT]);
 
@@ -50,7 +50,7 @@ impl Posture {
 }
 
 /// The point of the body (or of a hand-held tool) that the task brings to the target
-/// (MODEL.md §1, the thesis's "contact point"). Forward kinematics is computed for it.
+/// (docs/model.md §1, the thesis's "contact point"). Forward kinematics is computed for it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum ContactPoint {
     /// The fingertip, the distal end of the forearm + hand (the default).

@@ -1,4 +1,4 @@
-//! The costs of a stored posture for a task (thesis eq. 3–8, MODEL.md §3): its spatial error,
+//! The costs of a stored posture for a task (thesis eq. 3–8, docs/model.md §3): its spatial error,
 //! and the travel cost of moving to it from the start posture with all joints starting and
 //! stopping together.
 

@@ -1,4 +1,4 @@
-//! The knowledge base of stored postures (MODEL.md §2): drawn uniformly within the joint ranges
+//! The knowledge base of stored postures (docs/model.md §2): drawn uniformly within the joint ranges
 //! by a seeded, portable generator (ChaCha8, whose output is the same on every platform), or
 //! given explicitly.
 
@@ -96,7 +96,7 @@ impl KnowledgeBase {
         self.postures.is_empty()
     }
 
-    /// Replaces stored posture `i` (learning, MODEL.md §6).
+    /// Replaces stored posture `i` (learning, docs/model.md §6).
     pub(crate) fn replace(&mut self, i: usize, posture: Posture) {
         self.postures[i] = posture;
         self.rotations[i] = posture.rotations();

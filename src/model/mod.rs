@@ -1,5 +1,5 @@
 //! The model, pure and deterministic: everything a figure needs is computed here and returned
-//! as plain data. Units everywhere: centimetres, degrees, milliseconds (MODEL.md).
+//! as plain data. Units everywhere: centimetres, degrees, milliseconds (docs/model.md).
 
 pub mod avoidance;
 pub mod blend;

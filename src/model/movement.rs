@@ -1,4 +1,4 @@
-//! Movement execution (MODEL.md §5): each joint moves from its start to its target angle along a
+//! Movement execution (docs/model.md §5): each joint moves from its start to its target angle along a
 //! minimum-jerk profile θ(t) = θs + Δ·(10τ³ − 15τ⁴ + 6τ⁵), τ = t/MT, all joints starting and
 //! ending together: a straight line in joint space with bell-shaped joint speeds.
 //!

@@ -1,4 +1,4 @@
-//! Obstacles (thesis ch. 4, MODEL.md §7): circles and rectangles (optionally rotated), and
+//! Obstacles (thesis ch. 4, docs/model.md §7): circles and rectangles (optionally rotated), and
 //! whether a posture brings any moving segment into contact with one.
 //!
 //! The thesis tests limbs against an obstacle's sides with its linear interpolation (eq. 14–19),
