@@ -232,7 +232,9 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const { page } = await open(hashFor({ target: [30, 44], params: { mode: 'overt' } }, ['figure']));
     const plan = await result(page);
     assert.ok(plan.cycles > 2);
-    assert.match(await page.textContent('#status'), new RegExp(`showing cycle ${plan.cycles} of ${plan.cycles}`));
+    // At the end: the last cycle's posture, or the one instance generation found after it.
+    const last = plan.refinement?.kept > 0 ? "showing instance generation's posture" : `showing cycle ${plan.cycles} of ${plan.cycles}`;
+    assert.ok((await page.textContent('#status')).includes(last), last);
     await setRange(page, 'time', 1);
     await page.waitForFunction(() => /showing cycle 1 of/.test(document.getElementById('status').textContent));
     for (const cycle of plan.history) {

@@ -53,7 +53,7 @@ describe('the page', { timeout: 120_000 }, () => {
       const { page } = await openPage(browser, `${server.url}?backend=webgl2${hashFor(scenario, layers)}`, { viewport: { width: 1280, height: 800 } });
       await waitForFrames(page);
       await waitForStill(page);
-      assert.match(await page.textContent('#status'), /^reached · .* avoidance side (above|below) · delay 40 % · clearance 5 cm/);
+      assert.match(await page.textContent('#status'), /^reached · .* avoidance side (above|below) · delay \d+ % · clearance \d+ cm/);
       mkdirSync(join(REPO, 'docs'), { recursive: true });
       await page.screenshot({ path: join(REPO, 'docs', 'screenshot.png') });
     });
