@@ -96,16 +96,43 @@ ensure_node() {
   command -v node >/dev/null && command -v npm >/dev/null || apt_install nodejs npm
 }
 
+# The size of FILE compressed with gzip -9, in bytes.
+gzipped_size() {
+  gzip -9 -c "$1" | wc -c
+}
+
+# The build tools' npm packages (tools/package.json: binaryen's wasm-opt, pinned), installed
+# once from the lock file.
+ensure_build_tools() {
+  ensure_node
+  if [ ! -x tools/node_modules/.bin/wasm-opt ]; then
+    say "installing the build tools' npm packages (binaryen)"
+    npm ci --prefix tools --no-audit --no-fund --silent
+  fi
+}
+
 # Builds the release page into dist/: index.html, bench.html, web/ and pkg/, with relative
 # paths only, so the folder can be uploaded to any static web host as it is. The wasm is
-# optimised for size (opt-level "s": about 10 % smaller than the native build's level 3).
+# built for size (opt-level "z", one codegen unit, no debug info), then wasm-opt -Oz shrinks it
+# further; every .wasm, .js, .css and .html also gets a gzip-compressed copy beside it
+# (FILE.gz) for servers that send precompressed files (scripts/serve does). README.md's
+# "Download size" gives what each step measured.
 build_site() {
   ensure_wasm_tools
+  ensure_build_tools
   say "building the release wasm bundle"
   rm -rf dist
   wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
-    -- --no-default-features --config 'profile.release.opt-level="s"' >/dev/null
+    -- --no-default-features --features render \
+    --config 'profile.release.opt-level="z"' >/dev/null
   rm -f dist/pkg/.gitignore
+  say "optimising the wasm for size (wasm-opt -Oz): $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped before"
+  tools/node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm
+  say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped"
   cp index.html bench.html dist/
   cp -r web dist/web
+  find dist -type f \( -name '*.wasm' -o -name '*.js' -o -name '*.css' -o -name '*.html' \) \
+    -exec gzip -9 -k -f {} \;
 }

@@ -43,6 +43,32 @@ impl Color {
     }
 }
 
+impl Color {
+    /// The opaque colour this one shows over `background` (straight-alpha "over" in sRGB
+    /// codes, as browsers and the canvas blend by default).
+    pub fn over(self, background: Color) -> Color {
+        let alpha = f64::from(self.0[3]) / 255.0;
+        let mix = |i: usize| {
+            let (c, b) = (f64::from(self.0[i]), f64::from(background.0[i]));
+            (c * alpha + b * (1.0 - alpha)).round() as u8
+        };
+        Color([mix(0), mix(1), mix(2), 255])
+    }
+
+    /// The relative luminance of the opaque colour (WCAG 2.1's definition).
+    pub fn luminance(self) -> f64 {
+        let channel = |c: u8| f64::from(srgb_to_linear(f32::from(c) / 255.0));
+        0.2126 * channel(self.0[0]) + 0.7152 * channel(self.0[1]) + 0.0722 * channel(self.0[2])
+    }
+
+    /// The WCAG 2.1 contrast ratio of this colour shown over `background` against it: 1 to
+    /// 21; AA asks 4.5 for text and 3 for the graphics a reader needs.
+    pub fn contrast_on(self, background: Color) -> f64 {
+        let (a, b) = (self.over(background).luminance(), background.luminance());
+        (a.max(b) + 0.05) / (a.min(b) + 0.05)
+    }
+}
+
 /// The sRGB transfer function's inverse (IEC 61966-2-1).
 fn srgb_to_linear(encoded: f32) -> f32 {
     if encoded <= 0.04045 {
@@ -75,6 +101,16 @@ mod tests {
         let linear = mid.for_target(true);
         assert!((linear[0] - 0.2158605).abs() < 1e-4, "{}", linear[0]);
         assert_eq!(Color::hex(0xffffff).for_target(true), [1.0; 4]);
+    }
+
+    #[test]
+    fn contrast_ratios_match_wcag() {
+        let (black, white) = (Color::hex(0x000000), Color::hex(0xffffff));
+        assert!((black.contrast_on(white) - 21.0).abs() < 1e-3);
+        assert!((white.contrast_on(white) - 1.0).abs() < 1e-9);
+        // WebAIM's checker gives 4.54:1 for #767676 on white.
+        assert!((Color::hex(0x767676).contrast_on(white) - 4.54).abs() < 0.01);
+        assert_eq!(Color([0, 0, 0, 128]).over(white), Color::hex(0x7f7f7f));
     }
 
     #[test]

@@ -18,11 +18,11 @@ use glam::DVec2;
 /// The most obstacles the map shows (the shader's array holds this many).
 pub const MAX_OBSTACLES: usize = 32;
 /// Colour of postures that collide.
-pub const BLOCKED: Color = Color::hex(0xc9a7a7);
+pub const BLOCKED: Color = Color::hex(0x9a7070);
 /// Colour of collision-free postures.
 pub const FREE: Color = Color::hex(0xf4f1ea);
-const ABOVE: Color = Color([43, 76, 126, 200]);
-const BELOW: Color = Color([224, 122, 31, 200]);
+const ABOVE: Color = Color([0, 114, 178, 200]);
+const BELOW: Color = Color([213, 94, 0, 200]);
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]

@@ -10,6 +10,8 @@ pub mod cspace;
 pub mod layer;
 #[cfg(feature = "render")]
 pub mod offscreen;
+#[cfg(all(test, feature = "render"))]
+mod palette_tests;
 #[cfg(feature = "render")]
 pub mod pipeline;
 pub mod reach;

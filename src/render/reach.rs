@@ -15,32 +15,52 @@ use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Posture, Task};
 
-/// Colours of the layers (sRGB), shared with the page's legend.
+/// Colours of the layers (sRGB), shared with the page's legend: Okabe and Ito's palette for
+/// colour-blind readers (blue, vermillion, reddish purple, bluish green, orange), darkened where
+/// needed so that each shows at WCAG AA contrast (3:1 for graphics) over the drawing's
+/// background; the tests below check every ratio. Colour is never the only cue: the hand path
+/// is solid, the straight move dashed, the tried movements dotted, and the target a ring with
+/// a cross (docs/model.md §8).
 pub mod palette {
     use super::Color;
-    pub const KNOWLEDGE: Color = Color([92, 110, 140, 150]);
+    pub const KNOWLEDGE: Color = Color([92, 110, 140, 200]);
     pub const OBSTACLE: Color = Color([201, 206, 214, 255]);
     pub const OBSTACLE_EDGE: Color = Color([92, 98, 112, 255]);
-    pub const TARGET: Color = Color([230, 57, 70, 255]);
-    pub const PATH: Color = Color([224, 122, 31, 255]);
-    pub const ATTEMPT: Color = Color([230, 57, 70, 70]);
-    pub const STRAIGHT: Color = Color([230, 57, 70, 150]);
-    pub const COLLISION: Color = Color([214, 40, 40, 255]);
-    pub const START: Color = Color([108, 142, 191, 110]);
-    pub const VIA: Color = Color([142, 108, 191, 140]);
-    pub const GOAL: Color = Color([42, 157, 143, 140]);
-    pub const STROBE: Color = Color([43, 76, 126, 45]);
-    pub const CONSTRUCTION: Color = Color([155, 89, 182, 200]);
-    pub const JTO: Color = Color([92, 98, 112, 170]);
-    pub const FOCUS: Color = Color([255, 183, 3, 255]);
+    /// Vermillion.
+    pub const TARGET: Color = Color::hex(0xd55e00);
+    /// Blue.
+    pub const PATH: Color = Color::hex(0x0072b2);
+    /// Reddish purple, darkened: the straight move; the tried movements more faintly.
+    pub const STRAIGHT: Color = Color::hex(0xa8507f);
+    pub const ATTEMPT: Color = Color([168, 80, 127, 200]);
+    /// The straight move's colliding segment, a darker reddish purple, marked with a cross.
+    pub const COLLISION: Color = Color::hex(0x6f2a55);
+    pub const START: Color = Color([106, 111, 125, 220]);
+    /// Orange, darkened: the via points and their postures.
+    pub const VIA: Color = Color([158, 108, 0, 230]);
+    /// Bluish green.
+    pub const GOAL: Color = Color::hex(0x009e73);
+    pub const STROBE: Color = Color([43, 76, 126, 170]);
+    pub const CONSTRUCTION: Color = VIA;
+    pub const JTO: Color = Color([92, 98, 112, 200]);
+    pub const FOCUS: Color = Color::hex(0x000000);
     /// Text and axes of the plots, and the page's muted text.
     pub const MUTED: Color = Color::hex(0x5c6270);
-    /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's).
-    pub const JOINT_LINES: [Color; 3] = [super::LIMB, Color::hex(0xe07a1f), Color::hex(0x2a9d8f)];
+    /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's),
+    /// dark enough to be the legend's text colours too (4.5:1).
+    pub const JOINT_LINES: [Color; 3] = [super::LIMB, Color::hex(0xa84500), Color::hex(0x007050)];
 
     /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
     /// that the page, the plots and the scene share one palette.
-    pub const CSS_PROPERTIES: [(&str, Color); 8] = [
+    /// The page around the drawing, and the panels' background.
+    pub const PAGE: Color = Color::hex(0xebe7de);
+    pub const PANEL: Color = Color::hex(0xf1ede4);
+    /// Error messages.
+    pub const ERROR: Color = Color::hex(0xb00020);
+
+    /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
+    /// that the page, the plots and the scene share one palette.
+    pub const CSS_PROPERTIES: [(&str, Color); 11] = [
         ("--paper", super::BACKGROUND),
         ("--ink", super::JOINT),
         ("--muted", MUTED),
@@ -49,6 +69,9 @@ pub mod palette {
         ("--shoulder", JOINT_LINES[1]),
         ("--elbow", JOINT_LINES[2]),
         ("--focus", FOCUS),
+        ("--page", PAGE),
+        ("--panel", PANEL),
+        ("--error", ERROR),
     ];
 }
 
@@ -185,9 +208,10 @@ pub fn scene(input: &ReachInput) -> Scene {
         }
         if layers.attempts {
             for attempt in &avoidance.attempts {
-                scene.path(
+                scene.dashed_path(
                     &attempt.trajectory.contact_path(),
                     1.0 * px,
+                    DOTTED.map(|d| d * px),
                     palette::ATTEMPT,
                 );
             }
@@ -222,8 +246,7 @@ pub fn scene(input: &ReachInput) -> Scene {
         }
     }
     if layers.target {
-        scene.ring(task.target, 12.0 * px, 2.5 * px, palette::TARGET);
-        scene.disc(task.target, 2.5 * px, palette::TARGET);
+        target(&mut scene, task.target, px);
     }
     if let Some(focus) = input.focus
         && let Some((_, at)) = handles(task).into_iter().find(|(h, _)| *h == focus)
@@ -237,6 +260,24 @@ pub fn scene(input: &ReachInput) -> Scene {
         }
     }
     scene
+}
+
+/// The straight move's dashes and gaps, and the tried movements' dots, in pixels.
+const DASHED: [f64; 2] = [9.0, 5.0];
+const DOTTED: [f64; 2] = [1.0, 5.0];
+
+/// The target: a ring with a dot in it and four ticks around it, a mark no path has.
+fn target(scene: &mut Scene, at: DVec2, px: f64) {
+    scene.ring(at, 12.0 * px, 2.5 * px, palette::TARGET);
+    scene.disc(at, 2.5 * px, palette::TARGET);
+    for d in [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y] {
+        scene.line(
+            at + d * 14.0 * px,
+            at + d * 20.0 * px,
+            1.25 * px,
+            palette::TARGET,
+        );
+    }
 }
 
 /// The most stored hand locations drawn: beyond it, an even selection of them is drawn (with
@@ -322,7 +363,8 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
     let Some((trajectory, Some(collision))) = &avoidance.straight else {
         return;
     };
-    scene.path(&trajectory.contact_path(), 1.0 * px, palette::STRAIGHT);
+    let path = trajectory.contact_path();
+    scene.dashed_path(&path, 1.0 * px, DASHED.map(|d| d * px), palette::STRAIGHT);
     let Some(sample) = trajectory.samples.get(collision.sample) else {
         return;
     };
@@ -334,6 +376,7 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
     let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
     if let Some(&(a, b)) = segments.get(collision.hit.segment) {
         scene.line(a, b, LIMB_RADIUS * 0.8, palette::COLLISION);
+        scene.cross(a.lerp(b, 0.5), 9.0 * px, 1.5 * px, palette::COLLISION);
     }
 }
 

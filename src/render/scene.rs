@@ -34,13 +34,13 @@ pub struct Primitive {
 /// Background colour of the scene.
 pub const BACKGROUND: Color = Color::hex(0xf8f6f1);
 /// Colour of the scenery: thigh and shank, which do not move.
-pub const SCENERY: Color = Color::hex(0xb8b2a7);
+pub const SCENERY: Color = Color::hex(0x8a8479);
 /// Colour of the moving segments: torso, upper arm, forearm.
 pub const LIMB: Color = Color::hex(0x2b4c7e);
 /// Colour of the joint discs.
 pub const JOINT: Color = Color::hex(0x14213d);
 /// Colour of the fingertip mark.
-pub const FINGERTIP: Color = Color::hex(0xe63946);
+pub const FINGERTIP: Color = Color::hex(0xd55e00);
 
 /// Half the thickness of a drawn limb (cm).
 pub const LIMB_RADIUS: f64 = 2.0;
@@ -155,6 +155,60 @@ impl Scene {
                 self.line(last, p, radius, color);
                 last = p;
             }
+        }
+    }
+
+    /// Adds a dashed path through `points`: dashes `dash` long with `gap` between them (cm),
+    /// so that paths are told apart by their pattern as well as their colour. Points closer
+    /// than `radius` to the last one kept are skipped, as in [`Scene::path`].
+    pub fn dashed_path(
+        &mut self,
+        points: &[DVec2],
+        radius: f64,
+        [dash, gap]: [f64; 2],
+        color: Color,
+    ) {
+        let period = dash + gap;
+        if !(dash > 0.0 && gap >= 0.0 && period.is_finite()) {
+            return;
+        }
+        let mut kept: Vec<DVec2> = points.first().copied().into_iter().collect();
+        for (i, &p) in points.iter().enumerate().skip(1) {
+            if kept.last().is_some_and(|&l| p.distance(l) >= radius) || i + 1 == points.len() {
+                kept.push(p);
+            }
+        }
+        let mut along = 0.0;
+        for pair in kept.windows(2) {
+            let (a, b, length) = (pair[0], pair[1], pair[0].distance(pair[1]));
+            let mut s = 0.0;
+            while s < length {
+                let phase = (along + s) % period;
+                let end = (s + if phase < dash {
+                    dash - phase
+                } else {
+                    period - phase
+                })
+                .min(length);
+                if phase < dash {
+                    self.line(
+                        a.lerp(b, s / length),
+                        a.lerp(b, end / length),
+                        radius,
+                        color,
+                    );
+                }
+                s = end;
+            }
+            along += length;
+        }
+    }
+
+    /// Adds a cross (×) of arms `size` long centred on `at`: the mark of a collision.
+    pub fn cross(&mut self, at: DVec2, size: f64, radius: f64, color: Color) {
+        for d in [DVec2::new(1.0, 1.0), DVec2::new(1.0, -1.0)] {
+            let arm = d.normalize() * size;
+            self.line(at - arm, at + arm, radius, color);
         }
     }
 

@@ -347,6 +347,20 @@ impl Controls {
                 let _ = b.set_attribute("data-variant", &k.to_string());
             }
         }
+        let variant = app.preset().map_or(0, |(_, v)| v);
+        let buttons = t.variants.query_selector_all("button").ok();
+        for k in 0..buttons.as_ref().map_or(0, |b| b.length()) {
+            if let Some(b) = buttons.as_ref().and_then(|b| b.item(k)) {
+                let pressed = if k as usize == variant {
+                    "true"
+                } else {
+                    "false"
+                };
+                let _ = b
+                    .unchecked_into::<Element>()
+                    .set_attribute("aria-pressed", pressed);
+            }
+        }
         let hip = app.space_hip_angle();
         dom::set_number(&t.hip.input, hip);
         dom::set_text(&t.hip.output, &format!("{hip:.0}°"));

@@ -1,5 +1,5 @@
-//! The canvas's pointer (mouse, pen and touch alike, through pointer events), wheel and keys,
-//! as messages.
+//! The canvas's pointer (mouse and pen through pointer events; touch pointers with their ids,
+//! for pinch-zoom and two-finger pan), wheel and keys, as messages.
 
 use std::rc::Rc;
 
@@ -10,10 +10,19 @@ use super::dom;
 use super::inbox::Inbox;
 use super::state::Msg;
 
+/// The canvas pixel of a CSS-pixel offset.
+fn at(x: i32, y: i32) -> DVec2 {
+    DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio()
+}
+
+/// Whether a finger (not a mouse or pen) made the event.
+fn touch(e: &PointerEvent) -> bool {
+    e.pointer_type() == "touch"
+}
+
 /// Listens to the canvas for the life of the page; `uses_key` says whether a key is the
 /// canvas's (then the browser's own use of it is prevented).
 pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn(&str) -> bool>) {
-    let at = |x: i32, y: i32| DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio();
     let send = |msg: fn(&PointerEvent) -> Option<Msg>| {
         let inbox = Rc::clone(inbox);
         move |e: PointerEvent| {
@@ -23,7 +32,17 @@ pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn
         }
     };
     let target = canvas.clone();
-    let down = send(|e| Some(Msg::PointerDown(at(e.offset_x(), e.offset_y()))));
+    let down = send(|e| {
+        let at = at(e.offset_x(), e.offset_y());
+        Some(if touch(e) {
+            Msg::TouchDown {
+                id: e.pointer_id(),
+                at,
+            }
+        } else {
+            Msg::PointerDown(at)
+        })
+    });
     dom::listen(canvas, "pointerdown", move |e: PointerEvent| {
         let _ = target.set_pointer_capture(e.pointer_id());
         e.prevent_default();
@@ -32,10 +51,27 @@ pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn
     dom::listen(
         canvas,
         "pointermove",
-        send(|e| (e.buttons() != 0).then(|| Msg::PointerMove(at(e.offset_x(), e.offset_y())))),
+        send(|e| {
+            let at = at(e.offset_x(), e.offset_y());
+            match (touch(e), e.buttons() != 0) {
+                (true, _) => Some(Msg::TouchMove {
+                    id: e.pointer_id(),
+                    at,
+                }),
+                (false, true) => Some(Msg::PointerMove(at)),
+                (false, false) => None,
+            }
+        }),
     );
     for event in ["pointerup", "pointercancel"] {
-        dom::listen(canvas, event, send(|_| Some(Msg::PointerUp)));
+        let up = |e: &PointerEvent| {
+            Some(if touch(e) {
+                Msg::TouchUp(e.pointer_id())
+            } else {
+                Msg::PointerUp
+            })
+        };
+        dom::listen(canvas, event, send(up));
     }
     let i = Rc::clone(inbox);
     dom::listen(canvas, "wheel", move |e: WheelEvent| {

@@ -15,7 +15,7 @@ use super::learning::{self, Plot as Data, Run};
 use super::plots::Plot;
 use super::state::Msg;
 use crate::render::reach::palette;
-use crate::render::{Color, scene::LIMB};
+use crate::render::scene::LIMB;
 
 /// The panel's elements.
 pub struct LearningPanel {
@@ -120,6 +120,10 @@ impl LearningPanel {
             "pre",
             &[
                 ("id", "learning-data"),
+                // A labelled region that the keyboard can focus, so that its scrolled text
+                // can be read and scrolled without a mouse.
+                ("role", "region"),
+                ("tabindex", "0"),
                 (
                     "aria-label",
                     "The learning run's data, as reach experiment prints it",
@@ -176,14 +180,15 @@ impl LearningPanel {
     fn plot_postures(&self, rows: &[(f64, f64, f64)]) {
         let (w, h) = self.begin();
         let c = self.plot.context();
-        let (left, right, top, bottom) = (34.0, w - 34.0, 14.0, h - 18.0);
+        let (left, right, top, bottom) = (34.0, w - 34.0, 32.0, h - 18.0);
         let (lo, hi) = (10f64.log10(), 10_000f64.log10());
         let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
         let top_cycles = rows.iter().map(|r| r.1).fold(1.0, f64::max);
         let top_error = rows.iter().map(|r| r.2).fold(1.0, f64::max);
         c.set_fill_style_str(&palette::MUTED.css());
-        let _ = c.fill_text("mean cycles", left, top - 2.0);
-        let _ = c.fill_text("first-cycle error (cm)", right - 110.0, top - 2.0);
+        // One label a line, so that they never overlap however narrow the chart.
+        let _ = c.fill_text("■ solid: mean cycles", 6.0, 12.0);
+        let _ = c.fill_text("● dashed: first-cycle error (cm)", 6.0, 25.0);
         for m in [10.0, 100.0, 1000.0, 10_000.0] {
             let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, h - 4.0);
         }
@@ -191,6 +196,12 @@ impl LearningPanel {
             c.set_stroke_style_str(&colour.css());
             c.set_fill_style_str(&colour.css());
             c.set_line_width(2.0);
+            let dashes = js_sys::Array::new();
+            if value == 2 {
+                dashes.push(&6.0.into());
+                dashes.push(&4.0.into());
+            }
+            let _ = c.set_line_dash(&dashes);
             c.begin_path();
             for (i, row) in rows.iter().enumerate() {
                 let v = if value == 1 { row.1 } else { row.2 };
@@ -200,14 +211,25 @@ impl LearningPanel {
                 } else {
                     c.line_to(px, py);
                 }
-                c.fill_rect(px - 3.0, py - 3.0, 6.0, 6.0);
             }
             c.stroke();
+            let _ = c.set_line_dash(&js_sys::Array::new());
+            for row in rows {
+                let v = if value == 1 { row.1 } else { row.2 };
+                let (px, py) = (x(row.0), bottom - (bottom - top) * v / top_value);
+                if value == 1 {
+                    c.fill_rect(px - 3.0, py - 3.0, 6.0, 6.0);
+                } else {
+                    c.begin_path();
+                    let _ = c.arc(px, py, 3.5, 0.0, std::f64::consts::TAU);
+                    c.fill();
+                }
+            }
         }
     }
 
-    /// Fig. 6: the stored hand locations before practice (grey) and now (orange), and the
-    /// practised target (red ring).
+    /// Fig. 6: the stored hand locations before practice (grey squares) and now (blue
+    /// discs), and the practised target (a vermillion ring).
     fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
         let (w, h) = self.begin();
         let c = self.plot.context();
@@ -218,16 +240,17 @@ impl LearningPanel {
                 h / 2.0 - (p.y - 40.0) * scale,
             )
         };
-        let [r, g, b, _] = palette::PATH.0;
-        for (points, colour) in [
-            (before, Color([92, 110, 140, 115])),
-            (now, Color([r, g, b, 204])),
-        ] {
-            c.set_fill_style_str(&colour.css());
-            for &p in points {
-                let (x, y) = to(p);
-                c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
-            }
+        c.set_fill_style_str(&palette::KNOWLEDGE.css());
+        for &p in before {
+            let (x, y) = to(p);
+            c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
+        }
+        c.set_fill_style_str(&palette::PATH.css());
+        for &p in now {
+            let (x, y) = to(p);
+            c.begin_path();
+            let _ = c.arc(x, y, 2.0, 0.0, std::f64::consts::TAU);
+            c.fill();
         }
         let (x, y) = to(target);
         c.set_stroke_style_str(&palette::TARGET.css());
@@ -237,7 +260,7 @@ impl LearningPanel {
         c.stroke();
         c.set_fill_style_str(&palette::MUTED.css());
         let _ = c.fill_text(
-            "hand locations: grey before practice, orange now; red: 15 cm around the target",
+            "hand locations: grey squares before practice, blue discs now; ring: 15 cm around the target",
             6.0,
             12.0,
         );

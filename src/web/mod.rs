@@ -5,11 +5,16 @@
 //! where the browser gives an adapter, else WebGL2), the controls, the animation loop, and the
 //! [`Reach`] handle that `web/main.js`, the benchmark page and the tests hold.
 
+pub mod describe;
+pub mod gesture;
 pub mod interaction;
 pub mod learning;
 pub mod link;
 pub mod presets;
 pub mod state;
+
+#[cfg(test)]
+mod classroom_tests;
 
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod controls;

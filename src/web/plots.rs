@@ -2,7 +2,7 @@
 //! time with its peaks marked (thesis Fig. 13B) and the joint angles over time, each with a
 //! cursor at the time shown.
 
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::dom;
@@ -12,6 +12,9 @@ use crate::render::reach::palette;
 use crate::render::scene::{JOINT, SCENERY};
 
 const SPEED_COLOUR: Color = palette::JOINT_LINES[1];
+/// The hip's, shoulder's and elbow's lines: solid, dashed and dotted (in CSS pixels), so that
+/// they are told apart without their colours.
+const JOINT_DASHES: [&[f64]; 3] = [&[], &[7.0, 4.0], &[2.0, 3.0]];
 
 /// A plot canvas and its context.
 pub struct Plot {
@@ -70,7 +73,7 @@ impl Plot {
             top,
         );
         frame.axes(&self.context, &format!("{top:.0} cm/s"));
-        frame.line(&self.context, &times, &speed, SPEED_COLOUR);
+        frame.line(&self.context, &times, &speed, SPEED_COLOUR, &[]);
         self.context.set_stroke_style_str(&SPEED_COLOUR.css());
         for i in trajectory.speed_peaks() {
             let (x, y) = frame.at(times[i], speed[i]);
@@ -111,7 +114,7 @@ impl Plot {
         frame.axes(&self.context, &format!("{low:.0}° … {high:.0}°"));
         for (j, colour) in palette::JOINT_LINES.into_iter().enumerate() {
             let values: Vec<f64> = angles.iter().map(|a| a[j]).collect();
-            frame.line(&self.context, &times, &values, colour);
+            frame.line(&self.context, &times, &values, colour, JOINT_DASHES[j]);
         }
         frame.cursor(&self.context, time_ms);
     }
@@ -156,7 +159,7 @@ impl Frame {
         c.line_to(self.right, self.bottom);
         c.stroke();
         c.set_fill_style_str(&palette::MUTED.css());
-        c.set_font("11px system-ui, sans-serif");
+        c.set_font("12px system-ui, sans-serif");
         let _ = c.fill_text(scale, self.left + 4.0, self.top - 3.0);
         let _ = c.fill_text(
             &format!("{:.0} ms", self.duration),
@@ -167,7 +170,14 @@ impl Frame {
 
     /// The line through the values, one point per pixel column at most, handed to the canvas
     /// as one SVG path rather than a call per point.
-    fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], colour: Color) {
+    fn line(
+        &self,
+        c: &CanvasRenderingContext2d,
+        times: &[f64],
+        values: &[f64],
+        colour: Color,
+        dashes: &[f64],
+    ) {
         let mut d = String::with_capacity(16 * times.len().min(2048));
         let mut last_x = f64::NEG_INFINITY;
         for (i, (&t, &v)) in times.iter().zip(values).enumerate() {
@@ -179,8 +189,11 @@ impl Frame {
         }
         if let Ok(path) = web_sys::Path2d::new_with_path_string(&d) {
             c.set_stroke_style_str(&colour.css());
-            c.set_line_width(1.5);
+            c.set_line_width(2.0);
+            let pattern: js_sys::Array = dashes.iter().map(|&d| JsValue::from(d)).collect();
+            let _ = c.set_line_dash(&pattern);
             c.stroke_with_path(&path);
+            let _ = c.set_line_dash(&js_sys::Array::new());
         }
     }
 

@@ -10,9 +10,10 @@ use std::rc::Rc;
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{HtmlCanvasElement, HtmlElement};
+use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 
 use super::controls::Controls;
+use super::describe::describe;
 use super::dom;
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
@@ -25,12 +26,22 @@ use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::reach as reach_scene;
 use crate::render::{Renderer, View};
 
-/// What the page draws with and shows the state in.
-struct Page {
-    status: HtmlElement,
+/// The GPU and what draws with it.
+struct Drawing {
     gpu: Gpu,
     renderer: Renderer,
     space_map: SpaceMap,
+}
+
+/// What the page draws with and shows the state in. Without a GPU (`drawing` is `None`) the
+/// page runs all the same: the controls, captions, plots, status line and exports work, and
+/// the drawing area says why the figure is missing.
+struct Page {
+    status: HtmlElement,
+    canvas: HtmlCanvasElement,
+    drawing: Option<Drawing>,
+    /// The drawing's text alternative ([`describe`]).
+    description: Option<Element>,
     plots: Option<(Plot, Plot)>,
     controls: Controls,
     learning: LearningPanel,
@@ -58,7 +69,7 @@ pub async fn start(canvas_id: String, status_id: String) -> Result<Reach, JsValu
     let canvas: HtmlCanvasElement = dom::by_id(&canvas_id).map_err(|e| JsValue::from_str(&e))?;
     let status: HtmlElement = dom::by_id(&status_id).map_err(|e| JsValue::from_str(&e))?;
     panic::install(status.clone());
-    match launch(canvas, status.clone()).await {
+    match launch(canvas, &canvas_id, status.clone()).await {
         Ok(shell) => Ok(Reach { shell }),
         Err(message) => {
             show(&status, &message, true);
@@ -115,15 +126,30 @@ fn now() -> f64 {
 
 /// Connects to the GPU, opens the state at the link, builds the controls and starts the
 /// listeners and the frame loop.
-async fn launch(canvas: HtmlCanvasElement, status: HtmlElement) -> Result<Rc<Shell>, String> {
+async fn launch(
+    canvas: HtmlCanvasElement,
+    canvas_id: &str,
+    status: HtmlElement,
+) -> Result<Rc<Shell>, String> {
     let preference = Preference::parse(&query_parameter("backend").unwrap_or_default())?;
-    let gpu = Gpu::connect(canvas, preference).await?;
-    let renderer = Renderer::new(&gpu.device, gpu.config.format);
-    let space_map = SpaceMap::new(&gpu.device, gpu.config.format);
+    let drawing = match Gpu::connect(canvas, preference).await {
+        Ok(gpu) => Some(Drawing {
+            renderer: Renderer::new(&gpu.device, gpu.config.format),
+            space_map: SpaceMap::new(&gpu.device, gpu.config.format),
+            gpu,
+        }),
+        Err(problem) => {
+            explain_missing_figure(&problem);
+            None
+        }
+    };
+    // Trying a backend may have put a fresh canvas in the page: use the one there now.
+    let canvas: HtmlCanvasElement = dom::by_id(canvas_id)?;
+    let backend = drawing.as_ref().map_or(NO_GPU, |d| d.gpu.backend);
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
-    let state = State::open(&hash, gpu.backend, now);
+    let state = State::open(&hash, backend, now);
     let inbox = Rc::new(Inbox::default());
     let page = Page {
         status,
@@ -132,12 +158,11 @@ async fn launch(canvas: HtmlCanvasElement, status: HtmlElement) -> Result<Rc<She
             .zip(Plot::find("angle-plot").ok()),
         controls: Controls::build(&inbox)?,
         learning: LearningPanel::build(&inbox)?,
-        gpu,
-        renderer,
-        space_map,
+        description: dom::by_id("scene-description").ok(),
+        canvas: canvas.clone(),
+        drawing,
         frames: 0,
     };
-    let canvas = page.gpu.canvas.clone();
     let shell = Rc::new(Shell {
         inbox: Rc::clone(&inbox),
         state: RefCell::new(state),
@@ -188,8 +213,14 @@ impl Shell {
                 None
             }
             Effect::FocusCanvas => {
-                let canvas = self.page.borrow().gpu.canvas.clone();
+                let canvas = self.page.borrow().canvas.clone();
                 let _ = canvas.focus();
+                None
+            }
+            Effect::Focus(id) => {
+                if let Ok(element) = dom::by_id::<HtmlElement>(id) {
+                    let _ = element.focus();
+                }
                 None
             }
         };
@@ -203,9 +234,11 @@ impl Shell {
     fn snapshot(&self) -> Result<String, String> {
         let state = self.state.borrow();
         let mut page = self.page.borrow_mut();
+        if page.drawing.is_none() {
+            return Err(format!("there is no picture to save: {NO_FIGURE}"));
+        }
         page.draw(&state);
-        page.gpu
-            .canvas
+        page.canvas
             .to_data_url_with_type("image/png")
             .map_err(|_| "the browser refused to save the canvas".to_owned())
     }
@@ -228,36 +261,24 @@ impl Shell {
 impl Page {
     /// Sizes the drawing buffer to `size` physical pixels, if it is not that size.
     fn fit(&mut self, [width, height]: [u32; 2]) {
-        let config = &self.gpu.config;
+        let Some(drawing) = &mut self.drawing else {
+            return;
+        };
+        let config = &drawing.gpu.config;
         if (config.width, config.height) != (width, height) {
-            self.gpu.resize(width, height);
+            drawing.gpu.resize(width, height);
         }
     }
 
+    /// Draws the scene (with a GPU), the plots, and tells the page what is shown.
     fn draw(&mut self, state: &State) {
         if panic::happened() {
             return;
         }
-        let frame = match self.gpu.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
-            other => {
-                let problem = format!("the canvas gave no frame to draw into ({other:?})");
-                show(&self.status, &problem, true);
-                return;
-            }
-        };
-        let target = frame
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
         let view = state.view();
-        let scene = reach_scene::scene(&state.reach_input(&view));
-        self.renderer
-            .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, &view);
-        if state.panel() == Panel::ConfigurationSpace {
-            self.draw_space(state, &target);
+        if let Some(drawing) = &mut self.drawing {
+            drawing.draw(state, &view, &self.status);
         }
-        self.gpu.queue.present(frame);
         if let Some((speed, angles)) = &self.plots {
             let time = state.playback().time_ms;
             speed.speed(&state.outcome().trajectory, time);
@@ -265,6 +286,30 @@ impl Page {
         }
         self.frames += 1;
         self.publish(state, &view);
+    }
+}
+
+impl Drawing {
+    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) {
+        let frame = match self.gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            other => {
+                let problem = format!("the canvas gave no frame to draw into ({other:?})");
+                show(status, &problem, true);
+                return;
+            }
+        };
+        let target = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let scene = reach_scene::scene(&state.reach_input(view));
+        self.renderer
+            .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, view);
+        if state.panel() == Panel::ConfigurationSpace {
+            self.draw_space(state, &target);
+        }
+        self.gpu.queue.present(frame);
     }
 
     /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
@@ -294,14 +339,20 @@ impl Page {
         self.renderer
             .draw_over(device, queue, target, &overlay, &view, rect);
     }
+}
 
+impl Page {
     /// Tells the status line, and tests, what is shown: the status line, the backend, the
     /// frame count and the view's world-to-pixel map (as `data-` attributes of the canvas).
     fn publish(&self, state: &State, view: &View) {
         let (line, error) = state.status_line();
         show(&self.status, &line, error);
-        let canvas = &self.gpu.canvas;
-        let _ = canvas.set_attribute("data-backend", self.gpu.backend);
+        if let Some(description) = &self.description {
+            dom::set_text(description, &describe(state));
+        }
+        let canvas = &self.canvas;
+        let backend = self.drawing.as_ref().map_or("none", |d| d.gpu.backend);
+        let _ = canvas.set_attribute("data-backend", backend);
         let _ = canvas.set_attribute("data-frames", &self.frames.to_string());
         let _ = canvas.set_attribute("data-status", status_code(&state.outcome().status));
         let _ = canvas.set_attribute(
@@ -324,6 +375,37 @@ impl Page {
         };
         let _ = canvas.set_attribute("data-space", &space);
     }
+}
+
+/// The status line's name for drawing without a GPU.
+const NO_GPU: &str = "no GPU drawing";
+/// Why the figure is missing, and what still works.
+const NO_FIGURE: &str = "this browser gave the page neither WebGPU nor WebGL2, so the figure \
+     cannot be drawn";
+
+/// Says in the drawing area why the figure is missing and what to try; `problem` is what each
+/// backend answered.
+fn explain_missing_figure(problem: &str) {
+    let Ok(message) = dom::by_id::<HtmlElement>("stage-message") else {
+        return;
+    };
+    message.set_inner_html("");
+    let title = dom::element("strong", &[], Some("The figure cannot be drawn here."));
+    dom::append(&message, &title);
+    let what = "This browser gave the page neither WebGPU nor WebGL2, so the figure cannot be \
+         drawn. Everything else works: the controls, the figure captions and the tour, the \
+         status line, the plots and the exports.";
+    dom::append(&message, &dom::element("p", &[], Some(what)));
+    let advice = "To see the figure: turn on hardware (graphics) acceleration in the browser's \
+         settings and reload, update the graphics driver, or open the page in a current \
+         Chrome, Edge, Firefox or Safari.";
+    dom::append(&message, &dom::element("p", &[], Some(advice)));
+    let details = format!("What the browser said: {problem}");
+    dom::append(
+        &message,
+        &dom::element("p", &[("class", "hint")], Some(&details)),
+    );
+    message.set_hidden(false);
 }
 
 /// Writes the status line (only when it changes, so that a steady one costs no layout).

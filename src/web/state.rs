@@ -11,6 +11,7 @@
 
 use glam::DVec2;
 
+use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
@@ -56,6 +57,17 @@ pub enum Msg {
         factor: f64,
         at: DVec2,
     },
+    /// A finger touched, moved on or left the canvas (pointer id, canvas pixel): see
+    /// [`Touches`] for what one and two fingers do.
+    TouchDown {
+        id: i32,
+        at: DVec2,
+    },
+    TouchMove {
+        id: i32,
+        at: DVec2,
+    },
+    TouchUp(i32),
     /// The canvas gained or lost the keyboard focus.
     CanvasFocus(bool),
     /// A key pressed while the canvas has the focus.
@@ -174,6 +186,9 @@ pub enum Effect {
     WriteUrl(String),
     /// Give the canvas the keyboard focus.
     FocusCanvas,
+    /// Move the keyboard focus to the element with this id (into a panel that opened, back to
+    /// the button that closed it).
+    Focus(&'static str),
 }
 
 /// How the pointer is moving things.
@@ -213,6 +228,7 @@ pub struct State {
     focus: Handle,
     canvas_focused: bool,
     dragging: Option<Dragging>,
+    touches: Touches,
     /// The figure preset open, and which of its scenarios.
     preset: Option<(usize, usize)>,
     panel: Panel,
@@ -269,6 +285,7 @@ impl State {
             focus: Handle::Target,
             canvas_focused: false,
             dragging: None,
+            touches: Touches::default(),
             preset: None,
             panel: Panel::None,
             space_hip: 90.0,
@@ -325,6 +342,19 @@ impl State {
             Msg::PointerMove(px) => self.move_to(px),
             Msg::PointerUp => self.dragging = None,
             Msg::Wheel { factor, at } => self.zoom(factor, at),
+            Msg::TouchDown { id, at } => {
+                let gesture = self.touches.down(id, at);
+                effects.extend(self.gesture(gesture));
+            }
+            Msg::TouchMove { id, at } => {
+                let gesture = self.touches.moved(id, at);
+                effects.extend(self.gesture(gesture));
+            }
+            Msg::TouchUp(id) => {
+                if self.touches.up(id) == 0 {
+                    self.dragging = None;
+                }
+            }
             Msg::CanvasFocus(focused) => self.canvas_focused = focused,
             Msg::Key { key, shift } => self.key(&key, shift),
             Msg::Control { control, position } => self.control(control, position),
@@ -378,11 +408,9 @@ impl State {
                 }
             }
             Msg::TogglePanel(panel) => {
-                self.panel = if self.panel == panel {
-                    Panel::None
-                } else {
-                    panel
-                };
+                let closing = self.panel == panel;
+                self.panel = if closing { Panel::None } else { panel };
+                effects.push(Effect::Focus(panel_focus(panel, closing)));
             }
             Msg::SpaceHip(hip) if hip.is_finite() => {
                 self.space_hip = hip;
@@ -626,6 +654,27 @@ impl State {
         }
     }
 
+    /// Carries out a touch gesture: one finger as the mouse, two to pinch and pan.
+    fn gesture(&mut self, gesture: Gesture) -> Option<Effect> {
+        match gesture {
+            Gesture::Press(at) => {
+                self.press(at);
+                return Some(Effect::FocusCanvas);
+            }
+            Gesture::Drag(at) => self.move_to(at),
+            Gesture::Cancel => self.dragging = None,
+            Gesture::Pinch { factor, from, at } => {
+                let view = self.view();
+                let zoom = self.camera.map_or(1.0, |(_, z)| z);
+                let shift = view.to_world(from) - view.to_world(at);
+                self.camera = Some((view.centre() + shift, zoom));
+                self.zoom(factor, at);
+            }
+            Gesture::None => {}
+        }
+        None
+    }
+
     /// Zooms by `factor` about the canvas pixel `at`.
     fn zoom(&mut self, factor: f64, at: DVec2) {
         if !(factor.is_finite() && factor > 0.0) {
@@ -865,11 +914,38 @@ impl State {
 
     /// The view of the world on the canvas now.
     pub fn view(&self) -> View {
-        let (min, max) = Scene::workspace(&self.task.body);
-        let fit = View::fit(min, max, self.size, MARGIN_CSS_PX * self.pixel_ratio);
+        let fit = self.fit_view();
         match self.camera {
             None => fit,
             Some((centre, zoom)) => View::centered(self.size, centre, fit.scale * zoom),
+        }
+    }
+
+    /// The view that fits the work-space into the canvas: beside or below the
+    /// configuration-space inset when that panel is open (whichever shows it larger), so that
+    /// the inset covers none of it.
+    fn fit_view(&self) -> View {
+        let (min, max) = Scene::workspace(&self.task.body);
+        let margin = MARGIN_CSS_PX * self.pixel_ratio;
+        if self.panel != Panel::ConfigurationSpace {
+            return View::fit(min, max, self.size, margin);
+        }
+        let [x, y, side, _] = self.space_rect();
+        let [w, h] = self.size;
+        let beside = View::fit(min, max, [x.max(1), h], margin);
+        let top = y + side;
+        let below = View::fit(min, max, [w, h.saturating_sub(top).max(1)], margin);
+        if beside.scale >= below.scale {
+            View {
+                size_px: self.size,
+                ..beside
+            }
+        } else {
+            View {
+                size_px: self.size,
+                origin_px: below.origin_px + DVec2::new(0.0, f64::from(top)),
+                ..below
+            }
         }
     }
 
@@ -1106,6 +1182,18 @@ pub fn handle_id(handle: Handle) -> String {
         Handle::ObstacleSize(i) => format!("obstacle-{i}-size"),
         Handle::ObstacleAngle(i) => format!("obstacle-{i}-angle"),
         Handle::Joint(k) => format!("joint-{k}"),
+    }
+}
+
+/// Where the keyboard focus goes when `panel` opens (its first control) or closes (the button
+/// that toggles it).
+fn panel_focus(panel: Panel, closing: bool) -> &'static str {
+    match (panel, closing) {
+        (Panel::Learning, false) => "learning-targets",
+        (Panel::Learning, true) => "toggle-learning",
+        (Panel::ConfigurationSpace, false) => "space-hip",
+        (Panel::ConfigurationSpace, true) => "toggle-cspace",
+        (Panel::None, _) => "scene",
     }
 }
 

@@ -152,7 +152,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const r = AROUND.obstacles[0].circle.radius;
     const OBSTACLE = [201, 206, 214];
     const EDGE = [92, 98, 112];
-    const PATH = [224, 122, 31];
+    const PATH = [0, 114, 178];
     const path = plan.trajectory.contact;
     const below = [
       [[ox, oy], [ox, oy], r - 2 * px, OBSTACLE],

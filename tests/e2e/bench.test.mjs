@@ -6,14 +6,14 @@ import assert from 'node:assert/strict';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { DIST, serveDist, launchChromium } from './support.mjs';
+import { DIST, serveDist, launchBrowser } from './support.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
 
 test('the benchmark page drags the target for 240 frames, then plans a worst case with 100,000 postures between frames', { timeout: 180_000 }, async () => {
-  const browser = await launchChromium([]);
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.goto(`${server.url}bench.html?backend=webgl2`);
@@ -31,7 +31,7 @@ test('the benchmark page drags the target for 240 frames, then plans a worst cas
   }
 });
 
-test('the wasm and JavaScript the page loads stay within 1.5 MB gzip-compressed', () => {
+test('the wasm and JavaScript the page loads stay within 1.0 MB gzip-compressed', () => {
   const files = [
     ...readdirSync(join(DIST, 'pkg')).map((f) => join(DIST, 'pkg', f)),
     ...readdirSync(join(DIST, 'web')).filter((f) => f.endsWith('.js')).map((f) => join(DIST, 'web', f)),
@@ -39,5 +39,5 @@ test('the wasm and JavaScript the page loads stay within 1.5 MB gzip-compressed'
   const sizes = Object.fromEntries(files.map((f) => [f.slice(DIST.length + 1), gzipSync(readFileSync(f), { level: 9 }).length]));
   const total = Object.values(sizes).reduce((a, b) => a + b, 0);
   console.log(`gzip -9 sizes: ${JSON.stringify(sizes)}, total ${total} bytes`);
-  assert.ok(total < 1.5e6, `${total} bytes`);
+  assert.ok(total < 1.0e6, `${total} bytes`);
 });

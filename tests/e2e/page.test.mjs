@@ -1,29 +1,25 @@
-// End-to-end tests of the real index.html, built into dist/ and served locally, in headless
-// Chromium: the figure's pixels on WebGL2 and on WebGPU, backend choice and fallback, high-DPI,
-// resizing, and errors shown in the page.
+// End-to-end tests of the real index.html, built into dist/ and served locally, in the browser
+// under test (support.mjs): the figure's pixels on WebGL2 and on WebGPU, backend choice and
+// fallback, high-DPI, resizing, the page without a GPU, and errors shown in the page.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  REPO, serveDist, launchChromium, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
+  REPO, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
 } from './support.mjs';
 
 /** The default scenario with only the figure drawn, for pixel checks. */
 const FIGURE_ONLY = hashFor({}, ['figure']);
 
-/** Flags under which headless Chromium gives WebGPU a SwiftShader Vulkan adapter that draws. */
-const WEBGPU_FLAGS = [
-  '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader',
-];
 const VIEWPORT = { width: 960, height: 640 };
 
 let server;
 before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
 
-async function withBrowser(flags, body) {
-  const browser = await launchChromium(flags);
+async function withBrowser(capabilities, body) {
+  const browser = await launchBrowser(capabilities);
   try {
     await body(browser);
   } finally {
@@ -59,8 +55,8 @@ describe('the page', { timeout: 120_000 }, () => {
     });
   });
 
-  test('auto picks WebGPU when the browser gives an adapter, and WebGPU draws the figure', async () => {
-    await withBrowser(WEBGPU_FLAGS, async (browser) => {
+  test('auto picks WebGPU when the browser gives an adapter, and WebGPU draws the figure', { skip: !supports('webgpu') && 'this browser has no WebGPU here' }, async () => {
+    await withBrowser(['webgpu'], async (browser) => {
       const { page, problems } = await openPage(browser, `${server.url}${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
       await waitForStill(page);
@@ -117,12 +113,33 @@ describe('the page', { timeout: 120_000 }, () => {
     });
   });
 
-  test('with neither WebGPU nor WebGL2 the page says so instead of showing a blank canvas', async () => {
-    await withBrowser(['--disable-webgl', '--disable-3d-apis'], async (browser) => {
-      const { page } = await openPage(browser, server.url, { viewport: VIEWPORT });
-      const status = page.locator('#status.error');
-      await status.waitFor({ timeout: 30_000 });
-      assert.match(await status.textContent(), /could draw with neither WebGPU nor WebGL2/);
+  test('with neither WebGPU nor WebGL2 the drawing area says why and the page still teaches', async () => {
+    await withBrowser(['noGpu'], async (browser) => {
+      const { page, problems } = await openPage(browser, server.url, { viewport: VIEWPORT });
+      await waitForFrames(page);
+      const message = page.locator('#stage-message');
+      await message.waitFor({ state: 'visible', timeout: 30_000 });
+      const text = await message.textContent();
+      assert.match(text, /neither WebGPU nor WebGL2, so the figure cannot be drawn/);
+      assert.match(text, /turn on hardware \(graphics\) acceleration/);
+      assert.equal(await page.getAttribute('#scene', 'data-backend'), 'none');
+      await page.waitForFunction(() => /^reached · /.test(document.getElementById('status').textContent));
+      assert.equal(await page.$eval('#status', (e) => e.classList.contains('error')), false);
+      await page.selectOption('#preset', '8');
+      await page.waitForFunction(() => document.getElementById('caption').textContent.length > 80);
+      await page.waitForFunction(() => /avoidance side/.test(document.getElementById('status').textContent));
+      const plotted = await page.$eval('#speed-plot', (c) => {
+        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        return data.some((v, i) => i % 4 === 3 && v > 0);
+      });
+      assert.ok(plotted, 'the speed plot is drawn');
+      const [file] = await Promise.all([page.waitForEvent('download'), page.click('#export-result')]);
+      const chunks = [];
+      for await (const chunk of await file.createReadStream()) chunks.push(chunk);
+      assert.deepEqual(JSON.parse(Buffer.concat(chunks)), await result(page));
+      await page.click('#save-png');
+      await page.waitForFunction(() => /there is no picture to save/.test(document.getElementById('status').textContent));
+      assert.deepEqual(problems, []);
     });
   });
 

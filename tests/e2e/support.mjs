@@ -1,12 +1,19 @@
-// Helpers for the end-to-end tests: a static server for dist/, Debian's Chromium launched
-// headless the way TOOLCHAIN.md found to work, PNG decoding, and the figure's geometry worked
-// out independently of the wasm code (thesis eq. 1-2, MODEL.md §1).
+// Helpers for the end-to-end tests: a static server for dist/, the browser (Debian's Chromium
+// headless, or with BROWSER=firefox Debian's Firefox ESR over WebDriver BiDi, headed on a
+// virtual X display so that it has WebGL2 through Mesa), PNG decoding, and the figure's
+// geometry worked out independently of the wasm code (thesis eq. 1-2, docs/model.md §1).
+//
+// The tests drive either browser through the same Playwright API; what differs between them
+// is only here: how each is launched, and which capabilities (WebGPU, no WebGL) each can be
+// launched with.
 import { after, before } from 'node:test';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { chromium, firefox } from 'playwright-core';
 import { PNG } from 'pngjs';
 
 export const REPO = resolve(fileURLToPath(new URL('../..', import.meta.url)));
@@ -45,11 +52,34 @@ export async function serveDist() {
   };
 }
 
+/** The browser under test: `chromium` (the default) or `firefox` (BROWSER=firefox). */
+export const BROWSER = process.env.BROWSER === 'firefox' ? 'firefox' : 'chromium';
+
+/** Chromium's flags for each capability a test can ask for. */
+const CHROMIUM_FLAGS = {
+  // WebGPU on a SwiftShader Vulkan adapter that draws.
+  webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
+  // Neither WebGL nor WebGPU.
+  noGpu: ['--disable-webgl', '--disable-3d-apis'],
+};
+
+/** Whether the browser under test can be launched with `capability` (a CHROMIUM_FLAGS key):
+ * Firefox ESR has no WebGPU on Linux; headless, it has no WebGL at all. */
+export function supports(capability) {
+  return BROWSER === 'chromium' || capability === 'noGpu';
+}
+
 /**
- * Debian's Chromium, headless, with the flags TOOLCHAIN.md lists and any `extra` ones. Playwright
- * gives each launch a new, empty profile of its own.
+ * The browser under test, with the given capabilities ('webgpu', 'noGpu'); Playwright gives
+ * each launch a new, empty profile of its own.
  */
-export async function launchChromium(extra = []) {
+export async function launchBrowser(capabilities = []) {
+  if (BROWSER === 'firefox') return launchFirefox(capabilities.includes('noGpu'));
+  return launchChromium(capabilities.flatMap((c) => CHROMIUM_FLAGS[c]));
+}
+
+/** Debian's Chromium, headless, with the flags it needs in a container and any `extra` ones. */
+async function launchChromium(extra = []) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
@@ -68,15 +98,49 @@ export async function launchChromium(extra = []) {
 }
 
 /**
- * For a test file whose tests share one served dist/ and one Chromium: starts both before the
+ * Debian's Firefox ESR over WebDriver BiDi (Playwright's `moz-firefox` channel drives a
+ * stock Firefox). With WebGL it runs headed on an X display (a virtual one when there is none):
+ * headless Firefox has no WebGL here; without, it runs headless.
+ */
+async function launchFirefox(noGpu) {
+  if (!noGpu) await ensureDisplay();
+  return firefox.launch({
+    channel: 'moz-firefox',
+    executablePath: process.env.FIREFOX ?? '/usr/bin/firefox-esr',
+    headless: noGpu,
+    firefoxUserPrefs: {
+      'browser.shell.checkDefaultBrowser': false,
+      'datareporting.policy.dataSubmissionEnabled': false,
+      'app.update.enabled': false,
+    },
+  });
+}
+
+let display = null;
+
+/** Starts Xvfb on a free display for this process's browsers, unless DISPLAY is set. */
+async function ensureDisplay() {
+  if (process.env.DISPLAY || display) return;
+  let number = 90 + (process.pid % 400);
+  while (existsSync(`/tmp/.X11-unix/X${number}`) || existsSync(`/tmp/.X${number}-lock`)) number += 1;
+  display = spawn('Xvfb', [`:${number}`, '-screen', '0', '1920x1080x24', '-nolisten', 'tcp'], { stdio: 'ignore' });
+  process.on('exit', () => display.kill());
+  process.env.DISPLAY = `:${number}`;
+  for (let i = 0; i < 100 && !existsSync(`/tmp/.X11-unix/X${number}`); i++) {
+    await new Promise((ok) => setTimeout(ok, 50));
+  }
+}
+
+/**
+ * For a test file whose tests share one served dist/ and one browser: starts both before the
  * file's tests and closes both after them. The returned object's `server` and `browser` are set
  * once the tests run.
  */
-export function shareBrowser(extra = []) {
+export function shareBrowser(capabilities = []) {
   const shared = {};
   before(async () => {
     shared.server = await serveDist();
-    shared.browser = await launchChromium(extra);
+    shared.browser = await launchBrowser(capabilities);
   });
   after(async () => {
     await shared.browser?.close();
@@ -135,10 +199,10 @@ export function hashFor(scenario, layers = ['figure']) {
 /** The colours the scene uses (src/render/scene.rs), as sRGB bytes. */
 export const COLOURS = {
   background: [0xf8, 0xf6, 0xf1],
-  scenery: [0xb8, 0xb2, 0xa7],
+  scenery: [0x8a, 0x84, 0x79],
   limb: [0x2b, 0x4c, 0x7e],
   joint: [0x14, 0x21, 0x3d],
-  fingertip: [0xe6, 0x39, 0x46],
+  fingertip: [0xd5, 0x5e, 0x00],
 };
 export const RADII = { limb: 2.0, joint: 3.0, fingertip: 2.2 };
 

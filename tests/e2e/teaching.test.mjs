@@ -125,7 +125,7 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     for (let y = y0; y < y0 + h; y += 3) {
       for (let x = x0; x < x0 + w; x += 3) {
         const p = image.pixel(x, y);
-        if (sameColour(p, [0xc9, 0xa7, 0xa7])) blocked += 1;
+        if (sameColour(p, [0x9a, 0x70, 0x70])) blocked += 1;
         if (sameColour(p, [0xf4, 0xf1, 0xea])) free += 1;
       }
     }
