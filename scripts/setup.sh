@@ -92,6 +92,11 @@ ensure_browser() {
   apt_install chromium chromium-driver
 }
 
+# Firefox ESR, and Xvfb to run it headed (headless Firefox has no WebGL); Mesa gives it GL.
+ensure_firefox() {
+  apt_install firefox-esr xvfb libgl1-mesa-dri
+}
+
 ensure_node() {
   command -v node >/dev/null && command -v npm >/dev/null || apt_install nodejs npm
 }
@@ -101,7 +106,7 @@ gzipped_size() {
   gzip -9 -c "$1" | wc -c
 }
 
-# The build tools' npm packages (tools/package.json: binaryen's wasm-opt, pinned), installed
+# The build tools' npm packages (tools/package.json: binaryen's wasm-opt and terser, pinned), installed
 # once from the lock file.
 ensure_build_tools() {
   ensure_node
@@ -114,7 +119,7 @@ ensure_build_tools() {
 # Builds the release page into dist/: index.html, bench.html, web/ and pkg/, with relative
 # paths only, so the folder can be uploaded to any static web host as it is. The wasm is
 # built for size (opt-level "z", one codegen unit, no debug info), then wasm-opt -Oz shrinks it
-# further; every .wasm, .js, .css and .html also gets a gzip-compressed copy beside it
+# further and terser minifies wasm-bindgen's JavaScript; every .wasm, .js, .css and .html also gets a gzip-compressed copy beside it
 # (FILE.gz) for servers that send precompressed files (scripts/serve does). README.md's
 # "Download size" gives what each step measured.
 build_site() {
@@ -127,10 +132,11 @@ build_site() {
     --config 'profile.release.opt-level="z"' >/dev/null
   rm -f dist/pkg/.gitignore
   say "optimising the wasm for size (wasm-opt -Oz): $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped before"
-  tools/node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+  tools/node_modules/.bin/wasm-opt -Oz --converge --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
     dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm
-  say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped"
+  say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped; minifying the generated JavaScript (terser)"
+  tools/node_modules/.bin/terser dist/pkg/reach.js --module --compress --mangle -o dist/pkg/reach.js
   cp index.html bench.html dist/
   cp -r web dist/web
   find dist -type f \( -name '*.wasm' -o -name '*.js' -o -name '*.css' -o -name '*.html' \) \

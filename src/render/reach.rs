@@ -18,9 +18,9 @@ use crate::model::{Posture, Task};
 /// Colours of the layers (sRGB), shared with the page's legend: Okabe and Ito's palette for
 /// colour-blind readers (blue, vermillion, reddish purple, bluish green, orange), darkened where
 /// needed so that each shows at WCAG AA contrast (3:1 for graphics) over the drawing's
-/// background; the tests below check every ratio. Colour is never the only cue: the hand path
-/// is solid, the straight move dashed, the tried movements dotted, and the target a ring with
-/// a cross (docs/model.md §8).
+/// background; `palette_tests.rs` checks every ratio. Colour is never the only cue: the hand path
+/// is solid, the straight move dashed, the tried movements dotted, the collision crossed, and
+/// the target a ring with ticks.
 pub mod palette {
     use super::Color;
     pub const KNOWLEDGE: Color = Color([92, 110, 140, 200]);

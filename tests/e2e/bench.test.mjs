@@ -34,7 +34,8 @@ test('the benchmark page drags the target for 240 frames, then plans a worst cas
 test('the wasm and JavaScript the page loads stay within 1.0 MB gzip-compressed', () => {
   const files = [
     ...readdirSync(join(DIST, 'pkg')).map((f) => join(DIST, 'pkg', f)),
-    ...readdirSync(join(DIST, 'web')).filter((f) => f.endsWith('.js')).map((f) => join(DIST, 'web', f)),
+    // index.html loads web/main.js; web/bench.js is the benchmark page's.
+    join(DIST, 'web', 'main.js'),
   ].filter((f) => f.endsWith('.js') || f.endsWith('.wasm'));
   const sizes = Object.fromEntries(files.map((f) => [f.slice(DIST.length + 1), gzipSync(readFileSync(f), { level: 9 }).length]));
   const total = Object.values(sizes).reduce((a, b) => a + b, 0);
