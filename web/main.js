@@ -1,6 +1,7 @@
 // Loads the wasm module, with its progress in the drawing area, and starts Reach. Everything
 // else happens in Rust (src/web/); this file only reports what Rust cannot: a module that fails
 // to load, or a browser without WebAssembly.
+// The running page's handle (see src/web/shell.rs) is kept as window.reach, for the tests.
 import init, { start } from '../pkg/reach.js';
 
 const WASM = new URL('../pkg/reach_bg.wasm', import.meta.url);
@@ -64,9 +65,11 @@ async function main() {
     return;
   }
   message.hidden = true;
+  // The tests measure the page's longest tasks from here on (tests/e2e/freeze.test.mjs).
+  performance.mark('reach-loaded');
   // start() shows its own errors in the status line (and, without a GPU, in the drawing
   // area); the rejection is kept for the console.
-  await start('scene', 'status').catch((error) => console.error(error));
+  window.reach = await start('scene', 'status').catch((error) => console.error(error));
 }
 
 main();

@@ -98,3 +98,8 @@ pub fn attach(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>, uses_key: Rc<dyn Fn
         });
     });
 }
+
+/// A pointer's position in the canvas, in physical pixels.
+fn at(x: i32, y: i32) -> DVec2 {
+    DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio()
+}

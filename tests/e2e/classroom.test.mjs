@@ -184,7 +184,7 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
     assert.equal(await page.getAttribute('#scene', 'aria-describedby'), 'scene-description');
     assert.equal(await page.getAttribute('#status', 'role'), 'status');
     assert.match(await page.textContent('#scene-description'), /target at 60\.0 cm forward and 45\.0 cm up\. Outcome: the hand reaches the target/);
-    await page.evaluate(async (s) => (await import('./pkg/reach.js')).load_scenario(JSON.stringify(s)), AROUND);
+    await page.evaluate((s) => window.reach.load_scenario(JSON.stringify(s)), AROUND);
     await page.waitForFunction(() => /passing (above|below) the obstacle/.test(document.getElementById('scene-description').textContent));
     assert.match(await page.textContent('#scene-description'), /target at 53\.1 cm forward and 55\.6 cm up, past a round obstacle/);
     await page.selectOption('#preset', '19');
