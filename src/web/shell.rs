@@ -54,6 +54,8 @@ struct Shell {
     state: RefCell<State>,
     page: RefCell<Page>,
     pumping: Cell<bool>,
+    /// An element to focus once the state is shown (a panel is shown only then).
+    focus_after_show: Cell<Option<&'static str>>,
 }
 
 /// The running page, as JavaScript holds it (`web/main.js`, the benchmark page and the tests).
@@ -168,6 +170,7 @@ async fn launch(
         state: RefCell::new(state),
         page: RefCell::new(page),
         pumping: Cell::new(false),
+        focus_after_show: Cell::new(None),
     });
     let pumped = Rc::clone(&shell);
     inbox.wake_with(Box::new(move || pumped.pump()));
@@ -195,6 +198,11 @@ impl Shell {
         }
         self.show();
         self.pumping.set(false);
+        if let Some(id) = self.focus_after_show.take()
+            && let Ok(element) = dom::by_id::<HtmlElement>(id)
+        {
+            let _ = element.focus();
+        }
     }
 
     fn carry_out(&self, effect: Effect) {
@@ -218,9 +226,7 @@ impl Shell {
                 None
             }
             Effect::Focus(id) => {
-                if let Ok(element) = dom::by_id::<HtmlElement>(id) {
-                    let _ = element.focus();
-                }
+                self.focus_after_show.set(Some(id));
                 None
             }
         };
