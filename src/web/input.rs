@@ -10,11 +10,6 @@ use super::dom;
 use super::inbox::Inbox;
 use super::state::Msg;
 
-/// The canvas pixel of a CSS-pixel offset.
-fn at(x: i32, y: i32) -> DVec2 {
-    DVec2::new(f64::from(x), f64::from(y)) * dom::pixel_ratio()
-}
-
 /// Whether a finger (not a mouse or pen) made the event.
 fn touch(e: &PointerEvent) -> bool {
     e.pointer_type() == "touch"
