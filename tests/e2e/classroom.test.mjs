@@ -118,7 +118,7 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
   test('the README screenshots: a phone and a projector', async () => {
     const phone = await open(VIEWPORTS['phone, portrait'], hashFor(AROUND, ['obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure']));
     await waitForStill(phone.page);
-    await phone.page.screenshot({ path: join(REPO, 'docs', 'phone.png'), fullPage: true });
+    await phone.page.screenshot({ path: join(REPO, 'docs', 'phone.png') });
     const projector = await open(VIEWPORTS.projector);
     await projector.page.selectOption('#preset', '4');
     await projector.page.fill('#learning-targets', '20');

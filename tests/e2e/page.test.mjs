@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  REPO, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
+  REPO, BROWSER, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
 } from './support.mjs';
 
 /** The default scenario with only the figure drawn, for pixel checks. */
@@ -67,7 +67,7 @@ describe('the page', { timeout: 120_000 }, () => {
     });
   });
 
-  test('auto falls back to WebGL2 when navigator.gpu gives no adapter', async () => {
+  test('auto falls back to WebGL2 when navigator.gpu gives no adapter', { skip: BROWSER !== 'chromium' && 'only Chromium exposes navigator.gpu without an adapter' }, async () => {
     await withBrowser([], async (browser) => {
       const { page } = await openPage(browser, `${server.url}${FIGURE_ONLY}`, { viewport: VIEWPORT });
       await waitForFrames(page);
