@@ -50,6 +50,43 @@ fn fig1_several_stored_postures_bring_the_hand_to_one_point() {
 }
 
 #[test]
+fn fig1_at_the_edge_of_reach_only_the_torso_leant_fully_with_the_arm_straight_gets_there() {
+    let task = scenario("fig01-edge-of-reach").to_task().unwrap();
+    let reach = task.body.reach();
+    assert!(
+        task.target.length() > reach - 1.0,
+        "the target is at the edge"
+    );
+    // The one posture there: θ1 at its lower limit, the arm in line with the torso.
+    let edge = Posture([30.0, 360.0, 0.0]);
+    let hand = task.body.contact(&edge, &ContactPoint::Fingertip);
+    assert!(hand.distance(task.target) < 1.0);
+    // Any posture within 1 cm must be within a few degrees of it: the choice has collapsed.
+    let near: Vec<&Posture> = task
+        .knowledge
+        .postures()
+        .iter()
+        .filter(|p| {
+            task.body
+                .contact(p, &ContactPoint::Fingertip)
+                .distance(task.target)
+                < 6.0
+        })
+        .collect();
+    assert!(
+        near.len() < 3,
+        "{} stored postures come near the edge target",
+        near.len()
+    );
+    let outcome = task.plan(false).unwrap();
+    let adopted = outcome.plan.unwrap().final_cycle().posture;
+    assert!(
+        adopted.0[0] < 45.0 && adopted.0[2] < 25.0,
+        "the adopted posture leans and straightens: {adopted:?}"
+    );
+}
+
+#[test]
 fn fig2_angles_are_measured_from_the_segment_before() {
     let task = scenario("fig02-conventions").to_task().unwrap();
     let joints = task.body.joints(&task.start);
@@ -64,9 +101,18 @@ fn fig2_angles_are_measured_from_the_segment_before() {
     );
 }
 
+/// The weights of the stored postures in Fig. 3's panel: A (`fig03-task-demands`, wd 0.79) or
+/// B (`fig03-economy`, wd 0.21), the same postures and target.
 fn weights_with(w_d: f64) -> Vec<f64> {
-    let mut s = scenario("fig03-task-demands");
-    s.params.w_d = w_d;
+    let name = if w_d > 0.5 {
+        "fig03-task-demands"
+    } else {
+        "fig03-economy"
+    };
+    let s = scenario(name);
+    assert_eq!(s.params.w_d, w_d);
+    let other = scenario("fig03-task-demands");
+    assert_eq!((s.target, &s.knowledge), (other.target, &other.knowledge));
     s.to_task().unwrap().plan(true).unwrap().weights.unwrap()
 }
 

@@ -8,10 +8,12 @@ mod recheck;
 use glam::DVec2;
 use reach::model::avoidance::{Insoluble, Stage};
 use reach::model::body::DEFAULT_START;
+use reach::model::check;
 use reach::model::movement::{MotorPlan, Trajectory};
 use reach::model::obstacle::{Collider, Obstacle};
 use reach::model::partition::{JtoLine, Side};
 use reach::model::planning::Planner;
+use reach::model::scenario::ObstacleSpec;
 use reach::model::task::{Outcome, ReachStatus};
 use reach::model::via::ViaMethod;
 use reach::model::{Body, Posture, Scenario, Task};
@@ -63,7 +65,13 @@ fn assert_collision_free(task: &Task, outcome: &Outcome) {
 fn fig7_an_obstacle_removes_some_stored_postures_from_the_choice() {
     let with = scenario("fig07-obstacle-reduces-choice");
     let (task, outcome) = solve(&with);
-    let (_, free) = solve(&without_obstacles(&with));
+    let panel_a = scenario("fig07-no-obstacle");
+    assert_eq!(
+        panel_a,
+        without_obstacles(&with),
+        "panel A is panel B without the obstacle"
+    );
+    let (_, free) = solve(&panel_a);
     let collider = Collider::new(&task.obstacles, 0.0);
     let weights = outcome.weights.as_ref().unwrap();
     let mut colliding = 0;
@@ -251,6 +259,18 @@ fn fig12_anticipating_the_second_movement_changes_the_via_posture() {
         sequential, step.posture,
         "the model's via posture is the anticipating one"
     );
+    let (_, not_sequential) = solve(&scenario("fig12-no-anticipation"));
+    let other = &not_sequential.avoidance.as_ref().unwrap().via_steps[0];
+    let alone_there = alone
+        .plan(other.via.point, &task.correction)
+        .unwrap()
+        .final_cycle()
+        .posture;
+    assert_eq!(
+        other.posture, alone_there,
+        "panel B's via posture is planned alone"
+    );
+    assert_ne!(other.posture, step.posture);
     let apart = (0..3)
         .map(|j| (sequential.0[j] - single.0[j]).abs())
         .fold(0.0, f64::max);
@@ -263,40 +283,42 @@ fn fig12_anticipating_the_second_movement_changes_the_via_posture() {
 }
 
 #[test]
-fn fig13_a_small_delay_gives_a_straighter_one_peaked_move_and_a_large_one_two_peaks_through_the_via()
- {
-    let (task, outcome) = solve(&scenario("fig13-delay"));
-    let via = outcome.avoidance.as_ref().unwrap().via_steps[0].posture;
-    let goal = outcome.plan.as_ref().unwrap().final_cycle().posture;
-    let body = &task.body;
-    let t1 = reach::model::cost::travel(&task.start, &via, &task.params).preferred_time;
-    let t2 = reach::model::cost::travel(&via, &goal, &task.params).preferred_time;
-    let movement = |delay: f64| {
-        let plans = [
-            MotorPlan::between(&task.start, &via, 0.0, t1),
-            MotorPlan::between(&via, &goal, delay * t1, t2),
-        ];
-        Trajectory::sum_of(body, &task.contact, &task.start, &plans)
-    };
-    let (early, late) = (movement(0.1), movement(0.6));
-    assert_eq!(early.speed_peaks().len(), 1, "delay 10 %: one speed peak");
-    assert_eq!(late.speed_peaks().len(), 2, "delay 60 %: two speed peaks");
-    let (from, to) = (
-        body.contact(&task.start, &task.contact),
-        body.contact(&goal, &task.contact),
+fn fig13_at_10_percent_one_speed_peak_and_a_straighter_path_at_60_two_peaks_through_the_via() {
+    let (task, early) = solve(&scenario("fig13-delay-10"));
+    let (late_task, late) = solve(&scenario("fig13-delay-60"));
+    assert_eq!(task.obstacles, late_task.obstacles);
+    assert_eq!(task.target, late_task.target);
+    assert_collision_free(&task, &early);
+    assert_collision_free(&late_task, &late);
+    let step = |o: &Outcome| o.avoidance.as_ref().unwrap().via_steps[0].clone();
+    let (a, b) = (step(&early), step(&late));
+    assert_eq!((a.delay, b.delay), (0.1, 0.6));
+    assert_eq!(
+        early.trajectory.speed_peaks().len(),
+        1,
+        "delay 10 %: one speed peak"
     );
-    let bulge = |t: &Trajectory| {
-        t.contact_path()
+    assert_eq!(
+        late.trajectory.speed_peaks().len(),
+        2,
+        "delay 60 %: two speed peaks"
+    );
+    let body = &task.body;
+    let miss = |o: &Outcome, via: DVec2| {
+        o.trajectory
+            .contact_path()
+            .iter()
+            .map(|p| p.distance(via))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let bulge = |o: &Outcome| {
+        let from = body.contact(&task.start, &task.contact);
+        let to = o.trajectory.contact_path().last().copied().unwrap();
+        o.trajectory
+            .contact_path()
             .iter()
             .map(|p| recheck::distance_to_segment(*p, from, to))
             .fold(0.0, f64::max)
-    };
-    let via_hand = body.contact(&via, &task.contact);
-    let miss = |t: &Trajectory| {
-        t.contact_path()
-            .iter()
-            .map(|p| p.distance(via_hand))
-            .fold(f64::INFINITY, f64::min)
     };
     assert!(
         bulge(&early) < bulge(&late),
@@ -304,9 +326,10 @@ fn fig13_a_small_delay_gives_a_straighter_one_peaked_move_and_a_large_one_two_pe
         bulge(&early),
         bulge(&late)
     );
+    let via = |s: &reach::model::avoidance::ViaStep| body.contact(&s.posture, &task.contact);
     assert!(
-        miss(&late) < miss(&early),
-        "the late overlap passes closer to the via point"
+        miss(&late, via(&b)) < miss(&early, via(&a)),
+        "the late overlap passes closer to its via posture's hand"
     );
 }
 
@@ -380,6 +403,40 @@ fn fig16_a_large_obstacle_recruits_the_torso() {
     );
 }
 
+/// The thesis's Fig. 16 (docs/model.md §8): a via point with the small and the large obstacle,
+/// and with the large one the torso leaning back (θ1 above its start) to bring the elbow around.
+#[test]
+#[ignore = "the model does not yet lean the torso back for very large obstacles (issue 9)"]
+fn fig16_both_obstacles_need_a_via_point_and_the_large_one_leans_the_torso_back() {
+    let free = scenario("fig16-no-obstacle");
+    for name in ["fig16-small-obstacle", "fig16-large-obstacle"] {
+        let s = scenario(name);
+        assert_eq!(
+            without_obstacles(&s),
+            free,
+            "{name}: the same task without it"
+        );
+        let (task, outcome) = solve(&s);
+        assert_collision_free(&task, &outcome);
+        assert!(
+            !outcome.avoidance.as_ref().unwrap().via_steps.is_empty(),
+            "{name}: a via point"
+        );
+    }
+    let (task, large) = solve(&scenario("fig16-large-obstacle"));
+    let highest = large
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| s.posture.0[0])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        highest > task.start.0[0] + 5.0,
+        "θ1 reaches {highest}°, start {}°",
+        task.start.0[0]
+    );
+}
+
 #[test]
 fn fig17_rectangles_and_circles_are_both_avoided_through_a_via_point() {
     for name in ["fig17-circle", "fig17-rect"] {
@@ -397,6 +454,16 @@ fn fig17_rectangles_and_circles_are_both_avoided_through_a_via_point() {
         );
         assert_collision_free(&task, &outcome);
     }
+    let at_risk = |name: &str| {
+        let (_, outcome) = solve(&scenario(name));
+        let avoidance = outcome.avoidance.unwrap();
+        avoidance.straight.unwrap().1.unwrap().hit.segment
+    };
+    assert_ne!(
+        at_risk("fig17-rect"),
+        at_risk("fig17-circle"),
+        "different body parts are at risk"
+    );
 }
 
 /// Checks a reach around the obstacle on `side`: the avoidance side, the via point and the
@@ -427,7 +494,9 @@ fn fig18_reaching_under_an_obstacle() {
 }
 
 #[test]
-fn fig19_reaching_over_an_obstacle() {
+fn fig19_reaching_over_a_circular_obstacle() {
+    let s = scenario("fig19-reaching-over");
+    assert!(matches!(s.obstacles[..], [ObstacleSpec::Circle(_)]));
     assert_goes_around("fig19-reaching-over", Side::Above);
 }
 
@@ -456,6 +525,24 @@ fn fig20_a_target_near_the_edge_of_the_work_space_is_insoluble_before_anything_m
         "reported before moving"
     );
     assert_eq!(outcome.movement_time, 0.0);
+    assert_eq!(insoluble.params.acceptable_distance, 1.9, "A = 1.9 cm");
+    let (task, _) = solve(&insoluble);
+    let check = check::check(&task).unwrap();
+    assert!(
+        !check.within_a,
+        "the check confirms: no posture within A is free"
+    );
+    let extremes = check
+        .extremes
+        .expect("the best posture touches the obstacle");
+    for (name, extreme) in [("A", extremes.above), ("B", extremes.below)] {
+        let extreme = extreme.unwrap_or_else(|| panic!("extreme posture {name}"));
+        assert!(
+            extreme.error > task.correction.acceptable_distance,
+            "{name} misses A: {} cm",
+            extreme.error
+        );
+    }
 }
 
 #[test]

@@ -66,6 +66,10 @@ pub struct AvoidanceParams {
     /// Limbs' thickness (cm): 0 makes them segments, more makes them capsules.
     pub limb_thickness: f64,
     pub partition_by: Criterion,
+    /// Whether the via posture anticipates the rest of the reach: its travel cost averages
+    /// the move from the start and the move on to the target posture (eq. 20, Fig. 12A), or,
+    /// when `false`, counts the move from the start alone (Fig. 12B, the thesis's contrast).
+    pub anticipation: bool,
 }
 
 impl Default for AvoidanceParams {
@@ -77,6 +81,7 @@ impl Default for AvoidanceParams {
             delay: None,
             limb_thickness: 0.0,
             partition_by: Criterion::TotalCost,
+            anticipation: true,
         }
     }
 }
@@ -983,7 +988,11 @@ fn via_posture(
             Planner::from_prepared(body, knowledge, contact, params, prepared.clone())
         }
         None => {
-            let planner = Planner::for_via(body, knowledge, from, &stage.goal, contact, params);
+            let planner = if scene.avoidance.anticipation {
+                Planner::for_via(body, knowledge, from, &stage.goal, contact, params)
+            } else {
+                Planner::new(body, knowledge, from, contact, params)
+            };
             let _ = stage.prepared.set(planner.prepared());
             planner
         }

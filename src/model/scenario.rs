@@ -15,7 +15,7 @@
 //!   "obstacles": [ { "circle": { "center": [50, 60], "radius": 8 } },
 //!                  { "rect": { "center": [70, 20], "size": [10, 30], "angle": 15 } } ],
 //!   "avoidance": { "clearance": 5, "clearance_step": 5, "max_clearance": 40, "delay": null,
-//!                  "limb_thickness": 0, "partition_by": "total_cost" }
+//!                  "limb_thickness": 0, "partition_by": "total_cost", "anticipation": true }
 //! }
 //! ```
 
@@ -54,8 +54,8 @@ pub struct Scenario {
     pub obstacles: Vec<ObstacleSpec>,
     /// `avoidance`: the via-point search's settings (MODEL.md §7): `clearance`,
     /// `clearance_step`, `max_clearance` (cm), `delay` (0 to 1, or null to search),
-    /// `limb_thickness` (cm) and `partition_by` (`"spatial_error"`, `"travel_cost"` or
-    /// `"total_cost"`).
+    /// `limb_thickness` (cm), `partition_by` (`"spatial_error"`, `"travel_cost"` or
+    /// `"total_cost"`) and `anticipation` (the via posture planned for the whole reach, eq. 20).
     pub avoidance: AvoidanceParams,
 }
 

@@ -332,14 +332,12 @@ impl Controls {
         };
         dom::set_choice(&t.list, &value);
         dom::set_text(&t.caption, caption);
-        let labels: Vec<&str> = app.preset().map_or(Vec::new(), |(i, _)| {
-            PRESETS[i]
-                .scenarios
-                .iter()
-                .map(|(l, _)| *l)
-                .filter(|l| !l.is_empty())
-                .collect()
-        });
+        let labels: Vec<&str> = app
+            .preset()
+            .map_or(Vec::new(), |(i, _)| match PRESETS[i].panels {
+                [_] => Vec::new(),
+                panels => panels.iter().map(|p| p.title).collect(),
+            });
         let shown: Vec<String> = (0..t.variants.child_element_count())
             .filter_map(|k| t.variants.query_selector_all("button").ok()?.item(k))
             .map(|e| e.text_content().unwrap_or_default())

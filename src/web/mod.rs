@@ -5,6 +5,7 @@
 //! where the browser gives an adapter, else WebGL2), the controls, the animation loop, and the
 //! [`Reach`] handle that `web/main.js`, the benchmark page and the tests hold.
 
+pub mod figure;
 pub mod interaction;
 pub mod learning;
 pub mod link;

@@ -11,6 +11,7 @@
 
 use glam::DVec2;
 
+use super::figure::{self, Label, LabelKind, PanelShown};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
@@ -231,8 +232,11 @@ pub struct State {
     focus: Handle,
     canvas_focused: bool,
     dragging: Option<Dragging>,
-    /// The figure preset open, and which of its scenarios.
+    /// The figure preset open, and which of its panels the controls edit (the live panel).
     preset: Option<(usize, usize)>,
+    /// The open figure's panels other than the live one, planned when it opened (`None` at
+    /// the live panel's place, which is `task` and `outcome`).
+    figure_panels: Vec<Option<(Task, Outcome)>>,
     panel: Panel,
     /// The configuration-space panel's hip angle, and whether it follows the movement instead.
     space_hip: f64,
@@ -291,6 +295,7 @@ impl State {
             canvas_focused: false,
             dragging: None,
             preset: None,
+            figure_panels: Vec::new(),
             panel: Panel::None,
             space_hip: 90.0,
             space_follows: true,
@@ -531,21 +536,30 @@ impl State {
         self.camera = None;
         self.focus = Handle::Target;
         self.preset = None;
+        self.figure_panels.clear();
         self.panel = Panel::None;
         self.url_due = true;
         self.change_to(Scenario::default());
     }
 
-    /// Opens figure preset `index` with its scenario `variant`: the scenario, the layers and
-    /// the panel of that figure, and its caption; the movement plays from its start.
+    /// Opens figure preset `index` with its panel `variant` live: that panel's scenario, the
+    /// other panels planned beside it, the layers and the tool panel of that figure, and its
+    /// caption; the movement plays from its start.
     fn open_preset(&mut self, index: usize, variant: usize) {
         let Some(preset) = PRESETS.get(index) else {
             return;
         };
-        let Some((_, json)) = preset.scenarios.get(variant) else {
+        let Some(live) = preset.panels.get(variant) else {
             return;
         };
-        let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
+        let scenario =
+            Scenario::from_json(live.scenario).expect("the presets' scenarios are tested");
+        self.figure_panels = preset
+            .panels
+            .iter()
+            .enumerate()
+            .map(|(k, p)| (k != variant).then(|| plan_panel(p.scenario, &mut self.cache)))
+            .collect();
         self.preset = Some((index, variant));
         self.layers = preset.layers();
         self.camera = None;
@@ -622,6 +636,7 @@ impl State {
 
     /// Starts dragging whatever is under the canvas pixel `px`, or panning.
     fn press(&mut self, px: DVec2) {
+        let px = self.in_live_panel(px);
         let radius = interaction::PICK_RADIUS_PX * self.pixel_ratio;
         self.dragging = Some(
             match interaction::pick(&self.task, &self.view(), px, radius) {
@@ -636,6 +651,7 @@ impl State {
 
     /// Moves what is being dragged to the canvas pixel `px`.
     fn move_to(&mut self, px: DVec2) {
+        let px = self.in_live_panel(px);
         match self.dragging {
             Some(Dragging::Handle(handle)) => {
                 let world = self.view().to_world(px);
@@ -660,7 +676,7 @@ impl State {
         }
         let view = self.view();
         let fit_scale = view.scale / self.camera.map_or(1.0, |(_, z)| z);
-        let zoomed = view.zoomed(factor, at);
+        let zoomed = view.zoomed(factor, self.in_live_panel(at));
         let zoom = (zoomed.scale / fit_scale).clamp(0.25, 20.0);
         self.camera = Some((zoomed.centre(), zoom));
     }
@@ -892,14 +908,98 @@ impl State {
         self.notice.as_deref()
     }
 
-    /// The view of the world on the canvas now.
+    /// The view of the world in the live panel now (its pixels counted from the panel's
+    /// viewport, which is the whole canvas when no figure is open).
     pub fn view(&self) -> View {
-        let (min, max) = Scene::workspace(&self.task.body);
-        let fit = View::fit(min, max, self.size, MARGIN_CSS_PX * self.pixel_ratio);
+        let live = self.preset.map_or(0, |(_, k)| k);
+        let [_, _, w, h] = self.panel_rects()[live];
+        let fit = self.fit([w, h]);
         match self.camera {
             None => fit,
-            Some((centre, zoom)) => View::centered(self.size, centre, fit.scale * zoom),
+            Some((centre, zoom)) => View::centered([w, h], centre, fit.scale * zoom),
         }
+    }
+
+    fn fit(&self, size: [u32; 2]) -> View {
+        let (min, max) = Scene::workspace(&self.task.body);
+        View::fit(min, max, size, MARGIN_CSS_PX * self.pixel_ratio)
+    }
+
+    /// The panels' viewports in the canvas: one per panel of the open figure under a title
+    /// band, or the whole canvas.
+    pub fn panel_rects(&self) -> Vec<[u32; 4]> {
+        match self.preset {
+            Some((i, _)) => figure::panel_rects(
+                PRESETS[i].panels.len(),
+                self.size,
+                (figure::TITLE_CSS_PX * self.pixel_ratio) as u32,
+            ),
+            None => figure::panel_rects(1, self.size, 0),
+        }
+    }
+
+    /// The canvas pixel `px` counted from the live panel's viewport.
+    fn in_live_panel(&self, px: DVec2) -> DVec2 {
+        let live = self.preset.map_or(0, |(_, k)| k);
+        let [x, y, _, _] = self.panel_rects()[live];
+        px - DVec2::new(f64::from(x), f64::from(y))
+    }
+
+    /// What each panel shows, left to right: the live one as edited, the others as planned
+    /// when the figure opened, each fitted to its viewport.
+    pub fn panels_shown(&self) -> Vec<PanelShown<'_>> {
+        let rects = self.panel_rects();
+        let Some((i, live)) = self.preset else {
+            return vec![PanelShown {
+                title: "",
+                task: &self.task,
+                outcome: &self.outcome,
+                view: self.view(),
+                rect: rects[0],
+            }];
+        };
+        PRESETS[i]
+            .panels
+            .iter()
+            .zip(&self.figure_panels)
+            .zip(rects)
+            .enumerate()
+            .map(|(k, ((panel, planned), rect))| {
+                let (task, outcome) = planned
+                    .as_ref()
+                    .map_or((&self.task, &self.outcome), |(t, o)| (t, o));
+                let view = if k == live {
+                    self.view()
+                } else {
+                    self.fit([rect[2], rect[3]])
+                };
+                PanelShown {
+                    title: panel.title,
+                    task,
+                    outcome,
+                    view,
+                    rect,
+                }
+            })
+            .collect()
+    }
+
+    /// The labels over the canvas: every panel's title and the names of what it draws.
+    pub fn labels(&self) -> Vec<Label> {
+        let angles = self.preset.is_some_and(|(i, _)| PRESETS[i].angles);
+        self.panels_shown()
+            .iter()
+            .flat_map(|p| {
+                figure::panel_labels(
+                    p,
+                    self.layers,
+                    angles,
+                    self.playback.time_ms,
+                    self.pixel_ratio,
+                )
+            })
+            .filter(|l| !(l.kind == LabelKind::Title && l.text.is_empty()))
+            .collect()
     }
 
     /// What to draw now, in `view`.
@@ -1056,6 +1156,16 @@ fn run_for_budget(job: &mut dyn Job, clock: fn() -> f64) -> bool {
 }
 
 /// The outcome's code, as `reach plan` names it.
+/// Plans a figure panel's scenario (the presets' scenarios are tested to plan).
+fn plan_panel(json: &str, cache: &mut KnowledgeCache) -> (Task, Outcome) {
+    let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
+    let task = scenario
+        .to_task_cached(cache)
+        .expect("the presets' scenarios are tested");
+    let outcome = task.plan(true).expect("the presets' scenarios are tested");
+    (task, outcome)
+}
+
 pub fn status_code(status: &ReachStatus) -> &'static str {
     match status {
         ReachStatus::Reached => "reached",

@@ -386,7 +386,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     assert_eq!(state.preset(), Some((16, 1)));
     assert_eq!(
         state.scenario(),
-        &Scenario::from_json(PRESETS[16].scenarios[1].1).unwrap()
+        &Scenario::from_json(PRESETS[16].panels[1].scenario).unwrap()
     );
     state.update(Msg::Preset {
         index: 7,
