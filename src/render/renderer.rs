@@ -112,7 +112,29 @@ impl Renderer {
         view: &View,
         clip: [u32; 4],
     ) {
-        self.pass(device, queue, target, scene, view, Some(clip));
+        self.pass(device, queue, target, scene, view, Some(Place::Clip(clip)));
+    }
+
+    /// Draws `scene` over what `target` holds into the viewport `rect` ([x, y, width,
+    /// height] pixels), with `view` counted from that viewport: one panel of a figure drawn
+    /// beside the others.
+    pub fn draw_in(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        scene: &Scene,
+        view: &View,
+        rect: [u32; 4],
+    ) {
+        self.pass(
+            device,
+            queue,
+            target,
+            scene,
+            view,
+            Some(Place::Viewport(rect)),
+        );
     }
 
     fn pass(
@@ -122,7 +144,7 @@ impl Renderer {
         target: &wgpu::TextureView,
         scene: &Scene,
         view: &View,
-        clip: Option<[u32; 4]>,
+        place: Option<Place>,
     ) {
         let instances: Vec<Instance> = scene
             .primitives
@@ -141,7 +163,7 @@ impl Renderer {
         queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&instances));
 
         let [r, g, b, a] = scene.background.for_target(self.srgb_target);
-        let load = match clip {
+        let load = match place {
             Some(_) => wgpu::LoadOp::Load,
             None => wgpu::LoadOp::Clear(wgpu::Color {
                 r: f64::from(r),
@@ -155,8 +177,13 @@ impl Renderer {
         });
         {
             let mut pass = begin_pass(&mut encoder, "reach scene", target, load);
-            if let Some([x, y, w, h]) = clip {
-                pass.set_scissor_rect(x, y, w, h);
+            match place {
+                Some(Place::Clip([x, y, w, h])) => pass.set_scissor_rect(x, y, w, h),
+                Some(Place::Viewport([x, y, w, h])) => {
+                    pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+                    pass.set_scissor_rect(x, y, w, h);
+                }
+                None => {}
             }
             if !instances.is_empty() {
                 pass.set_pipeline(&self.pipeline);
@@ -167,6 +194,14 @@ impl Renderer {
         }
         queue.submit([encoder.finish()]);
     }
+}
+
+/// Where a pass draws over the target: clipped to a rectangle of the whole target's view, or
+/// into a viewport with a view of its own.
+#[derive(Clone, Copy)]
+enum Place {
+    Clip([u32; 4]),
+    Viewport([u32; 4]),
 }
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {

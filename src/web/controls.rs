@@ -12,7 +12,7 @@ use web_sys::{
 use super::dom::{self, append, element, listen, typed};
 use super::inbox::Inbox;
 use super::interaction::{CONTROLS, ControlKind};
-use super::presets::{PRESETS, Panel};
+use super::presets::{GLOSSARY, PRESETS, Panel};
 use super::state::{
     Choice, Export, Msg, ObstacleSlider, State, contact_name, handle_id, handle_name,
 };
@@ -44,6 +44,11 @@ struct Tour {
     list: HtmlSelectElement,
     variants: Element,
     caption: Element,
+    /// The figure's "try this" question (a `details` whose summary asks and whose body is the
+    /// answer, revealed on opening).
+    question: Element,
+    ask: Element,
+    answer: Element,
     panels: [(Panel, HtmlButtonElement); 2],
     hip: Slider,
     follow: HtmlInputElement,
@@ -332,6 +337,17 @@ impl Controls {
         };
         dom::set_choice(&t.list, &value);
         dom::set_text(&t.caption, caption);
+        let question = app.preset().map(|(i, _)| &PRESETS[i].question);
+        let _ = t
+            .question
+            .toggle_attribute_with_force("hidden", question.is_none());
+        if let Some(q) = question {
+            if t.ask.text_content().as_deref() != Some(&format!("Try this: {}", q.ask)) {
+                let _ = t.question.remove_attribute("open");
+            }
+            dom::set_text(&t.ask, &format!("Try this: {}", q.ask));
+            dom::set_text(&t.answer, &format!("The model: {}", q.answer));
+        }
         let labels: Vec<&str> = app
             .preset()
             .map_or(Vec::new(), |(i, _)| match PRESETS[i].panels {
@@ -428,6 +444,13 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
     }
     let caption = element("p", &[("id", "caption"), ("aria-live", "polite")], None);
     append(set, &caption);
+    let question = element("details", &[("id", "try-this"), ("hidden", "")], None);
+    let ask = element("summary", &[], None);
+    let answer = element("p", &[("id", "try-this-answer")], None);
+    append(&question, &ask);
+    append(&question, &answer);
+    append(set, &question);
+    append(set, &glossary());
     let panels_row = element("div", &[("class", "row")], None);
     append(set, &panels_row);
     let panels = [
@@ -482,10 +505,30 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
         list,
         variants,
         caption,
+        question,
+        ask,
+        answer,
         panels,
         hip,
         follow,
     }
+}
+
+/// The glossary of the model's words, reachable from every caption: a `details` listing
+/// [`GLOSSARY`].
+fn glossary() -> Element {
+    let details = element("details", &[("id", "glossary")], None);
+    append(
+        &details,
+        &element("summary", &[], Some("Glossary: the model's words")),
+    );
+    let list = element("dl", &[], None);
+    for (term, meaning) in GLOSSARY {
+        append(&list, &element("dt", &[], Some(term)));
+        append(&list, &element("dd", &[], Some(meaning)));
+    }
+    append(&details, &list);
+    details
 }
 
 /// The text beside a slider: its value with its unit (and wv beside wd).

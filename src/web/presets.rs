@@ -140,7 +140,7 @@ pub const PRESETS: [Preset; 20] = [
     Preset {
         figure: 5,
         title: "More stored postures, faster and more accurate planning",
-        caption: "Run Fig. 5 in the learning panel: for knowledge bases of 50 to 2000 postures it plans reaches to targets in front of the body and plots the mean number of correction cycles (planning time) and the mean error after the first cycle. Both fall as the knowledge base grows.",
+        caption: "Run Fig. 5 in the learning panel: for knowledge bases of 50 to 2000 postures it plans reaches to targets in front of the body and plots the mean number of correction cycles (planning time) and the mean error after the first cycle. Both fall as the knowledge base grows. The cycles are covert, made in planning before the one movement; switch the correction mode to overt to watch each cycle as a movement of its own.",
         question: Question {
             ask: "Will a knowledge base of 2000 postures need more or fewer correction cycles than one of 50?",
             answer: "Fewer: with more stored postures some lie close to any target, so the first blend is already accurate.",
@@ -369,6 +369,66 @@ pub const PRESETS: [Preset; 20] = [
     },
 ];
 
+/// The model's words as the captions use them, each with a plain meaning (docs/model.md).
+pub const GLOSSARY: [(&str, &str); 14] = [
+    (
+        "stored posture",
+        "A posture (hip, shoulder and elbow angles) the figure remembers; the knowledge base holds hundreds of them.",
+    ),
+    (
+        "target posture",
+        "The posture planned to bring the hand to the target: a weighted blend of stored postures.",
+    ),
+    (
+        "weight",
+        "How much a stored posture counts in the blend: more for postures that are accurate and cheap to reach.",
+    ),
+    (
+        "w_d",
+        "The spatial error weight (wd): how much accuracy counts against travel cost (wv = 1 − wd). Table 1 fits 0.79.",
+    ),
+    (
+        "feedforward",
+        "Correction before moving: the blend is re-planned toward where it fell short, cycle after cycle, until it is within A.",
+    ),
+    (
+        "covert",
+        "Covert correction: the cycles happen in planning only; the figure makes one movement.",
+    ),
+    (
+        "overt",
+        "Overt correction: each cycle's posture is moved to, so the correction is seen as several movements.",
+    ),
+    (
+        "blend",
+        "The weighted sum of stored postures that gives the target posture.",
+    ),
+    (
+        "A",
+        "The acceptable distance: how close to the target the hand must end (cm).",
+    ),
+    (
+        "minimum jerk",
+        "The smooth bell-shaped speed profile of each movement (Flash and Hogan); two are summed to go through a via point.",
+    ),
+    (
+        "JTO",
+        "The joint-to-obstacle line from the hip through the obstacle; postures pass 'above' or 'below' it.",
+    ),
+    (
+        "via point",
+        "A point beside the obstacle the hand is sent through: on the via-point line, which bisects the angle between the two beams.",
+    ),
+    (
+        "clearance",
+        "How far the via point lies from where the beams meet; raised step by step when no delay works (Fig. 15).",
+    ),
+    (
+        "delay",
+        "When the second movement (via → target) starts, as a fraction of the first: small gives a straight path, large a curved one (Fig. 13).",
+    ),
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -413,6 +473,22 @@ mod tests {
                 a.file
             );
             assert_eq!(std::fs::read_to_string(path).unwrap(), a.scenario);
+        }
+    }
+
+    /// Every word of the glossary is one a caption or question uses.
+    #[test]
+    fn the_glossary_explains_words_the_figures_use() {
+        let text: String = PRESETS
+            .iter()
+            .map(|p| format!("{} {} {} ", p.caption, p.question.ask, p.question.answer))
+            .collect::<String>()
+            .to_lowercase()
+            .replace("wd", "w_d")
+            .replace('-', " ");
+        for (term, meaning) in GLOSSARY {
+            assert!(text.contains(&term.to_lowercase()), "{term} is not used");
+            assert!(meaning.len() > 30);
         }
     }
 

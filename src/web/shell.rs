@@ -10,10 +10,11 @@ use std::rc::Rc;
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{HtmlCanvasElement, HtmlElement};
+use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 
 use super::controls::Controls;
 use super::dom;
+use super::figure::Label;
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
@@ -23,7 +24,8 @@ use super::state::{Effect, Msg, State, status_code};
 use super::{input, panic};
 use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::reach as reach_scene;
-use crate::render::{Renderer, View};
+use crate::render::scene::BACKGROUND;
+use crate::render::{Renderer, Scene, View};
 
 /// What the page draws with and shows the state in.
 struct Page {
@@ -34,6 +36,9 @@ struct Page {
     plots: Option<(Plot, Plot)>,
     controls: Controls,
     learning: LearningPanel,
+    /// The labels' layer over the canvas, and the labels it shows.
+    labels: Element,
+    labels_shown: Vec<Label>,
     frames: u32,
 }
 
@@ -125,6 +130,7 @@ async fn launch(canvas: HtmlCanvasElement, status: HtmlElement) -> Result<Rc<She
         .unwrap_or_default();
     let state = State::open(&hash, gpu.backend, now);
     let inbox = Rc::new(Inbox::default());
+    let gpu_canvas = gpu.canvas.clone();
     let page = Page {
         status,
         plots: Plot::find("speed-plot")
@@ -135,6 +141,8 @@ async fn launch(canvas: HtmlCanvasElement, status: HtmlElement) -> Result<Rc<She
         gpu,
         renderer,
         space_map,
+        labels: label_layer(&gpu_canvas)?,
+        labels_shown: Vec::new(),
         frames: 0,
     };
     let canvas = page.gpu.canvas.clone();
@@ -251,9 +259,15 @@ impl Page {
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
         let view = state.view();
-        let scene = reach_scene::scene(&state.reach_input(&view));
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer
-            .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, &view);
+            .draw(device, queue, &target, &Scene::new(BACKGROUND), &view);
+        for panel in state.panels_shown() {
+            let scene = reach_scene::scene(&state.panel_input(&panel));
+            self.renderer
+                .draw_in(device, queue, &target, &scene, &panel.view, panel.rect);
+        }
+        self.show_labels(state);
         if state.panel() == Panel::ConfigurationSpace {
             self.draw_space(state, &target);
         }
@@ -295,12 +309,35 @@ impl Page {
             .draw_over(device, queue, target, &overlay, &view, rect);
     }
 
+    /// Places the labels over the canvas as HTML text (rebuilt only when they change).
+    fn show_labels(&mut self, state: &State) {
+        let labels = state.labels();
+        if labels == self.labels_shown {
+            return;
+        }
+        let html: String = labels
+            .iter()
+            .map(|l| {
+                format!(
+                    "<span class=\"label label-{}\" style=\"left:{:.1}px;top:{:.1}px\">{}</span>",
+                    l.kind.name(),
+                    l.at[0],
+                    l.at[1],
+                    escape(&l.text)
+                )
+            })
+            .collect();
+        self.labels.set_inner_html(&html);
+        self.labels_shown = labels;
+    }
+
     /// Tells the status line, and tests, what is shown: the status line, the backend, the
     /// frame count and the view's world-to-pixel map (as `data-` attributes of the canvas).
     fn publish(&self, state: &State, view: &View) {
         let (line, error) = state.status_line();
         show(&self.status, &line, error);
         let canvas = &self.gpu.canvas;
+        let live = state.panel_rects()[state.preset().map_or(0, |(_, k)| k)];
         let _ = canvas.set_attribute("data-backend", self.gpu.backend);
         let _ = canvas.set_attribute("data-frames", &self.frames.to_string());
         let _ = canvas.set_attribute("data-status", status_code(&state.outcome().status));
@@ -308,7 +345,9 @@ impl Page {
             "data-view",
             &format!(
                 "{{\"scale\":{},\"originX\":{},\"originY\":{}}}",
-                view.scale, view.origin_px.x, view.origin_px.y
+                view.scale,
+                view.origin_px.x + f64::from(live[0]),
+                view.origin_px.y + f64::from(live[1])
             ),
         );
         let time = state.playback().time_ms;
@@ -324,6 +363,24 @@ impl Page {
         };
         let _ = canvas.set_attribute("data-space", &space);
     }
+}
+
+/// The layer the labels are placed in: a box over the canvas, in the canvas's parent, that
+/// lets the pointer through to the canvas.
+fn label_layer(canvas: &HtmlCanvasElement) -> Result<Element, String> {
+    let parent = canvas
+        .parent_element()
+        .ok_or("the canvas has no parent to hold its labels")?;
+    let layer = dom::element("div", &[("id", "labels"), ("class", "labels")], None);
+    dom::append(&parent, &layer);
+    Ok(layer)
+}
+
+/// `text` with the characters HTML gives a meaning escaped.
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Writes the status line (only when it changes, so that a steady one costs no layout).

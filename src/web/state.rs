@@ -984,6 +984,23 @@ impl State {
             .collect()
     }
 
+    /// What to draw in one of [`State::panels_shown`]: the focus ring only in the live one.
+    pub fn panel_input<'a>(&'a self, panel: &'a PanelShown<'a>) -> ReachInput<'a> {
+        let live = std::ptr::eq(panel.task, &self.task);
+        ReachInput {
+            task: panel.task,
+            outcome: panel.outcome,
+            view: &panel.view,
+            weights: panel.outcome.weights.as_deref(),
+            focus: if live {
+                self.reach_input(&panel.view).focus
+            } else {
+                None
+            },
+            ..self.reach_input(&panel.view)
+        }
+    }
+
     /// The labels over the canvas: every panel's title and the names of what it draws.
     pub fn labels(&self) -> Vec<Label> {
         let angles = self.preset.is_some_and(|(i, _)| PRESETS[i].angles);

@@ -533,3 +533,79 @@ fn the_handle_reports_what_is_shown_as_data() {
     assert_eq!(shown["playing"], true);
     assert_eq!(shown["learning"]["state"], "ready");
 }
+
+/// A figure's panels lie side by side under their titles, and its labels sit where the model
+/// puts what they name: V1 on Fig. 15's first via point, A, B, C on Fig. 3's stored postures
+/// with their weights, θ1…θ3 on Fig. 2's joints.
+#[test]
+fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
+    let mut state = sized("", still);
+    state.update(Msg::Resize {
+        size: [1200, 600],
+        pixel_ratio: 2.0,
+    });
+    state.update(Msg::Preset {
+        index: 15,
+        variant: 0,
+    });
+    let panels = state.panels_shown();
+    assert_eq!(panels.len(), 3, "Fig. 16: no obstacle, small, large");
+    assert_eq!(
+        panels.iter().map(|p| p.rect[0]).collect::<Vec<_>>(),
+        [0, 400, 800]
+    );
+    let titles: Vec<String> = state
+        .labels()
+        .into_iter()
+        .filter(|l| l.kind == LabelKind::Title)
+        .map(|l| l.text)
+        .collect();
+    assert_eq!(
+        titles,
+        ["No obstacle", "A: small obstacle", "B: large obstacle"]
+    );
+
+    state.update(Msg::Preset {
+        index: 14,
+        variant: 0,
+    });
+    let via = state.outcome().avoidance.as_ref().unwrap().attempts[0]
+        .via
+        .point;
+    let [x, y, _, _] = state.panel_rects()[0];
+    let px = state.view().to_px(via);
+    let at = [(px.x + f64::from(x)) / 2.0, (px.y + f64::from(y)) / 2.0];
+    let v1 = state.labels().into_iter().find(|l| l.text == "V1").unwrap();
+    assert!((v1.at[0] - at[0]).abs() < 1e-9 && (v1.at[1] - at[1]).abs() < 1e-9);
+    assert!(
+        state.labels().iter().any(|l| l.text == "V2"),
+        "Fig. 15 moves the via point"
+    );
+
+    state.update(Msg::Preset {
+        index: 2,
+        variant: 1,
+    });
+    let weights = state.outcome().weights.clone().unwrap();
+    let named: Vec<String> = state
+        .labels()
+        .into_iter()
+        .filter(|l| l.kind == LabelKind::Posture)
+        .map(|l| l.text)
+        .collect();
+    assert_eq!(named.len(), 6, "A, B, C in both panels");
+    assert!(named.contains(&format!("A (weight {:.2})", weights[0])));
+
+    state.update(Msg::Preset {
+        index: 1,
+        variant: 0,
+    });
+    let angles: Vec<String> = state
+        .labels()
+        .into_iter()
+        .filter(|l| l.kind == LabelKind::Angle)
+        .map(|l| l.text)
+        .collect();
+    assert_eq!(angles.len(), 3);
+    assert!(angles[0].starts_with("θ1 = "));
+}
