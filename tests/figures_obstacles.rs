@@ -9,7 +9,7 @@ use glam::DVec2;
 use reach::model::avoidance::{Insoluble, Stage};
 use reach::model::body::DEFAULT_START;
 use reach::model::check;
-use reach::model::movement::{MotorPlan, Trajectory};
+use reach::model::movement::MotorPlan;
 use reach::model::obstacle::{Collider, Obstacle};
 use reach::model::partition::{JtoLine, Side};
 use reach::model::planning::Planner;
