@@ -41,6 +41,7 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
       captions.add(caption);
       const status = page.locator('#status');
       assert.ok(!(await status.getAttribute('class') ?? '').includes('error'), `Fig. ${i + 1}: ${await status.textContent()}`);
+      assert.equal(await page.isVisible('#try-this'), true, `Fig. ${i + 1} asks a question`);
       const expected = i === 19 ? 'insoluble' : 'reached';
       await page.waitForFunction((status) => JSON.parse(window.reach.shown()).status === status, expected);
     }
@@ -64,9 +65,11 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     assert.equal(await page.locator('#preset-variants button').count(), 0, 'Fig. 18 has one panel');
     await page.click('#preset-previous');
     const variants = page.locator('#preset-variants button');
-    assert.deepEqual(await variants.allTextContents(), ['circle', 'rectangle'], 'Fig. 17 has two panels');
+    assert.deepEqual(await variants.allTextContents(), ['A: rectangle', 'B: circle'], 'Fig. 17 has two panels');
+    const titles = await page.$$eval('#labels .label-title', (ls) => ls.map((l) => l.textContent));
+    assert.deepEqual(titles, ['A: rectangle', 'B: circle'], 'drawn side by side under their titles');
     await variants.nth(1).click();
-    await page.waitForFunction(() => decodeURIComponent(location.hash).includes('"rect"'));
+    await page.waitForFunction(() => decodeURIComponent(location.hash).includes('"circle"'));
   });
 
   test('the learning panel shows progress, can be cancelled, and gives the numbers reach experiment gives', async () => {
