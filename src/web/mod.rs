@@ -6,6 +6,7 @@
 //! [`Reach`] handle that `web/main.js`, the benchmark page and the tests hold.
 
 pub mod describe;
+pub mod figure;
 pub mod gesture;
 pub mod interaction;
 pub mod learning;

@@ -15,6 +15,7 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
+use super::figure::Label;
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
@@ -24,7 +25,8 @@ use super::state::{Effect, Msg, State, status_code};
 use super::{input, panic};
 use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::reach as reach_scene;
-use crate::render::{Renderer, View};
+use crate::render::scene::BACKGROUND;
+use crate::render::{Renderer, Scene, View};
 
 /// The GPU and what draws with it.
 struct Drawing {
@@ -45,6 +47,9 @@ struct Page {
     plots: Option<(Plot, Plot)>,
     controls: Controls,
     learning: LearningPanel,
+    /// The labels' layer over the canvas, and the labels it shows.
+    labels: Element,
+    labels_shown: Vec<Label>,
     frames: u32,
 }
 
@@ -163,6 +168,8 @@ async fn launch(
         description: dom::by_id("scene-description").ok(),
         canvas: canvas.clone(),
         drawing,
+        labels: label_layer(&canvas)?,
+        labels_shown: Vec::new(),
         frames: 0,
     };
     let shell = Rc::new(Shell {
@@ -285,6 +292,7 @@ impl Page {
         if let Some(drawing) = &mut self.drawing {
             drawing.draw(state, &view, &self.status);
         }
+        self.show_labels(state);
         if let Some((speed, angles)) = &self.plots {
             let time = state.playback().time_ms;
             speed.speed(&state.outcome().trajectory, time);
@@ -309,9 +317,14 @@ impl Drawing {
         let target = frame
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
-        let scene = reach_scene::scene(&state.reach_input(view));
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer
-            .draw(&self.gpu.device, &self.gpu.queue, &target, &scene, view);
+            .draw(device, queue, &target, &Scene::new(BACKGROUND), view);
+        for panel in state.panels_shown() {
+            let scene = reach_scene::scene(&state.panel_input(&panel));
+            self.renderer
+                .draw_in(device, queue, &target, &scene, &panel.view, panel.rect);
+        }
         if state.panel() == Panel::ConfigurationSpace {
             self.draw_space(state, &target);
         }
@@ -348,6 +361,28 @@ impl Drawing {
 }
 
 impl Page {
+    /// Places the labels over the canvas as HTML text (rebuilt only when they change).
+    fn show_labels(&mut self, state: &State) {
+        let labels = state.labels();
+        if labels == self.labels_shown {
+            return;
+        }
+        let html: String = labels
+            .iter()
+            .map(|l| {
+                format!(
+                    "<span class=\"label label-{}\" style=\"left:{:.1}px;top:{:.1}px\">{}</span>",
+                    l.kind.name(),
+                    l.at[0],
+                    l.at[1],
+                    escape(&l.text)
+                )
+            })
+            .collect();
+        self.labels.set_inner_html(&html);
+        self.labels_shown = labels;
+    }
+
     /// Tells the status line, and tests, what is shown: the status line, the backend, the
     /// frame count and the view's world-to-pixel map (as `data-` attributes of the canvas).
     fn publish(&self, state: &State, view: &View) {
@@ -359,13 +394,16 @@ impl Page {
         let canvas = &self.canvas;
         let backend = self.drawing.as_ref().map_or("none", |d| d.gpu.backend);
         let _ = canvas.set_attribute("data-backend", backend);
+        let live = state.panel_rects()[state.preset().map_or(0, |(_, k)| k)];
         let _ = canvas.set_attribute("data-frames", &self.frames.to_string());
         let _ = canvas.set_attribute("data-status", status_code(&state.outcome().status));
         let _ = canvas.set_attribute(
             "data-view",
             &format!(
                 "{{\"scale\":{},\"originX\":{},\"originY\":{}}}",
-                view.scale, view.origin_px.x, view.origin_px.y
+                view.scale,
+                view.origin_px.x + f64::from(live[0]),
+                view.origin_px.y + f64::from(live[1])
             ),
         );
         let time = state.playback().time_ms;
@@ -412,6 +450,24 @@ fn explain_missing_figure(problem: &str) {
         &dom::element("p", &[("class", "hint")], Some(&details)),
     );
     message.set_hidden(false);
+}
+
+/// The layer the labels are placed in: a box over the canvas, in the canvas's parent, that
+/// lets the pointer through to the canvas.
+fn label_layer(canvas: &HtmlCanvasElement) -> Result<Element, String> {
+    let parent = canvas
+        .parent_element()
+        .ok_or("the canvas has no parent to hold its labels")?;
+    let layer = dom::element("div", &[("id", "labels"), ("class", "labels")], None);
+    dom::append(&parent, &layer);
+    Ok(layer)
+}
+
+/// `text` with the characters HTML gives a meaning escaped.
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Writes the status line (only when it changes, so that a steady one costs no layout).
