@@ -1003,8 +1003,12 @@ impl State {
                 if cycles == 1 { "" } else { "s" }
             ));
             parts.push(format!("spatial error {:.2} cm", plan.final_cycle().error));
-            if let Some(shown) = self.overt_cycle() {
-                parts.push(format!("showing cycle {shown} of {cycles}"));
+            match self.overt_cycle() {
+                Some(shown) if shown > cycles as usize => {
+                    parts.push("showing instance generation's posture".to_owned());
+                }
+                Some(shown) => parts.push(format!("showing cycle {shown} of {cycles}")),
+                None => {}
             }
         }
         if let Some(avoidance) = &outcome.avoidance {
@@ -1031,7 +1035,8 @@ impl State {
     }
 
     /// In overt correction without obstacles, the cycle whose movement is under way (1-based):
-    /// the movement is one motor plan per cycle, one after the other.
+    /// the movement is one motor plan per cycle, one after the other, then one to the posture
+    /// instance generation found, if it found one (numbered after the last cycle).
     fn overt_cycle(&self) -> Option<usize> {
         let overt = self.task.mode == Mode::Overt && self.outcome.avoidance.is_none();
         let plans = &self.outcome.plans;

@@ -440,7 +440,7 @@ fn playback_plays_pauses_steps_scrubs_and_replays_at_the_chosen_speed() {
 #[test]
 fn overt_correction_says_which_cycle_is_shown() {
     let mut state = sized(
-        &hash(r#"{"target": [30, 44], "params": {"mode": "overt"}}"#),
+        &hash(r#"{"target": [30, 44], "params": {"mode": "overt", "refine": "none"}}"#),
         still,
     );
     let cycles = state.outcome().plan.as_ref().unwrap().cycles();
@@ -453,6 +453,29 @@ fn overt_correction_says_which_cycle_is_shown() {
     );
     state.update(Msg::Scrub(0.001));
     assert!(state.status_line().0.contains("showing cycle 1 of"));
+}
+
+#[test]
+fn overt_correction_ends_with_instance_generations_posture() {
+    let mut state = sized(
+        &hash(r#"{"target": [30, 44], "params": {"mode": "overt"}}"#),
+        still,
+    );
+    let plan = state.outcome().plan.as_ref().unwrap();
+    assert!(plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty()));
+    let cycles = plan.cycles();
+    state.update(Msg::Scrub(1.0));
+    let line = state.status_line().0;
+    assert!(
+        line.contains("showing instance generation's posture"),
+        "{line}"
+    );
+    state.update(Msg::Scrub(0.001));
+    let line = state.status_line().0;
+    assert!(
+        line.contains(&format!("showing cycle 1 of {cycles}")),
+        "{line}"
+    );
 }
 
 #[test]
