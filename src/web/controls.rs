@@ -18,6 +18,7 @@ use super::state::{
 };
 use crate::model::Scenario;
 use crate::model::avoidance::Criterion;
+use crate::model::planning::Refine;
 use crate::model::scenario::ObstacleSpec;
 use crate::model::task::Mode;
 use crate::render::layer::LAYERS;
@@ -54,6 +55,7 @@ pub struct Controls {
     tour: Tour,
     sliders: Vec<(usize, Slider)>,
     mode: HtmlSelectElement,
+    refine: HtmlSelectElement,
     criterion: HtmlSelectElement,
     delay_mode: HtmlSelectElement,
     contact: HtmlSelectElement,
@@ -108,6 +110,21 @@ impl Controls {
                 ("overt", "overt: move through each cycle"),
             ],
             Choice::Mode,
+        );
+        numeric(&correction, "refine_budget");
+        let refine = choice(
+            app,
+            &correction,
+            "refine",
+            "when eq. 12 misses A",
+            &[
+                (
+                    Refine::InstanceGeneration.name(),
+                    "instance generation near the best cycle",
+                ),
+                (Refine::None.name(), "none: eq. 12 as printed"),
+            ],
+            Choice::Refine,
         );
 
         let knowledge = fields("Knowledge base");
@@ -196,6 +213,7 @@ impl Controls {
             tour,
             sliders,
             mode,
+            refine,
             criterion,
             delay_mode,
             contact,
@@ -230,6 +248,7 @@ impl Controls {
                 Mode::Overt => "overt",
             },
         );
+        dom::set_choice(&self.refine, scenario.params.refine.name());
         dom::set_choice(
             &self.criterion,
             match scenario.avoidance.partition_by {
@@ -493,7 +512,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
 /// The text beside a slider: its value with its unit (and wv beside wd).
 fn shown(id: &str, value: f64, unit: &str, scenario: &Scenario) -> String {
     let number = match id {
-        "count" | "seed" | "max_cycles" => format!("{value:.0}"),
+        "count" | "seed" | "max_cycles" | "refine_budget" => format!("{value:.0}"),
         "w_d" => format!("{value:.2} (wv {:.2})", 1.0 - value),
         "delay" if scenario.avoidance.delay.is_none() => return "searched".to_owned(),
         "tool" if scenario.contact.tool.is_none() => return "no tool".to_owned(),

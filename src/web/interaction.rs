@@ -5,6 +5,7 @@
 use glam::DVec2;
 
 use crate::model::Scenario;
+use crate::model::planning::MAX_REFINE_BUDGET;
 use crate::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
 use crate::model::task::Task;
 use crate::render::View;
@@ -363,6 +364,17 @@ pub const CONTROLS: &[Control] = &[
         step: 1.0,
         get: |s| f64::from(s.params.max_cycles),
         set: |s, v| s.params.max_cycles = v.round() as u32,
+    },
+    Control {
+        id: "refine_budget",
+        kind: ControlKind::LogSlider,
+        label: "instance generation: most postures generated",
+        unit: "",
+        min: 1.0,
+        max: MAX_REFINE_BUDGET as f64,
+        step: 1.0,
+        get: |s| f64::from(s.params.refine_budget),
+        set: |s, v| s.params.refine_budget = v.round() as u32,
     },
     Control {
         id: "clearance",

@@ -18,6 +18,7 @@ use super::presets::{PRESETS, Panel};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::job::{self, Job, PlanJob};
 use crate::model::knowledge::DEFAULT_COUNT;
+use crate::model::planning::Refine;
 use crate::model::report::PlanReport;
 use crate::model::scenario::{ContactSpec, KnowledgeCache, ObstacleSpec};
 use crate::model::task::{Mode, Outcome, ReachStatus, Task};
@@ -140,6 +141,8 @@ pub enum Msg {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Choice {
     Mode,
+    /// `params.refine`: `instance_generation` or `none`.
+    Refine,
     Contact,
     DelayMode,
     Criterion,
@@ -606,6 +609,13 @@ impl State {
                     Mode::Covert
                 }
             }),
+            Choice::Refine => self.change(|s| {
+                s.params.refine = if value == Refine::None.name() {
+                    Refine::None
+                } else {
+                    Refine::InstanceGeneration
+                }
+            }),
             Choice::Contact => self.change(|s| s.contact = contact_named(value, &s.contact)),
             Choice::DelayMode => self.change(|s| {
                 s.avoidance.delay = (value == "fixed").then(|| s.avoidance.delay.unwrap_or(0.1))
@@ -998,11 +1008,7 @@ impl State {
         }
         if let Some(plan) = &outcome.plan {
             let cycles = plan.cycles();
-            parts.push(format!(
-                "{cycles} cycle{}",
-                if cycles == 1 { "" } else { "s" }
-            ));
-            parts.push(format!("spatial error {:.2} cm", plan.final_cycle().error));
+            parts.push(plan.summary().text());
             match self.overt_cycle() {
                 Some(shown) if shown > cycles as usize => {
                     parts.push("showing instance generation's posture".to_owned());

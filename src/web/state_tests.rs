@@ -227,6 +227,60 @@ fn the_page_refuses_more_postures_than_it_can_plan_without_holding_up() {
 }
 
 #[test]
+fn the_status_line_gives_the_refinements_summary() {
+    let mut state = sized(&hash(r#"{"target": [30, 44]}"#), still);
+    let plan = state.outcome().plan.clone().unwrap();
+    assert!(plan.refinement.is_some(), "instance generation ran");
+    let summary = plan.summary().text();
+    assert!(summary.contains("instance generation:"), "{summary}");
+    assert!(state.status_line().0.contains(&summary));
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "none".into(),
+    });
+    let plan = state.outcome().plan.as_ref().unwrap();
+    assert!(plan.refinement.is_none());
+    let line = state.status_line().0;
+    assert!(line.contains(&plan.summary().text()), "{line}");
+    assert!(!line.contains("instance generation"), "{line}");
+}
+
+#[test]
+fn the_refinement_switch_and_budget_edit_the_scenario_within_the_models_range() {
+    let mut state = sized("", still);
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "none".into(),
+    });
+    assert_eq!(state.scenario().params.refine, Refine::None);
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "instance_generation".into(),
+    });
+    assert_eq!(state.scenario().params.refine, Refine::InstanceGeneration);
+    let budget = &CONTROLS[index_of("refine_budget")];
+    state.update(Msg::Control {
+        control: index_of("refine_budget"),
+        position: budget.position(41.0),
+    });
+    assert_eq!(state.scenario().params.refine_budget, 41);
+    for end in [budget.min, budget.max] {
+        let mut scenario = Scenario::default();
+        (budget.set)(&mut scenario, end);
+        assert!(
+            scenario.to_task().is_ok(),
+            "{end} is within the model's range"
+        );
+    }
+    let mut beyond = Scenario::default();
+    (budget.set)(&mut beyond, budget.max + 1.0);
+    assert!(
+        beyond.to_task().is_err(),
+        "the slider ends where the model does"
+    );
+}
+
+#[test]
 fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_once() {
     let text = include_str!("../../scenarios/insoluble-after-search.json");
     let mut state = sized("", racing);

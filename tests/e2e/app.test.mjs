@@ -229,7 +229,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
   });
 
   test('overt correction moves through each cycle in turn, and the status line says which', async () => {
-    const { page } = await open(hashFor({ target: [30, 44], params: { mode: 'overt' } }, ['figure']));
+    const { page } = await open(hashFor({ target: [30, 44], params: { mode: 'overt', refine: 'none' } }, ['figure']));
     const plan = await result(page);
     assert.ok(plan.cycles > 2);
     assert.match(await page.textContent('#status'), new RegExp(`showing cycle ${plan.cycles} of ${plan.cycles}`));

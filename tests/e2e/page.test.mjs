@@ -38,7 +38,7 @@ describe('the page', { timeout: 120_000 }, () => {
       await waitForFrames(page);
       await waitForStill(page);
       assert.equal(await page.getAttribute('#scene', 'data-backend'), 'WebGL2');
-      assert.match(await page.textContent('#status'), /^reached · 1 cycle · spatial error \d\.\d\d cm · movement \d+ ms · WebGL2$/);
+      assert.match(await page.textContent('#status'), /^reached · eq\. 12: 1 cycle, \d\.\d cm · movement \d+ ms · WebGL2$/);
       const plan = await result(page);
       const counts = await checkCanvas(page, plan.target_posture);
       assert.ok(counts.background > 3000, `only ${counts.background} background samples`);
