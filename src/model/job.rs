@@ -2,11 +2,13 @@
 //! it over time and show how far it has come: the search for a reach among obstacles
 //! ([`PlanJob`], one via point a step) and the learning experiments
 //! ([`PosturesRun`], one plan a step, and
-//! [`LearningRun`], one presentation a step). Each runs the same
+//! [`LearningRun`], one presentation a step), and the ground-truth check ([`CheckRun`], one
+//! grid layer or part of the grid search a step). Each runs the same
 //! numbers as its all-at-once form, so a stepped run gives the same result.
 
 use super::InputError;
 use super::avoidance::Search;
+use super::check::CheckRun;
 use super::learning::{LearningRun, PosturesRun};
 use super::task::{Outcome, Planning, Task};
 
@@ -78,6 +80,16 @@ impl Job for PlanJob {
 
     fn progress(&self) -> (usize, usize) {
         self.search().map_or((1, 1), Search::progress)
+    }
+}
+
+impl Job for CheckRun {
+    fn step(&mut self) -> bool {
+        CheckRun::step(self)
+    }
+
+    fn progress(&self) -> (usize, usize) {
+        CheckRun::progress(self)
     }
 }
 

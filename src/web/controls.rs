@@ -176,6 +176,8 @@ impl Controls {
             ],
             Choice::Criterion,
         );
+        let check = button(&avoidance, "run-check", "Check the ground truth");
+        on_click(app, &check, Msg::RunCheck);
 
         let keys = fields("Move with the keys");
         let focus = select(&keys, "focus", "object", &[]);

@@ -16,6 +16,7 @@ use super::learning::{self, LearningJob, Run};
 use super::link;
 use super::presets::{PRESETS, Panel};
 use crate::model::avoidance::{Criterion, Stage};
+use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
 use crate::model::knowledge::DEFAULT_COUNT;
 use crate::model::planning::Refine;
@@ -133,6 +134,8 @@ pub enum Msg {
         values: [f64; 3],
     },
     CancelLearning,
+    /// Run the ground-truth check on the scenario shown.
+    RunCheck,
     /// The shell could not carry out an effect.
     Failed(String),
 }
@@ -246,6 +249,10 @@ pub struct State {
     /// The plan under way and the scenario it is for.
     plan: Option<Running<(PlanJob, Scenario)>>,
     learning: Option<Running<LearningJob>>,
+    /// The ground-truth check under way on the task shown, and the last one's result with its
+    /// verdict on the outcome (docs/model.md §7).
+    check: Option<Running<CheckRun>>,
+    checked: Option<(Check, Verdict)>,
     learning_shown: learning::Shown,
     /// An error to keep showing in the status line until the next successful change.
     notice: Option<String>,
@@ -302,6 +309,8 @@ impl State {
             version: 0,
             plan: None,
             learning: None,
+            check: None,
+            checked: None,
             learning_shown: learning::Shown::default(),
             notice: fragment.problem,
             url_due: fragment.scenario.is_none(),
@@ -460,6 +469,7 @@ impl State {
                     self.learning_shown.state = "cancelled".into();
                 }
             }
+            Msg::RunCheck => self.start_check(),
             Msg::Failed(problem) => self.notice = Some(problem),
         }
         self.dirty = true;
@@ -527,6 +537,45 @@ impl State {
         self.url_due |= self.in_link.as_ref() != Some(&self.scenario);
         if self.selected_obstacle().is_none() && !matches!(self.focus, Handle::Target) {
             self.focus = Handle::Target;
+        }
+        self.checked = None;
+        self.check = None;
+        if matches!(self.outcome.status, ReachStatus::Insoluble(_)) {
+            self.start_check();
+        }
+    }
+
+    /// Begins the ground-truth check of the task shown, to go on between frames.
+    fn start_check(&mut self) {
+        match CheckRun::begin(&self.task) {
+            Ok(job) => {
+                self.checked = None;
+                self.check = Some(Running {
+                    job,
+                    version: self.version,
+                });
+            }
+            Err(e) => self.notice = Some(format!("the check could not run: {e}")),
+        }
+    }
+
+    /// Carries the check on for a frame's budget; keeps its result and verdict when it is over,
+    /// unless the scenario changed since it began.
+    fn work_on_check(&mut self) {
+        let Some(running) = self.check.as_mut() else {
+            return;
+        };
+        if running.version != self.version {
+            self.check = None;
+            return;
+        }
+        if !run_for_budget(&mut running.job, self.clock) {
+            return;
+        }
+        if let Some(Running { job, .. }) = self.check.take() {
+            let check = job.finish();
+            let verdict = Verdict::new(&self.outcome.status, &check);
+            self.checked = Some((check, verdict));
         }
     }
 
@@ -762,6 +811,10 @@ impl State {
             self.work_on_learning();
             self.dirty = true;
         }
+        if self.check.is_some() {
+            self.work_on_check();
+            self.dirty = true;
+        }
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
             let hash = link::write(&self.scenario, &self.layers);
             self.link_too_long = hash.is_none();
@@ -918,6 +971,16 @@ impl State {
         self.plan.as_ref().map(|r| r.job.0.progress())
     }
 
+    /// How far the check under way has come, if one is.
+    pub fn check_progress(&self) -> Option<(usize, usize)> {
+        self.check.as_ref().map(|r| r.job.progress())
+    }
+
+    /// The last check's result and its verdict on the outcome shown, once it is over.
+    pub fn checked(&self) -> Option<&(Check, Verdict)> {
+        self.checked.as_ref()
+    }
+
     /// The notice shown as an error, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
@@ -1006,6 +1069,7 @@ impl State {
                 why.failed_step().replace('_', " ")
             )),
         }
+        parts.extend(self.check_text());
         if let Some(plan) = &outcome.plan {
             let cycles = plan.cycles();
             parts.push(plan.summary().text());
@@ -1040,6 +1104,23 @@ impl State {
         parts.join(" · ")
     }
 
+    /// What the check says: its progress while under way, then the verdict sentence (for a
+    /// reach, the closest collision-free posture the check found).
+    fn check_text(&self) -> Option<String> {
+        if let Some((done, total)) = self.check_progress() {
+            return Some(format!(
+                "checking the ground truth: step {done} of {total}…"
+            ));
+        }
+        self.checked.as_ref().map(|(check, verdict)| match verdict {
+            Verdict::Reached => format!(
+                "check: a collision-free posture comes within {:.2} cm of the target",
+                check.closest.error
+            ),
+            _ => verdict.sentence(),
+        })
+    }
+
     /// In overt correction without obstacles, the cycle whose movement is under way (1-based):
     /// the movement is one motor plan per cycle, one after the other, then one to the posture
     /// instance generation found, if it found one (numbered after the last cycle).
@@ -1058,7 +1139,8 @@ impl State {
 
     /// What the page shows, as JSON for the handle that tests and the benchmark use:
     /// `status` (the outcome's code), `pending` (a plan under way), `progress`, `notice`,
-    /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `learning`.
+    /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `check` (the
+    /// ground-truth check: `running`, `progress`, `verdict`'s code), `learning`.
     pub fn shown_json(&self) -> String {
         let (line, error) = self.status_line();
         serde_json::json!({
@@ -1071,6 +1153,11 @@ impl State {
             "time_ms": self.playback.time_ms,
             "movement_ms": self.outcome.movement_time,
             "playing": self.playback.playing,
+            "check": {
+                "running": self.check.is_some(),
+                "progress": self.check_progress().map(|(d, t)| [d, t]),
+                "verdict": self.checked.as_ref().map(|(_, v)| v.code()),
+            },
             "learning": {
                 "running": self.learning.is_some(),
                 "state": self.learning_shown.state,

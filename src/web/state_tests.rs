@@ -280,6 +280,73 @@ fn the_refinement_switch_and_budget_edit_the_scenario_within_the_models_range() 
     );
 }
 
+const FIG20: &str = include_str!("../../scenarios/figures/fig20-insoluble.json");
+
+#[test]
+fn an_insoluble_plan_starts_the_check_which_ends_with_the_verdict_and_the_postures() {
+    let mut state = sized("", racing);
+    state.update(Msg::Import(Some(FIG20.into())));
+    assert!(matches!(state.outcome().status, ReachStatus::Insoluble(_)));
+    let mut steps = 0;
+    while let Some((done, total)) = state.check_progress() {
+        let line = state.status_line().0;
+        assert!(line.contains("checking the ground truth: step"), "{line}");
+        assert!(done <= total);
+        steps += 1;
+        state.update(Msg::Tick {
+            now: 16.0 * f64::from(steps),
+        });
+    }
+    assert!(steps > 1, "the check is spread over {steps} frames");
+    let (check, verdict) = state.checked().expect("the check is over");
+    let task = Scenario::from_json(FIG20).unwrap().to_task().unwrap();
+    assert_eq!(check, &crate::model::check::check(&task).unwrap());
+    let line = state.status_line().0;
+    assert!(line.contains(&verdict.sentence()), "{line}");
+    assert!(line.contains("insoluble — confirmed"), "{line}");
+    let extremes = check.extremes.expect("Fig. 20's postures A and B");
+    assert!(extremes.above.is_some() && extremes.below.is_some());
+}
+
+#[test]
+fn the_check_runs_on_demand_and_a_scenario_change_drops_it() {
+    let mut state = sized(&hash(AROUND), racing);
+    assert!(
+        state.check_progress().is_none(),
+        "a reach is not checked unasked"
+    );
+    state.update(Msg::RunCheck);
+    assert!(state.check_progress().is_some());
+    let heavy = include_str!("../../scenarios/insoluble-after-search.json");
+    state.update(Msg::Import(Some(heavy.into())));
+    state.update(Msg::Tick { now: 16.0 });
+    assert!(
+        state.progress().is_some(),
+        "the new scenario is still being planned"
+    );
+    assert!(
+        state.check_progress().is_none() && state.checked().is_none(),
+        "the stale check is dropped"
+    );
+    let mut state = sized(&hash(AROUND), racing);
+    state.update(Msg::RunCheck);
+    for now in 0..10_000 {
+        if state.check_progress().is_none() {
+            break;
+        }
+        state.update(Msg::Tick {
+            now: f64::from(now) * 16.0,
+        });
+    }
+    let (_, verdict) = state.checked().expect("the check is over");
+    assert_eq!(verdict, &Verdict::Reached);
+    let line = state.status_line().0;
+    assert!(
+        line.contains("check: a collision-free posture comes within"),
+        "{line}"
+    );
+}
+
 #[test]
 fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_once() {
     let text = include_str!("../../scenarios/insoluble-after-search.json");
