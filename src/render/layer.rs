@@ -19,7 +19,7 @@ pub struct Layer {
 }
 
 /// Every layer, in the order the page lists them.
-pub const LAYERS: [Layer; 10] = [
+pub const LAYERS: [Layer; 12] = [
     Layer {
         name: "knowledge",
         label: "stored hand locations (size: weight)",
@@ -89,6 +89,20 @@ pub const LAYERS: [Layer; 10] = [
         colour: LIMB,
         get: |l| l.figure,
         set: |l, on| l.figure = on,
+    },
+    Layer {
+        name: "refinement",
+        label: "hand locations instance generation kept",
+        colour: palette::REFINED,
+        get: |l| l.refinement,
+        set: |l, on| l.refinement = on,
+    },
+    Layer {
+        name: "truth",
+        label: "ground truth: the check's postures A and B, or its path",
+        colour: palette::TRUTH,
+        get: |l| l.truth,
+        set: |l, on| l.truth = on,
     },
 ];
 

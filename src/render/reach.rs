@@ -9,6 +9,7 @@ use glam::DVec2;
 use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
+use crate::model::check::Check;
 use crate::model::movement::Trajectory;
 use crate::model::obstacle::{Collider, Obstacle};
 use crate::model::partition::Side;
@@ -33,6 +34,10 @@ pub mod palette {
     pub const CONSTRUCTION: Color = Color([155, 89, 182, 200]);
     pub const JTO: Color = Color([92, 98, 112, 170]);
     pub const FOCUS: Color = Color([255, 183, 3, 255]);
+    /// The hand locations of the postures instance generation kept.
+    pub const REFINED: Color = Color([214, 137, 16, 200]);
+    /// The ground-truth check's postures and path.
+    pub const TRUTH: Color = Color([46, 139, 87, 150]);
     /// Text and axes of the plots, and the page's muted text.
     pub const MUTED: Color = Color::hex(0x5c6270);
     /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's).
@@ -65,6 +70,8 @@ pub struct Layers {
     pub path: bool,
     pub target: bool,
     pub figure: bool,
+    pub refinement: bool,
+    pub truth: bool,
 }
 
 impl Layers {
@@ -80,6 +87,8 @@ impl Layers {
         path: true,
         target: true,
         figure: true,
+        refinement: true,
+        truth: true,
     };
 
     /// Every layer off: only the scenery and the handles are drawn.
@@ -94,6 +103,8 @@ impl Layers {
         path: false,
         target: false,
         figure: false,
+        refinement: false,
+        truth: false,
     };
 
     /// What the page shows at first: everything but the tried movements and the strobe.
@@ -128,6 +139,8 @@ pub struct ReachInput<'a> {
     pub view: &'a View,
     pub weights: Option<&'a [f64]>,
     pub focus: Option<Handle>,
+    /// The ground-truth check of the task, once one has run.
+    pub check: Option<&'a Check>,
 }
 
 /// The positions of every handle, in world cm, for picking and drawing.
@@ -195,6 +208,14 @@ pub fn scene(input: &ReachInput) -> Scene {
     scene.scenery(&task.body);
     if layers.ghosts {
         ghosts(&mut scene, input);
+    }
+    if layers.refinement {
+        refinement(&mut scene, input, px);
+    }
+    if layers.truth
+        && let Some(check) = input.check
+    {
+        truth(&mut scene, task, check, px);
     }
     if layers.strobe {
         strobe(&mut scene, task, &input.outcome.trajectory);
@@ -357,6 +378,56 @@ fn ghosts(scene: &mut Scene, input: &ReachInput) {
     }
 }
 
+/// The hand locations of the postures instance generation kept, each more accurate than the
+/// one before (docs/model.md §4), joined in order.
+fn refinement(scene: &mut Scene, input: &ReachInput, px: f64) {
+    let Some(refined) = input
+        .outcome
+        .plan
+        .as_ref()
+        .and_then(|p| p.refinement.as_ref())
+    else {
+        return;
+    };
+    let task = input.task;
+    let hands: Vec<DVec2> = refined
+        .kept
+        .iter()
+        .map(|p| task.body.contact(p, &task.contact))
+        .collect();
+    scene.path(&hands, 0.75 * px, palette::REFINED);
+    for hand in hands {
+        scene.disc(hand, 2.0 * px, palette::REFINED);
+    }
+}
+
+/// The ground-truth check (docs/model.md §7): the path it found, as the contact point's path
+/// and its last posture; else Fig. 20's postures A and B; else the closest collision-free
+/// posture.
+fn truth(scene: &mut Scene, task: &Task, check: &Check, px: f64) {
+    let ghost = |scene: &mut Scene, posture: &Posture| {
+        scene.figure_at(
+            &task.body.joints(posture),
+            FigureStyle::ghost(palette::TRUTH),
+        );
+    };
+    if let Some(path) = &check.path {
+        let hands: Vec<DVec2> = path
+            .iter()
+            .map(|p| task.body.contact(p, &task.contact))
+            .collect();
+        scene.path(&hands, 1.0 * px, palette::TRUTH);
+        path.last().into_iter().for_each(|p| ghost(scene, p));
+        return;
+    }
+    let extremes = check.extremes.map(|e| [e.above, e.below]);
+    let shown: Vec<Posture> = match extremes {
+        Some(ends) => ends.iter().flatten().map(|c| c.posture).collect(),
+        None => vec![check.closest.posture],
+    };
+    shown.iter().for_each(|p| ghost(scene, p));
+}
+
 /// Postures at even times along the movement, like the thesis's cartoons.
 fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
     let duration = trajectory.duration_ms();
@@ -403,6 +474,7 @@ mod tests {
             view: &view,
             weights: outcome.weights.as_deref(),
             focus: None,
+            check: None,
         };
         let all = scene(&input(Layers::ALL)).primitives.len();
         let without_knowledge = scene(&input(Layers {
@@ -416,6 +488,47 @@ mod tests {
             scene(&input(Layers::NONE)).primitives.len() < 10,
             "only the scenery and handles are left"
         );
+    }
+
+    #[test]
+    fn the_refinement_and_ground_truth_layers_draw_the_kept_postures_and_the_checks() {
+        let fig20 = include_str!("../../scenarios/figures/fig20-insoluble.json");
+        for (json, refined) in [(r#"{"target": [30, 44]}"#, true), (fig20, false)] {
+            let (task, outcome) = solved(json);
+            let check = crate::model::check::check(&task).unwrap();
+            let view = View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 10.0);
+            let count = |layers, check| {
+                let input = ReachInput {
+                    task: &task,
+                    outcome: &outcome,
+                    time_ms: 0.0,
+                    layers,
+                    view: &view,
+                    weights: None,
+                    focus: None,
+                    check,
+                };
+                scene(&input).primitives.len()
+            };
+            let none = count(Layers::NONE, Some(&check));
+            let kept = outcome.plan.as_ref().unwrap().refinement.as_ref();
+            let refinement = Layers {
+                refinement: true,
+                ..Layers::NONE
+            };
+            if refined {
+                assert!(
+                    count(refinement, None) > none,
+                    "kept postures drawn: {kept:?}"
+                );
+            }
+            let truth = Layers {
+                truth: true,
+                ..Layers::NONE
+            };
+            assert_eq!(count(truth, None), none, "nothing to draw before a check");
+            assert!(count(truth, Some(&check)) > none, "the check drawn");
+        }
     }
 
     #[test]

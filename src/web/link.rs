@@ -103,10 +103,12 @@ pub fn encode_layers(layers: &Layers) -> String {
 }
 
 /// The layers named by [`encode_layers`]' string, or by the older string of one 0 or 1 per
-/// layer in table order; `None` if it is neither.
+/// layer in table order (from a table that may have had fewer layers: those added since are
+/// off); `None` if it is neither.
 pub fn decode_layers(text: &str) -> Option<Layers> {
     let mut layers = Layers::NONE;
-    let flags = text.len() == LAYERS.len() && text.chars().all(|c| c == '0' || c == '1');
+    let flags =
+        (1..=LAYERS.len()).contains(&text.len()) && text.chars().all(|c| c == '0' || c == '1');
     if flags {
         for (layer, c) in LAYERS.iter().zip(text.chars()) {
             (layer.set)(&mut layers, c == '1');
@@ -171,9 +173,15 @@ mod tests {
         let old = Layers {
             attempts: true,
             ghosts: false,
+            refinement: false,
+            truth: false,
             ..Layers::FIRST
         };
-        assert_eq!(decode_layers("1111100111"), Some(old));
+        assert_eq!(
+            decode_layers("1111100111"),
+            Some(old),
+            "a link from 10 layers"
+        );
         assert_eq!(decode_layers(""), Some(Layers::NONE));
         assert_eq!(decode_layers("knowledge,spaceships"), None);
         assert_eq!(decode_layers("10x"), None);

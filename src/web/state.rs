@@ -1006,6 +1006,7 @@ impl State {
             view,
             weights: self.outcome.weights.as_deref(),
             focus: (self.canvas_focused || self.dragging.is_some()).then_some(self.focus),
+            check: self.checked.as_ref().map(|(check, _)| check),
         }
     }
 
