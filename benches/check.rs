@@ -8,9 +8,14 @@
 //!   target, so every grid layer is filled to seed the closest postures above and below.
 //! - "no path": a post the torso cannot lean past (as in `tests/check.rs`): a posture within A
 //!   exists, and the search visits every grid posture it can reach before saying no path does.
+//!
+//! The page runs the check as a [`CheckRun`] between frames: "page pieces" measures the pieces
+//! one frame holds for Fig. 20, the begin (the analytic sweep) and a grid layer's step, each of
+//! which must fit well within a frame.
 
+use criterion::BatchSize;
 use criterion::{Criterion, criterion_group, criterion_main};
-use reach::model::check;
+use reach::model::check::{self, CheckRun};
 use reach::model::{Scenario, Task};
 
 fn task(json: &str) -> Task {
@@ -41,5 +46,21 @@ fn checks(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, checks);
+fn page_pieces(c: &mut Criterion) {
+    let mut group = c.benchmark_group("check, page pieces (Fig. 20)");
+    let task = task(&file("scenarios/figures/fig20-insoluble.json"));
+    group.bench_function("begin (the analytic sweep)", |b| {
+        b.iter(|| CheckRun::begin(&task).unwrap())
+    });
+    group.bench_function("one step (a grid layer)", |b| {
+        b.iter_batched(
+            || CheckRun::begin(&task).unwrap(),
+            |mut run| run.step(),
+            BatchSize::LargeInput,
+        )
+    });
+    group.finish();
+}
+
+criterion_group!(benches, checks, page_pieces);
 criterion_main!(benches);
