@@ -306,6 +306,9 @@ fn an_insoluble_plan_starts_the_check_which_ends_with_the_verdict_and_the_postur
     assert!(line.contains("insoluble — confirmed"), "{line}");
     let extremes = check.extremes.expect("Fig. 20's postures A and B");
     assert!(extremes.above.is_some() && extremes.below.is_some());
+    let shown: serde_json::Value = serde_json::from_str(&state.shown_json()).unwrap();
+    assert_eq!(shown["check"]["verdict"], verdict.code());
+    assert_eq!(shown["check"]["running"], false);
 }
 
 #[test]
