@@ -32,7 +32,7 @@ macro_rules! layer {
 }
 
 /// Every layer, in the order the page lists them.
-pub const LAYERS: [Layer; 10] = [
+pub const LAYERS: [Layer; 12] = [
     layer!(
         knowledge,
         "stored hand locations (size: weight)",
@@ -55,6 +55,16 @@ pub const LAYERS: [Layer; 10] = [
     layer!(path, "hand path", palette::PATH),
     layer!(target, "target", palette::TARGET),
     layer!(figure, "figure", LIMB),
+    layer!(
+        refinement,
+        "hand locations instance generation kept",
+        palette::REFINED
+    ),
+    layer!(
+        truth,
+        "ground truth: the check's postures A and B, or its path",
+        palette::TRUTH
+    ),
 ];
 
 /// The layer called `name`.

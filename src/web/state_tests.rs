@@ -227,6 +227,130 @@ fn the_page_refuses_more_postures_than_it_can_plan_without_holding_up() {
 }
 
 #[test]
+fn the_status_line_gives_the_refinements_summary() {
+    let mut state = sized(&hash(r#"{"target": [30, 44]}"#), still);
+    let plan = state.outcome().plan.clone().unwrap();
+    assert!(plan.refinement.is_some(), "instance generation ran");
+    let summary = plan.summary().text();
+    assert!(summary.contains("instance generation:"), "{summary}");
+    assert!(state.status_line().0.contains(&summary));
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "none".into(),
+    });
+    let plan = state.outcome().plan.as_ref().unwrap();
+    assert!(plan.refinement.is_none());
+    let line = state.status_line().0;
+    assert!(line.contains(&plan.summary().text()), "{line}");
+    assert!(!line.contains("instance generation"), "{line}");
+}
+
+#[test]
+fn the_refinement_switch_and_budget_edit_the_scenario_within_the_models_range() {
+    let mut state = sized("", still);
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "none".into(),
+    });
+    assert_eq!(state.scenario().params.refine, Refine::None);
+    state.update(Msg::Choice {
+        choice: Choice::Refine,
+        value: "instance_generation".into(),
+    });
+    assert_eq!(state.scenario().params.refine, Refine::InstanceGeneration);
+    let budget = &CONTROLS[index_of("refine_budget")];
+    state.update(Msg::Control {
+        control: index_of("refine_budget"),
+        position: budget.position(41.0),
+    });
+    assert_eq!(state.scenario().params.refine_budget, 41);
+    for end in [budget.min, budget.max] {
+        let mut scenario = Scenario::default();
+        (budget.set)(&mut scenario, end);
+        assert!(
+            scenario.to_task().is_ok(),
+            "{end} is within the model's range"
+        );
+    }
+    let mut beyond = Scenario::default();
+    (budget.set)(&mut beyond, budget.max + 1.0);
+    assert!(
+        beyond.to_task().is_err(),
+        "the slider ends where the model does"
+    );
+}
+
+const FIG20: &str = include_str!("../../scenarios/figures/fig20-insoluble.json");
+
+#[test]
+fn an_insoluble_plan_starts_the_check_which_ends_with_the_verdict_and_the_postures() {
+    let mut state = sized("", racing);
+    state.update(Msg::Import(Some(FIG20.into())));
+    assert!(matches!(state.outcome().status, ReachStatus::Insoluble(_)));
+    let mut steps = 0;
+    while let Some((done, total)) = state.check_progress() {
+        let line = state.status_line().0;
+        assert!(line.contains("checking the ground truth: step"), "{line}");
+        assert!(done <= total);
+        steps += 1;
+        state.update(Msg::Tick {
+            now: 16.0 * f64::from(steps),
+        });
+    }
+    assert!(steps > 1, "the check is spread over {steps} frames");
+    let (check, verdict) = state.checked().expect("the check is over");
+    let task = Scenario::from_json(FIG20).unwrap().to_task().unwrap();
+    assert_eq!(check, &crate::model::check::check(&task).unwrap());
+    let line = state.status_line().0;
+    assert!(line.contains(&verdict.sentence()), "{line}");
+    assert!(line.contains("insoluble — confirmed"), "{line}");
+    let extremes = check.extremes.expect("Fig. 20's postures A and B");
+    assert!(extremes.above.is_some() && extremes.below.is_some());
+    let shown: serde_json::Value = serde_json::from_str(&state.shown_json()).unwrap();
+    assert_eq!(shown["check"]["verdict"], verdict.code());
+    assert_eq!(shown["check"]["running"], false);
+}
+
+#[test]
+fn the_check_runs_on_demand_and_a_scenario_change_drops_it() {
+    let mut state = sized(&hash(AROUND), racing);
+    assert!(
+        state.check_progress().is_none(),
+        "a reach is not checked unasked"
+    );
+    state.update(Msg::RunCheck);
+    assert!(state.check_progress().is_some());
+    let heavy = include_str!("../../scenarios/insoluble-after-search.json");
+    state.update(Msg::Import(Some(heavy.into())));
+    state.update(Msg::Tick { now: 16.0 });
+    assert!(
+        state.progress().is_some(),
+        "the new scenario is still being planned"
+    );
+    assert!(
+        state.check_progress().is_none() && state.checked().is_none(),
+        "the stale check is dropped"
+    );
+    let mut state = sized(&hash(AROUND), racing);
+    state.update(Msg::RunCheck);
+    for now in 0..10_000 {
+        if state.check_progress().is_none() {
+            break;
+        }
+        state.update(Msg::Tick {
+            now: f64::from(now) * 16.0,
+        });
+    }
+    let (_, verdict) = state.checked().expect("the check is over");
+    assert_eq!(verdict, &Verdict::Reached);
+    let line = state.status_line().0;
+    assert!(
+        line.contains("check: a collision-free posture comes within"),
+        "{line}"
+    );
+}
+
+#[test]
 fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_once() {
     let text = include_str!("../../scenarios/insoluble-after-search.json");
     let mut state = sized("", racing);
@@ -440,23 +564,42 @@ fn playback_plays_pauses_steps_scrubs_and_replays_at_the_chosen_speed() {
 #[test]
 fn overt_correction_says_which_cycle_is_shown() {
     let mut state = sized(
+        &hash(r#"{"target": [30, 44], "params": {"mode": "overt", "refine": "none"}}"#),
+        still,
+    );
+    let cycles = state.outcome().plan.as_ref().unwrap().cycles();
+    assert!(cycles > 2);
+    state.update(Msg::Scrub(1.0));
+    let line = state.status_line().0;
+    assert!(
+        line.contains(&format!("showing cycle {cycles} of {cycles}")),
+        "{line}"
+    );
+    state.update(Msg::Scrub(0.001));
+    assert!(state.status_line().0.contains("showing cycle 1 of"));
+}
+
+#[test]
+fn overt_correction_ends_with_instance_generations_posture() {
+    let mut state = sized(
         &hash(r#"{"target": [30, 44], "params": {"mode": "overt"}}"#),
         still,
     );
     let plan = state.outcome().plan.as_ref().unwrap();
+    assert!(plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty()));
     let cycles = plan.cycles();
-    let refined = plan.refinement.as_ref().is_some_and(|r| !r.kept.is_empty());
-    assert!(cycles > 2);
     state.update(Msg::Scrub(1.0));
     let line = state.status_line().0;
-    let last = if refined {
-        "showing instance generation's posture".to_owned()
-    } else {
-        format!("showing cycle {cycles} of {cycles}")
-    };
-    assert!(line.contains(&last), "{line}");
+    assert!(
+        line.contains("showing instance generation's posture"),
+        "{line}"
+    );
     state.update(Msg::Scrub(0.001));
-    assert!(state.status_line().0.contains("showing cycle 1 of"));
+    let line = state.status_line().0;
+    assert!(
+        line.contains(&format!("showing cycle 1 of {cycles}")),
+        "{line}"
+    );
 }
 
 #[test]
