@@ -178,29 +178,22 @@ impl Scene {
                 kept.push(p);
             }
         }
+        // Dashes are counted by their index along the whole path, so every step moves on by a
+        // whole period and rounding can never stall the loop.
         let mut along = 0.0;
         for pair in kept.windows(2) {
             let (a, b, length) = (pair[0], pair[1], pair[0].distance(pair[1]));
-            let mut s = 0.0;
-            while s < length {
-                let phase = (along + s) % period;
-                let end = (s + if phase < dash {
-                    dash - phase
-                } else {
-                    period - phase
-                })
-                .min(length);
-                if phase < dash {
-                    self.line(
-                        a.lerp(b, s / length),
-                        a.lerp(b, end / length),
-                        radius,
-                        color,
-                    );
+            let end = along + length;
+            let mut k = (along / period).floor();
+            while k * period < end {
+                let (from, to) = ((k * period).max(along), (k * period + dash).min(end));
+                if to > from {
+                    let at = |d: f64| a.lerp(b, (d - along) / length);
+                    self.line(at(from), at(to), radius, color);
                 }
-                s = end;
+                k += 1.0;
             }
-            along += length;
+            along = end;
         }
     }
 
