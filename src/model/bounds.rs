@@ -18,8 +18,10 @@ use super::movement::MAX_SAMPLES;
 /// obstacle): about 25 ns each on a busy 2-core machine, so under a second in all. The
 /// 100,000-posture reach around an obstacle that the page's tests plan is just within.
 pub const MAX_POSTURE_COSTS: f64 = 3.7e7;
-/// The most (movement, obstacle) pairs the avoidance search may check.
-pub const MAX_MOVEMENT_CHECKS: usize = 20_000;
+/// The most (movement, obstacle) pairs the avoidance search may check: enough for the default
+/// search among the most obstacles a scenario may hold (2 × (1 + 8 × 10 × 4) movements × 32
+/// obstacles = 20,544), with the samples of all of them shared out of [`MAX_SEARCH_SAMPLES`].
+pub const MAX_MOVEMENT_CHECKS: usize = 25_000;
 /// The most samples, each checked against each obstacle, of all the movements one search
 /// tries together.
 pub const MAX_SEARCH_SAMPLES: usize = 4_000_000;
@@ -117,6 +119,10 @@ mod tests {
         assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
         assert!(check(50_000, 20, 1, &avoidance).is_ok());
         assert!(check(250_000, 20, 0, &avoidance).is_ok());
+        assert!(
+            check(6_250, 20, 32, &avoidance).is_ok(),
+            "the default search among the most obstacles a scenario may hold"
+        );
     }
 
     #[test]
