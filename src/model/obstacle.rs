@@ -152,13 +152,27 @@ impl Obstacle {
     pub fn contains(&self, point: DVec2) -> bool {
         match *self {
             Obstacle::Circle { center, radius } => point.distance(center) <= radius,
-            Obstacle::Rect {
-                center,
-                size,
-                angle,
-            } => {
-                let local = DVec2::from_angle(-angle.to_radians()).rotate(point - center);
-                local.abs().cmple(size / 2.0).all()
+            Obstacle::Rect { size, .. } => self.local(point).abs().cmple(size / 2.0).all(),
+        }
+    }
+
+    /// How far `point` is from the obstacle (cm); 0 inside it or on its boundary.
+    pub fn gap(&self, point: DVec2) -> f64 {
+        match *self {
+            Obstacle::Circle { center, radius } => (point.distance(center) - radius).max(0.0),
+            Obstacle::Rect { size, .. } => (self.local(point).abs() - size / 2.0)
+                .max(DVec2::ZERO)
+                .length(),
+        }
+    }
+
+    /// `point` in a rectangle's own frame (its centre at the origin, its sides along the
+    /// axes); a circle's frame is the world's, moved to its centre.
+    fn local(&self, point: DVec2) -> DVec2 {
+        match *self {
+            Obstacle::Circle { center, .. } => point - center,
+            Obstacle::Rect { center, angle, .. } => {
+                DVec2::from_angle(-angle.to_radians()).rotate(point - center)
             }
         }
     }

@@ -103,10 +103,10 @@ fn beams_via(
     clearance: f64,
     reach: f64,
 ) -> Result<ViaPoint, Fallback> {
-    if gap(obstacle, start) < TOO_CLOSE {
+    if obstacle.gap(start) < TOO_CLOSE {
         return Err(Fallback::StartHandTooClose);
     }
-    if gap(obstacle, target) < TOO_CLOSE {
+    if obstacle.gap(target) < TOO_CLOSE {
         return Err(Fallback::TargetHandTooClose);
     }
     let outline = partition::outline_within_reach(obstacle, jto.hip, reach);
@@ -133,21 +133,6 @@ fn beams_via(
         intersection: Some(intersection),
         direction: -inward,
     })
-}
-
-/// How far `point` is from the obstacle (cm); 0 inside it.
-fn gap(obstacle: &Obstacle, point: DVec2) -> f64 {
-    match *obstacle {
-        Obstacle::Circle { center, radius } => (point.distance(center) - radius).max(0.0),
-        Obstacle::Rect {
-            center,
-            size,
-            angle,
-        } => {
-            let local = DVec2::from_angle(-angle.to_radians()).rotate(point - center);
-            (local.abs() - size / 2.0).max(DVec2::ZERO).length()
-        }
-    }
 }
 
 /// Of the two beams from `from` that touch the obstacle (or `outline`, its part within reach),
