@@ -249,7 +249,10 @@ fn sample_times(
     (times, max_step)
 }
 
-/// The body at `t_ms` under `plans` summed onto `start`.
+/// The body at `t_ms` under `plans` summed onto `start`, each joint held at the end of its
+/// range (and still) where the sum would carry it past (docs/model.md §5): rounding can, and
+/// two overlapping plans of different durations can, since their sum is then not a weighted
+/// mean of the stops.
 pub fn sample_at(
     body: &Body,
     contact: &ContactPoint,
@@ -264,6 +267,12 @@ pub fn sample_at(
         for j in 0..JOINT_COUNT {
             angles[j] += plan.delta[j] * done;
             velocity[j] += plan.delta[j] * rate * 1000.0;
+        }
+    }
+    for (j, [low, high]) in body.limits().into_iter().enumerate() {
+        if !(low..=high).contains(&angles[j]) {
+            angles[j] = angles[j].clamp(low, high);
+            velocity[j] = 0.0;
         }
     }
     let posture = Posture(angles);
@@ -318,6 +327,24 @@ mod tests {
             let numeric = (profile(tau + h) - profile(tau - h)) / (2.0 * h);
             assert!((numeric - profile_slope(tau)).abs() < 1e-6);
         }
+    }
+
+    #[test]
+    fn a_joint_the_plans_would_carry_past_its_range_stays_at_the_end() {
+        let body = Body::default();
+        let start = Posture([30.0, 180.0, 90.0]);
+        let via = Posture([110.0, 180.0, 90.0]);
+        let plans = [
+            MotorPlan::between(&start, &via, 0.0, 1000.0),
+            MotorPlan::between(&via, &start, 100.0, 200.0),
+        ];
+        let unclamped = start.0[0] + plans[0].progress(300.0).0 * 80.0 - 80.0;
+        assert!(unclamped < 30.0, "the plans overshoot: {unclamped}");
+        let trajectory = Trajectory::sum_of(&body, &ContactPoint::Fingertip, &start, &plans);
+        assert!(trajectory.samples.iter().all(|s| body.fits(&s.posture)));
+        let held = sample_at(&body, &ContactPoint::Fingertip, &start, &plans, 300.0);
+        assert_eq!(held.posture.0[0], 30.0);
+        assert_eq!(held.joint_velocity[0], 0.0);
     }
 
     #[test]
