@@ -376,7 +376,7 @@ impl Scene<'_> {
         Collider::segments(self.body, &self.body.joints(posture), &self.contact)
     }
 
-    fn reach(&self) -> f64 {
+    pub(crate) fn reach(&self) -> f64 {
         self.body.lever_arms(&self.contact)[0]
     }
 
@@ -384,7 +384,7 @@ impl Scene<'_> {
         collider.hit(&self.segments(posture)).is_none()
     }
 
-    fn jto(&self, obstacle: usize) -> JtoLine {
+    pub(crate) fn jto(&self, obstacle: usize) -> JtoLine {
         JtoLine::new(self.body, &self.obstacles[obstacle], self.reach())
     }
 
@@ -392,7 +392,7 @@ impl Scene<'_> {
         self.side_of_joints(jto, &self.body.joints(posture))
     }
 
-    fn side_of_joints(&self, jto: &JtoLine, joints: &Joints) -> Side {
+    pub(crate) fn side_of_joints(&self, jto: &JtoLine, joints: &Joints) -> Side {
         let tool = matches!(self.contact, ContactPoint::Tool { .. })
             .then(|| self.body.contact_location(joints, &self.contact));
         jto.classify(joints, tool)

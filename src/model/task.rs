@@ -13,6 +13,8 @@ use super::bounds;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
+use super::body::Joints;
+use super::partition::{self, JtoLine, Side};
 use super::planning::{Correction, Planner, Status, TargetPlan};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
@@ -129,6 +131,26 @@ impl Task {
             obstacles: &self.obstacles,
             avoidance: &self.avoidance,
         }
+    }
+
+    /// The class, above or below `jto`, of a posture with these joints (Fig. 9, docs/model.md
+    /// §7), as the search partitions the knowledge base: by the shoulder's side, flipped by
+    /// each arm segment (and tool) that crosses the line.
+    pub fn class_of(&self, jto: &JtoLine, joints: &Joints) -> Side {
+        self.scene().side_of_joints(jto, joints)
+    }
+
+    /// The JTO line of obstacle `index` as the search draws it (Fig. 9): from the hip to the
+    /// centre of the obstacle's part within the body's reach.
+    pub fn jto(&self, index: usize) -> Option<JtoLine> {
+        (index < self.obstacles.len()).then(|| self.scene().jto(index))
+    }
+
+    /// The part of obstacle `index` within the body's reach, as the search cuts it for its JTO
+    /// line and beams (docs/model.md §7), when the obstacle reaches beyond.
+    pub fn within_reach(&self, index: usize) -> Option<Vec<DVec2>> {
+        let obstacle = self.obstacles.get(index)?;
+        partition::outline_within_reach(obstacle, self.body.hip(), self.scene().reach())
     }
 
     /// Plans the target posture and the movement to it, around any obstacles; with

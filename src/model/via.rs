@@ -69,6 +69,8 @@ pub struct ViaPoint {
     pub method: ViaMethod,
     /// Why the fallback was used, when it was.
     pub fallback: Option<Fallback>,
+    /// The start and target hand locations the beams are drawn from.
+    pub hands: [DVec2; 2],
     /// The beams' touching points on the obstacle, from the start and from the target hand.
     pub touching: Option<[DVec2; 2]>,
     /// Where the beams meet.
@@ -129,6 +131,7 @@ fn beams_via(
         point: intersection - clearance * inward,
         method: ViaMethod::Beams,
         fallback: None,
+        hands: [start, target],
         touching: Some([t1, t2]),
         intersection: Some(intersection),
         direction: -inward,
@@ -197,6 +200,7 @@ fn extreme_point_via(
         point: obstacle.extreme_point(normal) + clearance * normal,
         method: ViaMethod::ExtremePoint,
         fallback: Some(fallback),
+        hands: [start, target],
         touching: None,
         intersection: None,
         direction: normal,

@@ -9,7 +9,8 @@ use super::scene::Scene;
 use super::{Color, View};
 use crate::model::body::ContactPoint;
 use crate::model::obstacle::Obstacle;
-use crate::model::partition::{JtoLine, Side};
+use super::reach::palette;
+use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use bytemuck::{Pod, Zeroable};
@@ -22,8 +23,6 @@ pub use crate::model::obstacle::MAX_OBSTACLES;
 pub const BLOCKED: Color = Color::hex(0x9a7070);
 /// Colour of collision-free postures.
 pub const FREE: Color = Color::hex(0xf4f1ea);
-const ABOVE: Color = Color([0, 114, 178, 200]);
-const BELOW: Color = Color([213, 94, 0, 200]);
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -192,15 +191,13 @@ pub fn overlay(
 ) -> Scene {
     let mut scene = Scene::new(FREE);
     let at = |p: &Posture| DVec2::new(p.0[1], p.0[2]) * stretch;
-    let jto = task
-        .obstacles
-        .first()
-        .map(|o| JtoLine::new(&task.body, o, task.body.lever_arms(&task.contact)[0]));
+    let jto = task.jto(0);
     let (postures, rotations) = (task.knowledge.postures(), task.knowledge.rotations());
     for (i, share) in super::reach::drawn_postures(postures.len(), weights) {
-        let colour = match jto.map(|j| j.classify(&task.body.joints_from(&rotations[i]), None)) {
-            Some(Side::Below) => BELOW,
-            _ => ABOVE,
+        let class = jto.map(|j| task.class_of(&j, &task.body.joints_from(&rotations[i])));
+        let colour = match class {
+            Some(Side::Below) => palette::BELOW,
+            _ => palette::ABOVE,
         };
         scene.disc(at(&postures[i]), (1.2 + 5.0 * share.sqrt()) * px, colour);
     }
@@ -210,12 +207,12 @@ pub fn overlay(
         .iter()
         .map(|s| at(&s.posture))
         .collect();
-    scene.path(&path, 1.5 * px, super::reach::palette::PATH);
+    scene.path(&path, 1.5 * px, palette::PATH);
     scene.ring(
         at(&task.start),
         6.0 * px,
         2.0 * px,
-        super::reach::palette::START,
+        palette::START,
     );
     if let Some(avoidance) = &outcome.avoidance {
         for step in &avoidance.via_steps {
@@ -223,7 +220,7 @@ pub fn overlay(
                 at(&step.posture),
                 6.0 * px,
                 2.0 * px,
-                super::reach::palette::VIA,
+                palette::VIA,
             );
         }
     }
@@ -232,7 +229,7 @@ pub fn overlay(
             at(&plan.final_cycle().posture),
             6.0 * px,
             2.0 * px,
-            super::reach::palette::GOAL,
+            palette::GOAL,
         );
     }
     scene

@@ -4,6 +4,7 @@
 //! and into an offscreen texture in native tests (after wgpu's examples, whose `framework.rs`
 //! keeps the renderer apart from the window).
 
+pub mod annotate;
 pub mod color;
 #[cfg(feature = "render")]
 pub mod cspace;

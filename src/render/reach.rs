@@ -6,6 +6,7 @@
 
 use glam::DVec2;
 
+use super::annotate;
 use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
@@ -49,6 +50,15 @@ pub mod palette {
     pub const REFINED: Color = Color([34, 113, 160, 230]);
     /// Near-black: the ground-truth check's postures and path.
     pub const TRUTH: Color = Color([40, 40, 40, 190]);
+    /// The stored postures above and below the JTO line (Fig. 9), here and in the
+    /// configuration-space panel: blue and vermillion, apart under every colour blindness, and
+    /// drawn as discs and diamonds.
+    pub const ABOVE: Color = Color([0, 114, 178, 200]);
+    pub const BELOW: Color = Color([213, 94, 0, 200]);
+    /// The outline of an obstacle's part within reach, dashed.
+    pub const WITHIN: Color = super::JOINT;
+    /// The scale bar.
+    pub const SCALE: Color = super::JOINT;
     /// Text and axes of the plots, and the page's muted text.
     pub const MUTED: Color = Color::hex(0x5c6270);
     /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's),
@@ -95,6 +105,10 @@ pub struct Layers {
     pub figure: bool,
     pub refinement: bool,
     pub truth: bool,
+    pub angles: bool,
+    pub classes: bool,
+    pub within: bool,
+    pub scale: bool,
 }
 
 impl Layers {
@@ -112,6 +126,10 @@ impl Layers {
         figure: true,
         refinement: true,
         truth: true,
+        angles: true,
+        classes: true,
+        within: true,
+        scale: true,
     };
 
     /// Every layer off: only the scenery and the handles are drawn.
@@ -128,12 +146,18 @@ impl Layers {
         figure: false,
         refinement: false,
         truth: false,
+        angles: false,
+        classes: false,
+        within: false,
+        scale: false,
     };
 
-    /// What the page shows at first: everything but the tried movements and the strobe.
+    /// What the page shows at first: everything but the tried movements, the strobe and the
+    /// joint angles.
     pub const FIRST: Self = Self {
         attempts: false,
         strobe: false,
+        angles: false,
         ..Self::ALL
     };
 }
@@ -205,82 +229,123 @@ pub fn angle_handle(obstacle: &Obstacle) -> DVec2 {
 
 /// The scene for `input`.
 pub fn scene(input: &ReachInput) -> Scene {
+    drawn_scene(input).0
+}
+
+/// The scene for `input` and the layers that drew something in it: what its legend lists.
+pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     let px = 1.0 / input.view.scale;
-    let mut scene = Scene::new(BACKGROUND);
-    let task = input.task;
-    let layers = input.layers;
-    if layers.knowledge {
-        knowledge(&mut scene, task, input.weights, px);
+    let mut drawing = Drawing {
+        scene: Scene::new(BACKGROUND),
+        drawn: Layers::NONE,
+        on: input.layers,
+    };
+    let (task, outcome) = (input.task, input.outcome);
+    drawing.layer(
+        |l| &mut l.knowledge,
+        |s| knowledge(s, task, input.weights, px),
+    );
+    drawing.layer(|l| &mut l.classes, |s| annotate::draw_classes(s, task, px));
+    drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
+    drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
+    if let Some(avoidance) = &outcome.avoidance {
+        drawing.layer(
+            |l| &mut l.construction,
+            |s| construction(s, avoidance, px),
+        );
+        drawing.layer(|l| &mut l.attempts, |s| attempts(s, avoidance, px));
+        drawing.layer(|l| &mut l.straight, |s| straight(s, task, avoidance, px));
     }
-    if layers.obstacles {
-        obstacles(&mut scene, task, px);
+    drawing.scene.scenery(&task.body);
+    drawing.layer(|l| &mut l.ghosts, |s| ghosts(s, input));
+    drawing.layer(|l| &mut l.refinement, |s| refinement(s, input, px));
+    if let Some(check) = input.check {
+        drawing.layer(|l| &mut l.truth, |s| truth(s, task, check, px));
     }
-    if let Some(avoidance) = &input.outcome.avoidance {
-        if layers.construction {
-            construction(&mut scene, avoidance, px);
+    drawing.layer(|l| &mut l.strobe, |s| strobe(s, task, &outcome.trajectory));
+    drawing.layer(
+        |l| &mut l.path,
+        |s| s.path(&outcome.trajectory.contact_path(), 1.5 * px, palette::PATH),
+    );
+    let posture = outcome
+        .trajectory
+        .sample_at(input.time_ms)
+        .map_or(task.start, |s| s.posture);
+    drawing.layer(|l| &mut l.figure, |s| figure(s, task, &posture, px));
+    drawing.layer(
+        |l| &mut l.angles,
+        |s| annotate::angles(s, &task.body, &posture, px),
+    );
+    drawing.layer(|l| &mut l.target, |s| target(s, task.target, px));
+    drawing.layer(
+        |l| &mut l.scale,
+        |s| annotate::draw_scale_bar(s, input.view),
+    );
+    let Drawing {
+        mut scene, drawn, ..
+    } = drawing;
+    handles_and_focus(&mut scene, input, px);
+    (scene, drawn)
+}
+
+/// A scene being drawn layer by layer, noting which layers drew something.
+struct Drawing {
+    scene: Scene,
+    drawn: Layers,
+    on: Layers,
+}
+
+impl Drawing {
+    /// Draws the layer whose flag `flag` picks, if it is on, with `draw`.
+    fn layer(&mut self, flag: fn(&mut Layers) -> &mut bool, draw: impl FnOnce(&mut Scene)) {
+        if !*flag(&mut self.on) {
+            return;
         }
-        if layers.attempts {
-            for attempt in &avoidance.attempts {
-                scene.dashed_path(
-                    &attempt.path,
-                    1.0 * px,
-                    DOTTED.map(|d| d * px),
-                    palette::ATTEMPT,
-                );
-            }
-        }
-        if layers.straight {
-            straight(&mut scene, task, avoidance, px);
+        let before = self.scene.primitives.len();
+        draw(&mut self.scene);
+        if self.scene.primitives.len() > before {
+            *flag(&mut self.drawn) = true;
         }
     }
-    scene.scenery(&task.body);
-    if layers.ghosts {
-        ghosts(&mut scene, input);
-    }
-    if layers.refinement {
-        refinement(&mut scene, input, px);
-    }
-    if layers.truth
-        && let Some(check) = input.check
-    {
-        truth(&mut scene, task, check, px);
-    }
-    if layers.strobe {
-        strobe(&mut scene, task, &input.outcome.trajectory);
-    }
-    if layers.path {
-        scene.path(
-            &input.outcome.trajectory.contact_path(),
-            1.5 * px,
-            palette::PATH,
+}
+
+/// Every movement tried, dotted (Fig. 15).
+fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
+    for attempt in &avoidance.attempts {
+        scene.dashed_path(
+            &attempt.path,
+            1.0 * px,
+            DOTTED.map(|d| d * px),
+            palette::ATTEMPT,
         );
     }
-    if layers.figure {
-        let sample = input.outcome.trajectory.sample_at(input.time_ms);
-        let posture = sample.map_or(task.start, |s| s.posture);
-        scene.figure_at(&task.body.joints(&posture), FigureStyle::SOLID);
-        let contact = task.body.contact(&posture, &task.contact);
-        if contact != task.body.joints(&posture).fingertip() {
-            let tip = task.body.joints(&posture).fingertip();
-            scene.line(tip, contact, LIMB_RADIUS * 0.5, LIMB);
-            scene.disc(contact, 3.0 * px, FINGERTIP);
-        }
+}
+
+/// The figure at `posture`, and the contact point where it is not the fingertip.
+fn figure(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
+    let joints = task.body.joints(posture);
+    scene.figure_at(&joints, FigureStyle::SOLID);
+    let contact = task.body.contact(posture, &task.contact);
+    if contact != joints.fingertip() {
+        scene.line(joints.fingertip(), contact, LIMB_RADIUS * 0.5, LIMB);
+        scene.disc(contact, 3.0 * px, FINGERTIP);
     }
-    if layers.target {
-        target(&mut scene, task.target, px);
-    }
+}
+
+/// The focus ring around the focused handle, and the obstacles' size and angle handles.
+fn handles_and_focus(scene: &mut Scene, input: &ReachInput, px: f64) {
+    let task = input.task;
     if let Some(focus) = input.focus
         && let Some((_, at)) = handles(task).into_iter().find(|(h, _)| *h == focus)
     {
         scene.ring(at, 17.0 * px, 3.0 * px, palette::FOCUS);
     }
     for (handle, at) in handles(task) {
-        if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles
-        {
+        let sized = matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_));
+        if sized && input.layers.obstacles {
             scene.disc(at, 4.0 * px, palette::OBSTACLE_EDGE);
         }
     }
-    scene
 }
 
 /// The straight move's dashes and gaps, and the tried movements' dots, in pixels.
@@ -350,8 +415,10 @@ fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
     }
 }
 
-/// The JTO lines with a mark on each obstacle's avoidance side, the beams, the via-point
-/// lines and the via points (Fig. 9, 11).
+/// The JTO lines with a mark on each obstacle's avoidance side, the beams from the start and
+/// target hands through their touching points to where they meet, each touching point ringed,
+/// the via-point line dashed from there through the via point, and the via points (Fig. 9,
+/// 11).
 fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for (jto, side) in &avoidance.sides {
         scene.line(jto.hip, jto.center, 0.75 * px, palette::JTO);
@@ -370,13 +437,16 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     }
     for step in &avoidance.via_steps {
         let via = &step.via;
-        if let (Some([t1, t2]), Some(x)) = (via.touching, via.intersection) {
-            scene.line(t1, x, 0.75 * px, palette::CONSTRUCTION);
-            scene.line(t2, x, 0.75 * px, palette::CONSTRUCTION);
-            scene.line(
-                x,
-                via.point + via.direction * 10.0,
+        if let (Some(touching), Some(x)) = (via.touching, via.intersection) {
+            for (hand, touch) in via.hands.into_iter().zip(touching) {
+                let far = if hand.distance(x) > hand.distance(touch) { x } else { touch };
+                scene.line(hand, far, 0.75 * px, palette::CONSTRUCTION);
+                scene.ring(touch, 3.5 * px, 1.25 * px, palette::CONSTRUCTION);
+            }
+            scene.dashed_path(
+                &[x, via.point + via.direction * 12.0 * px],
                 0.75 * px,
+                DASHED.map(|d| d * px),
                 palette::CONSTRUCTION,
             );
         }

@@ -1,7 +1,8 @@
 //! A figure on the canvas: its panels side by side, each in its own viewport under a title
-//! band, and the labels that name what is drawn (panel titles, the target T, via points V1,
+//! band, the labels that name what is drawn (panel titles, the target T, via points V1,
 //! V2, …, the stored postures A, B, C with their weights, "above"/"below" on the JTO line,
-//! the joint angles). Labels are plain data — a text and a position in CSS pixels from the
+//! the joint angles, the scale bar's length, the configuration-space panel's axes) and the
+//! legend of the layers drawn. Labels are plain data — a text and a position in CSS pixels from the
 //! canvas's top-left corner, computed here from the model's coordinates — which the shell
 //! places as HTML text over the canvas: crisp at any zoom and device pixel ratio, selectable,
 //! and read by screen readers, with no glyph atlas to build (docs/model.md §9).
@@ -9,9 +10,11 @@
 use glam::DVec2;
 
 use crate::model::task::Outcome;
-use crate::model::{Posture, Task};
-use crate::render::View;
-use crate::render::reach::Layers;
+use crate::model::{Body, Posture, Task};
+use crate::render::annotate::{self, SCALE_BAR_CM};
+use crate::render::layer::{LAYERS, Mark};
+use crate::render::reach::{Layers, palette};
+use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
 pub const TITLE_CSS_PX: f64 = 28.0;
@@ -25,10 +28,16 @@ pub enum LabelKind {
     Point,
     /// A stored posture with its weight (Fig. 3).
     Posture,
-    /// "above" or "below" on a JTO line (Fig. 9).
-    Side,
+    /// "above" on a JTO line (Fig. 9), on the side of the stored postures drawn as discs.
+    Above,
+    /// "below" on a JTO line, on the side of the stored postures drawn as diamonds.
+    Below,
     /// A joint angle's value (Fig. 2).
     Angle,
+    /// The scale bar's length.
+    Scale,
+    /// An axis's name or the end of its range.
+    Axis,
 }
 
 impl LabelKind {
@@ -37,8 +46,11 @@ impl LabelKind {
             Self::Title => "title",
             Self::Point => "point",
             Self::Posture => "posture",
-            Self::Side => "side",
+            Self::Above => "above",
+            Self::Below => "below",
             Self::Angle => "angle",
+            Self::Scale => "scale",
+            Self::Axis => "axis",
         }
     }
 }
@@ -93,30 +105,34 @@ pub fn panel_labels(
         ],
         kind: LabelKind::Title,
     }];
-    let point = |text: String, world: DVec2| Label {
+    let px = 1.0 / panel.view.scale;
+    // A label beside a mark `clear` physical pixels in radius, up and to the right of it.
+    let beside = |world: DVec2, clear: f64| {
+        let [x, y] = css(world);
+        let off = clear / pixel_ratio + 6.0;
+        [x + off, y - off]
+    };
+    let point = |text: String, at: [f64; 2]| Label {
         text,
-        at: css(world),
+        at,
         kind: LabelKind::Point,
     };
     if layers.target {
-        labels.push(point("T".to_owned(), panel.task.target));
+        labels.push(point("T".to_owned(), beside(panel.task.target, 20.0)));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
-        labels.extend(via_points(avoidance).map(|(i, p)| point(format!("V{i}"), p)));
-        for step in &avoidance.via_steps {
-            let (a, b) = (step.jto.hip, step.jto.center);
-            let normal = (b - a).perp().normalize_or_zero() * 6.0;
-            let mid = (a + b) / 2.0;
-            labels.push(Label {
-                text: "above".to_owned(),
-                at: css(mid + normal),
-                kind: LabelKind::Side,
-            });
-            labels.push(Label {
-                text: "below".to_owned(),
-                at: css(mid - normal),
-                kind: LabelKind::Side,
-            });
+        labels.extend(via_points(avoidance).map(|(i, p)| point(format!("V{i}"), beside(p, 5.0))));
+        for (jto, _) in &avoidance.sides {
+            let (a, b) = (jto.hip, jto.center);
+            let normal = jto.above_normal() * 18.0 * px;
+            let mid = a.lerp(b, 0.6);
+            for (kind, text, at) in [
+                (LabelKind::Above, "above", mid + normal),
+                (LabelKind::Below, "below", mid - normal),
+            ] {
+                let text = text.to_owned();
+                labels.push(Label { text, at: css(at), kind });
+            }
         }
     }
     if layers.knowledge {
@@ -125,7 +141,16 @@ pub fn panel_labels(
     if angles {
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
-        labels.extend(angle_labels(panel.task, &posture, &css));
+        labels.extend(angle_labels(panel.task, &posture, px, &css));
+    }
+    if layers.scale {
+        let [a, b] = annotate::scale_bar(&panel.view);
+        let [x, y] = css(a.lerp(b, 0.5));
+        labels.push(Label {
+            text: format!("{SCALE_BAR_CM:.0} cm"),
+            at: [x, y - 8.0 / pixel_ratio - 8.0],
+            kind: LabelKind::Scale,
+        });
     }
     labels
 }
@@ -176,18 +201,71 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
         .collect()
 }
 
-/// θ1, θ2 and θ3 of `posture` with their values, beside the hip, shoulder and elbow (Fig. 2).
-fn angle_labels(task: &Task, posture: &Posture, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<Label> {
-    let joints = task.body.joints(posture);
-    let at = [joints.0[0], joints.0[1], joints.0[2]];
-    (0..3)
-        .map(|j| {
-            let [x, y] = css(at[j]);
-            Label {
-                text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
-                at: [x + 10.0, y + 14.0],
-                kind: LabelKind::Angle,
-            }
+/// θ1, θ2 and θ3 of `posture` with their values, each just outside the middle of its arc
+/// (Fig. 2), in a view of `px` cm per pixel.
+fn angle_labels(
+    task: &Task,
+    posture: &Posture,
+    px: f64,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+) -> Vec<Label> {
+    annotate::angle_arcs(&task.body, posture)
+        .iter()
+        .enumerate()
+        .map(|(j, arc)| Label {
+            text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
+            at: css(arc.label_at(16.0, px)),
+            kind: LabelKind::Angle,
+        })
+        .collect()
+}
+
+/// The axes of the configuration-space panel in the canvas's square `rect` (physical pixels;
+/// Fig. 8): the shoulder angle across and the elbow angle up, each named with its unit and
+/// the ends of its range (the joints' limits), and the hip angle of the slice, written inside
+/// the square's edges so that none falls off the canvas.
+pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64) -> Vec<Label> {
+    let [x, y, w, h] = rect.map(|v| f64::from(v) / pixel_ratio);
+    let [_, shoulder, elbow] = body.limits();
+    let (left, right, top, bottom) = (x + 4.0, x + w - 4.0, y + 10.0, y + h - 10.0);
+    let axis = |text: String, at: [f64; 2]| Label {
+        text,
+        at,
+        kind: LabelKind::Axis,
+    };
+    vec![
+        axis(format!("hip θ1 = {hip_angle:.0}°"), [x + w / 2.0, top]),
+        axis("shoulder θ2 (°) →".to_owned(), [x + w / 2.0, bottom]),
+        axis(format!("{:.0}", shoulder[0]), [left + 14.0, bottom]),
+        axis(format!("{:.0}", shoulder[1]), [right - 14.0, bottom]),
+        axis("elbow θ3 (°) ↑".to_owned(), [left + 40.0, y + h / 2.0]),
+        axis(format!("{:.0}", elbow[0]), [left + 14.0, bottom - 16.0]),
+        axis(format!("{:.0}", elbow[1]), [left + 14.0, top + 16.0]),
+    ]
+}
+
+/// One row of the legend: a layer drawn, its swatches (mark and colour) and what it shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    pub name: &'static str,
+    pub label: &'static str,
+    pub swatches: Vec<(Mark, Color)>,
+}
+
+/// The legend for the layers `drawn`, in the layer table's order: each with the mark and
+/// colour it draws with (the joint angles in the joints' colours, the classes in theirs).
+pub fn legend(drawn: Layers) -> Vec<LegendEntry> {
+    LAYERS
+        .iter()
+        .filter(|l| (l.get)(&drawn))
+        .map(|l| LegendEntry {
+            name: l.name,
+            label: l.label,
+            swatches: match l.mark {
+                Mark::Arcs => palette::JOINT_LINES.map(|c| (Mark::Arcs, c)).to_vec(),
+                Mark::Classes => vec![(Mark::Dots, palette::ABOVE), (Mark::Diamond, palette::BELOW)],
+                mark => vec![(mark, l.colour)],
+            },
         })
         .collect()
 }
@@ -204,5 +282,92 @@ mod tests {
             vec![[0, 56, 400, 744], [400, 56, 400, 744], [800, 56, 400, 744]]
         );
         assert_eq!(panel_rects(1, [640, 480], 0), vec![[0, 0, 640, 480]]);
+    }
+
+    fn planned(json: &str) -> (Task, Outcome) {
+        let task = crate::model::Scenario::from_json(json)
+            .unwrap()
+            .to_task()
+            .unwrap();
+        let outcome = task.plan(true).unwrap();
+        (task, outcome)
+    }
+
+    #[test]
+    fn the_target_and_via_labels_sit_beside_their_marks_and_the_angles_by_their_arcs() {
+        let json = include_str!("../../scenarios/figures/fig11-via-line-rect.json");
+        let (task, outcome) = planned(json);
+        let view = View::fit(DVec2::new(-40.0, -50.0), DVec2::new(130.0, 130.0), [800, 600], 8.0);
+        let panel = PanelShown {
+            title: "A",
+            task: &task,
+            outcome: &outcome,
+            view,
+            rect: [0, 28, 800, 600],
+        };
+        let labels = panel_labels(&panel, Layers::ALL, true, 0.0, 1.0);
+        let css = |world: DVec2| view.to_px(world) + DVec2::new(0.0, 28.0);
+        let named = |text: &str| {
+            let label = labels.iter().find(|l| l.text == text).expect(text);
+            DVec2::from(label.at)
+        };
+        // The target's ring and ticks reach 20 px out; its label is clear of them.
+        let t = named("T") - css(task.target);
+        assert!(t.x > 20.0 && t.y < -20.0 && t.length() < 40.0, "{t}");
+        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap()).next().unwrap();
+        let v = named("V1") - css(via);
+        assert!(v.x > 5.0 && v.y < -5.0 && v.length() < 25.0, "{v}");
+        let arcs = annotate::angle_arcs(&task.body, &task.start);
+        let elbow = named(&format!("θ3 = {:.0}°", task.start.0[2])) - css(arcs[2].centre);
+        assert!((elbow.length() - arcs[2].radius_px - 16.0).abs() < 1e-9, "{elbow}");
+        let sides: Vec<LabelKind> = labels
+            .iter()
+            .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below))
+            .map(|l| l.kind)
+            .collect();
+        assert_eq!(sides, [LabelKind::Above, LabelKind::Below], "one JTO line");
+        assert!(labels.iter().any(|l| l.text == "10 cm"));
+    }
+
+    #[test]
+    fn the_legend_lists_the_layers_drawn_with_their_marks() {
+        let drawn = Layers {
+            path: true,
+            classes: true,
+            angles: true,
+            ..Layers::NONE
+        };
+        let legend = legend(drawn);
+        let names: Vec<&str> = legend.iter().map(|e| e.name).collect();
+        assert_eq!(names, ["path", "angles", "classes"]);
+        assert_eq!(legend[0].swatches, [(Mark::Line, palette::PATH)]);
+        assert_eq!(legend[1].swatches.len(), 3, "one arc per joint");
+        assert_eq!(
+            legend[2].swatches,
+            [(Mark::Dots, palette::ABOVE), (Mark::Diamond, palette::BELOW)]
+        );
+        assert!(super::legend(Layers::NONE).is_empty());
+    }
+
+    #[test]
+    fn the_configuration_space_axes_name_both_angles_and_their_ranges() {
+        let body = Body::default();
+        let axes = space_axes(&body, [600, 8, 300, 300], 95.0, 2.0);
+        let texts: Vec<&str> = axes.iter().map(|l| l.text.as_str()).collect();
+        let [_, shoulder, elbow] = body.limits();
+        for wanted in [
+            "hip θ1 = 95°".to_owned(),
+            "shoulder θ2 (°) →".to_owned(),
+            "elbow θ3 (°) ↑".to_owned(),
+            format!("{:.0}", shoulder[0]),
+            format!("{:.0}", shoulder[1]),
+            format!("{:.0}", elbow[1]),
+        ] {
+            assert!(texts.contains(&wanted.as_str()), "{wanted} in {texts:?}");
+        }
+        for label in &axes {
+            let [x, y] = label.at;
+            assert!((300.0..=450.0).contains(&x) && (4.0..=154.0).contains(&y), "{label:?}");
+        }
     }
 }

@@ -6,7 +6,7 @@ use std::rc::Rc;
 
 use glam::DVec2;
 use web_sys::{
-    Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
+    CanvasRenderingContext2d, Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
 };
 
 use super::dom::{self, append, element, listen, typed};
@@ -15,7 +15,7 @@ use super::learning::{self, Plot as Data, Run};
 use super::plots::Plot;
 use super::state::Msg;
 use crate::render::reach::palette;
-use crate::render::scene::LIMB;
+use crate::render::scene::{LIMB, SCENERY};
 
 /// The panel's elements.
 pub struct LearningPanel {
@@ -180,18 +180,28 @@ impl LearningPanel {
     fn plot_postures(&self, rows: &[(f64, f64, f64)]) {
         let (w, h) = self.begin();
         let c = self.plot.context();
-        let (left, right, top, bottom) = (34.0, w - 34.0, 32.0, h - 18.0);
+        let (left, right, top, bottom) = (34.0, w - 40.0, 32.0, h - 30.0);
         let (lo, hi) = (10f64.log10(), 10_000f64.log10());
         let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
         let top_cycles = rows.iter().map(|r| r.1).fold(1.0, f64::max);
         let top_error = rows.iter().map(|r| r.2).fold(1.0, f64::max);
         c.set_fill_style_str(&palette::MUTED.css());
         // One label a line, so that they never overlap however narrow the chart.
-        let _ = c.fill_text("■ solid: mean cycles", 6.0, 12.0);
-        let _ = c.fill_text("● dashed: first-cycle error (cm)", 6.0, 25.0);
+        let _ = c.fill_text("■ solid: mean cycles (left axis)", 6.0, 12.0);
+        let _ = c.fill_text("● dashed: first-cycle error, cm (right axis)", 6.0, 25.0);
         for m in [10.0, 100.0, 1000.0, 10_000.0] {
-            let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, h - 4.0);
+            let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, bottom + 13.0);
         }
+        c.set_text_align("center");
+        let name = "stored postures m (log scale)";
+        let _ = c.fill_text(name, (left + right) / 2.0, h - 3.0);
+        c.set_text_align("right");
+        let _ = c.fill_text(&format!("{top_cycles:.1}"), left - 4.0, top + 4.0);
+        let _ = c.fill_text("0", left - 4.0, bottom);
+        c.set_text_align("left");
+        let _ = c.fill_text(&format!("{top_error:.1}"), right + 4.0, top + 4.0);
+        let _ = c.fill_text("0", right + 4.0, bottom);
+        frame(c, [left, right, top, bottom], true);
         for (value, top_value, colour) in [(1, top_cycles, LIMB), (2, top_error, palette::PATH)] {
             c.set_stroke_style_str(&colour.css());
             c.set_fill_style_str(&colour.css());
@@ -264,5 +274,34 @@ impl LearningPanel {
             6.0,
             12.0,
         );
+        let (x0, y0) = to(DVec2::new(-40.0, -40.0));
+        let (x1, y1) = to(DVec2::new(120.0, 120.0));
+        frame(c, [x0, x1, y1, y0], false);
+        for cm in [-40.0, 0.0, 40.0, 80.0, 120.0] {
+            let (x, y) = to(DVec2::splat(cm));
+            c.set_text_align("center");
+            let _ = c.fill_text(&format!("{cm:.0}"), x, y0 + 12.0);
+            c.set_text_align("right");
+            let _ = c.fill_text(&format!("{cm:.0}"), x0 - 3.0, y + 4.0);
+        }
+        c.set_text_align("right");
+        let _ = c.fill_text("forward (cm) →", x1, y0 - 4.0);
+        c.set_text_align("left");
+        let _ = c.fill_text("↑ up (cm)", x0 + 4.0, y1 + 10.0);
     }
+}
+
+/// The axes of a chart around `[left, right, top, bottom]` (CSS pixels): left and bottom, and
+/// the right too where a second quantity is read against it.
+fn frame(c: &CanvasRenderingContext2d, [left, right, top, bottom]: [f64; 4], right_axis: bool) {
+    c.set_stroke_style_str(&SCENERY.css());
+    c.set_line_width(1.0);
+    c.begin_path();
+    c.move_to(left, top);
+    c.line_to(left, bottom);
+    c.line_to(right, bottom);
+    if right_axis {
+        c.line_to(right, top);
+    }
+    c.stroke();
 }

@@ -1,6 +1,8 @@
 //! The two plots under the scene, drawn with the canvas's 2-D context: the hand's speed over
-//! time with its peaks marked (thesis Fig. 13B) and the joint angles over time, each with a
-//! cursor at the time shown.
+//! time with its peaks marked (thesis Fig. 13B) and the joint angles over time as three small
+//! plots, one per joint with its own scale (the hip's few degrees would otherwise lie flat
+//! under the shoulder's sweep), each with named axes, their ranges and units, and a cursor at
+//! the time shown.
 
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -65,14 +67,9 @@ impl Plot {
         let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
         let speed = trajectory.contact_speed();
         let top = speed.iter().copied().fold(0.0, f64::max).max(1.0);
-        let frame = Frame::new(
-            w,
-            h,
-            times.last().copied().unwrap_or(0.0).max(1.0),
-            0.0,
-            top,
-        );
-        frame.axes(&self.context, &format!("{top:.0} cm/s"));
+        let frame = Frame::new([0.0, w], [14.0, h - 16.0], duration(&times), [0.0, top]);
+        frame.value_axis(&self.context, "hand speed (cm/s)", SPEED_COLOUR);
+        frame.time_axis(&self.context);
         frame.line(&self.context, &times, &speed, SPEED_COLOUR, &[]);
         self.context.set_stroke_style_str(&SPEED_COLOUR.css());
         for i in trajectory.speed_peaks() {
@@ -84,40 +81,45 @@ impl Plot {
         frame.cursor(&self.context, time_ms);
     }
 
-    /// The hip, shoulder and elbow angles over time, and a cursor at `time_ms`.
+    /// The hip, shoulder and elbow angles over time, one small plot each with its own scale,
+    /// stacked with the time axis under the last, and a cursor at `time_ms`.
     pub fn angles(&self, trajectory: &Trajectory, time_ms: f64) {
         let (w, h) = self.begin();
         let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
-        let angles: Vec<[f64; 3]> = trajectory.samples.iter().map(|s| s.posture.0).collect();
-        let low = angles
-            .iter()
-            .flatten()
-            .copied()
-            .fold(f64::INFINITY, f64::min);
-        let high = angles
-            .iter()
-            .flatten()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max);
-        let (low, high) = if high - low < 10.0 {
-            (low - 5.0, high + 5.0)
-        } else {
-            (low, high)
-        };
-        let frame = Frame::new(
-            w,
-            h,
-            times.last().copied().unwrap_or(0.0).max(1.0),
-            low,
-            high,
-        );
-        frame.axes(&self.context, &format!("{low:.0}° … {high:.0}°"));
+        let band = (h - 16.0) / 3.0;
         for (j, colour) in palette::JOINT_LINES.into_iter().enumerate() {
-            let values: Vec<f64> = angles.iter().map(|a| a[j]).collect();
+            let values: Vec<f64> = trajectory.samples.iter().map(|s| s.posture.0[j]).collect();
+            let top = band * j as f64 + 12.0;
+            let frame = Frame::new([0.0, w], [top, top + band - 14.0], duration(&times), range(&values));
+            frame.value_axis(&self.context, JOINT_NAMES[j], colour);
             frame.line(&self.context, &times, &values, colour, JOINT_DASHES[j]);
+            frame.cursor(&self.context, time_ms);
+            if j == 2 {
+                frame.time_axis(&self.context);
+            }
         }
-        frame.cursor(&self.context, time_ms);
     }
+}
+
+/// The names of the joint-angle plots, with their unit.
+const JOINT_NAMES: [&str; 3] = ["θ1 hip (°)", "θ2 shoulder (°)", "θ3 elbow (°)"];
+
+/// The plots' time span: the movement's duration, at least 1 ms.
+fn duration(times: &[f64]) -> f64 {
+    times.last().copied().unwrap_or(0.0).max(1.0)
+}
+
+/// The range a joint's plot shows: its values' range, widened to at least 10° about their
+/// middle so that a joint that hardly moves is not blown up to fill its plot.
+fn range(values: &[f64]) -> [f64; 2] {
+    let low = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if !(low.is_finite() && high.is_finite()) {
+        return [0.0, 1.0];
+    }
+    let middle = (low + high) / 2.0;
+    let half = ((high - low) / 2.0).max(5.0);
+    [middle - half, middle + half]
 }
 
 /// The plotting area: time across, values up.
@@ -132,12 +134,15 @@ struct Frame {
 }
 
 impl Frame {
-    fn new(w: f64, h: f64, duration: f64, low: f64, high: f64) -> Self {
+    /// A plotting area across `[left, right]` and down `[top, bottom]` (CSS pixels), leaving
+    /// room on the left for the value axis's numbers, showing `duration` ms and the values
+    /// `[low, high]`.
+    fn new([left, right]: [f64; 2], [top, bottom]: [f64; 2], duration: f64, [low, high]: [f64; 2]) -> Self {
         Self {
-            left: 6.0,
-            right: w - 6.0,
-            top: 14.0,
-            bottom: h - 14.0,
+            left: left + 34.0,
+            right: right - 8.0,
+            top,
+            bottom: bottom.max(top + 1.0),
             duration,
             low,
             high: if high > low { high } else { low + 1.0 },
@@ -150,7 +155,9 @@ impl Frame {
         (x, y)
     }
 
-    fn axes(&self, c: &CanvasRenderingContext2d, scale: &str) {
+    /// The value axis: a line up the left with the range's ends beside it and the quantity's
+    /// name and unit above, in `colour`.
+    fn value_axis(&self, c: &CanvasRenderingContext2d, name: &str, colour: Color) {
         c.set_stroke_style_str(&SCENERY.css());
         c.set_line_width(1.0);
         c.begin_path();
@@ -158,14 +165,28 @@ impl Frame {
         c.line_to(self.left, self.bottom);
         c.line_to(self.right, self.bottom);
         c.stroke();
+        c.set_font("10px system-ui, sans-serif");
         c.set_fill_style_str(&palette::MUTED.css());
-        c.set_font("12px system-ui, sans-serif");
-        let _ = c.fill_text(scale, self.left + 4.0, self.top - 3.0);
-        let _ = c.fill_text(
-            &format!("{:.0} ms", self.duration),
-            self.right - 50.0,
-            self.bottom + 12.0,
-        );
+        c.set_text_align("right");
+        let _ = c.fill_text(&format!("{:.0}", self.high), self.left - 3.0, self.top + 8.0);
+        let _ = c.fill_text(&format!("{:.0}", self.low), self.left - 3.0, self.bottom);
+        c.set_text_align("left");
+        c.set_font("11px system-ui, sans-serif");
+        c.set_fill_style_str(&colour.css());
+        let _ = c.fill_text(name, self.left + 4.0, self.top - 2.0);
+    }
+
+    /// The time axis's name, unit and range, under the plotting area.
+    fn time_axis(&self, c: &CanvasRenderingContext2d) {
+        c.set_fill_style_str(&palette::MUTED.css());
+        c.set_font("10px system-ui, sans-serif");
+        let y = self.bottom + 11.0;
+        let _ = c.fill_text("0", self.left, y);
+        c.set_text_align("center");
+        let _ = c.fill_text("time (ms)", (self.left + self.right) / 2.0, y);
+        c.set_text_align("right");
+        let _ = c.fill_text(&format!("{:.0}", self.duration), self.right, y);
+        c.set_text_align("left");
     }
 
     /// The line through the values, one point per pixel column at most, handed to the canvas

@@ -15,7 +15,7 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
-use super::figure::Label;
+use super::figure::{self, Label, LegendEntry};
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
@@ -24,7 +24,8 @@ use super::presets::Panel;
 use super::state::{Effect, Msg, State, status_code};
 use super::{input, panic};
 use crate::render::cspace::{self, Slice, SpaceMap};
-use crate::render::reach as reach_scene;
+use crate::render::layer;
+use crate::render::reach::{self as reach_scene, Layers};
 use crate::render::scene::BACKGROUND;
 use crate::render::{Renderer, Scene, View};
 
@@ -50,6 +51,9 @@ struct Page {
     /// The labels' layer over the canvas, and the labels it shows.
     labels: Element,
     labels_shown: Vec<Label>,
+    /// The legend over the canvas, and the rows it shows.
+    legend: Element,
+    legend_shown: Vec<LegendEntry>,
     frames: u32,
 }
 
@@ -168,8 +172,10 @@ async fn launch(
         description: dom::by_id("scene-description").ok(),
         canvas: canvas.clone(),
         drawing,
-        labels: label_layer(&canvas)?,
+        labels: label_layer(&canvas, "labels")?,
         labels_shown: Vec::new(),
+        legend: label_layer(&canvas, "legend")?,
+        legend_shown: Vec::new(),
         frames: 0,
     };
     let shell = Rc::new(Shell {
@@ -290,7 +296,8 @@ impl Page {
         }
         let view = state.view();
         if let Some(drawing) = &mut self.drawing {
-            drawing.draw(state, &view, &self.status);
+            let drawn = drawing.draw(state, &view, &self.status);
+            self.show_legend(figure::legend(drawn));
         }
         self.show_labels(state);
         if let Some((speed, angles)) = &self.plots {
@@ -304,14 +311,16 @@ impl Page {
 }
 
 impl Drawing {
-    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) {
+    /// Draws every panel and the configuration-space panel; returns the layers that drew
+    /// something, for the legend.
+    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) -> Layers {
         let frame = match self.gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(frame)
             | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
             other => {
                 let problem = format!("the canvas gave no frame to draw into ({other:?})");
                 show(status, &problem, true);
-                return;
+                return Layers::NONE;
             }
         };
         let target = frame
@@ -320,8 +329,10 @@ impl Drawing {
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer
             .draw(device, queue, &target, &Scene::new(BACKGROUND), view);
+        let mut drawn = Layers::NONE;
         for panel in state.panels_shown() {
-            let scene = reach_scene::scene(&state.panel_input(&panel));
+            let (scene, in_panel) = reach_scene::drawn_scene(&state.panel_input(&panel));
+            drawn = layer::union(drawn, in_panel);
             self.renderer
                 .draw_in(device, queue, &target, &scene, &panel.view, panel.rect);
         }
@@ -329,6 +340,7 @@ impl Drawing {
             self.draw_space(state, &target);
         }
         self.gpu.queue.present(frame);
+        drawn
     }
 
     /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
@@ -381,6 +393,42 @@ impl Page {
             .collect();
         self.labels.set_inner_html(&html);
         self.labels_shown = labels;
+    }
+
+    /// Lists the layers drawn in the legend over the canvas, each with its swatches (rebuilt
+    /// only when they change); hidden when nothing is drawn.
+    fn show_legend(&mut self, legend: Vec<LegendEntry>) {
+        if legend == self.legend_shown {
+            return;
+        }
+        let rows: String = legend
+            .iter()
+            .map(|entry| {
+                let swatches: String = entry
+                    .swatches
+                    .iter()
+                    .map(|(mark, colour)| {
+                        format!(
+                            "<span class=\"mark mark-{}\" style=\"--mark:{}\"></span>",
+                            mark.name(),
+                            colour.css()
+                        )
+                    })
+                    .collect();
+                format!(
+                    "<li data-layer=\"{}\">{swatches}<span>{}</span></li>",
+                    entry.name,
+                    escape(entry.label)
+                )
+            })
+            .collect();
+        self.legend
+            .set_inner_html(&format!("<ul aria-label=\"legend\">{rows}</ul>"));
+        let _ = self
+            .legend
+            .class_list()
+            .toggle_with_force("empty", legend.is_empty());
+        self.legend_shown = legend;
     }
 
     /// Tells the status line, and tests, what is shown: the status line, the backend, the
@@ -452,13 +500,13 @@ fn explain_missing_figure(problem: &str) {
     message.set_hidden(false);
 }
 
-/// The layer the labels are placed in: a box over the canvas, in the canvas's parent, that
-/// lets the pointer through to the canvas.
-fn label_layer(canvas: &HtmlCanvasElement) -> Result<Element, String> {
+/// A layer over the canvas, in the canvas's parent, that lets the pointer through to the
+/// canvas: the labels' (`labels`) or the legend's (`legend`).
+fn label_layer(canvas: &HtmlCanvasElement, name: &str) -> Result<Element, String> {
     let parent = canvas
         .parent_element()
         .ok_or("the canvas has no parent to hold its labels")?;
-    let layer = dom::element("div", &[("id", "labels"), ("class", "labels")], None);
+    let layer = dom::element("div", &[("id", name), ("class", name)], None);
     dom::append(&parent, &layer);
     Ok(layer)
 }

@@ -16,7 +16,7 @@ use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
-use super::presets::{PRESETS, Panel};
+use super::presets::{PRESETS, Panel, Preset};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
@@ -658,7 +658,7 @@ impl State {
             .map(|(k, p)| (k != variant).then(|| plan_panel(p.scenario, &mut self.cache)))
             .collect();
         self.preset = Some((index, variant));
-        self.layers = preset.layers();
+        self.layers = annotated(preset);
         self.camera = None;
         self.focus = Handle::Target;
         self.panel = preset.panel;
@@ -1167,22 +1167,28 @@ impl State {
         }
     }
 
-    /// The labels over the canvas: every panel's title and the names of what it draws.
+    /// The labels over the canvas: every panel's title and the names of what it draws, and
+    /// the configuration-space panel's axes when it is open.
     pub fn labels(&self) -> Vec<Label> {
-        let angles = self.preset.is_some_and(|(i, _)| PRESETS[i].angles);
-        self.panels_shown()
+        let mut labels: Vec<Label> = self
+            .panels_shown()
             .iter()
             .flat_map(|p| {
                 figure::panel_labels(
                     p,
                     self.layers,
-                    angles,
+                    self.layers.angles,
                     self.playback.time_ms,
                     self.pixel_ratio,
                 )
             })
             .filter(|l| !(l.kind == LabelKind::Title && l.text.is_empty()))
-            .collect()
+            .collect();
+        if self.panel == Panel::ConfigurationSpace {
+            let (rect, hip) = (self.space_rect(), self.space_hip_angle());
+            labels.extend(figure::space_axes(&self.task.body, rect, hip, self.pixel_ratio));
+        }
+        labels
     }
 
     /// What to draw now, in `view`.
@@ -1366,6 +1372,21 @@ fn run_for_budget(job: &mut dyn Job, clock: fn() -> f64) -> bool {
 
 /// The outcome's code, as `reach plan` names it.
 /// Plans a figure panel's scenario (the presets' scenarios are tested to plan).
+/// The layers figure `preset` opens with: its own and the annotations that make its point —
+/// the scale bar always, the part within reach of an obstacle that reaches beyond it, the joint
+/// angles where the figure names them (Fig. 2), and the stored postures' classes where it shows
+/// them with the JTO lines (Fig. 9).
+fn annotated(preset: &Preset) -> Layers {
+    let layers = preset.layers();
+    Layers {
+        scale: true,
+        within: layers.obstacles,
+        angles: preset.angles,
+        classes: layers.knowledge && layers.construction,
+        ..layers
+    }
+}
+
 fn plan_panel(json: &str, cache: &mut KnowledgeCache) -> (Task, Outcome) {
     let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
     let task = scenario

@@ -683,7 +683,7 @@ fn the_handle_reports_what_is_shown_as_data() {
 }
 
 /// A figure's panels lie side by side under their titles, and its labels sit where the model
-/// puts what they name: V1 on Fig. 15's first via point, A, B, C on Fig. 3's stored postures
+/// puts what they name: V1 beside Fig. 15's first via point, A, B, C on Fig. 3's stored postures
 /// with their weights, θ1…θ3 on Fig. 2's joints.
 #[test]
 fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
@@ -724,7 +724,8 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
     let px = state.view().to_px(via);
     let at = [(px.x + f64::from(x)) / 2.0, (px.y + f64::from(y)) / 2.0];
     let v1 = state.labels().into_iter().find(|l| l.text == "V1").unwrap();
-    assert!((v1.at[0] - at[0]).abs() < 1e-9 && (v1.at[1] - at[1]).abs() < 1e-9);
+    let (dx, dy) = (v1.at[0] - at[0], v1.at[1] - at[1]);
+    assert!(dx > 0.0 && dy < 0.0 && dx.hypot(dy) < 20.0, "beside V1: {dx}, {dy}");
     assert!(
         state.labels().iter().any(|l| l.text == "V2"),
         "Fig. 15 moves the via point"

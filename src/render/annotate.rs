@@ -1,0 +1,217 @@
+//! The annotations that say what the drawing shows, each a layer and each computed from the
+//! model's own numbers: the joint angles as arcs (thesis Fig. 2: each angle swept
+//! counter-clockwise from the extension of the segment before), the stored postures coloured by
+//! their class above or below the JTO line (Fig. 9), the obstacle's part within reach that the
+//! JTO line and the beams use (docs/model.md §7), and a scale bar of [`SCALE_BAR_CM`].
+
+use glam::DVec2;
+
+use super::View;
+use super::reach::{drawn_postures, palette};
+use super::scene::Scene;
+use crate::model::partition::Side;
+use crate::model::{Body, Posture, Task};
+
+/// One joint angle as drawn: an arc about the joint from the direction the angle is measured
+/// from, swept counter-clockwise by the angle (degrees).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AngleArc {
+    pub centre: DVec2,
+    /// The direction of the extension of the segment before (the thigh's, +x, for the hip).
+    pub from_degrees: f64,
+    pub sweep_degrees: f64,
+    /// The arc's radius in pixels, smaller farther along the chain so that arcs never meet.
+    pub radius_px: f64,
+}
+
+impl AngleArc {
+    /// The point on the arc's bisector `beyond_px` pixels outside it, in a view of `px` cm per
+    /// pixel: where its value is written.
+    pub fn label_at(&self, beyond_px: f64, px: f64) -> DVec2 {
+        let middle = (self.from_degrees + self.sweep_degrees / 2.0).to_radians();
+        self.centre + DVec2::from_angle(middle) * (self.radius_px + beyond_px) * px
+    }
+}
+
+/// The arcs' radii at the hip, shoulder and elbow (pixels).
+const ARC_RADII_PX: [f64; 3] = [34.0, 26.0, 20.0];
+
+/// θ1, θ2 and θ3 of `posture` as arcs about the hip, shoulder and elbow (Fig. 2, eq. 1–2): the
+/// direction each is measured from is the sum of the angles before it.
+pub fn angle_arcs(body: &Body, posture: &Posture) -> [AngleArc; 3] {
+    let joints = body.joints(posture);
+    let mut from = 0.0;
+    std::array::from_fn(|k| {
+        let arc = AngleArc {
+            centre: joints.0[k],
+            from_degrees: from,
+            sweep_degrees: posture.0[k],
+            radius_px: ARC_RADII_PX[k],
+        };
+        from += posture.0[k];
+        arc
+    })
+}
+
+/// Draws the arcs of [`angle_arcs`], each in its joint's colour in the joint-angle plot, with a
+/// dashed line along the direction it is measured from (the segment before, extended).
+pub fn angles(scene: &mut Scene, body: &Body, posture: &Posture, px: f64) {
+    for (arc, colour) in angle_arcs(body, posture).iter().zip(palette::JOINT_LINES) {
+        let steps = (arc.sweep_degrees.abs() / 4.0).ceil().max(2.0) as usize;
+        let points: Vec<DVec2> = (0..=steps)
+            .map(|i| {
+                let angle = arc.from_degrees + arc.sweep_degrees * i as f64 / steps as f64;
+                arc.centre + DVec2::from_angle(angle.to_radians()) * arc.radius_px * px
+            })
+            .collect();
+        scene.path(&points, 1.5 * px, colour);
+        let reference = DVec2::from_angle(arc.from_degrees.to_radians());
+        let end = arc.centre + reference * (arc.radius_px + 8.0) * px;
+        scene.dashed_path(&[arc.centre, end], 0.75 * px, [4.0 * px, 3.0 * px], colour);
+    }
+}
+
+/// The classes of the stored postures for the first obstacle's JTO line (Fig. 9), as the
+/// search partitions them: each drawn posture's hand location with its class, `None` without
+/// an obstacle.
+pub fn classes(task: &Task) -> Option<Vec<(DVec2, Side)>> {
+    let jto = task.jto(0)?;
+    let rotations = task.knowledge.rotations();
+    let classified = drawn_postures(rotations.len(), None)
+        .map(|(i, _)| {
+            let joints = task.body.joints_from(&rotations[i]);
+            let hand = task.body.contact_location(&joints, &task.contact);
+            (hand, task.class_of(&jto, &joints))
+        })
+        .collect();
+    Some(classified)
+}
+
+/// The stored postures by class: a disc above the JTO line, a diamond below, in the colours
+/// the configuration-space panel gives them too.
+pub fn draw_classes(scene: &mut Scene, task: &Task, px: f64) {
+    for (hand, side) in classes(task).into_iter().flatten() {
+        match side {
+            Side::Above => scene.disc(hand, 2.5 * px, palette::ABOVE),
+            Side::Below => {
+                scene.rect(hand, DVec2::splat(4.2 * px), 45.0, 0.0, palette::BELOW);
+            }
+        }
+    }
+}
+
+/// The outline of each obstacle's part within reach, dashed, when the obstacle reaches beyond
+/// (docs/model.md §7): the part the JTO line and the beams are drawn to.
+pub fn within_reach(scene: &mut Scene, task: &Task, px: f64) {
+    for index in 0..task.obstacles.len() {
+        if let Some(mut outline) = task.within_reach(index) {
+            outline.extend(outline.first().copied());
+            scene.dashed_path(&outline, 1.5 * px, [8.0 * px, 4.0 * px], palette::WITHIN);
+        }
+    }
+}
+
+/// The scale bar's length (cm).
+pub const SCALE_BAR_CM: f64 = 10.0;
+
+/// The scale bar's ends in world cm: [`SCALE_BAR_CM`] long, level, its right end 24 pixels in
+/// from the view's bottom-right corner.
+pub fn scale_bar(view: &View) -> [DVec2; 2] {
+    let corner = DVec2::new(f64::from(view.size_px[0]), f64::from(view.size_px[1]));
+    let right = view.to_world(corner - DVec2::splat(24.0));
+    [right - DVec2::new(SCALE_BAR_CM, 0.0), right]
+}
+
+/// Draws the scale bar with a tick up at each end.
+pub fn draw_scale_bar(scene: &mut Scene, view: &View) {
+    let px = 1.0 / view.scale;
+    let [a, b] = scale_bar(view);
+    scene.line(a, b, 1.5 * px, palette::SCALE);
+    for end in [a, b] {
+        scene.line(end, end + DVec2::Y * 7.0 * px, 1.5 * px, palette::SCALE);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Scenario;
+
+    #[test]
+    fn each_arc_turns_about_its_joint_from_the_segment_before_by_its_angle() {
+        let body = Body::default();
+        let posture = Posture([100.0, 250.0, 40.0]);
+        let joints = body.joints(&posture);
+        let arcs = angle_arcs(&body, &posture);
+        for k in 0..3 {
+            assert_eq!(arcs[k].centre, joints.0[k], "joint {k}");
+            assert_eq!(arcs[k].sweep_degrees, posture.0[k]);
+            // The arc ends along the segment the angle turns.
+            let end = DVec2::from_angle((arcs[k].from_degrees + arcs[k].sweep_degrees).to_radians());
+            let segment = (joints.0[k + 1] - joints.0[k]).normalize();
+            assert!((end - segment).length() < 1e-9, "joint {k}: {end} vs {segment}");
+        }
+        assert_eq!(arcs[0].from_degrees, 0.0, "the hip's from the thigh, along +x");
+    }
+
+    #[test]
+    fn the_classes_drawn_are_the_partition_the_search_uses() {
+        let json = r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#;
+        let task = Scenario::from_json(json).unwrap().to_task().unwrap();
+        let jto = task.jto(0).unwrap();
+        let classes = classes(&task).unwrap();
+        assert_eq!(classes.len(), task.knowledge.len());
+        let mut counts = [0, 0];
+        for ((hand, side), posture) in classes.iter().zip(task.knowledge.postures()) {
+            let joints = task.body.joints(posture);
+            // Worked here from the definition (Fig. 9): the shoulder's side of the line, flipped
+            // by each arm segment that crosses the segment hip → centre.
+            let crosses = |a: DVec2, b: DVec2| {
+                let side = |p: DVec2| (jto.center - jto.hip).perp_dot(p - jto.hip).signum();
+                let other = |p: DVec2| (b - a).perp_dot(p - a).signum();
+                side(a) != side(b) && other(jto.hip) != other(jto.center)
+            };
+            let mut above = jto.offset(joints.0[1]) >= 0.0;
+            for k in 1..3 {
+                if crosses(joints.0[k], joints.0[k + 1]) {
+                    above = !above;
+                }
+            }
+            assert_eq!(*side == Side::Above, above, "posture {posture:?}");
+            assert_eq!(*hand, joints.fingertip());
+            counts[usize::from(above)] += 1;
+        }
+        assert!(counts[0] > 0 && counts[1] > 0, "both classes drawn: {counts:?}");
+        let mut scene = Scene::new(palette::PAGE);
+        draw_classes(&mut scene, &task, 0.5);
+        let colours = |c| scene.primitives.iter().filter(|p| p.color == c).count();
+        assert_eq!([colours(palette::BELOW), colours(palette::ABOVE)], counts);
+    }
+
+    #[test]
+    fn the_scale_bar_is_ten_centimetres_at_the_views_scale() {
+        let view = View::fit(DVec2::new(-40.0, -50.0), DVec2::new(130.0, 130.0), [640, 480], 8.0);
+        let [a, b] = scale_bar(&view);
+        assert!((view.to_px(b).x - view.to_px(a).x - 10.0 * view.scale).abs() < 1e-9);
+        assert_eq!(a.y, b.y);
+        assert!((view.to_px(b) - DVec2::new(616.0, 456.0)).length() < 1e-9);
+    }
+
+    #[test]
+    fn only_an_obstacle_reaching_beyond_reach_has_its_part_within_reach_drawn() {
+        let table = r#"{"obstacles": [{"rect": {"center": [270, 23], "size": [500, 4]}}]}"#;
+        let small = r#"{"obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#;
+        for (json, drawn) in [(table, true), (small, false)] {
+            let task = Scenario::from_json(json).unwrap().to_task().unwrap();
+            let mut scene = Scene::new(palette::PAGE);
+            within_reach(&mut scene, &task, 0.5);
+            assert_eq!(!scene.primitives.is_empty(), drawn, "{json}");
+            let reach = task.body.lever_arms(&task.contact)[0];
+            for p in &scene.primitives {
+                if let crate::render::Shape::Capsule { a, .. } = p.shape {
+                    assert!(a.distance(task.body.hip()) <= reach + 1e-6, "{a}");
+                }
+            }
+        }
+    }
+}
