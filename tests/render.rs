@@ -1,11 +1,14 @@
-//! Native offscreen render test: the figure drawn into a texture (software Vulkan where there is
-//! no GPU) has its colours where forward kinematics, worked here independently, puts its segments.
+//! Native offscreen render tests: the figure drawn into a texture (software Vulkan where there is
+//! no GPU) has its colours where forward kinematics, worked here independently, puts its
+//! segments; the annotations lie where the model puts them.
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
 use reach::model::obstacle::distance_to_segment;
 use reach::model::{Body, Posture};
+use reach::render::annotate;
 use reach::render::offscreen::{Image, headless_device, render_image};
+use reach::render::reach::{Layers, ReachInput, scene as reach_scene};
 use reach::render::{Color, Scene, View, scene};
 
 /// Joint positions for the default body, computed from eq. 1–2 without the library.
@@ -117,4 +120,83 @@ fn the_figure_is_drawn_where_forward_kinematics_puts_it() {
     ] {
         check_posture(&device, &queue, posture);
     }
+}
+
+/// The scene of the default scenario at `posture` with only `layers` drawn, in a 480 × 360
+/// view of the work-space, rendered offscreen.
+fn render_layers(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    posture: [f64; 3],
+    layers: Layers,
+) -> (Image, View, reach::model::Task) {
+    let json = format!("{{\"start\": {posture:?}}}");
+    let task = reach::model::Scenario::from_json(&json)
+        .unwrap()
+        .to_task()
+        .unwrap();
+    let outcome = task.plan(false).unwrap();
+    let (min, max) = Scene::workspace(&task.body);
+    let view = View::fit(min, max, [480, 360], 8.0);
+    let input = ReachInput {
+        task: &task,
+        outcome: &outcome,
+        time_ms: 0.0,
+        layers,
+        view: &view,
+        weights: None,
+        focus: None,
+        check: None,
+    };
+    let image = render_image(device, queue, &reach_scene(&input), &view).expect("offscreen");
+    (image, view, task)
+}
+
+/// The angle arcs are drawn about the joints, sweeping the joints' angles: the middle of the
+/// elbow's arc shows the elbow's colour, the point opposite it on the same circle (outside the
+/// sweep) the background; and the scale bar is 10 cm long at the view's scale.
+#[test]
+fn the_elbow_arc_is_at_the_elbow_and_the_scale_bar_measures_ten_centimetres() {
+    let (device, queue, _) = headless_device().unwrap_or_else(|e| panic!("{e}"));
+    let posture = [90.0, 180.0, 90.0];
+    let angles = Layers {
+        angles: true,
+        ..Layers::NONE
+    };
+    let (image, view, task) = render_layers(&device, &queue, posture, angles);
+    let elbow = expected_joints(posture)[2];
+    // Worked here: the elbow's angle is measured from the upper arm's direction, θ1 + θ2 =
+    // 270° (straight down), and sweeps θ3 = 90° counter-clockwise, to 360° (forward).
+    let on_circle = |degrees: f64| {
+        let radius = 20.0 / view.scale;
+        elbow + radius * DVec2::from_angle(degrees.to_radians())
+    };
+    let colour = reach::render::reach::palette::JOINT_LINES[2];
+    assert!(close(pixel_at(&image, &view, on_circle(315.0)), colour));
+    assert!(close(
+        pixel_at(&image, &view, on_circle(135.0)),
+        scene::BACKGROUND
+    ));
+    let arcs = annotate::angle_arcs(&task.body, &reach::model::Posture(posture));
+    assert!((arcs[2].centre - elbow).length() < 1e-9);
+
+    let scale = Layers {
+        scale: true,
+        ..Layers::NONE
+    };
+    let (image, view, _) = render_layers(&device, &queue, posture, scale);
+    let [a, _] = annotate::scale_bar(&view);
+    let row = view.to_px(a).y.floor() as u32;
+    let bar: Vec<u32> = (0..image.width)
+        .filter(|&x| close(image.pixel(x, row), reach::render::reach::palette::SCALE))
+        .collect();
+    let (first, last) = (bar[0], *bar.last().unwrap());
+    // The bar is a capsule 1.5 px thick each side, so its ends overhang by 1.5 px.
+    let measured = f64::from(last - first + 1) - 3.0;
+    let wanted = annotate::SCALE_BAR_CM * view.scale;
+    assert!(
+        (measured - wanted).abs() <= 2.0,
+        "{measured} px drawn for {wanted} px"
+    );
+    assert_eq!(bar.len() as u32, last - first + 1, "one unbroken bar");
 }

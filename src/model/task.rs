@@ -9,11 +9,11 @@ use serde::{Deserialize, Serialize};
 
 use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene, Search};
 use super::body::ContactPoint;
+use super::body::Joints;
 use super::bounds;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
-use super::body::Joints;
 use super::partition::{self, JtoLine, Side};
 use super::planning::{Correction, Planner, Status, TargetPlan};
 use super::{Body, InputError, KnowledgeBase, Posture};

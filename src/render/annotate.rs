@@ -147,11 +147,18 @@ mod tests {
             assert_eq!(arcs[k].centre, joints.0[k], "joint {k}");
             assert_eq!(arcs[k].sweep_degrees, posture.0[k]);
             // The arc ends along the segment the angle turns.
-            let end = DVec2::from_angle((arcs[k].from_degrees + arcs[k].sweep_degrees).to_radians());
+            let end =
+                DVec2::from_angle((arcs[k].from_degrees + arcs[k].sweep_degrees).to_radians());
             let segment = (joints.0[k + 1] - joints.0[k]).normalize();
-            assert!((end - segment).length() < 1e-9, "joint {k}: {end} vs {segment}");
+            assert!(
+                (end - segment).length() < 1e-9,
+                "joint {k}: {end} vs {segment}"
+            );
         }
-        assert_eq!(arcs[0].from_degrees, 0.0, "the hip's from the thigh, along +x");
+        assert_eq!(
+            arcs[0].from_degrees, 0.0,
+            "the hip's from the thigh, along +x"
+        );
     }
 
     #[test]
@@ -181,7 +188,10 @@ mod tests {
             assert_eq!(*hand, joints.fingertip());
             counts[usize::from(above)] += 1;
         }
-        assert!(counts[0] > 0 && counts[1] > 0, "both classes drawn: {counts:?}");
+        assert!(
+            counts[0] > 0 && counts[1] > 0,
+            "both classes drawn: {counts:?}"
+        );
         let mut scene = Scene::new(palette::PAGE);
         draw_classes(&mut scene, &task, 0.5);
         let colours = |c| scene.primitives.iter().filter(|p| p.color == c).count();
@@ -190,7 +200,12 @@ mod tests {
 
     #[test]
     fn the_scale_bar_is_ten_centimetres_at_the_views_scale() {
-        let view = View::fit(DVec2::new(-40.0, -50.0), DVec2::new(130.0, 130.0), [640, 480], 8.0);
+        let view = View::fit(
+            DVec2::new(-40.0, -50.0),
+            DVec2::new(130.0, 130.0),
+            [640, 480],
+            8.0,
+        );
         let [a, b] = scale_bar(&view);
         assert!((view.to_px(b).x - view.to_px(a).x - 10.0 * view.scale).abs() < 1e-9);
         assert_eq!(a.y, b.y);

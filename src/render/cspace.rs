@@ -5,11 +5,11 @@
 //! via and target postures and the movement's path through joint space.
 
 use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
+use super::reach::palette;
 use super::scene::Scene;
 use super::{Color, View};
 use crate::model::body::ContactPoint;
 use crate::model::obstacle::Obstacle;
-use super::reach::palette;
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
@@ -208,20 +208,10 @@ pub fn overlay(
         .map(|s| at(&s.posture))
         .collect();
     scene.path(&path, 1.5 * px, palette::PATH);
-    scene.ring(
-        at(&task.start),
-        6.0 * px,
-        2.0 * px,
-        palette::START,
-    );
+    scene.ring(at(&task.start), 6.0 * px, 2.0 * px, palette::START);
     if let Some(avoidance) = &outcome.avoidance {
         for step in &avoidance.via_steps {
-            scene.ring(
-                at(&step.posture),
-                6.0 * px,
-                2.0 * px,
-                palette::VIA,
-            );
+            scene.ring(at(&step.posture), 6.0 * px, 2.0 * px, palette::VIA);
         }
     }
     if let Some(plan) = &outcome.plan {

@@ -249,10 +249,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
     drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
     if let Some(avoidance) = &outcome.avoidance {
-        drawing.layer(
-            |l| &mut l.construction,
-            |s| construction(s, avoidance, px),
-        );
+        drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
         drawing.layer(|l| &mut l.attempts, |s| attempts(s, avoidance, px));
         drawing.layer(|l| &mut l.straight, |s| straight(s, task, avoidance, px));
     }
@@ -439,7 +436,11 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
         let via = &step.via;
         if let (Some(touching), Some(x)) = (via.touching, via.intersection) {
             for (hand, touch) in via.hands.into_iter().zip(touching) {
-                let far = if hand.distance(x) > hand.distance(touch) { x } else { touch };
+                let far = if hand.distance(x) > hand.distance(touch) {
+                    x
+                } else {
+                    touch
+                };
                 scene.line(hand, far, 0.75 * px, palette::CONSTRUCTION);
                 scene.ring(touch, 3.5 * px, 1.25 * px, palette::CONSTRUCTION);
             }
@@ -565,6 +566,8 @@ fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
 mod tests {
     use super::*;
     use crate::model::Scenario;
+    use crate::model::obstacle::distance_to_segment;
+    use crate::render::Shape;
 
     fn solved(text: &str) -> (Task, Outcome) {
         let task = Scenario::from_json(text).unwrap().to_task().unwrap();
@@ -674,6 +677,100 @@ mod tests {
                 "{name}"
             );
         }
+    }
+
+    fn view() -> View {
+        View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 10.0)
+    }
+
+    fn input<'a>(
+        task: &'a Task,
+        outcome: &'a Outcome,
+        view: &'a View,
+        layers: Layers,
+    ) -> ReachInput<'a> {
+        ReachInput {
+            task,
+            outcome,
+            time_ms: 0.0,
+            layers,
+            view,
+            weights: None,
+            focus: None,
+            check: None,
+        }
+    }
+
+    #[test]
+    fn the_beams_run_from_the_hands_through_the_tangent_points_the_model_found() {
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig11-via-line-circle.json"
+        ));
+        let Obstacle::Circle { center, radius } = task.obstacles[0] else {
+            panic!("Fig. 11's first panel has a circle")
+        };
+        let view = view();
+        let only = Layers {
+            construction: true,
+            ..Layers::NONE
+        };
+        let drawn = scene(&input(&task, &outcome, &view, only));
+        let lines: Vec<(DVec2, DVec2)> = drawn
+            .primitives
+            .iter()
+            .filter_map(|p| match p.shape {
+                Shape::Capsule { a, b, .. } if a != b => Some((a, b)),
+                _ => None,
+            })
+            .collect();
+        let steps = &outcome.avoidance.as_ref().unwrap().via_steps;
+        assert!(!steps.is_empty(), "Fig. 11 has a via point");
+        for step in steps {
+            let via = &step.via;
+            let start_hand = task.body.contact(&task.start, &task.contact);
+            assert!(via.hands[0].distance(start_hand) < 1e-9 || steps.len() > 1);
+            for (hand, touch) in via.hands.into_iter().zip(via.touching.unwrap()) {
+                // Tangent: on the circle, and the radius there square to the beam.
+                assert!((touch.distance(center) - radius).abs() < 1e-9);
+                assert!((touch - hand).dot(touch - center).abs() < 1e-6);
+                let beam = lines
+                    .iter()
+                    .find(|(a, _)| *a == hand)
+                    .expect("a beam from the hand");
+                let along = distance_to_segment(touch, beam.0, beam.1);
+                assert!(
+                    along < 1e-9,
+                    "the beam passes through its tangent point: {along}"
+                );
+                let x = via.intersection.unwrap();
+                assert!(
+                    distance_to_segment(x, beam.0, beam.1) < 1e-9,
+                    "and reaches the intersection"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_scene_reports_the_layers_that_drew_something() {
+        let view = view();
+        let (free, planned) = solved("{}");
+        let (_, drawn) = drawn_scene(&input(&free, &planned, &view, Layers::ALL));
+        assert!(drawn.knowledge && drawn.path && drawn.figure && drawn.scale && drawn.angles);
+        assert!(
+            !(drawn.obstacles
+                || drawn.construction
+                || drawn.classes
+                || drawn.within
+                || drawn.truth),
+            "nothing to draw without obstacles or a check: {drawn:?}"
+        );
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig09-partitioning.json"
+        ));
+        let (_, drawn) = drawn_scene(&input(&task, &outcome, &view, Layers::FIRST));
+        assert!(drawn.obstacles && drawn.construction && drawn.classes);
+        assert!(!drawn.angles && !drawn.attempts, "layers off are not drawn");
     }
 
     #[test]

@@ -131,7 +131,11 @@ pub fn panel_labels(
                 (LabelKind::Below, "below", mid - normal),
             ] {
                 let text = text.to_owned();
-                labels.push(Label { text, at: css(at), kind });
+                labels.push(Label {
+                    text,
+                    at: css(at),
+                    kind,
+                });
             }
         }
     }
@@ -263,7 +267,10 @@ pub fn legend(drawn: Layers) -> Vec<LegendEntry> {
             label: l.label,
             swatches: match l.mark {
                 Mark::Arcs => palette::JOINT_LINES.map(|c| (Mark::Arcs, c)).to_vec(),
-                Mark::Classes => vec![(Mark::Dots, palette::ABOVE), (Mark::Diamond, palette::BELOW)],
+                Mark::Classes => vec![
+                    (Mark::Dots, palette::ABOVE),
+                    (Mark::Diamond, palette::BELOW),
+                ],
                 mark => vec![(mark, l.colour)],
             },
         })
@@ -297,7 +304,12 @@ mod tests {
     fn the_target_and_via_labels_sit_beside_their_marks_and_the_angles_by_their_arcs() {
         let json = include_str!("../../scenarios/figures/fig11-via-line-rect.json");
         let (task, outcome) = planned(json);
-        let view = View::fit(DVec2::new(-40.0, -50.0), DVec2::new(130.0, 130.0), [800, 600], 8.0);
+        let view = View::fit(
+            DVec2::new(-40.0, -50.0),
+            DVec2::new(130.0, 130.0),
+            [800, 600],
+            8.0,
+        );
         let panel = PanelShown {
             title: "A",
             task: &task,
@@ -314,12 +326,17 @@ mod tests {
         // The target's ring and ticks reach 20 px out; its label is clear of them.
         let t = named("T") - css(task.target);
         assert!(t.x > 20.0 && t.y < -20.0 && t.length() < 40.0, "{t}");
-        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap()).next().unwrap();
+        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap())
+            .next()
+            .unwrap();
         let v = named("V1") - css(via);
         assert!(v.x > 5.0 && v.y < -5.0 && v.length() < 25.0, "{v}");
         let arcs = annotate::angle_arcs(&task.body, &task.start);
         let elbow = named(&format!("θ3 = {:.0}°", task.start.0[2])) - css(arcs[2].centre);
-        assert!((elbow.length() - arcs[2].radius_px - 16.0).abs() < 1e-9, "{elbow}");
+        assert!(
+            (elbow.length() - arcs[2].radius_px - 16.0).abs() < 1e-9,
+            "{elbow}"
+        );
         let sides: Vec<LabelKind> = labels
             .iter()
             .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below))
@@ -344,7 +361,10 @@ mod tests {
         assert_eq!(legend[1].swatches.len(), 3, "one arc per joint");
         assert_eq!(
             legend[2].swatches,
-            [(Mark::Dots, palette::ABOVE), (Mark::Diamond, palette::BELOW)]
+            [
+                (Mark::Dots, palette::ABOVE),
+                (Mark::Diamond, palette::BELOW)
+            ]
         );
         assert!(super::legend(Layers::NONE).is_empty());
     }
@@ -367,7 +387,10 @@ mod tests {
         }
         for label in &axes {
             let [x, y] = label.at;
-            assert!((300.0..=450.0).contains(&x) && (4.0..=154.0).contains(&y), "{label:?}");
+            assert!(
+                (300.0..=450.0).contains(&x) && (4.0..=154.0).contains(&y),
+                "{label:?}"
+            );
         }
     }
 }

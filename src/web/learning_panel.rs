@@ -6,7 +6,8 @@ use std::rc::Rc;
 
 use glam::DVec2;
 use web_sys::{
-    CanvasRenderingContext2d, Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
+    CanvasRenderingContext2d, Element, Event, HtmlButtonElement, HtmlCanvasElement, HtmlElement,
+    HtmlInputElement,
 };
 
 use super::dom::{self, append, element, listen, typed};

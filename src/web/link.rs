@@ -175,6 +175,9 @@ mod tests {
             ghosts: false,
             refinement: false,
             truth: false,
+            classes: false,
+            within: false,
+            scale: false,
             ..Layers::FIRST
         };
         assert_eq!(

@@ -90,7 +90,12 @@ impl Plot {
         for (j, colour) in palette::JOINT_LINES.into_iter().enumerate() {
             let values: Vec<f64> = trajectory.samples.iter().map(|s| s.posture.0[j]).collect();
             let top = band * j as f64 + 12.0;
-            let frame = Frame::new([0.0, w], [top, top + band - 14.0], duration(&times), range(&values));
+            let frame = Frame::new(
+                [0.0, w],
+                [top, top + band - 14.0],
+                duration(&times),
+                range(&values),
+            );
             frame.value_axis(&self.context, JOINT_NAMES[j], colour);
             frame.line(&self.context, &times, &values, colour, JOINT_DASHES[j]);
             frame.cursor(&self.context, time_ms);
@@ -137,7 +142,12 @@ impl Frame {
     /// A plotting area across `[left, right]` and down `[top, bottom]` (CSS pixels), leaving
     /// room on the left for the value axis's numbers, showing `duration` ms and the values
     /// `[low, high]`.
-    fn new([left, right]: [f64; 2], [top, bottom]: [f64; 2], duration: f64, [low, high]: [f64; 2]) -> Self {
+    fn new(
+        [left, right]: [f64; 2],
+        [top, bottom]: [f64; 2],
+        duration: f64,
+        [low, high]: [f64; 2],
+    ) -> Self {
         Self {
             left: left + 34.0,
             right: right - 8.0,
@@ -168,7 +178,11 @@ impl Frame {
         c.set_font("10px system-ui, sans-serif");
         c.set_fill_style_str(&palette::MUTED.css());
         c.set_text_align("right");
-        let _ = c.fill_text(&format!("{:.0}", self.high), self.left - 3.0, self.top + 8.0);
+        let _ = c.fill_text(
+            &format!("{:.0}", self.high),
+            self.left - 3.0,
+            self.top + 8.0,
+        );
         let _ = c.fill_text(&format!("{:.0}", self.low), self.left - 3.0, self.bottom);
         c.set_text_align("left");
         c.set_font("11px system-ui, sans-serif");

@@ -1186,7 +1186,12 @@ impl State {
             .collect();
         if self.panel == Panel::ConfigurationSpace {
             let (rect, hip) = (self.space_rect(), self.space_hip_angle());
-            labels.extend(figure::space_axes(&self.task.body, rect, hip, self.pixel_ratio));
+            labels.extend(figure::space_axes(
+                &self.task.body,
+                rect,
+                hip,
+                self.pixel_ratio,
+            ));
         }
         labels
     }

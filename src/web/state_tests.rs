@@ -496,7 +496,15 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     let mut state = sized("", still);
     state.update(Msg::PresetStep(1));
     assert_eq!(state.preset(), Some((0, 0)));
-    assert_eq!(state.layers(), PRESETS[0].layers());
+    let scale = Layers {
+        scale: true,
+        ..PRESETS[0].layers()
+    };
+    assert_eq!(
+        state.layers(),
+        scale,
+        "the figure's layers and the scale bar"
+    );
     assert!(state.playback().playing && state.playback().time_ms == 0.0);
     state.update(Msg::PresetStep(-1));
     assert_eq!(state.preset(), Some((19, 0)));
@@ -725,7 +733,10 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
     let at = [(px.x + f64::from(x)) / 2.0, (px.y + f64::from(y)) / 2.0];
     let v1 = state.labels().into_iter().find(|l| l.text == "V1").unwrap();
     let (dx, dy) = (v1.at[0] - at[0], v1.at[1] - at[1]);
-    assert!(dx > 0.0 && dy < 0.0 && dx.hypot(dy) < 20.0, "beside V1: {dx}, {dy}");
+    assert!(
+        dx > 0.0 && dy < 0.0 && dx.hypot(dy) < 20.0,
+        "beside V1: {dx}, {dy}"
+    );
     assert!(
         state.labels().iter().any(|l| l.text == "V2"),
         "Fig. 15 moves the via point"
@@ -757,4 +768,39 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
         .collect();
     assert_eq!(angles.len(), 3);
     assert!(angles[0].starts_with("θ1 = "));
+}
+
+/// Each figure opens with the annotations that make its point: the scale bar in every one, the
+/// joint angles in Fig. 2, the stored postures' classes in Fig. 9, and the joint angles on
+/// demand in any other.
+#[test]
+fn figures_open_with_their_annotations_and_the_angles_are_a_layer() {
+    let mut state = sized("", still);
+    for (index, angles, classes) in [(1, true, false), (8, false, true), (10, false, false)] {
+        state.update(Msg::Preset { index, variant: 0 });
+        let layers = state.layers();
+        assert!(layers.scale, "Fig. {}", index + 1);
+        assert_eq!(
+            (layers.angles, layers.classes),
+            (angles, classes),
+            "Fig. {}",
+            index + 1
+        );
+    }
+    let count = |state: &State| {
+        let labels = state.labels();
+        labels.iter().filter(|l| l.kind == LabelKind::Angle).count()
+    };
+    assert_eq!(count(&state), 0);
+    let angles = LAYERS.iter().position(|l| l.name == "angles").unwrap();
+    state.update(Msg::Layer {
+        index: angles,
+        on: true,
+    });
+    let panels = state.panels_shown().len();
+    assert_eq!(
+        count(&state),
+        3 * panels,
+        "θ1, θ2, θ3 in each panel, on demand"
+    );
 }
