@@ -143,12 +143,11 @@ mod tests {
         let posture = Posture([100.0, 250.0, 40.0]);
         let joints = body.joints(&posture);
         let arcs = angle_arcs(&body, &posture);
-        for k in 0..3 {
-            assert_eq!(arcs[k].centre, joints.0[k], "joint {k}");
-            assert_eq!(arcs[k].sweep_degrees, posture.0[k]);
+        for (k, arc) in arcs.iter().enumerate() {
+            assert_eq!(arc.centre, joints.0[k], "joint {k}");
+            assert_eq!(arc.sweep_degrees, posture.0[k]);
             // The arc ends along the segment the angle turns.
-            let end =
-                DVec2::from_angle((arcs[k].from_degrees + arcs[k].sweep_degrees).to_radians());
+            let end = DVec2::from_angle((arc.from_degrees + arc.sweep_degrees).to_radians());
             let segment = (joints.0[k + 1] - joints.0[k]).normalize();
             assert!(
                 (end - segment).length() < 1e-9,
