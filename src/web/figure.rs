@@ -118,7 +118,7 @@ pub fn panel_labels(
         kind: LabelKind::Point,
     };
     if layers.target {
-        labels.push(point("T".to_owned(), beside(panel.task.target, 20.0)));
+        labels.push(point("T".to_owned(), beside(panel.task.target, 24.0)));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         labels.extend(via_points(avoidance).map(|(i, p)| point(format!("V{i}"), beside(p, 5.0))));
@@ -325,7 +325,7 @@ mod tests {
         };
         // The target's ring and ticks reach 20 px out; its label is clear of them.
         let t = named("T") - css(task.target);
-        assert!(t.x > 20.0 && t.y < -20.0 && t.length() < 40.0, "{t}");
+        assert!(t.x > 24.0 && t.y < -24.0 && t.length() < 45.0, "{t}");
         let (_, via) = via_points(outcome.avoidance.as_ref().unwrap())
             .next()
             .unwrap();

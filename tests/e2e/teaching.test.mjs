@@ -4,7 +4,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour } from './support.mjs';
+import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour, result } from './support.mjs';
 
 const shared = shareBrowser();
 
@@ -70,6 +70,41 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     assert.deepEqual(titles, ['A: rectangle', 'B: circle'], 'drawn side by side under their titles');
     await variants.nth(1).click();
     await page.waitForFunction(() => decodeURIComponent(location.hash).includes('"circle"'));
+  });
+
+  test('the legend lists the layers drawn and the labels sit beside what they name', async () => {
+    const { page, problems } = await open();
+    await page.selectOption('#preset', '10');
+    await page.waitForFunction(() => JSON.parse(window.reach.shown()).status === 'reached' && !JSON.parse(window.reach.shown()).pending);
+    const legend = await page.$$eval('#legend li', (rows) => rows.map((r) => r.dataset.layer));
+    // Fig. 11 draws its obstacles, the construction, the postures, the path, the target, the
+    // figure and the scale bar; its obstacles lie within reach, so no part-within-reach outline.
+    assert.deepEqual(legend, ['obstacles', 'construction', 'ghosts', 'path', 'target', 'figure', 'scale']);
+    for (const name of legend) assert.equal(await page.$eval(`#layer-${name}`, (e) => e.checked), true, `${name} is on`);
+    const swatches = await page.$$eval('#legend li[data-layer="path"] .mark', (ms) => ms.map((m) => getComputedStyle(m).getPropertyValue('--mark').trim()));
+    assert.deepEqual(swatches, ['#0072b2'], 'the hand path in its colour');
+
+    await page.click('#layer-straight');
+    await page.waitForFunction(() => document.querySelector('#legend li[data-layer="straight"]'));
+
+    const view = JSON.parse(await page.getAttribute('#scene', 'data-view'));
+    const canvas = await page.locator('#scene').boundingBox();
+    const plan = await result(page);
+    const [vx, vy] = plan.attempts[0].via_point;
+    const at = [canvas.x + view.originX + vx * view.scale, canvas.y + view.originY - vy * view.scale];
+    const label = page.locator('#labels .label-point', { hasText: /^V1$/ }).first();
+    const box = await label.boundingBox();
+    const centre = [box.x + box.width / 2, box.y + box.height / 2];
+    const [dx, dy] = [centre[0] - at[0], centre[1] - at[1]];
+    assert.ok(dx > 3 && dy < -3 && Math.hypot(dx, dy) < 25, `V1 beside its via point: ${dx.toFixed(1)}, ${dy.toFixed(1)} px`);
+    assert.ok(box.x > at[0] || box.y + box.height < at[1], 'V1 does not cover its via point');
+
+    const [tx, ty] = plan.target;
+    const t = await page.locator('#labels .label-point', { hasText: /^T$/ }).first().boundingBox();
+    const tAt = [canvas.x + view.originX + tx * view.scale, canvas.y + view.originY - ty * view.scale];
+    // The ring's ticks reach 20 px out from the target (src/render/reach.rs).
+    assert.ok(t.x > tAt[0] + 20 && t.y + t.height < tAt[1], 'T is clear of the target ring and its ticks');
+    assert.deepEqual(problems, []);
   });
 
   test('the learning panel shows progress, can be cancelled, and gives the numbers reach experiment gives', async () => {
