@@ -9,6 +9,7 @@
 
 use glam::DVec2;
 
+use crate::model::avoidance::Avoidance;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
@@ -88,7 +89,6 @@ pub struct PanelShown<'a> {
 pub fn panel_labels(
     panel: &PanelShown,
     layers: Layers,
-    angles: bool,
     time_ms: f64,
     pixel_ratio: f64,
 ) -> Vec<Label> {
@@ -122,27 +122,12 @@ pub fn panel_labels(
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         labels.extend(via_points(avoidance).map(|(i, p)| point(format!("V{i}"), beside(p, 5.0))));
-        for (jto, _) in &avoidance.sides {
-            let (a, b) = (jto.hip, jto.center);
-            let normal = jto.above_normal() * 18.0 * px;
-            let mid = a.lerp(b, 0.6);
-            for (kind, text, at) in [
-                (LabelKind::Above, "above", mid + normal),
-                (LabelKind::Below, "below", mid - normal),
-            ] {
-                let text = text.to_owned();
-                labels.push(Label {
-                    text,
-                    at: css(at),
-                    kind,
-                });
-            }
-        }
+        labels.extend(side_labels(avoidance, px, &css));
     }
     if layers.knowledge {
         labels.extend(named_postures(panel, &css));
     }
-    if angles {
+    if layers.angles {
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
         labels.extend(angle_labels(panel.task, &posture, px, &css));
@@ -159,11 +144,31 @@ pub fn panel_labels(
     labels
 }
 
+/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out from a point
+/// 60 % of the way from the hip to the obstacle, in a view of `px` cm per pixel.
+fn side_labels(avoidance: &Avoidance, px: f64, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<Label> {
+    let mut labels = Vec::new();
+    for (jto, _) in &avoidance.sides {
+        let normal = jto.above_normal() * 18.0 * px;
+        let middle = jto.hip.lerp(jto.center, 0.6);
+        for (kind, text, at) in [
+            (LabelKind::Above, "above", middle + normal),
+            (LabelKind::Below, "below", middle - normal),
+        ] {
+            let text = text.to_owned();
+            labels.push(Label {
+                text,
+                at: css(at),
+                kind,
+            });
+        }
+    }
+    labels
+}
+
 /// The via points in the order they were tried, numbered from 1: each clearance tried for an
 /// obstacle gives the next (Fig. 15's V1, V2, V3).
-fn via_points(
-    avoidance: &crate::model::avoidance::Avoidance,
-) -> impl Iterator<Item = (usize, DVec2)> + '_ {
+fn via_points(avoidance: &Avoidance) -> impl Iterator<Item = (usize, DVec2)> + '_ {
     let mut seen: Vec<DVec2> = Vec::new();
     for a in &avoidance.attempts {
         if !seen.iter().any(|p| p.distance(a.via.point) < 1e-9) {
@@ -317,7 +322,7 @@ mod tests {
             view,
             rect: [0, 28, 800, 600],
         };
-        let labels = panel_labels(&panel, Layers::ALL, true, 0.0, 1.0);
+        let labels = panel_labels(&panel, Layers::ALL, 0.0, 1.0);
         let css = |world: DVec2| view.to_px(world) + DVec2::new(0.0, 28.0);
         let named = |text: &str| {
             let label = labels.iter().find(|l| l.text == text).expect(text);

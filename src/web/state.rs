@@ -1174,13 +1174,7 @@ impl State {
             .panels_shown()
             .iter()
             .flat_map(|p| {
-                figure::panel_labels(
-                    p,
-                    self.layers,
-                    self.layers.angles,
-                    self.playback.time_ms,
-                    self.pixel_ratio,
-                )
+                figure::panel_labels(p, self.layers, self.playback.time_ms, self.pixel_ratio)
             })
             .filter(|l| !(l.kind == LabelKind::Title && l.text.is_empty()))
             .collect();
