@@ -297,7 +297,14 @@ impl Page {
         let view = state.view();
         if let Some(drawing) = &mut self.drawing {
             let drawn = drawing.draw(state, &view, &self.status);
-            self.show_legend(figure::legend(drawn));
+            // A figure carries its legend in the drawing; outside the figures the layer list
+            // beside the drawing, each layer with its swatch, is the legend.
+            let shown = if state.preset().is_some() {
+                drawn
+            } else {
+                Layers::NONE
+            };
+            self.show_legend(figure::legend(shown));
         }
         self.show_labels(state);
         if let Some((speed, angles)) = &self.plots {
