@@ -33,8 +33,10 @@ pub enum LabelKind {
     Above,
     /// "below" on a JTO line, on the side of the stored postures drawn as diamonds.
     Below,
-    /// A joint angle's value (Fig. 2).
+    /// A joint angle's value (Fig. 2), in the panel's top-left corner.
     Angle,
+    /// A joint angle's name at its arc.
+    AngleTag,
     /// The scale bar's length.
     Scale,
     /// An axis's name or the end of its range.
@@ -50,6 +52,7 @@ impl LabelKind {
             Self::Above => "above",
             Self::Below => "below",
             Self::Angle => "angle",
+            Self::AngleTag => "angle-tag",
             Self::Scale => "scale",
             Self::Axis => "axis",
         }
@@ -130,7 +133,8 @@ pub fn panel_labels(
     if layers.angles {
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
-        labels.extend(angle_labels(panel.task, &posture, px, &css));
+        let corner = [x / pixel_ratio, y / pixel_ratio];
+        labels.extend(angle_labels(panel.task, &posture, px, corner, &css));
     }
     if layers.scale {
         let [a, b] = annotate::scale_bar(&panel.view);
@@ -210,23 +214,29 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
         .collect()
 }
 
-/// θ1, θ2 and θ3 of `posture` with their values, each just outside the middle of its arc
-/// (Fig. 2), in a view of `px` cm per pixel.
+/// θ1, θ2 and θ3 of `posture` (Fig. 2): each name just outside the middle of its arc, in a
+/// view of `px` cm per pixel, and the values one under the other from the panel's top-left
+/// corner `corner` (CSS pixels), where they crowd neither the figure nor each other however
+/// close the joints are.
 fn angle_labels(
     task: &Task,
     posture: &Posture,
     px: f64,
+    corner: [f64; 2],
     css: &dyn Fn(DVec2) -> [f64; 2],
 ) -> Vec<Label> {
-    annotate::angle_arcs(&task.body, posture)
-        .iter()
-        .enumerate()
-        .map(|(j, arc)| Label {
-            text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
-            at: css(arc.label_at(16.0, px)),
-            kind: LabelKind::Angle,
-        })
-        .collect()
+    let arcs = annotate::angle_arcs(&task.body, posture);
+    let tags = arcs.iter().enumerate().map(|(j, arc)| Label {
+        text: format!("θ{}", j + 1),
+        at: css(arc.label_at(9.0, px)),
+        kind: LabelKind::AngleTag,
+    });
+    let values = (0..3).map(|j| Label {
+        text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
+        at: [corner[0] + 8.0, corner[1] + 14.0 + 16.0 * j as f64],
+        kind: LabelKind::Angle,
+    });
+    tags.chain(values).collect()
 }
 
 /// The axes of the configuration-space panel in the canvas's square `rect` (physical pixels;
@@ -337,10 +347,14 @@ mod tests {
         let v = named("V1") - css(via);
         assert!(v.x > 5.0 && v.y < -5.0 && v.length() < 25.0, "{v}");
         let arcs = annotate::angle_arcs(&task.body, &task.start);
-        let elbow = named(&format!("θ3 = {:.0}°", task.start.0[2])) - css(arcs[2].centre);
-        assert!(
-            (elbow.length() - arcs[2].radius_px - 16.0).abs() < 1e-9,
-            "{elbow}"
+        let elbow = named("θ3") - css(arcs[2].centre);
+        let beyond = elbow.length() - arcs[2].radius_px;
+        assert!((beyond - 9.0).abs() < 1e-9, "{elbow}");
+        let value = named(&format!("θ3 = {:.0}°", task.start.0[2]));
+        assert_eq!(
+            value,
+            DVec2::new(8.0, 28.0 + 46.0),
+            "the values from the corner"
         );
         let sides: Vec<LabelKind> = labels
             .iter()

@@ -51,7 +51,7 @@ struct Page {
     /// The labels' layer over the canvas, and the labels it shows.
     labels: Element,
     labels_shown: Vec<Label>,
-    /// The legend over the canvas, and the rows it shows.
+    /// The legend under the canvas, and the rows it shows.
     legend: Element,
     legend_shown: Vec<LegendEntry>,
     frames: u32,
@@ -172,9 +172,9 @@ async fn launch(
         description: dom::by_id("scene-description").ok(),
         canvas: canvas.clone(),
         drawing,
-        labels: label_layer(&canvas, "labels")?,
+        labels: label_layer(&canvas)?,
         labels_shown: Vec::new(),
-        legend: label_layer(&canvas, "legend")?,
+        legend: legend_strip(&canvas)?,
         legend_shown: Vec::new(),
         frames: 0,
     };
@@ -297,14 +297,7 @@ impl Page {
         let view = state.view();
         if let Some(drawing) = &mut self.drawing {
             let drawn = drawing.draw(state, &view, &self.status);
-            // A figure carries its legend in the drawing; outside the figures the layer list
-            // beside the drawing, each layer with its swatch, is the legend.
-            let shown = if state.preset().is_some() {
-                drawn
-            } else {
-                Layers::NONE
-            };
-            self.show_legend(figure::legend(shown));
+            self.show_legend(figure::legend(drawn));
         }
         self.show_labels(state);
         if let Some((speed, angles)) = &self.plots {
@@ -402,7 +395,7 @@ impl Page {
         self.labels_shown = labels;
     }
 
-    /// Lists the layers drawn in the legend over the canvas, each with its swatches (rebuilt
+    /// Lists the layers drawn in the legend under the canvas, each with its swatches (rebuilt
     /// only when they change); hidden when nothing is drawn.
     fn show_legend(&mut self, legend: Vec<LegendEntry>) {
         if legend == self.legend_shown {
@@ -507,13 +500,26 @@ fn explain_missing_figure(problem: &str) {
     message.set_hidden(false);
 }
 
-/// A layer over the canvas, in the canvas's parent, that lets the pointer through to the
-/// canvas: the labels' (`labels`) or the legend's (`legend`).
-fn label_layer(canvas: &HtmlCanvasElement, name: &str) -> Result<Element, String> {
+/// The legend's strip, right under the drawing (after the box that holds the canvas): there it
+/// covers nothing drawn at any size, and a screenshot of the figure still shows it.
+fn legend_strip(canvas: &HtmlCanvasElement) -> Result<Element, String> {
+    let parent = canvas
+        .parent_element()
+        .ok_or("the canvas has no parent to put the legend after")?;
+    let strip = dom::element("div", &[("id", "legend"), ("class", "legend empty")], None);
+    parent
+        .insert_adjacent_element("afterend", &strip)
+        .map_err(|_| "the legend could not be placed under the canvas")?;
+    Ok(strip)
+}
+
+/// The layer the labels are placed in: a box over the canvas, in the canvas's parent, that
+/// lets the pointer through to the canvas.
+fn label_layer(canvas: &HtmlCanvasElement) -> Result<Element, String> {
     let parent = canvas
         .parent_element()
         .ok_or("the canvas has no parent to hold its labels")?;
-    let layer = dom::element("div", &[("id", name), ("class", name)], None);
+    let layer = dom::element("div", &[("id", "labels"), ("class", "labels")], None);
     dom::append(&parent, &layer);
     Ok(layer)
 }
