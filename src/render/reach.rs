@@ -249,7 +249,6 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
     drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
     if let Some(avoidance) = &outcome.avoidance {
-        drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
         drawing.layer(|l| &mut l.attempts, |s| attempts(s, avoidance, px));
         drawing.layer(|l| &mut l.straight, |s| straight(s, task, avoidance, px));
     }
@@ -269,6 +268,10 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
         .sample_at(input.time_ms)
         .map_or(task.start, |s| s.posture);
     drawing.layer(|l| &mut l.figure, |s| figure(s, task, &posture, px));
+    // The construction over the figure, whose limbs would hide the beams and via points.
+    if let Some(avoidance) = &outcome.avoidance {
+        drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
+    }
     drawing.layer(
         |l| &mut l.angles,
         |s| annotate::angles(s, &task.body, &posture, px),

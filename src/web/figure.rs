@@ -124,7 +124,11 @@ pub fn panel_labels(
         labels.push(point("T".to_owned(), beside(panel.task.target, 24.0)));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
-        labels.extend(via_points(avoidance).map(|(i, p)| point(format!("V{i}"), beside(p, 5.0))));
+        let mut taken: Vec<[f64; 2]> = Vec::new();
+        for (i, p) in via_points(avoidance) {
+            let at = clear_of(beside(p, 5.0), &mut taken);
+            labels.push(point(format!("V{i}"), at));
+        }
         labels.extend(side_labels(avoidance, px, &css));
     }
     if layers.knowledge {
@@ -146,6 +150,20 @@ pub fn panel_labels(
         });
     }
     labels
+}
+
+/// `at`, moved down a line at a time until it is clear of every label in `taken`, which it
+/// joins: via points a clearance step apart would otherwise have their names on top of
+/// each other (Fig. 15).
+fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>) -> [f64; 2] {
+    while taken
+        .iter()
+        .any(|t| (t[0] - at[0]).abs() < 22.0 && (t[1] - at[1]).abs() < 14.0)
+    {
+        at[1] += 15.0;
+    }
+    taken.push(at);
+    at
 }
 
 /// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out from a point
