@@ -309,9 +309,11 @@ impl Drawing {
     }
 }
 
-/// Every movement tried, dotted (Fig. 15).
+/// Every movement tried, dotted, and its via point, a hollow diamond (Fig. 15).
 fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for attempt in &avoidance.attempts {
+        let size = DVec2::splat(7.0 * px);
+        scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
         scene.dashed_path(
             &attempt.path,
             1.0 * px,

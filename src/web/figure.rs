@@ -125,7 +125,7 @@ pub fn panel_labels(
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let mut taken: Vec<[f64; 2]> = Vec::new();
-        for (i, p) in via_points(avoidance) {
+        for (i, p) in via_points(avoidance, layers.attempts) {
             let at = clear_of(beside(p, 5.0), &mut taken);
             labels.push(point(format!("V{i}"), at));
         }
@@ -188,18 +188,18 @@ fn side_labels(avoidance: &Avoidance, px: f64, css: &dyn Fn(DVec2) -> [f64; 2]) 
     labels
 }
 
-/// The via points in the order they were tried, numbered from 1: each clearance tried for an
-/// obstacle gives the next (Fig. 15's V1, V2, V3).
-fn via_points(avoidance: &Avoidance) -> impl Iterator<Item = (usize, DVec2)> + '_ {
+/// The via points drawn, numbered from 1: with the tried movements shown, every via point in
+/// the order it was tried, each clearance tried for an obstacle giving the next (Fig. 15's V1,
+/// V2, V3); else only those of the final movement, in its order.
+fn via_points(avoidance: &Avoidance, tried: bool) -> impl Iterator<Item = (usize, DVec2)> + '_ {
+    let attempts = avoidance.attempts.iter().filter(move |_| tried);
+    let points = attempts
+        .map(|a| a.via.point)
+        .chain(avoidance.via_steps.iter().map(|s| s.via.point));
     let mut seen: Vec<DVec2> = Vec::new();
-    for a in &avoidance.attempts {
-        if !seen.iter().any(|p| p.distance(a.via.point) < 1e-9) {
-            seen.push(a.via.point);
-        }
-    }
-    for s in &avoidance.via_steps {
-        if !seen.iter().any(|p| p.distance(s.via.point) < 1e-9) {
-            seen.push(s.via.point);
+    for p in points {
+        if !seen.iter().any(|q| q.distance(p) < 1e-9) {
+            seen.push(p);
         }
     }
     seen.into_iter().enumerate().map(|(i, p)| (i + 1, p))
@@ -359,7 +359,7 @@ mod tests {
         // The target's ring and ticks reach 20 px out; its label is clear of them.
         let t = named("T") - css(task.target);
         assert!(t.x > 24.0 && t.y < -24.0 && t.length() < 45.0, "{t}");
-        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap())
+        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap(), true)
             .next()
             .unwrap();
         let v = named("V1") - css(via);
