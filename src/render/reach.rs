@@ -54,7 +54,7 @@ pub mod palette {
     /// configuration-space panel: blue and vermillion, apart under every colour blindness, and
     /// drawn as discs and diamonds.
     pub const ABOVE: Color = Color([0, 114, 178, 200]);
-    pub const BELOW: Color = Color([213, 94, 0, 200]);
+    pub const BELOW: Color = Color([196, 82, 0, 230]);
     /// The outline of an obstacle's part within reach, dashed.
     pub const WITHIN: Color = super::JOINT;
     /// The scale bar.
