@@ -244,13 +244,11 @@ impl LearningPanel {
     fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
         let (w, h) = self.begin();
         let c = self.plot.context();
-        let scale = (w / 170.0).min(h / 180.0);
-        let to = |p: DVec2| {
-            (
-                w / 2.0 + (p.x - 40.0) * scale,
-                h / 2.0 - (p.y - 40.0) * scale,
-            )
-        };
+        // The world from −45 to 125 cm forward and −50 to 130 cm up, in the room the axes
+        // leave.
+        let (left, right, top, bottom) = (30.0, w - 6.0, 30.0, h - 28.0);
+        let scale = ((right - left) / 170.0).min((bottom - top) / 180.0);
+        let to = |p: DVec2| (left + (p.x + 45.0) * scale, bottom - (p.y + 50.0) * scale);
         c.set_fill_style_str(&palette::KNOWLEDGE.css());
         for &p in before {
             let (x, y) = to(p);
@@ -285,10 +283,10 @@ impl LearningPanel {
             c.set_text_align("right");
             let _ = c.fill_text(&format!("{cm:.0}"), x0 - 3.0, y + 4.0);
         }
-        c.set_text_align("right");
-        let _ = c.fill_text("forward (cm) →", x1, y0 - 4.0);
+        c.set_text_align("center");
+        let _ = c.fill_text("forward (cm)", (x0 + x1) / 2.0, y0 + 25.0);
         c.set_text_align("left");
-        let _ = c.fill_text("↑ up (cm)", x0 + 4.0, y1 + 10.0);
+        let _ = c.fill_text("up (cm)", 4.0, y1 - 10.0);
     }
 }
 
