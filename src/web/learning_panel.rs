@@ -273,11 +273,12 @@ impl LearningPanel {
             6.0,
             12.0,
         );
-        let (x0, y0) = to(DVec2::new(-40.0, -40.0));
-        let (x1, y1) = to(DVec2::new(120.0, 120.0));
+        let (x0, y0) = to(DVec2::new(-45.0, -50.0));
+        let (x1, y1) = to(DVec2::new(125.0, 130.0));
         frame(c, [x0, x1, y1, y0], false);
         for cm in [-40.0, 0.0, 40.0, 80.0, 120.0] {
             let (x, y) = to(DVec2::splat(cm));
+            // Ticks along the frame, which holds every hand location drawn.
             c.set_text_align("center");
             let _ = c.fill_text(&format!("{cm:.0}"), x, y0 + 12.0);
             c.set_text_align("right");
