@@ -152,12 +152,14 @@ impl Layers {
         scale: false,
     };
 
-    /// What the page shows at first: everything but the tried movements, the strobe and the
-    /// joint angles.
+    /// What the page shows at first: everything but the tried movements, the strobe, the
+    /// joint angles and the stored postures' classes (Fig. 9's, which would recolour the
+    /// knowledge base whenever there is an obstacle).
     pub const FIRST: Self = Self {
         attempts: false,
         strobe: false,
         angles: false,
+        classes: false,
         ..Self::ALL
     };
 }
@@ -773,7 +775,11 @@ mod tests {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig09-partitioning.json"
         ));
-        let (_, drawn) = drawn_scene(&input(&task, &outcome, &view, Layers::FIRST));
+        let classes = Layers {
+            classes: true,
+            ..Layers::FIRST
+        };
+        let (_, drawn) = drawn_scene(&input(&task, &outcome, &view, classes));
         assert!(drawn.obstacles && drawn.construction && drawn.classes);
         assert!(!drawn.angles && !drawn.attempts, "layers off are not drawn");
     }
