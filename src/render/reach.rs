@@ -75,7 +75,7 @@ pub mod palette {
 
     /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
     /// that the page, the plots and the scene share one palette.
-    pub const CSS_PROPERTIES: [(&str, Color); 11] = [
+    pub const CSS_PROPERTIES: [(&str, Color); 14] = [
         ("--paper", super::BACKGROUND),
         ("--ink", super::JOINT),
         ("--muted", MUTED),
@@ -87,6 +87,9 @@ pub mod palette {
         ("--page", PAGE),
         ("--panel", PANEL),
         ("--error", ERROR),
+        ("--obstacle", OBSTACLE),
+        ("--above", ABOVE),
+        ("--below", BELOW),
     ];
 }
 
