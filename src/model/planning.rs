@@ -50,7 +50,7 @@ pub enum Refine {
 
 impl Refine {
     /// `"instance_generation"` or `"none"`, as in a scenario file.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Refine::InstanceGeneration => "instance_generation",
             Refine::None => "none",

@@ -105,32 +105,9 @@ impl Controls {
         for id in ["acceptable_distance", "beta", "max_cycles"] {
             numeric(&correction, id);
         }
-        let mode = choice(
-            app,
-            &correction,
-            "mode",
-            "correction shown",
-            &[
-                ("covert", "covert: move to the final posture"),
-                ("overt", "overt: move through each cycle"),
-            ],
-            Choice::Mode,
-        );
+        let mode = choice(app, &correction, Choice::Mode);
         numeric(&correction, "refine_budget");
-        let refine = choice(
-            app,
-            &correction,
-            "refine",
-            "when eq. 12 misses A",
-            &[
-                (
-                    Refine::InstanceGeneration.name(),
-                    "instance generation near the best cycle",
-                ),
-                (Refine::None.name(), "none: eq. 12 as printed"),
-            ],
-            Choice::Refine,
-        );
+        let refine = choice(app, &correction, Choice::Refine);
 
         let knowledge = fields("Knowledge base");
         numeric(&knowledge, "count");
@@ -139,19 +116,7 @@ impl Controls {
         on_click(app, &renew, Msg::NewKnowledge);
 
         let contact_set = fields("Contact point");
-        let contact = choice(
-            app,
-            &contact_set,
-            "contact",
-            "reach with",
-            &[
-                ("fingertip", "the fingertip"),
-                ("tool", "a hand-held tool"),
-                ("forearm", "the middle of the forearm"),
-                ("elbow", "the elbow"),
-            ],
-            Choice::Contact,
-        );
+        let contact = choice(app, &contact_set, Choice::Contact);
         numeric(&contact_set, "tool");
 
         let obstacles = obstacle_controls(app, &fields("Obstacles"));
@@ -159,28 +124,10 @@ impl Controls {
         let avoidance = fields("Obstacle avoidance");
         numeric(&avoidance, "clearance");
         numeric(&avoidance, "max_clearance");
-        let delay_mode = choice(
-            app,
-            &avoidance,
-            "delay-mode",
-            "delay",
-            &[("search", "search 10 % … 100 %"), ("fixed", "fixed")],
-            Choice::DelayMode,
-        );
+        let delay_mode = choice(app, &avoidance, Choice::DelayMode);
         numeric(&avoidance, "delay");
         numeric(&avoidance, "limb_thickness");
-        let criterion = choice(
-            app,
-            &avoidance,
-            "partition-by",
-            "above or below chosen by",
-            &[
-                ("total_cost", "total cost"),
-                ("spatial_error", "spatial error"),
-                ("travel_cost", "travel cost"),
-            ],
-            Choice::Criterion,
-        );
+        let criterion = choice(app, &avoidance, Choice::Criterion);
         let check = button(&avoidance, "run-check", "Check the ground truth");
         on_click(app, &check, Msg::RunCheck);
 
@@ -238,7 +185,7 @@ impl Controls {
         let scenario = app.scenario();
         for (index, slider) in &self.sliders {
             let control = &CONTROLS[*index];
-            let value = (control.get)(scenario);
+            let value = control.get(scenario);
             dom::set_number(&slider.input, control.position(value));
             if control.kind == ControlKind::Number {
                 continue;
@@ -677,14 +624,8 @@ fn set_disabled(e: &HtmlElement, disabled: bool) {
 }
 
 /// A labelled select that sends its new value as `choice`.
-fn choice(
-    app: &Shared,
-    parent: &Element,
-    id: &str,
-    label: &str,
-    options: &[(&str, &str)],
-    choice: Choice,
-) -> HtmlSelectElement {
+fn choice(app: &Shared, parent: &Element, choice: Choice) -> HtmlSelectElement {
+    let (id, label, options) = choice_text(choice);
     let list = select(parent, id, label, options);
     let s = list.clone();
     on(app, &list, "change", move || Msg::Choice {
@@ -692,6 +633,64 @@ fn choice(
         value: s.value(),
     });
     list
+}
+
+const REFINE_OPTIONS: &[(&str, &str)] = &[
+    (
+        Refine::InstanceGeneration.name(),
+        "instance generation near the best cycle",
+    ),
+    (Refine::None.name(), "none: eq. 12 as printed"),
+];
+
+/// A choice's element id, label and options (value, text).
+fn choice_text(
+    choice: Choice,
+) -> (
+    &'static str,
+    &'static str,
+    &'static [(&'static str, &'static str)],
+) {
+    match choice {
+        Choice::Mode => (
+            "mode",
+            "correction shown",
+            &[
+                ("covert", "covert: move to the final posture"),
+                ("overt", "overt: move through each cycle"),
+            ],
+        ),
+        Choice::Refine => ("refine", "when eq. 12 misses A", REFINE_OPTIONS),
+        Choice::Contact => (
+            "contact",
+            "reach with",
+            &[
+                ("fingertip", "the fingertip"),
+                ("tool", "a hand-held tool"),
+                ("forearm", "the middle of the forearm"),
+                ("elbow", "the elbow"),
+            ],
+        ),
+        Choice::DelayMode => (
+            "delay-mode",
+            "delay",
+            &[("search", "search 10 % … 100 %"), ("fixed", "fixed")],
+        ),
+        Choice::Criterion => (
+            "partition-by",
+            "above or below chosen by",
+            &[
+                ("total_cost", "total cost"),
+                ("spatial_error", "spatial error"),
+                ("travel_cost", "travel cost"),
+            ],
+        ),
+        Choice::ObstacleShape => (
+            "obstacle-shape",
+            "shape",
+            &[("circle", "circle"), ("rect", "rectangle")],
+        ),
+    }
 }
 
 /// Sends what `msg` makes on every `event` at `target`.
@@ -722,14 +721,7 @@ fn obstacle_controls(app: &Shared, set: &Element) -> ObstacleControls {
             }
         });
     }
-    let shape = choice(
-        app,
-        set,
-        "obstacle-shape",
-        "shape",
-        &[("circle", "circle"), ("rect", "rectangle")],
-        Choice::ObstacleShape,
-    );
+    let shape = choice(app, set, Choice::ObstacleShape);
     let [size, height, angle] = ObstacleSlider::ALL.map(|which| obstacle_slider(app, set, which));
     let remove = button(set, "remove-obstacle", "Remove this obstacle");
     on_click(app, &remove, Msg::RemoveObstacle);

@@ -5,6 +5,7 @@
 use glam::DVec2;
 
 use crate::model::Scenario;
+use crate::model::cost::MAX_EXPENSE;
 use crate::model::planning::MAX_REFINE_BUDGET;
 use crate::model::scenario::{CircleSpec, ObstacleSpec, RectSpec};
 use crate::model::task::Task;
@@ -228,19 +229,132 @@ pub enum ControlKind {
 
 /// A numeric control of the page, with its value and unit shown.
 pub struct Control {
+    /// The scenario setting it edits.
+    pub field: Setting,
     /// The element id (and the name tests use).
     pub id: &'static str,
-    pub kind: ControlKind,
+    /// What the page calls it, also in messages.
     pub label: &'static str,
+    /// Its unit, shown after the value ("" for none).
     pub unit: &'static str,
+    /// How it shows the range of values it offers, the range and the step between them.
+    pub kind: ControlKind,
     pub min: f64,
     pub max: f64,
     pub step: f64,
-    pub get: fn(&Scenario) -> f64,
-    pub set: fn(&mut Scenario, f64),
+}
+
+/// A scenario setting a control edits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Setting {
+    /// wd (eq. 3).
+    SpatialErrorWeight,
+    /// kj of joint j (eq. 7).
+    Expense(usize),
+    AcceptableDistance,
+    /// β (eq. 12).
+    CorrectionGain,
+    MaxCycles,
+    RefineBudget,
+    Clearance,
+    MaxClearance,
+    /// The fixed delay, in percent of the first plan.
+    Delay,
+    LimbThickness,
+    /// A tool's length; 0 for the fingertip.
+    Tool,
+    StoredPostures,
+    Seed,
+}
+
+impl Setting {
+    /// Its value in `s`.
+    pub fn get(self, s: &Scenario) -> f64 {
+        match self {
+            Setting::SpatialErrorWeight => s.params.w_d,
+            Setting::Expense(j) => s.params.expense[j],
+            Setting::AcceptableDistance => s.params.acceptable_distance,
+            Setting::CorrectionGain => s.params.beta,
+            Setting::MaxCycles => f64::from(s.params.max_cycles),
+            Setting::RefineBudget => f64::from(s.params.refine_budget),
+            Setting::Clearance => s.avoidance.clearance,
+            Setting::MaxClearance => s.avoidance.max_clearance,
+            Setting::Delay => 100.0 * s.avoidance.delay.unwrap_or(0.1),
+            Setting::LimbThickness => s.avoidance.limb_thickness,
+            Setting::Tool => s.contact.tool.unwrap_or(0.0),
+            Setting::StoredPostures => s.knowledge.count.unwrap_or(600) as f64,
+            Setting::Seed => s.knowledge.seed.unwrap_or(1) as f64,
+        }
+    }
+
+    /// Sets it to `v` in `s`, keeping what depends on it consistent (the clearance within the
+    /// largest clearance; stored postures drawn again when their count or seed changes).
+    pub fn set(self, s: &mut Scenario, v: f64) {
+        match self {
+            Setting::SpatialErrorWeight => s.params.w_d = v,
+            Setting::Expense(j) => s.params.expense[j] = v,
+            Setting::AcceptableDistance => s.params.acceptable_distance = v,
+            Setting::CorrectionGain => s.params.beta = v,
+            Setting::MaxCycles => s.params.max_cycles = v.round() as u32,
+            Setting::RefineBudget => s.params.refine_budget = v.round() as u32,
+            Setting::Clearance => {
+                s.avoidance.clearance = v;
+                s.avoidance.max_clearance = s.avoidance.max_clearance.max(v);
+            }
+            Setting::MaxClearance => {
+                s.avoidance.max_clearance = v;
+                s.avoidance.clearance = s.avoidance.clearance.min(v);
+            }
+            Setting::Delay => s.avoidance.delay = Some(v / 100.0),
+            Setting::LimbThickness => s.avoidance.limb_thickness = v,
+            Setting::Tool => {
+                s.contact = Default::default();
+                s.contact.tool = (v > 0.0).then_some(v);
+            }
+            Setting::StoredPostures => {
+                s.knowledge.postures = None;
+                s.knowledge.count = Some(v.round().max(1.0) as usize);
+            }
+            Setting::Seed => {
+                s.knowledge.postures = None;
+                s.knowledge.seed = Some(v.round().max(0.0) as u64);
+            }
+        }
+    }
 }
 
 impl Control {
+    /// The control of `field`, shown as `kind` with element id `id` over `[min, max, step]`.
+    const fn new(
+        field: Setting,
+        id: &'static str,
+        kind: ControlKind,
+        label: &'static str,
+        unit: &'static str,
+        [min, max, step]: [f64; 3],
+    ) -> Self {
+        Self {
+            field,
+            id,
+            kind,
+            label,
+            unit,
+            min,
+            max,
+            step,
+        }
+    }
+
+    /// Its value in `s`.
+    pub fn get(&self, s: &Scenario) -> f64 {
+        self.field.get(s)
+    }
+
+    /// Sets its value in `s` to `v`.
+    pub fn set(&self, s: &mut Scenario, v: f64) {
+        self.field.set(s, v)
+    }
+
     /// The value a slider or field position stands for. A slider cannot leave its range; a
     /// number typed into a field can, and is refused with a message naming the control.
     pub fn from_position(&self, position: f64) -> Result<f64, String> {
@@ -284,192 +398,28 @@ impl Control {
     }
 }
 
+use ControlKind::{LogSlider, Number, Slider};
+
 /// Every numeric control, in the order the page shows them. The ranges are those the model
 /// accepts (so a slider can never produce an invalid scenario), or narrower where the wider
 /// range makes no sense to explore by hand.
+#[rustfmt::skip]
 pub const CONTROLS: &[Control] = &[
-    Control {
-        id: "w_d",
-        kind: ControlKind::Slider,
-        label: "spatial error weight wd",
-        unit: "",
-        min: 0.0,
-        max: 1.0,
-        step: 0.01,
-        get: |s| s.params.w_d,
-        set: |s, v| s.params.w_d = v,
-    },
-    Control {
-        id: "k_hip",
-        kind: ControlKind::Slider,
-        label: "hip expense factor",
-        unit: "",
-        min: 0.0,
-        max: 222.0,
-        step: 0.1,
-        get: |s| s.params.expense[0],
-        set: |s, v| s.params.expense[0] = v,
-    },
-    Control {
-        id: "k_shoulder",
-        kind: ControlKind::Slider,
-        label: "shoulder expense factor",
-        unit: "",
-        min: 0.0,
-        max: 222.0,
-        step: 0.1,
-        get: |s| s.params.expense[1],
-        set: |s, v| s.params.expense[1] = v,
-    },
-    Control {
-        id: "k_elbow",
-        kind: ControlKind::Slider,
-        label: "elbow expense factor",
-        unit: "",
-        min: 0.0,
-        max: 222.0,
-        step: 0.1,
-        get: |s| s.params.expense[2],
-        set: |s, v| s.params.expense[2] = v,
-    },
-    Control {
-        id: "acceptable_distance",
-        kind: ControlKind::Slider,
-        label: "acceptable distance A",
-        unit: "cm",
-        min: 0.1,
-        max: 10.0,
-        step: 0.01,
-        get: |s| s.params.acceptable_distance,
-        set: |s, v| s.params.acceptable_distance = v,
-    },
-    Control {
-        id: "beta",
-        kind: ControlKind::Slider,
-        label: "correction gain β",
-        unit: "",
-        min: 0.0,
-        max: 2.0,
-        step: 0.01,
-        get: |s| s.params.beta,
-        set: |s, v| s.params.beta = v,
-    },
-    Control {
-        id: "max_cycles",
-        kind: ControlKind::Slider,
-        label: "most correction cycles",
-        unit: "",
-        min: 1.0,
-        max: 50.0,
-        step: 1.0,
-        get: |s| f64::from(s.params.max_cycles),
-        set: |s, v| s.params.max_cycles = v.round() as u32,
-    },
-    Control {
-        id: "refine_budget",
-        kind: ControlKind::LogSlider,
-        label: "instance generation: most postures generated",
-        unit: "",
-        min: 1.0,
-        max: MAX_REFINE_BUDGET as f64,
-        step: 1.0,
-        get: |s| f64::from(s.params.refine_budget),
-        set: |s, v| s.params.refine_budget = v.round() as u32,
-    },
-    Control {
-        id: "clearance",
-        kind: ControlKind::Slider,
-        label: "clearance",
-        unit: "cm",
-        min: 0.0,
-        max: 40.0,
-        step: 0.5,
-        get: |s| s.avoidance.clearance,
-        set: |s, v| {
-            s.avoidance.clearance = v;
-            s.avoidance.max_clearance = s.avoidance.max_clearance.max(v)
-        },
-    },
-    Control {
-        id: "max_clearance",
-        kind: ControlKind::Slider,
-        label: "largest clearance",
-        unit: "cm",
-        min: 0.0,
-        max: 100.0,
-        step: 0.5,
-        get: |s| s.avoidance.max_clearance,
-        set: |s, v| {
-            s.avoidance.max_clearance = v;
-            s.avoidance.clearance = s.avoidance.clearance.min(v)
-        },
-    },
-    Control {
-        id: "delay",
-        kind: ControlKind::Slider,
-        label: "delay (when fixed)",
-        unit: "%",
-        min: 0.0,
-        max: 100.0,
-        step: 1.0,
-        get: |s| 100.0 * s.avoidance.delay.unwrap_or(0.1),
-        set: |s, v| s.avoidance.delay = Some(v / 100.0),
-    },
-    Control {
-        id: "limb_thickness",
-        kind: ControlKind::Slider,
-        label: "limb thickness",
-        unit: "cm",
-        min: 0.0,
-        max: 10.0,
-        step: 0.1,
-        get: |s| s.avoidance.limb_thickness,
-        set: |s, v| s.avoidance.limb_thickness = v,
-    },
-    Control {
-        id: "tool",
-        kind: ControlKind::Slider,
-        label: "tool length (0: fingertip)",
-        unit: "cm",
-        min: 0.0,
-        max: 60.0,
-        step: 0.5,
-        get: |s| s.contact.tool.unwrap_or(0.0),
-        set: |s, v| {
-            s.contact = Default::default();
-            if v > 0.0 {
-                s.contact.tool = Some(v)
-            }
-        },
-    },
-    Control {
-        id: "count",
-        kind: ControlKind::LogSlider,
-        label: "stored postures m",
-        unit: "",
-        min: 1.0,
-        max: 100_000.0,
-        step: 1.0,
-        get: |s| s.knowledge.count.unwrap_or(600) as f64,
-        set: |s, v| {
-            s.knowledge.postures = None;
-            s.knowledge.count = Some(v.round().max(1.0) as usize)
-        },
-    },
-    Control {
-        id: "seed",
-        kind: ControlKind::Number,
-        label: "seed",
-        unit: "",
-        min: 0.0,
-        max: 1_000_000.0,
-        step: 1.0,
-        get: |s| s.knowledge.seed.unwrap_or(1) as f64,
-        set: |s, v| {
-            s.knowledge.postures = None;
-            s.knowledge.seed = Some(v.round().max(0.0) as u64)
-        },
-    },
+    Control::new(Setting::SpatialErrorWeight, "w_d", Slider, "spatial error weight wd", "", [0.0, 1.0, 0.01]),
+    Control::new(Setting::Expense(0), "k_hip", Slider, "hip expense factor", "", [0.0, MAX_EXPENSE, 0.1]),
+    Control::new(Setting::Expense(1), "k_shoulder", Slider, "shoulder expense factor", "", [0.0, MAX_EXPENSE, 0.1]),
+    Control::new(Setting::Expense(2), "k_elbow", Slider, "elbow expense factor", "", [0.0, MAX_EXPENSE, 0.1]),
+    Control::new(Setting::AcceptableDistance, "acceptable_distance", Slider, "acceptable distance A", "cm", [0.1, 10.0, 0.01]),
+    Control::new(Setting::CorrectionGain, "beta", Slider, "correction gain β", "", [0.0, 2.0, 0.01]),
+    Control::new(Setting::MaxCycles, "max_cycles", Slider, "most correction cycles", "", [1.0, 50.0, 1.0]),
+    Control::new(Setting::RefineBudget, "refine_budget", LogSlider, "instance generation: most postures generated", "", [1.0, MAX_REFINE_BUDGET as f64, 1.0]),
+    Control::new(Setting::Clearance, "clearance", Slider, "clearance", "cm", [0.0, 40.0, 0.5]),
+    Control::new(Setting::MaxClearance, "max_clearance", Slider, "largest clearance", "cm", [0.0, 100.0, 0.5]),
+    Control::new(Setting::Delay, "delay", Slider, "delay (when fixed)", "%", [0.0, 100.0, 1.0]),
+    Control::new(Setting::LimbThickness, "limb_thickness", Slider, "limb thickness", "cm", [0.0, 10.0, 0.1]),
+    Control::new(Setting::Tool, "tool", Slider, "tool length (0: fingertip)", "cm", [0.0, 60.0, 0.5]),
+    Control::new(Setting::StoredPostures, "count", LogSlider, "stored postures m", "", [1.0, 100_000.0, 1.0]),
+    Control::new(Setting::Seed, "seed", Number, "seed", "", [0.0, 1_000_000.0, 1.0]),
 ];
 
 #[cfg(test)]
@@ -514,21 +464,18 @@ mod tests {
         let mut scenario = Scenario::default();
         add_obstacle(&mut scenario, true);
         let t = task(&scenario);
-        drag(
-            &mut scenario,
-            &t,
-            Handle::Obstacle(0),
-            DVec2::new(40.0, 30.0),
-        );
-        drag(
-            &mut scenario,
-            &t,
-            Handle::ObstacleSize(0),
-            DVec2::new(45.0, 33.0),
-        );
-        let ObstacleSpec::Rect(r) = &scenario.obstacles[0] else {
-            panic!()
+        let moves = [
+            (Handle::Obstacle(0), DVec2::new(40.0, 30.0)),
+            (Handle::ObstacleSize(0), DVec2::new(45.0, 33.0)),
+        ];
+        for (handle, to) in moves {
+            drag(&mut scenario, &t, handle, to);
+        }
+        let rect = |s: &Scenario| match &s.obstacles[0] {
+            ObstacleSpec::Rect(r) => r.clone(),
+            ObstacleSpec::Circle(_) => panic!("the obstacle became a circle"),
         };
+        let r = rect(&scenario);
         assert_eq!(r.center, [40.0, 30.0]);
         assert!((r.size[0] - 10.0).abs() < 1e-9 && (r.size[1] - 6.0).abs() < 1e-9);
         let t = task(&scenario);
@@ -538,10 +485,7 @@ mod tests {
             Handle::ObstacleAngle(0),
             DVec2::new(40.0, 50.0),
         );
-        let ObstacleSpec::Rect(r) = &scenario.obstacles[0] else {
-            panic!()
-        };
-        assert!((r.angle - 90.0).abs() < 1e-9);
+        assert!((rect(&scenario).angle - 90.0).abs() < 1e-9);
     }
 
     #[test]
@@ -604,9 +548,9 @@ mod tests {
         for control in CONTROLS {
             for value in [control.min, control.max, (control.min + control.max) / 2.0] {
                 let mut scenario = Scenario::default();
-                (control.set)(&mut scenario, value);
+                control.set(&mut scenario, value);
                 assert!(
-                    (control.get)(&scenario) - value < control.step,
+                    control.get(&scenario) - value < control.step,
                     "{}",
                     control.id
                 );

@@ -685,7 +685,7 @@ impl State {
         };
         match control.from_position(position) {
             Ok(value) => {
-                self.change(|s| (control.set)(s, value));
+                self.change(|s| control.set(s, value));
             }
             Err(problem) => self.refuse(&problem),
         }

@@ -37,6 +37,21 @@ fn index_of(id: &str) -> usize {
 
 const AROUND: &str = r#"{"target": [53.1, 55.6], "obstacles": [{"circle": {"center": [56.3, 44.4], "radius": 5.1}}]}"#;
 
+/// Opens figure preset `index` (its panel `variant`).
+fn open_preset(state: &mut State, index: usize, variant: usize) {
+    state.update(Msg::Preset { index, variant });
+}
+
+/// The texts of the labels of `kind` shown.
+fn label_texts(state: &State, kind: LabelKind) -> Vec<String> {
+    state
+        .labels()
+        .into_iter()
+        .filter(|l| l.kind == kind)
+        .map(|l| l.text)
+        .collect()
+}
+
 #[test]
 fn dragging_the_target_replans_and_the_figure_reaches_for_it() {
     let mut state = sized("", still);
@@ -266,14 +281,14 @@ fn the_refinement_switch_and_budget_edit_the_scenario_within_the_models_range() 
     assert_eq!(state.scenario().params.refine_budget, 41);
     for end in [budget.min, budget.max] {
         let mut scenario = Scenario::default();
-        (budget.set)(&mut scenario, end);
+        budget.set(&mut scenario, end);
         assert!(
             scenario.to_task().is_ok(),
             "{end} is within the model's range"
         );
     }
     let mut beyond = Scenario::default();
-    (budget.set)(&mut beyond, budget.max + 1.0);
+    budget.set(&mut beyond, budget.max + 1.0);
     assert!(
         beyond.to_task().is_err(),
         "the slider ends where the model does"
@@ -503,20 +518,14 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     assert!(state.status_line().0.starts_with("insoluble"));
     state.update(Msg::PresetStep(1));
     assert_eq!(state.preset(), Some((0, 0)));
-    state.update(Msg::Preset {
-        index: 16,
-        variant: 0,
-    });
+    open_preset(&mut state, 16, 0);
     state.update(Msg::PresetVariant(1));
     assert_eq!(state.preset(), Some((16, 1)));
     assert_eq!(
         state.scenario(),
         &Scenario::from_json(PRESETS[16].panels[1].scenario).unwrap()
     );
-    state.update(Msg::Preset {
-        index: 7,
-        variant: 0,
-    });
+    open_preset(&mut state, 7, 0);
     assert_eq!(state.panel(), Panel::ConfigurationSpace);
     state.update(Msg::Reset);
     assert_eq!(
@@ -692,31 +701,20 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
         size: [1200, 600],
         pixel_ratio: 2.0,
     });
-    state.update(Msg::Preset {
-        index: 15,
-        variant: 0,
-    });
+    open_preset(&mut state, 15, 0);
     let panels = state.panels_shown();
     assert_eq!(panels.len(), 3, "Fig. 16: no obstacle, small, large");
     assert_eq!(
         panels.iter().map(|p| p.rect[0]).collect::<Vec<_>>(),
         [0, 400, 800]
     );
-    let titles: Vec<String> = state
-        .labels()
-        .into_iter()
-        .filter(|l| l.kind == LabelKind::Title)
-        .map(|l| l.text)
-        .collect();
+    let titles = label_texts(&state, LabelKind::Title);
     assert_eq!(
         titles,
         ["No obstacle", "A: small obstacle", "B: large obstacle"]
     );
 
-    state.update(Msg::Preset {
-        index: 14,
-        variant: 0,
-    });
+    open_preset(&mut state, 14, 0);
     let via = state.outcome().avoidance.as_ref().unwrap().attempts[0]
         .via
         .point;
@@ -730,30 +728,14 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
         "Fig. 15 moves the via point"
     );
 
-    state.update(Msg::Preset {
-        index: 2,
-        variant: 1,
-    });
+    open_preset(&mut state, 2, 1);
     let weights = state.outcome().weights.clone().unwrap();
-    let named: Vec<String> = state
-        .labels()
-        .into_iter()
-        .filter(|l| l.kind == LabelKind::Posture)
-        .map(|l| l.text)
-        .collect();
+    let named = label_texts(&state, LabelKind::Posture);
     assert_eq!(named.len(), 6, "A, B, C in both panels");
     assert!(named.contains(&format!("A (weight {:.2})", weights[0])));
 
-    state.update(Msg::Preset {
-        index: 1,
-        variant: 0,
-    });
-    let angles: Vec<String> = state
-        .labels()
-        .into_iter()
-        .filter(|l| l.kind == LabelKind::Angle)
-        .map(|l| l.text)
-        .collect();
+    open_preset(&mut state, 1, 0);
+    let angles = label_texts(&state, LabelKind::Angle);
     assert_eq!(angles.len(), 3);
     assert!(angles[0].starts_with("θ1 = "));
 }
