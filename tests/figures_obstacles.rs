@@ -578,26 +578,21 @@ fn a_start_posture_touching_an_obstacle_is_an_error_naming_the_obstacle_and_segm
 
 #[test]
 fn a_search_spread_over_steps_ends_where_planning_at_once_does() {
-    use reach::model::task::Planning;
+    use reach::model::job::{Job, PlanJob};
     for name in [
         "fig15-moving-the-via-point",
         "fig20-insoluble",
         "fig16-large-obstacle",
     ] {
         let (task, at_once) = solve(&scenario(name));
-        let stepped = match task.begin_plan(true).unwrap() {
-            Planning::Ready(outcome) => *outcome,
-            Planning::Searching(mut search) => {
-                let mut steps = 0;
-                while !task.step(&mut search) {
-                    let (done, total) = search.progress();
-                    assert!(done <= total);
-                    steps += 1;
-                }
-                assert!(steps < 100);
-                task.finish(search)
-            }
-        };
-        assert_eq!(stepped, at_once, "{name}");
+        let mut job = PlanJob::with_budget(task, true, 5_000).unwrap();
+        let mut steps = 0;
+        while !job.step() {
+            let (done, total) = job.progress();
+            assert!(done <= total);
+            steps += 1;
+        }
+        assert!(steps > 1, "{name}");
+        assert_eq!(job.finish().1, at_once, "{name}");
     }
 }

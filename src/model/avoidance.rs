@@ -16,8 +16,9 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::body::ContactPoint;
-use super::bounds::SearchSize;
+use super::bounds::{self, SearchSize};
 use super::cost::{self, CostParams};
+use super::job::Work;
 use super::movement::{self, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
@@ -380,6 +381,11 @@ impl Scene<'_> {
         self.body.lever_arms(&self.contact)[0]
     }
 
+    /// One posture checked against every obstacle, in posture costs (see [`Work::spend`]).
+    fn check_work(&self) -> usize {
+        bounds::LIMBS * self.obstacles.len()
+    }
+
     fn free(&self, collider: &Collider, posture: &Posture) -> bool {
         collider.hit(&self.segments(posture)).is_none()
     }
@@ -447,11 +453,12 @@ impl Scene<'_> {
     /// checked, and between two samples where the gap is smaller than half the most any point
     /// can move between them, the interval is halved until the gap proves clear or a contact
     /// is found (a gap below 0.5 µm counts as a contact), so none can hide between samples.
-    pub fn first_collision(
+    pub async fn first_collision(
         &self,
         collider: &Collider,
         plans: &[MotorPlan],
         trajectory: &Trajectory,
+        work: &Work,
     ) -> Option<Collision> {
         let gap_at = |joints: &Joints, enough: f64| {
             let segments = Collider::segments(self.body, joints, &self.contact);
@@ -471,6 +478,7 @@ impl Scene<'_> {
             });
         }
         for (i, next) in gaps.enumerate() {
+            work.spend(self.check_work()).await;
             let (a, b) = (&samples[i], &samples[i + 1]);
             if let Some((t_ms, hit)) =
                 self.refine(plans, (a.t_ms, previous), (b.t_ms, next), step, &gap_at)
@@ -515,17 +523,23 @@ impl Scene<'_> {
     }
 }
 
-/// Plans a reach among obstacles, all at once.
-pub fn solve(scene: &Scene, with_weights: bool) -> Solution {
-    let mut search = Search::begin(scene, with_weights);
-    while !search.step(scene) {}
-    search.finish()
+/// Plans a reach among obstacles, counting its work on `work` (so that it can be spread over
+/// steps, [`super::job::PlanJob`]) and reporting there how many via points it has tried.
+pub async fn solve(scene: &Scene<'_>, with_weights: bool, work: &Work) -> Solution {
+    let mut search = Search::begin(scene, with_weights, work).await;
+    loop {
+        let (done, total) = search.progress();
+        work.report(done, total);
+        if search.step(scene, work).await {
+            return search.finish();
+        }
+    }
 }
 
-/// A search for a reach among obstacles that can be carried out a little at a time (the page
-/// spreads a heavy one over several frames): [`Search::begin`] plans the target posture and
+/// A search for a reach among obstacles: [`Search::begin`] plans the target posture and
 /// tries the straight move; each [`Search::step`] then tries one via point (one clearance, all
-/// its delays); [`Search::finish`] gives the solution.
+/// its delays); [`Search::finish`] gives the solution. Every part counts its work on a
+/// [`Work`], so that the page can spread a heavy search over many frames.
 pub struct Search {
     collider: Collider,
     with_weights: bool,
@@ -561,17 +575,14 @@ struct ViaStage {
 
 impl Search {
     /// Plans the collision-free target posture and tries the straight move.
-    pub fn begin(scene: &Scene, with_weights: bool) -> Self {
+    async fn begin(scene: &Scene<'_>, with_weights: bool, work: &Work) -> Self {
         let collider = scene.collider();
-        let hits = scene
-            .knowledge
-            .rotations()
-            .iter()
-            .map(|r| {
-                let joints = scene.body.joints_from(r);
-                collider.hit(&Collider::segments(scene.body, &joints, &scene.contact))
-            })
-            .collect();
+        let mut hits = Vec::with_capacity(scene.knowledge.len());
+        for r in scene.knowledge.rotations() {
+            let joints = scene.body.joints_from(r);
+            hits.push(collider.hit(&Collider::segments(scene.body, &joints, &scene.contact)));
+            work.spend(scene.check_work()).await;
+        }
         let mut search = Self {
             collider,
             with_weights,
@@ -596,20 +607,22 @@ impl Search {
             stage: None,
             result: None,
         };
-        search.target_and_straight(scene);
+        search.target_and_straight(scene, work).await;
         search
     }
 
-    fn target_and_straight(&mut self, scene: &Scene) {
+    async fn target_and_straight(&mut self, scene: &Scene<'_>, work: &Work) {
         let found = target_posture(
             scene,
             &self.collider,
             &self.hits,
             self.with_weights,
             &mut self.avoidance,
-        );
+            work,
+        )
+        .await;
         match found {
-            Ok((plan, weights)) => self.go_to(scene, plan, weights),
+            Ok((plan, weights)) => self.go_to(scene, plan, weights, work).await,
             Err(failure) => {
                 let (insoluble, plan, weights) = *failure;
                 (self.plan, self.weights) = (plan, weights);
@@ -619,7 +632,13 @@ impl Search {
     }
 
     /// Adopts `plan`'s target posture and tries the straight move to it, then a via point.
-    fn go_to(&mut self, scene: &Scene, plan: TargetPlan, weights: Option<Vec<f64>>) {
+    async fn go_to(
+        &mut self,
+        scene: &Scene<'_>,
+        plan: TargetPlan,
+        weights: Option<Vec<f64>>,
+        work: &Work,
+    ) {
         let goal = plan.final_cycle().posture;
         (self.plan, self.weights) = (Some(plan), weights);
         self.avoidance.sides = (0..scene.obstacles.len())
@@ -630,7 +649,10 @@ impl Search {
             .collect();
         let straight = scene.chain(&[*scene.start, goal], &[]);
         let trajectory = scene.sampled(&straight, self.samples);
-        let collision = scene.first_collision(&self.collider, &straight, &trajectory);
+        work.spend(trajectory.samples.len()).await;
+        let collision = scene
+            .first_collision(&self.collider, &straight, &trajectory, work)
+            .await;
         self.avoidance.straight = Some((trajectory, collision));
         match collision {
             None => {
@@ -672,7 +694,7 @@ impl Search {
     }
 
     /// Tries the next via point; returns whether the search is over.
-    pub fn step(&mut self, scene: &Scene) -> bool {
+    async fn step(&mut self, scene: &Scene<'_>, work: &Work) -> bool {
         if self.result.is_some() {
             return true;
         }
@@ -690,7 +712,7 @@ impl Search {
                 }
                 None => {
                     let failed = (stage.obstacle, stage.side);
-                    self.switch_side(scene, failed);
+                    self.switch_side(scene, failed, work).await;
                 }
             }
             return self.result.is_some();
@@ -707,7 +729,15 @@ impl Search {
             clearance,
             scene.reach(),
         );
-        let found = via_posture(scene, &self.collider, &self.hits, &from, stage, via.point);
+        let found = via_posture(
+            scene,
+            &self.collider,
+            &self.hits,
+            (&from, via.point),
+            stage,
+            work,
+        )
+        .await;
         let Some((posture, planning)) = found else {
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
@@ -728,7 +758,10 @@ impl Search {
             overlaps.push(delay);
             let plans = scene.chain(&through, &overlaps);
             let trajectory = scene.sampled(&plans, self.samples);
-            let collision = scene.first_collision(&self.collider, &plans, &trajectory);
+            work.spend(trajectory.samples.len()).await;
+            let collision = scene
+                .first_collision(&self.collider, &plans, &trajectory, work)
+                .await;
             self.avoidance.attempts.push(Attempt {
                 serves: obstacle,
                 clearance,
@@ -776,22 +809,28 @@ impl Search {
     /// After the search around `obstacle` failed on `side`: the other side's class-wise target
     /// posture, and the search again with it if it is collision-free and within A (Reach's
     /// refinement, docs/model.md §7); once per reach.
-    fn switch_side(&mut self, scene: &Scene, (obstacle, side): (usize, Side)) {
+    async fn switch_side(
+        &mut self,
+        scene: &Scene<'_>,
+        (obstacle, side): (usize, Side),
+        work: &Work,
+    ) {
         if self.avoidance.side_switch.is_some() {
             self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
             return;
         }
-        let mut planner = free_planner(scene, &self.hits);
-        let partition = Partition::new(scene, &planner, obstacle);
+        let mut planner = free_planner(scene, &self.hits, work).await;
+        let partition = Partition::new(scene, &planner, obstacle, work).await;
         let other = side.flipped();
         let candidate = class_candidate(
             scene,
             &self.collider,
             &self.hits,
-            &mut planner,
-            &partition,
+            (&mut planner, &partition),
             other,
-        );
+            work,
+        )
+        .await;
         let Some(candidate) = candidate else {
             self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
             return;
@@ -816,7 +855,7 @@ impl Search {
         self.chosen_delays.clear();
         self.avoidance.via_steps.clear();
         self.stage = None;
-        self.go_to(scene, plan, weights);
+        self.go_to(scene, plan, weights, work).await;
     }
 
     /// The solution, once [`Search::step`] has said the search is over (or as far as it got).
@@ -843,7 +882,7 @@ impl Search {
 type TargetFailure = Box<(Insoluble, Option<TargetPlan>, Option<Vec<f64>>)>;
 
 /// A planner over the collision-free stored postures, from the start posture.
-fn free_planner<'a>(scene: &'a Scene, hits: &[Option<Hit>]) -> Planner<'a> {
+async fn free_planner<'a>(scene: &Scene<'a>, hits: &[Option<Hit>], work: &Work) -> Planner<'a> {
     let mut planner = Planner::new(
         scene.body,
         scene.knowledge,
@@ -851,6 +890,7 @@ fn free_planner<'a>(scene: &'a Scene, hits: &[Option<Hit>]) -> Planner<'a> {
         scene.contact,
         scene.params,
     );
+    work.spend(scene.knowledge.len()).await;
     planner.select(|i| hits[i].is_none());
     planner
 }
@@ -864,10 +904,12 @@ struct Partition {
 }
 
 impl Partition {
-    fn new(scene: &Scene, free: &Planner, obstacle: usize) -> Self {
+    async fn new(scene: &Scene<'_>, free: &Planner<'_>, obstacle: usize, work: &Work) -> Self {
         let jto = scene.jto(obstacle);
+        let sides = scene.classes(&jto);
+        work.spend(scene.knowledge.len()).await;
         Self {
-            sides: scene.classes(&jto),
+            sides,
             jto,
             maxima: free.maxima(scene.target),
         }
@@ -876,17 +918,19 @@ impl Partition {
 
 /// The target posture blended from the collision-free postures of one class, with feedforward
 /// correction and instance generation that keeps to the class; scored on the chosen criterion.
-fn class_candidate(
-    scene: &Scene,
+async fn class_candidate(
+    scene: &Scene<'_>,
     collider: &Collider,
     hits: &[Option<Hit>],
-    planner: &mut Planner,
-    partition: &Partition,
+    (planner, partition): (&mut Planner<'_>, &Partition),
     side: Side,
+    work: &Work,
 ) -> Option<Candidate> {
     planner.select(|i| hits[i].is_none() && partition.sides[i] == side);
     let accept = |p: &Posture| scene.free(collider, p) && scene.side_of(&partition.jto, p) == side;
-    let plan = planner.plan_accepting(scene.target, scene.correction, Start::Closest, accept)?;
+    let plan = planner
+        .plan_accepting(scene.target, scene.correction, Start::Closest, accept, work)
+        .await?;
     let posture = plan.final_cycle().posture;
     let error = plan.final_cycle().error;
     let travel = cost::travel(scene.start, &posture, scene.params).cost;
@@ -922,17 +966,20 @@ fn best_free_error(scene: &Scene, collider: &Collider, plan: &TargetPlan) -> Opt
 /// each class refined on its own, the candidates competing on the chosen criterion. When no
 /// stored posture touches any obstacle, the target posture is as without obstacles, and one
 /// that misses A is adopted all the same (an obstacle no posture touches changes nothing).
-fn target_posture(
-    scene: &Scene,
+async fn target_posture(
+    scene: &Scene<'_>,
     collider: &Collider,
     hits: &[Option<Hit>],
     with_weights: bool,
     avoidance: &mut Avoidance,
+    work: &Work,
 ) -> Result<(TargetPlan, Option<Vec<f64>>), TargetFailure> {
-    let mut planner = free_planner(scene, hits);
+    let mut planner = free_planner(scene, hits, work).await;
     let free = |p: &Posture| scene.free(collider, p);
-    let Some(first) = planner.plan_accepting(scene.target, scene.correction, Start::Accepted, free)
-    else {
+    let first = planner
+        .plan_accepting(scene.target, scene.correction, Start::Accepted, free, work)
+        .await;
+    let Some(first) = first else {
         return Err(Box::new((Insoluble::NoCollisionFreePosture, None, None)));
     };
     let segments = scene.segments(&first.final_cycle().posture);
@@ -951,12 +998,12 @@ fn target_posture(
         },
         |hit| hit.obstacle,
     );
-    let partition = Partition::new(scene, &planner, obstacle);
+    let partition = Partition::new(scene, &planner, obstacle, work).await;
     let mut best: Option<(TargetPlan, Option<Vec<f64>>, f64, bool)> = None;
     for side in [Side::Above, Side::Below] {
-        let Some(candidate) =
-            class_candidate(scene, collider, hits, &mut planner, &partition, side)
-        else {
+        let planning = (&mut planner, &partition);
+        let candidate = class_candidate(scene, collider, hits, planning, side, work).await;
+        let Some(candidate) = candidate else {
             continue;
         };
         let within = candidate.plan.status == Status::Reached;
@@ -999,13 +1046,13 @@ fn target_posture(
 /// collides, the avoidance side's class alone; `None` if that too collides. The stage keeps
 /// what does not change from one via point to the next (the planner's preparation, the
 /// postures' classes).
-fn via_posture(
-    scene: &Scene,
+async fn via_posture(
+    scene: &Scene<'_>,
     collider: &Collider,
     hits: &[Option<Hit>],
-    from: &Posture,
+    (from, via): (&Posture, DVec2),
     stage: &ViaStage,
-    via: DVec2,
+    work: &Work,
 ) -> Option<(Posture, PlanSummary)> {
     let (body, knowledge, contact, params) =
         (scene.body, scene.knowledge, scene.contact, scene.params);
@@ -1020,19 +1067,28 @@ fn via_posture(
                 Planner::new(body, knowledge, from, contact, params)
             };
             let _ = stage.prepared.set(planner.prepared());
+            work.spend(2 * knowledge.len()).await;
             planner
         }
     };
     planner.select(|i| hits[i].is_none());
     let free = |p: &Posture| scene.free(collider, p);
-    let plan = planner.plan_accepting(via, scene.correction, Start::Accepted, free)?;
+    let plan = planner
+        .plan_accepting(via, scene.correction, Start::Accepted, free, work)
+        .await?;
     if free(&plan.final_cycle().posture) {
         return Some((plan.final_cycle().posture, plan.summary()));
     }
-    let sides = stage.classes.get_or_init(|| scene.classes(&stage.jto));
+    if stage.classes.get().is_none() {
+        let _ = stage.classes.set(scene.classes(&stage.jto));
+        work.spend(knowledge.len()).await;
+    }
+    let sides = stage.classes.get().expect("the classes were just found");
     planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
     let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.side;
-    let plan = planner.plan_accepting(via, scene.correction, Start::Closest, in_class)?;
+    let plan = planner
+        .plan_accepting(via, scene.correction, Start::Closest, in_class, work)
+        .await?;
     let posture = plan.final_cycle().posture;
     free(&posture).then(|| (posture, plan.summary()))
 }

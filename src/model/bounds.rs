@@ -13,6 +13,8 @@ use super::InputError;
 use super::avoidance::{AvoidanceParams, DELAYS, MAX_VIA_POINTS};
 use super::movement::MAX_SAMPLES;
 
+/// The segments of a posture tested against each obstacle: the arm's three and a tool's.
+pub const LIMBS: usize = 4;
 /// The most stored-posture costs one plan may compute (one posture in one correction cycle
 /// of one target or via posture, or one of its limbs, a tool too, tested against one
 /// obstacle): about 25 ns each on a busy 2-core machine, so under a second in all. The
@@ -72,7 +74,7 @@ pub fn check(
     avoidance: &AvoidanceParams,
 ) -> Result<(), InputError> {
     let size = SearchSize::new(obstacles, avoidance);
-    let limbs = 4 * obstacles;
+    let limbs = LIMBS * obstacles;
     let per_posture = f64::from(max_cycles) * size.postures as f64 + limbs as f64;
     if postures as f64 * per_posture > MAX_POSTURE_COSTS {
         let most = (MAX_POSTURE_COSTS / per_posture).floor();

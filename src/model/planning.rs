@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use super::blend::{self, Blend};
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
+use super::job::{self, Work};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// Default acceptable distance A (cm): the thesis's 3 px ≈ 0.45 in (docs/model.md §4).
@@ -35,6 +36,9 @@ pub const INITIAL_SPREAD: f64 = 10.0;
 pub const SHRINK: f64 = 0.6;
 /// See [`SHRINK`].
 pub const SHRINK_AFTER: u32 = 20;
+/// A posture instance generation generates, counted in stored postures' costs in a blend (its
+/// joints, contact point and checks against the obstacles), for [`Work::spend`].
+const GENERATED_POSTURE_WORK: usize = 16;
 
 /// What follows eq. 12 when it ends without meeting A (docs/model.md §4); `params.refine` in a
 /// scenario file.
@@ -485,7 +489,8 @@ impl<'a> Planner<'a> {
     /// misses A, the refinement `correction` names; every posture is acceptable (no obstacles).
     /// `None` when no stored posture takes part.
     pub fn plan(&mut self, target: DVec2, correction: &Correction) -> Option<TargetPlan> {
-        self.plan_accepting(target, correction, Start::Accepted, |_| true)
+        let unlimited = Work::unlimited();
+        job::at_once(self.plan_accepting(target, correction, Start::Accepted, |_| true, &unlimited))
     }
 
     /// [`Planner::plan`] where instance generation runs when the last cycle misses A or
@@ -494,15 +499,17 @@ impl<'a> Planner<'a> {
     ///
     /// Feedforward correction (eq. 12): while the contact point misses by more than A, aim at
     /// the virtual target T + B, where B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target
-    /// postures in all.
-    pub fn plan_accepting(
+    /// postures in all. Each blend and each generated posture is counted on `work`, so that a
+    /// caller can spread the planning over steps ([`job::Stepped`]).
+    pub async fn plan_accepting(
         &mut self,
         target: DVec2,
         correction: &Correction,
         start: Start,
         mut accept: impl FnMut(&Posture) -> bool,
+        work: &Work,
     ) -> Option<TargetPlan> {
-        let history = self.correct(target, correction)?;
+        let history = self.correct(target, correction, work).await?;
         let last = *history.last().expect("at least one cycle");
         let within = |error: f64| error <= correction.acceptable_distance;
         let refine = correction.refine == Refine::InstanceGeneration
@@ -524,13 +531,16 @@ impl<'a> Planner<'a> {
         let (adopted, refinement) = match from {
             None => (last, None),
             Some((from_cycle, from, accepted)) => {
-                let (found, refinement) = self.generate(
-                    target,
-                    (from, accepted),
-                    from_cycle,
-                    correction,
-                    &mut accept,
-                );
+                let (found, refinement) = self
+                    .generate(
+                        target,
+                        (from, accepted),
+                        from_cycle,
+                        correction,
+                        &mut accept,
+                        work,
+                    )
+                    .await;
                 (found.unwrap_or(last), Some(refinement))
             }
         };
@@ -547,12 +557,18 @@ impl<'a> Planner<'a> {
     }
 
     /// Eq. 12's cycles, until one is within A or `max_cycles` have been computed.
-    fn correct(&mut self, target: DVec2, correction: &Correction) -> Option<Vec<Cycle>> {
+    async fn correct(
+        &mut self,
+        target: DVec2,
+        correction: &Correction,
+        work: &Work,
+    ) -> Option<Vec<Cycle>> {
         let mut bias = DVec2::ZERO;
         let mut history = Vec::with_capacity(correction.max_cycles as usize);
         loop {
             let aim = target + bias;
             let blend = self.blend(aim)?;
+            work.spend(self.locations.len()).await;
             let contact = self.body.contact(&blend.posture, &self.contact);
             let error = contact.distance(target);
             history.push(Cycle {
@@ -580,13 +596,14 @@ impl<'a> Planner<'a> {
     /// `from` says whether its posture passed `accept`; when it did not, the first accepted
     /// posture is kept whatever its error. The result is the best accepted posture, `None`
     /// when none was.
-    fn generate(
+    async fn generate(
         &self,
         target: DVec2,
         (from, accepted): (Cycle, bool),
         from_cycle: usize,
         correction: &Correction,
         accept: &mut impl FnMut(&Posture) -> bool,
+        work: &Work,
     ) -> (Option<Cycle>, Refinement) {
         let limits = self.body.limits();
         let mut rng = ChaCha8Rng::seed_from_u64(generation_seed(target, &from.posture));
@@ -603,6 +620,7 @@ impl<'a> Planner<'a> {
             && refinement.generated < correction.refine_budget
         {
             refinement.generated += 1;
+            work.spend(GENERATED_POSTURE_WORK).await;
             let posture = Posture(std::array::from_fn(|j| {
                 let [low, high] = limits[j];
                 (best.posture.0[j] + spread * standard_normal(&mut rng)).clamp(low, high)
@@ -778,9 +796,15 @@ mod tests {
             ContactPoint::Fingertip,
             &CostParams::default(),
         );
-        let nothing = planner
-            .plan_accepting(beyond, &Correction::default(), Start::Closest, |_| false)
-            .unwrap();
+        let (unlimited, correction) = (Work::unlimited(), Correction::default());
+        let planned = planner.plan_accepting(
+            beyond,
+            &correction,
+            Start::Closest,
+            |_| false,
+            &unlimited,
+        );
+        let nothing = job::at_once(planned).unwrap();
         assert_eq!(nothing.final_cycle(), nothing.history.last().unwrap());
         assert!(nothing.refinement.unwrap().kept.is_empty());
     }

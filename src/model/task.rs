@@ -7,13 +7,14 @@ use std::sync::Arc;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene, Search};
+use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene};
 use super::body::ContactPoint;
 use super::bounds;
 use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
-use super::planning::{Correction, Planner, Status, TargetPlan};
+use super::job::{self, Work};
+use super::planning::{Correction, Planner, Start, Status, TargetPlan};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
@@ -47,12 +48,6 @@ pub struct Task {
     pub mode: Mode,
     pub obstacles: Vec<Obstacle>,
     pub avoidance: AvoidanceParams,
-}
-
-/// A plan under way (see [`Task::begin_plan`]).
-pub enum Planning {
-    Ready(Box<Outcome>),
-    Searching(Box<Search>),
 }
 
 /// How a reach ended.
@@ -135,9 +130,29 @@ impl Task {
     /// `with_weights`, also returns every stored posture's weight in the adopted cycle. A start
     /// posture that touches an obstacle is an error naming the obstacle and the segment.
     pub fn plan(&self, with_weights: bool) -> Result<Outcome, InputError> {
+        self.validate_for_plan()?;
+        Ok(job::at_once(
+            self.planned(with_weights, &Work::unlimited()),
+        ))
+    }
+
+    /// What [`Task::plan`] checks before it plans: [`Task::validate`], and among obstacles a
+    /// start posture that touches none.
+    pub fn validate_for_plan(&self) -> Result<(), InputError> {
         self.validate()?;
+        if self.obstacles.is_empty() {
+            Ok(())
+        } else {
+            self.scene().check_start()
+        }
+    }
+
+    /// [`Task::plan`] for a task [`Task::validate_for_plan`] passed, counting its work on
+    /// `work`, so that it can be carried out a step at a time (see [`job::PlanJob`]).
+    pub async fn planned(&self, with_weights: bool, work: &Work) -> Outcome {
         if !self.obstacles.is_empty() {
-            return self.plan_among_obstacles(with_weights);
+            let solution = avoidance::solve(&self.scene(), with_weights, work).await;
+            return self.solved(solution);
         }
         let mut planner = Planner::new(
             &self.body,
@@ -146,7 +161,11 @@ impl Task {
             self.contact,
             &self.params,
         );
-        let plan = planner.plan_unobstructed(self.target, &self.correction);
+        work.spend(self.knowledge.len()).await;
+        let plan = planner
+            .plan_accepting(self.target, &self.correction, Start::Accepted, |_| true, work)
+            .await
+            .expect("a knowledge base holds at least one posture");
         let weights = with_weights.then(|| planner.weights_of(&plan));
         let stops: Vec<Posture> = match self.mode {
             Mode::Covert => vec![plan.final_cycle().posture],
@@ -156,48 +175,13 @@ impl Task {
             Status::Reached => ReachStatus::Reached,
             Status::NotWithinTolerance => ReachStatus::NotWithinTolerance,
         };
-        Ok(self.outcome(
+        self.outcome(
             status,
             Some(plan),
             weights,
             self.successive_moves(&stops),
             None,
-        ))
-    }
-
-    fn plan_among_obstacles(&self, with_weights: bool) -> Result<Outcome, InputError> {
-        let scene = self.scene();
-        scene.check_start()?;
-        Ok(self.solved(avoidance::solve(&scene, with_weights)))
-    }
-
-    /// Starts planning, for callers that spread the work over time: without obstacles the
-    /// outcome is ready at once; otherwise [`Task::step`] the returned search until it says it
-    /// is over, then [`Task::finish`] it.
-    pub fn begin_plan(&self, with_weights: bool) -> Result<Planning, InputError> {
-        if self.obstacles.is_empty() {
-            return self
-                .plan(with_weights)
-                .map(|o| Planning::Ready(Box::new(o)));
-        }
-        self.validate()?;
-        let scene = self.scene();
-        scene.check_start()?;
-        Ok(Planning::Searching(Box::new(Search::begin(
-            &scene,
-            with_weights,
-        ))))
-    }
-
-    /// One more via point of `search` (begun by [`Task::begin_plan`] on this task); whether the
-    /// search is over.
-    pub fn step(&self, search: &mut Search) -> bool {
-        search.step(&self.scene())
-    }
-
-    /// The outcome of a finished `search`.
-    pub fn finish(&self, search: Box<Search>) -> Outcome {
-        self.solved(search.finish())
+        )
     }
 
     fn solved(&self, solution: avoidance::Solution) -> Outcome {
