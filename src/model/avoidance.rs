@@ -22,7 +22,9 @@ use super::job::Work;
 use super::movement::{self, MotorPlan, Trajectory};
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
-use super::planning::{Correction, PlanSummary, Planner, Prepared, Start, Status, TargetPlan};
+use super::planning::{
+    Correction, PlanSummary, Planner, Prepared, Start, Status, TargetPlan, Travel,
+};
 use super::via::{ViaPoint, via_point};
 use super::{Body, InputError, Joints, KnowledgeBase, Posture};
 
@@ -404,13 +406,14 @@ impl Scene<'_> {
         jto.classify(joints, tool)
     }
 
-    /// Every stored posture's class for `jto` (Fig. 9).
-    fn classes(&self, jto: &JtoLine) -> Vec<Side> {
-        self.knowledge
-            .rotations()
-            .iter()
-            .map(|r| self.side_of_joints(jto, &self.body.joints_from(r)))
-            .collect()
+    /// Every stored posture's class for `jto` (Fig. 9), each counted on `work`.
+    async fn classes(&self, jto: &JtoLine, work: &Work) -> Vec<Side> {
+        let mut sides = Vec::with_capacity(self.knowledge.len());
+        for r in self.knowledge.rotations() {
+            sides.push(self.side_of_joints(jto, &self.body.joints_from(r)));
+            work.spend(1).await;
+        }
+        sides
     }
 
     /// Checks that the start posture touches no obstacle.
@@ -883,14 +886,10 @@ type TargetFailure = Box<(Insoluble, Option<TargetPlan>, Option<Vec<f64>>)>;
 
 /// A planner over the collision-free stored postures, from the start posture.
 async fn free_planner<'a>(scene: &Scene<'a>, hits: &[Option<Hit>], work: &Work) -> Planner<'a> {
-    let mut planner = Planner::new(
-        scene.body,
-        scene.knowledge,
-        scene.start,
-        scene.contact,
-        scene.params,
-    );
-    work.spend(scene.knowledge.len()).await;
+    let travel = Travel::From(scene.start);
+    let (body, knowledge) = (scene.body, scene.knowledge);
+    let mut planner =
+        Planner::prepare(body, knowledge, travel, (scene.contact, scene.params), work).await;
     planner.select(|i| hits[i].is_none());
     planner
 }
@@ -906,8 +905,7 @@ struct Partition {
 impl Partition {
     async fn new(scene: &Scene<'_>, free: &Planner<'_>, obstacle: usize, work: &Work) -> Self {
         let jto = scene.jto(obstacle);
-        let sides = scene.classes(&jto);
-        work.spend(scene.knowledge.len()).await;
+        let sides = scene.classes(&jto, work).await;
         Self {
             sides,
             jto,
@@ -1061,13 +1059,14 @@ async fn via_posture(
             Planner::from_prepared(body, knowledge, contact, params, prepared.clone())
         }
         None => {
-            let planner = if scene.avoidance.anticipation {
-                Planner::for_via(body, knowledge, from, &stage.goal, contact, params)
+            let travel = if scene.avoidance.anticipation {
+                Travel::Via(from, &stage.goal)
             } else {
-                Planner::new(body, knowledge, from, contact, params)
+                Travel::From(from)
             };
+            let planner =
+                Planner::prepare(body, knowledge, travel, (contact, params), work).await;
             let _ = stage.prepared.set(planner.prepared());
-            work.spend(2 * knowledge.len()).await;
             planner
         }
     };
@@ -1080,8 +1079,7 @@ async fn via_posture(
         return Some((plan.final_cycle().posture, plan.summary()));
     }
     if stage.classes.get().is_none() {
-        let _ = stage.classes.set(scene.classes(&stage.jto));
-        work.spend(knowledge.len()).await;
+        let _ = stage.classes.set(scene.classes(&stage.jto, work).await);
     }
     let sides = stage.classes.get().expect("the classes were just found");
     planner.select(|i| hits[i].is_none() && sides[i] == stage.side);

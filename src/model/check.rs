@@ -59,6 +59,8 @@ const SEEDS: usize = 4;
 const LAYER_TRIES: usize = 1000;
 /// Grid postures expanded per step of the search.
 const SEARCH_CHUNK: usize = 50_000;
+/// The most sweeps of the pattern search one step makes (26 postures each).
+const REFINE_SWEEPS: usize = 200;
 
 /// A posture, where it puts the contact point, and how far that is from the target (cm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -608,37 +610,60 @@ impl Setting {
         }
     }
 
-    /// Pattern search from `seed`: steps along the 26 directions of the joint-space cube,
-    /// taking any that brings the contact point closer while staying within the ranges,
-    /// collision-free and in the seed's class, halving the step when none does. A seed that
-    /// meets the target already is kept.
-    fn refine(&self, seed: Closest) -> Closest {
-        if seed.error <= TOLERANCE {
-            return seed;
+    /// Pattern search from a seed ([`Refining::new`]), one sweep: steps along the 26
+    /// directions of the joint-space cube, taking any that brings the contact point closer
+    /// while staying within the ranges, collision-free and in the seed's class, halving the
+    /// step when none does.
+    fn sweep(&self, r: &mut Refining) {
+        if r.over() {
+            return;
         }
-        let class = self.class(&seed.posture);
         let limits = self.body.limits();
-        let mut best = seed;
-        let mut step = REFINE_FIRST;
-        let mut moves = 0;
-        while step > REFINE_LAST && moves < REFINE_MOVES {
-            let mut improved = false;
-            for d in cube_directions() {
-                let p = Posture(std::array::from_fn(|j| {
-                    (best.posture.0[j] + step * d[j]).clamp(limits[j][0], limits[j][1])
-                }));
-                let c = self.closest(p);
-                if c.error < best.error && !self.collides(&p) && self.class(&p) == class {
-                    best = c;
-                    improved = true;
-                    moves += 1;
-                }
-            }
-            if !improved {
-                step /= 2.0;
+        let mut improved = false;
+        for d in cube_directions() {
+            let p = Posture(std::array::from_fn(|j| {
+                (r.best.posture.0[j] + r.step * d[j]).clamp(limits[j][0], limits[j][1])
+            }));
+            let c = self.closest(p);
+            if c.error < r.best.error && !self.collides(&p) && self.class(&p) == r.class {
+                r.best = c;
+                improved = true;
+                r.moves += 1;
             }
         }
-        best
+        if !improved {
+            r.step /= 2.0;
+        }
+    }
+}
+
+/// A pattern search under way (see [`Setting::sweep`]).
+struct Refining {
+    /// The seed's class, which the search keeps to.
+    class: usize,
+    best: Closest,
+    step: f64,
+    moves: usize,
+}
+
+impl Refining {
+    /// The search from `seed`; a seed that meets the target already is kept as it is.
+    fn new(setting: &Setting, seed: Closest) -> Self {
+        Self {
+            class: setting.class(&seed.posture),
+            best: seed,
+            step: if seed.error <= TOLERANCE {
+                0.0
+            } else {
+                REFINE_FIRST
+            },
+            moves: 0,
+        }
+    }
+
+    /// Whether the step is down to [`REFINE_LAST`] or the moves are used up.
+    fn over(&self) -> bool {
+        !(self.step > REFINE_LAST && self.moves < REFINE_MOVES)
     }
 }
 
@@ -659,7 +684,9 @@ enum Phase {
     /// layer at a time (only when no collision-free candidate of the sweep meets the target
     /// exactly).
     Grid(usize),
-    Refine,
+    /// Refining the best seeds of each class, [`REFINE_SWEEPS`] sweeps a step: the searches
+    /// begun and the one under way (the last).
+    Refine(Vec<Refining>),
     Search,
     Done,
 }
@@ -756,7 +783,7 @@ impl CheckRun {
             phase: if inexact {
                 Phase::Grid(0)
             } else {
-                Phase::Refine
+                Phase::Refine(Vec::new())
             },
             layers,
             gaps: vec![f64::NAN; grid.len()],
@@ -781,7 +808,7 @@ impl CheckRun {
         let total = self.layers + 1 + search;
         let done = match self.phase {
             Phase::Grid(i) => i,
-            Phase::Refine => self.layers,
+            Phase::Refine(_) => self.layers,
             Phase::Search => self.layers + 1 + self.expanded / SEARCH_CHUNK,
             Phase::Done => total,
         };
@@ -790,19 +817,20 @@ impl CheckRun {
 
     /// Does the next piece of work; returns whether the check is over.
     pub fn step(&mut self) -> bool {
-        match self.phase {
-            Phase::Grid(i) => {
+        match &self.phase {
+            &Phase::Grid(i) => {
                 self.fill_layer(i);
                 self.phase = if i + 1 < self.layers {
                     Phase::Grid(i + 1)
                 } else {
-                    Phase::Refine
+                    Phase::Refine(Vec::new())
                 };
             }
-            Phase::Refine => {
-                self.refine_closest();
-                self.phase = Phase::Search;
-                self.begin_search();
+            Phase::Refine(_) => {
+                if self.refine_some() {
+                    self.phase = Phase::Search;
+                    self.begin_search();
+                }
             }
             Phase::Search => self.search(),
             Phase::Done => {}
@@ -870,18 +898,56 @@ impl CheckRun {
         self.seeds.extend(best.into_iter().flatten());
     }
 
-    /// The closest posture of each class, the best few seeds of each refined; the closest
-    /// posture is the better of the two, and the two are Fig. 20's A and B.
-    fn refine_closest(&mut self) {
+    /// The seeds to refine: the best few of each class, in order of error.
+    fn best_seeds(&self) -> Vec<Closest> {
         let s = &self.setting;
         let mut seeds = self.seeds.clone();
         seeds.sort_by(|a, b| a.error.total_cmp(&b.error));
+        (0..2)
+            .flat_map(|class| {
+                seeds
+                    .iter()
+                    .filter(move |c| s.class(&c.posture) == class)
+                    .take(SEEDS)
+                    .copied()
+            })
+            .collect()
+    }
+
+    /// Carries the refinement on by at most [`REFINE_SWEEPS`] sweeps; when every seed is
+    /// refined, keeps the result ([`CheckRun::refined`]); whether it is over.
+    fn refine_some(&mut self) -> bool {
+        if matches!(&self.phase, Phase::Refine(searches) if searches.is_empty()) {
+            let seeds = self.best_seeds().into_iter();
+            let searches = seeds.map(|seed| Refining::new(&self.setting, seed));
+            self.phase = Phase::Refine(searches.collect());
+        }
+        let Phase::Refine(searches) = &mut self.phase else {
+            return true;
+        };
+        for _ in 0..REFINE_SWEEPS {
+            let Some(search) = searches.iter_mut().find(|r| !r.over()) else {
+                break;
+            };
+            self.setting.sweep(search);
+        }
+        if searches.iter().any(|r| !r.over()) {
+            return false;
+        }
+        let searches = std::mem::take(searches);
+        self.refined(&searches);
+        true
+    }
+
+    /// The closest posture of each class, the best of its refined seeds; the closest
+    /// posture is the better of the two, and the two are Fig. 20's A and B.
+    fn refined(&mut self, searches: &[Refining]) {
+        let s = &self.setting;
         let refined: [Option<Closest>; 2] = std::array::from_fn(|class| {
-            seeds
+            searches
                 .iter()
-                .filter(|c| s.class(&c.posture) == class)
-                .take(SEEDS)
-                .map(|&seed| s.refine(seed))
+                .filter(|r| r.class == class)
+                .map(|r| r.best)
                 .min_by(|a, b| a.error.total_cmp(&b.error))
         });
         let closest = refined

@@ -39,6 +39,9 @@ pub const SHRINK_AFTER: u32 = 20;
 /// A posture instance generation generates, counted in stored postures' costs in a blend (its
 /// joints, contact point and checks against the obstacles), for [`Work::spend`].
 const GENERATED_POSTURE_WORK: usize = 16;
+/// A stored posture's contact location and travel cost, counted likewise: measured, about
+/// eight times a blend's share.
+const PREPARED_POSTURE_WORK: usize = 8;
 
 /// What follows eq. 12 when it ends without meeting A (docs/model.md §4); `params.refine` in a
 /// scenario file.
@@ -279,6 +282,27 @@ impl TargetPlan {
     }
 }
 
+/// Where a planner's travel costs are measured from.
+#[derive(Clone, Copy, Debug)]
+pub enum Travel<'p> {
+    /// V of eq. 6, from this posture.
+    From(&'p Posture),
+    /// The mean of eq. 20: the move from the first posture and the move on to the second.
+    Via(&'p Posture, &'p Posture),
+}
+
+impl Travel<'_> {
+    fn cost(self, posture: &Posture, params: &CostParams) -> f64 {
+        match self {
+            Travel::From(start) => cost::travel(start, posture, params).cost,
+            Travel::Via(from, to) => {
+                (cost::travel(from, posture, params).cost + cost::travel(posture, to, params).cost)
+                    / 2.0
+            }
+        }
+    }
+}
+
 /// What a planner computes for each stored posture before any target is known: where it puts
 /// the contact point, and its travel cost.
 #[derive(Clone, Debug, PartialEq)]
@@ -320,12 +344,9 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let travel = knowledge
-            .postures()
-            .iter()
-            .map(|p| cost::travel(start, p, params).cost)
-            .collect();
-        Self::with_travel(body, knowledge, contact, params, travel)
+        let unlimited = Work::unlimited();
+        let travel = Travel::From(start);
+        job::at_once(Self::prepare(body, knowledge, travel, (contact, params), &unlimited))
     }
 
     /// A planner for the via posture (eq. 20): each stored posture's travel cost is the mean of
@@ -339,33 +360,31 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let travel = knowledge
-            .postures()
-            .iter()
-            .map(|p| (cost::travel(from, p, params).cost + cost::travel(p, to, params).cost) / 2.0)
-            .collect();
-        Self::with_travel(body, knowledge, contact, params, travel)
+        let unlimited = Work::unlimited();
+        let travel = Travel::Via(from, to);
+        job::at_once(Self::prepare(body, knowledge, travel, (contact, params), &unlimited))
     }
 
-    fn with_travel(
+    /// [`Planner::new`] or [`Planner::for_via`] as `travel` says, counting each stored
+    /// posture on `work`.
+    pub async fn prepare(
         body: &'a Body,
         knowledge: &'a KnowledgeBase,
-        contact: ContactPoint,
-        params: &CostParams,
-        travel: Vec<f64>,
+        travel: Travel<'_>,
+        (contact, params): (ContactPoint, &CostParams),
+        work: &Work,
     ) -> Self {
-        let locations = knowledge
-            .rotations()
-            .iter()
-            .map(|r| body.contact_location(&body.joints_from(r), &contact))
-            .collect();
-        Self::from_prepared(
-            body,
-            knowledge,
-            contact,
-            params,
-            Prepared { locations, travel },
-        )
+        let mut prepared = Prepared {
+            locations: Vec::with_capacity(knowledge.len()),
+            travel: Vec::with_capacity(knowledge.len()),
+        };
+        for (p, r) in knowledge.postures().iter().zip(knowledge.rotations()) {
+            let location = body.contact_location(&body.joints_from(r), &contact);
+            prepared.locations.push(location);
+            prepared.travel.push(travel.cost(p, params));
+            work.spend(PREPARED_POSTURE_WORK).await;
+        }
+        Self::from_prepared(body, knowledge, contact, params, prepared)
     }
 
     /// What this planner computed for each stored posture before any target, to start another

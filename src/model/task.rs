@@ -14,7 +14,7 @@ use super::cost::{self, CostParams};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
 use super::job::{self, Work};
-use super::planning::{Correction, Planner, Start, Status, TargetPlan};
+use super::planning::{Correction, Planner, Start, Status, TargetPlan, Travel};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// The farthest a target may lie from the hip (cm): far beyond any reach, but finite.
@@ -154,14 +154,9 @@ impl Task {
             let solution = avoidance::solve(&self.scene(), with_weights, work).await;
             return self.solved(solution);
         }
-        let mut planner = Planner::new(
-            &self.body,
-            &self.knowledge,
-            &self.start,
-            self.contact,
-            &self.params,
-        );
-        work.spend(self.knowledge.len()).await;
+        let travel = Travel::From(&self.start);
+        let costs = (self.contact, &self.params);
+        let mut planner = Planner::prepare(&self.body, &self.knowledge, travel, costs, work).await;
         let plan = planner
             .plan_accepting(self.target, &self.correction, Start::Accepted, |_| true, work)
             .await
