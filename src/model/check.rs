@@ -59,6 +59,8 @@ const SEEDS: usize = 4;
 const LAYER_TRIES: usize = 1000;
 /// Grid postures expanded per step of the search.
 const SEARCH_CHUNK: usize = 50_000;
+/// The most grid postures whose spatial error one step measures.
+const LAYER_CHUNK: usize = 50_000;
 /// The most sweeps of the pattern search one step makes (26 postures each).
 const REFINE_SWEEPS: usize = 200;
 
@@ -683,7 +685,8 @@ enum Phase {
     /// Seeding the refinement with each hip layer's best collision-free grid postures, one
     /// layer at a time (only when no collision-free candidate of the sweep meets the target
     /// exactly).
-    Grid(usize),
+    /// The layer, and its postures' spatial errors so far, [`LAYER_CHUNK`] more a step.
+    Grid(usize, Vec<(f64, usize)>),
     /// Refining the best seeds of each class, [`REFINE_SWEEPS`] sweeps a step: the searches
     /// begun and the one under way (the last).
     Refine(Vec<Refining>),
@@ -781,7 +784,7 @@ impl CheckRun {
             setting,
             grid,
             phase: if inexact {
-                Phase::Grid(0)
+                Phase::Grid(0, Vec::new())
             } else {
                 Phase::Refine(Vec::new())
             },
@@ -807,7 +810,7 @@ impl CheckRun {
         let search = self.grid.len().div_ceil(SEARCH_CHUNK);
         let total = self.layers + 1 + search;
         let done = match self.phase {
-            Phase::Grid(i) => i,
+            Phase::Grid(i, _) => i,
             Phase::Refine(_) => self.layers,
             Phase::Search => self.layers + 1 + self.expanded / SEARCH_CHUNK,
             Phase::Done => total,
@@ -818,10 +821,13 @@ impl CheckRun {
     /// Does the next piece of work; returns whether the check is over.
     pub fn step(&mut self) -> bool {
         match &self.phase {
-            &Phase::Grid(i) => {
-                self.fill_layer(i);
+            &Phase::Grid(i, _) => {
+                let Some(order) = self.measure_layer() else {
+                    return false;
+                };
+                self.fill_layer(order);
                 self.phase = if i + 1 < self.layers {
-                    Phase::Grid(i + 1)
+                    Phase::Grid(i + 1, Vec::new())
                 } else {
                     Phase::Refine(Vec::new())
                 };
@@ -871,14 +877,25 @@ impl CheckRun {
         self.gaps[node]
     }
 
-    /// Seeds from grid layer `i` (hip angle i): its postures in order of spatial error, the
-    /// first collision-free one of each class among the first [`LAYER_TRIES`] tried.
-    fn fill_layer(&mut self, i: usize) {
+    /// The spatial errors of [`LAYER_CHUNK`] more postures of the grid layer under way; all
+    /// of the layer's, in order, once they are measured.
+    fn measure_layer(&mut self) -> Option<Vec<(f64, usize)>> {
         let grid = self.grid;
+        let Phase::Grid(i, order) = &mut self.phase else {
+            return None;
+        };
         let layer = grid.counts[1] * grid.counts[2];
-        let mut order: Vec<(f64, usize)> = (i * layer..(i + 1) * layer)
-            .map(|n| (self.setting.closest(grid.posture(n)).error, n))
-            .collect();
+        let from = *i * layer + order.len();
+        let to = (from + LAYER_CHUNK).min((*i + 1) * layer);
+        order.extend((from..to).map(|n| (self.setting.closest(grid.posture(n)).error, n)));
+        (order.len() == layer).then(|| std::mem::take(order))
+    }
+
+    /// Seeds from a grid layer (one hip angle) whose postures' spatial errors are `order`:
+    /// its postures in order of spatial error, the first collision-free one of each class
+    /// among the first [`LAYER_TRIES`] tried.
+    fn fill_layer(&mut self, mut order: Vec<(f64, usize)>) {
+        let grid = self.grid;
         if order.len() > LAYER_TRIES {
             order.select_nth_unstable_by(LAYER_TRIES, |a, b| a.0.total_cmp(&b.0));
             order.truncate(LAYER_TRIES);
