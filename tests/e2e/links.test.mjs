@@ -2,10 +2,9 @@
 // stepped path (the status line shows progress while the page keeps drawing frames) and ends
 // in a plan; links beyond what the page plans are refused, saying why. The longest main-thread
 // task after start-up is measured with PerformanceObserver's `longtask` entries (tasks over
-// 50 ms) and printed. The 100 ms bound of issue 13 is asserted only when REACH_LONGTASK_MS is
-// set (`REACH_LONGTASK_MS=100 node --test links.test.mjs`): on a loaded machine with an
-// emulated GPU even the default scenario's frames take longer, so the suite does not assert a
-// time.
+// 50 ms), printed, and must stay under issue 13's 100 ms (REACH_LONGTASK_MS sets another
+// bound): the plan and the check go on in pieces of a few milliseconds (src/model/job.rs), so
+// even a loaded 2-core machine with an emulated GPU keeps well within it.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -66,7 +65,7 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
       });
       const longest = Math.max(0, ...tasks.map(([, d]) => d));
       console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms); ${state.summary}`);
-      const limit = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
+      const limit = Number(process.env.REACH_LONGTASK_MS ?? 100);
       assert.ok(longest < limit, `the longest task took ${longest} ms`);
       await page.close();
     });
