@@ -57,8 +57,9 @@ const REFINE_MOVES: usize = 4000;
 const SEEDS: usize = 4;
 /// The most grid postures of a layer tried for a seed, closest first.
 const LAYER_TRIES: usize = 1000;
-/// Grid postures expanded per step of the search.
-const SEARCH_CHUNK: usize = 50_000;
+/// Grid postures expanded per step of the search: a few milliseconds' work (each expansion
+/// checks its edges against the obstacles).
+const SEARCH_CHUNK: usize = 2_000;
 /// The most grid postures whose spatial error one step measures.
 const LAYER_CHUNK: usize = 50_000;
 /// The most sweeps of the pattern search one step makes (26 postures each).
