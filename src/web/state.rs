@@ -36,15 +36,16 @@ pub const FRAME_BUDGET_MS: f64 = 12.0;
 /// The link is rewritten at most this often (ms): each rewrite costs the browser a millisecond
 /// or two, and browsers throttle pages that rewrite it on every frame.
 const URL_INTERVAL_MS: f64 = 250.0;
-/// The most stored postures the page plans. Planning, and finding which stored postures touch
-/// an obstacle, take one main-thread task each, linear in this number; past it one task would
-/// hold the page up for longer than 100 ms. `reach plan` takes up to 1,000,000.
+/// The most stored postures the page plans. Planning is stepped (a blend of them all is one
+/// step), but drawing a new knowledge base's postures is one main-thread task, linear in this
+/// number; past it that task would hold the page up for too long. `reach plan` takes up to
+/// 1,000,000.
 pub const PAGE_MAX_POSTURES: usize = 100_000;
 /// Up to this many stored postures × obstacles a plan is begun and stepped within the message
 /// that asks for it, so that a drag is answered at once; heavier ones wait for the next frame.
 const LIGHT_POSTURE_OBSTACLES: usize = 20_000;
-/// Among obstacles, the most stored postures × obstacles the page plans, for the same reason:
-/// the collision test of every stored posture against every obstacle is one task.
+/// Among obstacles, the most stored postures × obstacles the page plans, so that the search
+/// (its collision tests of every stored posture, stepped) ends within seconds.
 pub const PAGE_MAX_POSTURE_OBSTACLES: usize = 200_000;
 
 /// Something that happened in the page.
