@@ -17,7 +17,10 @@ fn stepped_as_at_once(name: &str, json: &str, budgets: &[usize]) {
         }
         let (planned, outcome) = job.finish();
         assert_eq!(planned, task, "{name}");
-        assert!(outcome == at_once, "{name}: the plan in {steps} steps of {budget} differs");
+        assert!(
+            outcome == at_once,
+            "{name}: the plan in {steps} steps of {budget} differs"
+        );
     }
 }
 
@@ -64,5 +67,9 @@ fn a_large_knowledge_base_plans_stepped_as_at_once() {
         r#"{{"target": [100.2, 27.7], "obstacles": [{OBSTACLE}], "knowledge": {{"count": 20000, "seed": 1}}}}"#
     );
     stepped_as_at_once("20,000 postures, every via point", &json, &[1, 20_000]);
-    stepped_as_at_once("100,000 postures", r#"{"knowledge": {"count": 100000}}"#, &[1]);
+    stepped_as_at_once(
+        "100,000 postures",
+        r#"{"knowledge": {"count": 100000}}"#,
+        &[1],
+    );
 }

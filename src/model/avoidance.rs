@@ -1064,8 +1064,7 @@ async fn via_posture(
             } else {
                 Travel::From(from)
             };
-            let planner =
-                Planner::prepare(body, knowledge, travel, (contact, params), work).await;
+            let planner = Planner::prepare(body, knowledge, travel, (contact, params), work).await;
             let _ = stage.prepared.set(planner.prepared());
             planner
         }

@@ -346,7 +346,13 @@ impl<'a> Planner<'a> {
     ) -> Self {
         let unlimited = Work::unlimited();
         let travel = Travel::From(start);
-        job::at_once(Self::prepare(body, knowledge, travel, (contact, params), &unlimited))
+        job::at_once(Self::prepare(
+            body,
+            knowledge,
+            travel,
+            (contact, params),
+            &unlimited,
+        ))
     }
 
     /// A planner for the via posture (eq. 20): each stored posture's travel cost is the mean of
@@ -362,7 +368,13 @@ impl<'a> Planner<'a> {
     ) -> Self {
         let unlimited = Work::unlimited();
         let travel = Travel::Via(from, to);
-        job::at_once(Self::prepare(body, knowledge, travel, (contact, params), &unlimited))
+        job::at_once(Self::prepare(
+            body,
+            knowledge,
+            travel,
+            (contact, params),
+            &unlimited,
+        ))
     }
 
     /// [`Planner::new`] or [`Planner::for_via`] as `travel` says, counting each stored
@@ -816,13 +828,8 @@ mod tests {
             &CostParams::default(),
         );
         let (unlimited, correction) = (Work::unlimited(), Correction::default());
-        let planned = planner.plan_accepting(
-            beyond,
-            &correction,
-            Start::Closest,
-            |_| false,
-            &unlimited,
-        );
+        let planned =
+            planner.plan_accepting(beyond, &correction, Start::Closest, |_| false, &unlimited);
         let nothing = job::at_once(planned).unwrap();
         assert_eq!(nothing.final_cycle(), nothing.history.last().unwrap());
         assert!(nothing.refinement.unwrap().kept.is_empty());

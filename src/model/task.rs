@@ -11,9 +11,9 @@ use super::avoidance::{self, Avoidance, AvoidanceParams, Insoluble, Scene};
 use super::body::ContactPoint;
 use super::bounds;
 use super::cost::{self, CostParams};
+use super::job::{self, Work};
 use super::movement::{MotorPlan, Trajectory};
 use super::obstacle::{self, Obstacle};
-use super::job::{self, Work};
 use super::planning::{Correction, Planner, Start, Status, TargetPlan, Travel};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
@@ -131,9 +131,7 @@ impl Task {
     /// posture that touches an obstacle is an error naming the obstacle and the segment.
     pub fn plan(&self, with_weights: bool) -> Result<Outcome, InputError> {
         self.validate_for_plan()?;
-        Ok(job::at_once(
-            self.planned(with_weights, &Work::unlimited()),
-        ))
+        Ok(job::at_once(self.planned(with_weights, &Work::unlimited())))
     }
 
     /// What [`Task::plan`] checks before it plans: [`Task::validate`], and among obstacles a
@@ -158,7 +156,13 @@ impl Task {
         let costs = (self.contact, &self.params);
         let mut planner = Planner::prepare(&self.body, &self.knowledge, travel, costs, work).await;
         let plan = planner
-            .plan_accepting(self.target, &self.correction, Start::Accepted, |_| true, work)
+            .plan_accepting(
+                self.target,
+                &self.correction,
+                Start::Accepted,
+                |_| true,
+                work,
+            )
             .await
             .expect("a knowledge base holds at least one posture");
         let weights = with_weights.then(|| planner.weights_of(&plan));
