@@ -31,8 +31,10 @@ use crate::render::{Scene, View};
 
 /// Free room around the work-space, in CSS pixels.
 const MARGIN_CSS_PX: f64 = 12.0;
-/// Time a frame, or a message, may spend on stepped work (ms).
-pub const FRAME_BUDGET_MS: f64 = 12.0;
+/// Time a frame, or a message, may spend on stepped work (ms): with the drawing, a frame stays
+/// a small part of the 100 ms a task may take even when a busy machine runs it several times
+/// slower.
+pub const FRAME_BUDGET_MS: f64 = 8.0;
 /// The link is rewritten at most this often (ms): each rewrite costs the browser a millisecond
 /// or two, and browsers throttle pages that rewrite it on every frame.
 const URL_INTERVAL_MS: f64 = 250.0;

@@ -1,10 +1,11 @@
 // The largest links the page accepts open without freezing it: each is planned through the
 // stepped path (the status line shows progress while the page keeps drawing frames) and ends
 // in a plan; links beyond what the page plans are refused, saying why. The longest main-thread
-// task after start-up is measured with PerformanceObserver's `longtask` entries (tasks over
-// 50 ms), printed, and must stay under issue 13's 100 ms (REACH_LONGTASK_MS sets another
-// bound): the plan and the check go on in pieces of a few milliseconds (src/model/job.rs), so
-// even a loaded 2-core machine with an emulated GPU keeps well within it.
+// task once the first frame is drawn is measured with PerformanceObserver's `longtask` entries
+// (tasks over 50 ms), printed, and must stay under issue 13's 100 ms (REACH_LONGTASK_MS sets
+// another bound): the plan and the check go on in pieces of a few milliseconds
+// (src/model/job.rs), 8 ms of them a frame. The start-up (the page's first layout, the GPU's
+// pipelines, the first frame) is the same whatever the link and is printed, not asserted.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -13,12 +14,20 @@ const VIEWPORT = { width: 1280, height: 800 };
 const LAYERS = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 const shared = shareBrowser();
 
-/** Records every long task's start and duration in window.longTasks, from the page's start. */
+/**
+ * Records every long task's start and duration in window.longTasks, from the page's start, and
+ * marks 'reach-first-frame' once the first frame is drawn.
+ */
 function observeLongTasks() {
   window.longTasks = [];
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) window.longTasks.push([e.startTime, e.duration]);
   }).observe({ type: 'longtask', buffered: true });
+  const drawn = () => {
+    if (Number(document.getElementById('scene')?.dataset.frames ?? 0) >= 1) performance.mark('reach-first-frame');
+    else requestAnimationFrame(drawn);
+  };
+  requestAnimationFrame(drawn);
 }
 
 const rect = (i) => ({ rect: { center: [-100 + 7 * (i % 8), 110 - 6 * Math.floor(i / 8)], size: [3, 3], angle: 0 } });
@@ -59,12 +68,13 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
       }
       await waitForFrames(page, frames + 5);
       const state = await shown(page);
-      const tasks = await page.evaluate(() => {
-        const loaded = performance.getEntriesByName('reach-started')[0]?.startTime ?? 0;
-        return window.longTasks.filter(([start, duration]) => start + duration > loaded);
+      const { startUp, tasks } = await page.evaluate(() => {
+        const drawn = performance.getEntriesByName('reach-first-frame')[0].startTime;
+        const first = window.longTasks.filter(([start]) => start < drawn);
+        return { startUp: Math.max(0, ...first.map(([, d]) => d)), tasks: window.longTasks.filter(([start]) => start >= drawn) };
       });
       const longest = Math.max(0, ...tasks.map(([, d]) => d));
-      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms); ${state.summary}`);
+      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms) after the start-up's ${startUp.toFixed(0)} ms; ${state.summary}`);
       const limit = Number(process.env.REACH_LONGTASK_MS ?? 100);
       assert.ok(longest < limit, `the longest task took ${longest} ms`);
       await page.close();
