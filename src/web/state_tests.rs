@@ -286,6 +286,11 @@ const FIG20: &str = include_str!("../../scenarios/figures/fig20-insoluble.json")
 fn an_insoluble_plan_starts_the_check_which_ends_with_the_verdict_and_the_postures() {
     let mut state = sized("", racing);
     state.update(Msg::Import(Some(FIG20.into())));
+    let mut frames = 0.0;
+    while state.progress().is_some() {
+        frames += 1.0;
+        state.update(Msg::Tick { now: 16.0 * frames });
+    }
     assert!(matches!(state.outcome().status, ReachStatus::Insoluble(_)));
     let mut steps = 0;
     while let Some((done, total)) = state.check_progress() {
