@@ -64,7 +64,7 @@ impl Work {
         Self {
             budget: budget.max(1),
             left: Cell::new(budget.max(1)),
-            progress: Cell::new((0, 1)),
+            progress: Cell::new((0, 0)),
         }
     }
 
@@ -85,7 +85,8 @@ impl Work {
         Pause(false).await;
     }
 
-    /// Says how far the work has come: `done` of at most `total` parts.
+    /// Says how far the work has come: `done` of at most `total` parts (none said yet: 0 of
+    /// 0).
     pub fn report(&self, done: usize, total: usize) {
         self.progress.set((done, total));
     }

@@ -1236,6 +1236,10 @@ impl State {
     /// the outcome's summary.
     pub fn status_line(&self) -> (String, bool) {
         match (&self.notice, self.progress()) {
+            (_, Some((_, 0))) => (
+                format!("{} · planning the target posture…", self.backend),
+                false,
+            ),
             (_, Some((done, total))) => (
                 format!(
                     "{} · planning around the obstacle: via point {} of at most {total}…",

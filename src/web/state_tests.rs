@@ -369,7 +369,8 @@ fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_onc
     while let Some(progress) = state.progress() {
         let line = state.status_line().0;
         assert!(
-            line.contains("planning around the obstacle: via point"),
+            line.contains("planning the target posture")
+                || line.contains("planning around the obstacle: via point"),
             "{line}"
         );
         seen.push(progress);
