@@ -57,8 +57,13 @@ const REFINE_MOVES: usize = 4000;
 const SEEDS: usize = 4;
 /// The most grid postures of a layer tried for a seed, closest first.
 const LAYER_TRIES: usize = 1000;
-/// Grid postures expanded per step of the search.
-const SEARCH_CHUNK: usize = 50_000;
+/// Grid postures expanded per step of the search: a few milliseconds' work (each expansion
+/// checks its edges against the obstacles).
+const SEARCH_CHUNK: usize = 2_000;
+/// The most grid postures whose spatial error one step measures.
+const LAYER_CHUNK: usize = 50_000;
+/// The most sweeps of the pattern search one step makes (26 postures each).
+const REFINE_SWEEPS: usize = 200;
 
 /// A posture, where it puts the contact point, and how far that is from the target (cm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -608,37 +613,60 @@ impl Setting {
         }
     }
 
-    /// Pattern search from `seed`: steps along the 26 directions of the joint-space cube,
-    /// taking any that brings the contact point closer while staying within the ranges,
-    /// collision-free and in the seed's class, halving the step when none does. A seed that
-    /// meets the target already is kept.
-    fn refine(&self, seed: Closest) -> Closest {
-        if seed.error <= TOLERANCE {
-            return seed;
+    /// Pattern search from a seed ([`Refining::new`]), one sweep: steps along the 26
+    /// directions of the joint-space cube, taking any that brings the contact point closer
+    /// while staying within the ranges, collision-free and in the seed's class, halving the
+    /// step when none does.
+    fn sweep(&self, r: &mut Refining) {
+        if r.over() {
+            return;
         }
-        let class = self.class(&seed.posture);
         let limits = self.body.limits();
-        let mut best = seed;
-        let mut step = REFINE_FIRST;
-        let mut moves = 0;
-        while step > REFINE_LAST && moves < REFINE_MOVES {
-            let mut improved = false;
-            for d in cube_directions() {
-                let p = Posture(std::array::from_fn(|j| {
-                    (best.posture.0[j] + step * d[j]).clamp(limits[j][0], limits[j][1])
-                }));
-                let c = self.closest(p);
-                if c.error < best.error && !self.collides(&p) && self.class(&p) == class {
-                    best = c;
-                    improved = true;
-                    moves += 1;
-                }
-            }
-            if !improved {
-                step /= 2.0;
+        let mut improved = false;
+        for d in cube_directions() {
+            let p = Posture(std::array::from_fn(|j| {
+                (r.best.posture.0[j] + r.step * d[j]).clamp(limits[j][0], limits[j][1])
+            }));
+            let c = self.closest(p);
+            if c.error < r.best.error && !self.collides(&p) && self.class(&p) == r.class {
+                r.best = c;
+                improved = true;
+                r.moves += 1;
             }
         }
-        best
+        if !improved {
+            r.step /= 2.0;
+        }
+    }
+}
+
+/// A pattern search under way (see [`Setting::sweep`]).
+struct Refining {
+    /// The seed's class, which the search keeps to.
+    class: usize,
+    best: Closest,
+    step: f64,
+    moves: usize,
+}
+
+impl Refining {
+    /// The search from `seed`; a seed that meets the target already is kept as it is.
+    fn new(setting: &Setting, seed: Closest) -> Self {
+        Self {
+            class: setting.class(&seed.posture),
+            best: seed,
+            step: if seed.error <= TOLERANCE {
+                0.0
+            } else {
+                REFINE_FIRST
+            },
+            moves: 0,
+        }
+    }
+
+    /// Whether the step is down to [`REFINE_LAST`] or the moves are used up.
+    fn over(&self) -> bool {
+        !(self.step > REFINE_LAST && self.moves < REFINE_MOVES)
     }
 }
 
@@ -658,8 +686,11 @@ enum Phase {
     /// Seeding the refinement with each hip layer's best collision-free grid postures, one
     /// layer at a time (only when no collision-free candidate of the sweep meets the target
     /// exactly).
-    Grid(usize),
-    Refine,
+    /// The layer, and its postures' spatial errors so far, [`LAYER_CHUNK`] more a step.
+    Grid(usize, Vec<(f64, usize)>),
+    /// Refining the best seeds of each class, [`REFINE_SWEEPS`] sweeps a step: the searches
+    /// begun and the one under way (the last).
+    Refine(Vec<Refining>),
     Search,
     Done,
 }
@@ -754,9 +785,9 @@ impl CheckRun {
             setting,
             grid,
             phase: if inexact {
-                Phase::Grid(0)
+                Phase::Grid(0, Vec::new())
             } else {
-                Phase::Refine
+                Phase::Refine(Vec::new())
             },
             layers,
             gaps: vec![f64::NAN; grid.len()],
@@ -780,8 +811,8 @@ impl CheckRun {
         let search = self.grid.len().div_ceil(SEARCH_CHUNK);
         let total = self.layers + 1 + search;
         let done = match self.phase {
-            Phase::Grid(i) => i,
-            Phase::Refine => self.layers,
+            Phase::Grid(i, _) => i,
+            Phase::Refine(_) => self.layers,
             Phase::Search => self.layers + 1 + self.expanded / SEARCH_CHUNK,
             Phase::Done => total,
         };
@@ -790,19 +821,23 @@ impl CheckRun {
 
     /// Does the next piece of work; returns whether the check is over.
     pub fn step(&mut self) -> bool {
-        match self.phase {
-            Phase::Grid(i) => {
-                self.fill_layer(i);
+        match &self.phase {
+            &Phase::Grid(i, _) => {
+                let Some(order) = self.measure_layer() else {
+                    return false;
+                };
+                self.fill_layer(order);
                 self.phase = if i + 1 < self.layers {
-                    Phase::Grid(i + 1)
+                    Phase::Grid(i + 1, Vec::new())
                 } else {
-                    Phase::Refine
+                    Phase::Refine(Vec::new())
                 };
             }
-            Phase::Refine => {
-                self.refine_closest();
-                self.phase = Phase::Search;
-                self.begin_search();
+            Phase::Refine(_) => {
+                if self.refine_some() {
+                    self.phase = Phase::Search;
+                    self.begin_search();
+                }
             }
             Phase::Search => self.search(),
             Phase::Done => {}
@@ -843,14 +878,25 @@ impl CheckRun {
         self.gaps[node]
     }
 
-    /// Seeds from grid layer `i` (hip angle i): its postures in order of spatial error, the
-    /// first collision-free one of each class among the first [`LAYER_TRIES`] tried.
-    fn fill_layer(&mut self, i: usize) {
+    /// The spatial errors of [`LAYER_CHUNK`] more postures of the grid layer under way; all
+    /// of the layer's, in order, once they are measured.
+    fn measure_layer(&mut self) -> Option<Vec<(f64, usize)>> {
         let grid = self.grid;
+        let Phase::Grid(i, order) = &mut self.phase else {
+            return None;
+        };
         let layer = grid.counts[1] * grid.counts[2];
-        let mut order: Vec<(f64, usize)> = (i * layer..(i + 1) * layer)
-            .map(|n| (self.setting.closest(grid.posture(n)).error, n))
-            .collect();
+        let from = *i * layer + order.len();
+        let to = (from + LAYER_CHUNK).min((*i + 1) * layer);
+        order.extend((from..to).map(|n| (self.setting.closest(grid.posture(n)).error, n)));
+        (order.len() == layer).then(|| std::mem::take(order))
+    }
+
+    /// Seeds from a grid layer (one hip angle) whose postures' spatial errors are `order`:
+    /// its postures in order of spatial error, the first collision-free one of each class
+    /// among the first [`LAYER_TRIES`] tried.
+    fn fill_layer(&mut self, mut order: Vec<(f64, usize)>) {
+        let grid = self.grid;
         if order.len() > LAYER_TRIES {
             order.select_nth_unstable_by(LAYER_TRIES, |a, b| a.0.total_cmp(&b.0));
             order.truncate(LAYER_TRIES);
@@ -870,18 +916,56 @@ impl CheckRun {
         self.seeds.extend(best.into_iter().flatten());
     }
 
-    /// The closest posture of each class, the best few seeds of each refined; the closest
-    /// posture is the better of the two, and the two are Fig. 20's A and B.
-    fn refine_closest(&mut self) {
+    /// The seeds to refine: the best few of each class, in order of error.
+    fn best_seeds(&self) -> Vec<Closest> {
         let s = &self.setting;
         let mut seeds = self.seeds.clone();
         seeds.sort_by(|a, b| a.error.total_cmp(&b.error));
+        (0..2)
+            .flat_map(|class| {
+                seeds
+                    .iter()
+                    .filter(move |c| s.class(&c.posture) == class)
+                    .take(SEEDS)
+                    .copied()
+            })
+            .collect()
+    }
+
+    /// Carries the refinement on by at most [`REFINE_SWEEPS`] sweeps; when every seed is
+    /// refined, keeps the result ([`CheckRun::refined`]); whether it is over.
+    fn refine_some(&mut self) -> bool {
+        if matches!(&self.phase, Phase::Refine(searches) if searches.is_empty()) {
+            let seeds = self.best_seeds().into_iter();
+            let searches = seeds.map(|seed| Refining::new(&self.setting, seed));
+            self.phase = Phase::Refine(searches.collect());
+        }
+        let Phase::Refine(searches) = &mut self.phase else {
+            return true;
+        };
+        for _ in 0..REFINE_SWEEPS {
+            let Some(search) = searches.iter_mut().find(|r| !r.over()) else {
+                break;
+            };
+            self.setting.sweep(search);
+        }
+        if searches.iter().any(|r| !r.over()) {
+            return false;
+        }
+        let searches = std::mem::take(searches);
+        self.refined(&searches);
+        true
+    }
+
+    /// The closest posture of each class, the best of its refined seeds; the closest
+    /// posture is the better of the two, and the two are Fig. 20's A and B.
+    fn refined(&mut self, searches: &[Refining]) {
+        let s = &self.setting;
         let refined: [Option<Closest>; 2] = std::array::from_fn(|class| {
-            seeds
+            searches
                 .iter()
-                .filter(|c| s.class(&c.posture) == class)
-                .take(SEEDS)
-                .map(|&seed| s.refine(seed))
+                .filter(|r| r.class == class)
+                .map(|r| r.best)
                 .min_by(|a, b| a.error.total_cmp(&b.error))
         });
         let closest = refined

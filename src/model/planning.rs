@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use super::blend::{self, Blend};
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
+use super::job::{self, Work};
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// Default acceptable distance A (cm): the thesis's 3 px ≈ 0.45 in (docs/model.md §4).
@@ -35,6 +36,12 @@ pub const INITIAL_SPREAD: f64 = 10.0;
 pub const SHRINK: f64 = 0.6;
 /// See [`SHRINK`].
 pub const SHRINK_AFTER: u32 = 20;
+/// A posture instance generation generates, counted in stored postures' costs in a blend (its
+/// joints, contact point and checks against the obstacles), for [`Work::spend`].
+const GENERATED_POSTURE_WORK: usize = 16;
+/// A stored posture's contact location and travel cost, counted likewise: measured, about
+/// eight times a blend's share.
+const PREPARED_POSTURE_WORK: usize = 8;
 
 /// What follows eq. 12 when it ends without meeting A (docs/model.md §4); `params.refine` in a
 /// scenario file.
@@ -275,6 +282,27 @@ impl TargetPlan {
     }
 }
 
+/// Where a planner's travel costs are measured from.
+#[derive(Clone, Copy, Debug)]
+pub enum Travel<'p> {
+    /// V of eq. 6, from this posture.
+    From(&'p Posture),
+    /// The mean of eq. 20: the move from the first posture and the move on to the second.
+    Via(&'p Posture, &'p Posture),
+}
+
+impl Travel<'_> {
+    fn cost(self, posture: &Posture, params: &CostParams) -> f64 {
+        match self {
+            Travel::From(start) => cost::travel(start, posture, params).cost,
+            Travel::Via(from, to) => {
+                (cost::travel(from, posture, params).cost + cost::travel(posture, to, params).cost)
+                    / 2.0
+            }
+        }
+    }
+}
+
 /// What a planner computes for each stored posture before any target is known: where it puts
 /// the contact point, and its travel cost.
 #[derive(Clone, Debug, PartialEq)]
@@ -316,12 +344,15 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let travel = knowledge
-            .postures()
-            .iter()
-            .map(|p| cost::travel(start, p, params).cost)
-            .collect();
-        Self::with_travel(body, knowledge, contact, params, travel)
+        let unlimited = Work::unlimited();
+        let travel = Travel::From(start);
+        job::at_once(Self::prepare(
+            body,
+            knowledge,
+            travel,
+            (contact, params),
+            &unlimited,
+        ))
     }
 
     /// A planner for the via posture (eq. 20): each stored posture's travel cost is the mean of
@@ -335,33 +366,37 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let travel = knowledge
-            .postures()
-            .iter()
-            .map(|p| (cost::travel(from, p, params).cost + cost::travel(p, to, params).cost) / 2.0)
-            .collect();
-        Self::with_travel(body, knowledge, contact, params, travel)
-    }
-
-    fn with_travel(
-        body: &'a Body,
-        knowledge: &'a KnowledgeBase,
-        contact: ContactPoint,
-        params: &CostParams,
-        travel: Vec<f64>,
-    ) -> Self {
-        let locations = knowledge
-            .rotations()
-            .iter()
-            .map(|r| body.contact_location(&body.joints_from(r), &contact))
-            .collect();
-        Self::from_prepared(
+        let unlimited = Work::unlimited();
+        let travel = Travel::Via(from, to);
+        job::at_once(Self::prepare(
             body,
             knowledge,
-            contact,
-            params,
-            Prepared { locations, travel },
-        )
+            travel,
+            (contact, params),
+            &unlimited,
+        ))
+    }
+
+    /// [`Planner::new`] or [`Planner::for_via`] as `travel` says, counting each stored
+    /// posture on `work`.
+    pub async fn prepare(
+        body: &'a Body,
+        knowledge: &'a KnowledgeBase,
+        travel: Travel<'_>,
+        (contact, params): (ContactPoint, &CostParams),
+        work: &Work,
+    ) -> Self {
+        let mut prepared = Prepared {
+            locations: Vec::with_capacity(knowledge.len()),
+            travel: Vec::with_capacity(knowledge.len()),
+        };
+        for (p, r) in knowledge.postures().iter().zip(knowledge.rotations()) {
+            let location = body.contact_location(&body.joints_from(r), &contact);
+            prepared.locations.push(location);
+            prepared.travel.push(travel.cost(p, params));
+            work.spend(PREPARED_POSTURE_WORK).await;
+        }
+        Self::from_prepared(body, knowledge, contact, params, prepared)
     }
 
     /// What this planner computed for each stored posture before any target, to start another
@@ -485,7 +520,8 @@ impl<'a> Planner<'a> {
     /// misses A, the refinement `correction` names; every posture is acceptable (no obstacles).
     /// `None` when no stored posture takes part.
     pub fn plan(&mut self, target: DVec2, correction: &Correction) -> Option<TargetPlan> {
-        self.plan_accepting(target, correction, Start::Accepted, |_| true)
+        let unlimited = Work::unlimited();
+        job::at_once(self.plan_accepting(target, correction, Start::Accepted, |_| true, &unlimited))
     }
 
     /// [`Planner::plan`] where instance generation runs when the last cycle misses A or
@@ -494,15 +530,17 @@ impl<'a> Planner<'a> {
     ///
     /// Feedforward correction (eq. 12): while the contact point misses by more than A, aim at
     /// the virtual target T + B, where B(c) = B(c−1) + β (T − CP(c)), up to `max_cycles` target
-    /// postures in all.
-    pub fn plan_accepting(
+    /// postures in all. Each blend and each generated posture is counted on `work`, so that a
+    /// caller can spread the planning over steps ([`job::Stepped`]).
+    pub async fn plan_accepting(
         &mut self,
         target: DVec2,
         correction: &Correction,
         start: Start,
         mut accept: impl FnMut(&Posture) -> bool,
+        work: &Work,
     ) -> Option<TargetPlan> {
-        let history = self.correct(target, correction)?;
+        let history = self.correct(target, correction, work).await?;
         let last = *history.last().expect("at least one cycle");
         let within = |error: f64| error <= correction.acceptable_distance;
         let refine = correction.refine == Refine::InstanceGeneration
@@ -524,13 +562,16 @@ impl<'a> Planner<'a> {
         let (adopted, refinement) = match from {
             None => (last, None),
             Some((from_cycle, from, accepted)) => {
-                let (found, refinement) = self.generate(
-                    target,
-                    (from, accepted),
-                    from_cycle,
-                    correction,
-                    &mut accept,
-                );
+                let (found, refinement) = self
+                    .generate(
+                        target,
+                        (from, accepted),
+                        from_cycle,
+                        correction,
+                        &mut accept,
+                        work,
+                    )
+                    .await;
                 (found.unwrap_or(last), Some(refinement))
             }
         };
@@ -547,12 +588,18 @@ impl<'a> Planner<'a> {
     }
 
     /// Eq. 12's cycles, until one is within A or `max_cycles` have been computed.
-    fn correct(&mut self, target: DVec2, correction: &Correction) -> Option<Vec<Cycle>> {
+    async fn correct(
+        &mut self,
+        target: DVec2,
+        correction: &Correction,
+        work: &Work,
+    ) -> Option<Vec<Cycle>> {
         let mut bias = DVec2::ZERO;
         let mut history = Vec::with_capacity(correction.max_cycles as usize);
         loop {
             let aim = target + bias;
             let blend = self.blend(aim)?;
+            work.spend(self.locations.len()).await;
             let contact = self.body.contact(&blend.posture, &self.contact);
             let error = contact.distance(target);
             history.push(Cycle {
@@ -580,13 +627,14 @@ impl<'a> Planner<'a> {
     /// `from` says whether its posture passed `accept`; when it did not, the first accepted
     /// posture is kept whatever its error. The result is the best accepted posture, `None`
     /// when none was.
-    fn generate(
+    async fn generate(
         &self,
         target: DVec2,
         (from, accepted): (Cycle, bool),
         from_cycle: usize,
         correction: &Correction,
         accept: &mut impl FnMut(&Posture) -> bool,
+        work: &Work,
     ) -> (Option<Cycle>, Refinement) {
         let limits = self.body.limits();
         let mut rng = ChaCha8Rng::seed_from_u64(generation_seed(target, &from.posture));
@@ -603,6 +651,7 @@ impl<'a> Planner<'a> {
             && refinement.generated < correction.refine_budget
         {
             refinement.generated += 1;
+            work.spend(GENERATED_POSTURE_WORK).await;
             let posture = Posture(std::array::from_fn(|j| {
                 let [low, high] = limits[j];
                 (best.posture.0[j] + spread * standard_normal(&mut rng)).clamp(low, high)
@@ -778,9 +827,10 @@ mod tests {
             ContactPoint::Fingertip,
             &CostParams::default(),
         );
-        let nothing = planner
-            .plan_accepting(beyond, &Correction::default(), Start::Closest, |_| false)
-            .unwrap();
+        let (unlimited, correction) = (Work::unlimited(), Correction::default());
+        let planned =
+            planner.plan_accepting(beyond, &correction, Start::Closest, |_| false, &unlimited);
+        let nothing = job::at_once(planned).unwrap();
         assert_eq!(nothing.final_cycle(), nothing.history.last().unwrap());
         assert!(nothing.refinement.unwrap().kept.is_empty());
     }

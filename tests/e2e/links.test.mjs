@@ -1,11 +1,13 @@
 // The largest links the page accepts open without freezing it: each is planned through the
 // stepped path (the status line shows progress while the page keeps drawing frames) and ends
 // in a plan; links beyond what the page plans are refused, saying why. The longest main-thread
-// task after start-up is measured with PerformanceObserver's `longtask` entries (tasks over
-// 50 ms) and printed. The 100 ms bound of issue 13 is asserted only when REACH_LONGTASK_MS is
-// set (`REACH_LONGTASK_MS=100 node --test links.test.mjs`): on a loaded machine with an
-// emulated GPU even the default scenario's frames take longer, so the suite does not assert a
-// time.
+// task once the first frame is drawn is measured with PerformanceObserver's `longtask` entries
+// (tasks over 50 ms) and printed, with the start-up's (the page's first layout, the GPU's
+// pipelines, the first frame: the same whatever the link) beside it. The plan and the check go
+// on in pieces of a few milliseconds (src/model/job.rs), 8 ms of them a frame, but on a loaded
+// machine with an emulated GPU the browser's own drawing of a frame takes over 100 ms, so issue
+// 13's bound is asserted only when asked for: `REACH_LONGTASK_MS=100 node --test
+// links.test.mjs`.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -14,12 +16,20 @@ const VIEWPORT = { width: 1280, height: 800 };
 const LAYERS = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 const shared = shareBrowser();
 
-/** Records every long task's start and duration in window.longTasks, from the page's start. */
+/**
+ * Records every long task's start and duration in window.longTasks, from the page's start, and
+ * marks 'reach-first-frame' once the first frame is drawn.
+ */
 function observeLongTasks() {
   window.longTasks = [];
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) window.longTasks.push([e.startTime, e.duration]);
   }).observe({ type: 'longtask', buffered: true });
+  const drawn = () => {
+    if (Number(document.getElementById('scene')?.dataset.frames ?? 0) >= 1) performance.mark('reach-first-frame');
+    else requestAnimationFrame(drawn);
+  };
+  requestAnimationFrame(drawn);
 }
 
 const rect = (i) => ({ rect: { center: [-100 + 7 * (i % 8), 110 - 6 * Math.floor(i / 8)], size: [3, 3], angle: 0 } });
@@ -60,12 +70,13 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
       }
       await waitForFrames(page, frames + 5);
       const state = await shown(page);
-      const tasks = await page.evaluate(() => {
-        const loaded = performance.getEntriesByName('reach-started')[0]?.startTime ?? 0;
-        return window.longTasks.filter(([start, duration]) => start + duration > loaded);
+      const { startUp, tasks } = await page.evaluate(() => {
+        const drawn = performance.getEntriesByName('reach-first-frame')[0].startTime;
+        const first = window.longTasks.filter(([start]) => start < drawn);
+        return { startUp: Math.max(0, ...first.map(([, d]) => d)), tasks: window.longTasks.filter(([start]) => start >= drawn) };
       });
       const longest = Math.max(0, ...tasks.map(([, d]) => d));
-      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms); ${state.summary}`);
+      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms) after the start-up's ${startUp.toFixed(0)} ms; ${state.summary}`);
       const limit = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
       assert.ok(longest < limit, `the longest task took ${longest} ms`);
       await page.close();
