@@ -278,6 +278,10 @@ pub struct ViaStep {
     pub obstacle: usize,
     /// The avoidance side: the class of the target posture for this obstacle's JTO line.
     pub side: Side,
+    /// The side of the JTO line the via point lies on: the avoidance side, or the other one
+    /// when no via point there gave a collision-free movement (Reach's refinement,
+    /// docs/model.md §7).
+    pub around: Side,
     pub jto: JtoLine,
     pub via: ViaPoint,
     pub clearance: f64,
@@ -299,6 +303,9 @@ pub struct SideSwitch {
     pub candidate: Candidate,
     /// Whether it was collision-free and within A, so the search went on with it.
     pub taken: bool,
+    /// When it was not taken: the search went on with the same target posture and the via
+    /// points on the other side of the obstacle.
+    pub around: bool,
     /// Whether the search then found a collision-free movement: the other side won.
     pub won: bool,
 }
@@ -317,12 +324,25 @@ impl SideSwitch {
             (true, false) => format!(
                 "{why}, nor {to} it with the target posture there ({error:.2} cm from the target)"
             ),
-            (false, _) if self.candidate.hit.is_some() => format!(
-                "{why}; the target posture {to} it touches an obstacle, so it was not tried"
-            ),
-            (false, _) => format!(
-                "{why}; the target posture {to} it misses the target by {error:.2} cm, more than the acceptable distance, so it was not tried"
-            ),
+            (false, _) => {
+                let not_tried = if self.candidate.hit.is_some() {
+                    format!("the target posture {to} it touches an obstacle, so it was not tried")
+                } else {
+                    format!(
+                        "the target posture {to} it misses the target by {error:.2} cm, more than the acceptable distance, so it was not tried"
+                    )
+                };
+                let around = match (self.around, self.won) {
+                    (false, _) => String::new(),
+                    (true, true) => format!(
+                        "; with the same target posture, via points {to} the obstacle did, so going around {to} it won"
+                    ),
+                    (true, false) => format!(
+                        "; with the same target posture, via points {to} the obstacle did not either"
+                    ),
+                };
+                format!("{why}; {not_tried}{around}")
+            }
         }
     }
 }
@@ -549,6 +569,8 @@ struct ViaStage {
     obstacle: usize,
     jto: JtoLine,
     side: Side,
+    /// The side the via points go around: first the avoidance side, then the other.
+    around: Side,
     goal: Posture,
     clearance: usize,
     /// The first movement that cleared this obstacle but hit another, to go on from.
@@ -650,10 +672,12 @@ impl Search {
             return;
         }
         let jto = scene.jto(obstacle);
+        let side = scene.side_of(&jto, &goal);
         self.stage = Some(ViaStage {
             obstacle,
             jto,
-            side: scene.side_of(&jto, &goal),
+            side,
+            around: side,
             goal,
             clearance: 0,
             next: None,
@@ -662,12 +686,14 @@ impl Search {
         });
     }
 
-    /// How far the search has come: (via points tried around the current obstacle, how many
-    /// it may try), or the whole when it is done.
+    /// How far the search has come: (via points tried around the current obstacle, on both
+    /// sides, how many it may try), or the whole when it is done.
     pub fn progress(&self) -> (usize, usize) {
+        let all = 2 * self.clearances.len();
         match (&self.result, &self.stage) {
-            (None, Some(stage)) => (stage.clearance, self.clearances.len()),
-            _ => (self.clearances.len(), self.clearances.len()),
+            (None, Some(stage)) if stage.around == stage.side => (stage.clearance, all),
+            (None, Some(stage)) => (self.clearances.len() + stage.clearance, all),
+            _ => (all, all),
         }
     }
 
@@ -702,7 +728,7 @@ impl Search {
         let via = via_point(
             &scene.obstacles[obstacle],
             &stage.jto,
-            stage.side,
+            stage.around,
             hands,
             clearance,
             scene.reach(),
@@ -742,6 +768,7 @@ impl Search {
             let step = ViaStep {
                 obstacle,
                 side: stage.side,
+                around: stage.around,
                 jto: stage.jto,
                 via,
                 clearance,
@@ -774,8 +801,9 @@ impl Search {
     }
 
     /// After the search around `obstacle` failed on `side`: the other side's class-wise target
-    /// posture, and the search again with it if it is collision-free and within A (Reach's
-    /// refinement, docs/model.md §7); once per reach.
+    /// posture, and the search again with it if it is collision-free and within A; if it is
+    /// not, the search again with the same target posture and the via points on the other
+    /// side of the obstacle (Reach's refinements, docs/model.md §7); once per reach.
     fn switch_side(&mut self, scene: &Scene, (obstacle, side): (usize, Side)) {
         if self.avoidance.side_switch.is_some() {
             self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
@@ -806,10 +834,11 @@ impl Search {
             from: side,
             candidate,
             taken,
+            around: false,
             won: false,
         });
         if !taken {
-            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            self.go_around_the_other_way();
             return;
         }
         self.stops.truncate(1);
@@ -817,6 +846,20 @@ impl Search {
         self.avoidance.via_steps.clear();
         self.stage = None;
         self.go_to(scene, plan, weights);
+    }
+
+    /// The search around the current obstacle again from the first clearance, its via points
+    /// on the other side of the JTO line from the avoidance side.
+    fn go_around_the_other_way(&mut self) {
+        let stage = self
+            .stage
+            .as_mut()
+            .expect("a search around an obstacle failed");
+        stage.around = stage.side.flipped();
+        stage.clearance = 0;
+        if let Some(switch) = self.avoidance.side_switch.as_mut() {
+            switch.around = true;
+        }
     }
 
     /// The solution, once [`Search::step`] has said the search is over (or as far as it got).
@@ -827,7 +870,7 @@ impl Search {
             None => (Err(Insoluble::NoCollisionFreeMovement), Vec::new()),
         };
         if let Some(switch) = self.avoidance.side_switch.as_mut() {
-            switch.won = switch.taken && result.is_ok();
+            switch.won = (switch.taken || switch.around) && result.is_ok();
         }
         Solution {
             result,
@@ -1030,8 +1073,8 @@ fn via_posture(
         return Some((plan.final_cycle().posture, plan.summary()));
     }
     let sides = stage.classes.get_or_init(|| scene.classes(&stage.jto));
-    planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
-    let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.side;
+    planner.select(|i| hits[i].is_none() && sides[i] == stage.around);
+    let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.around;
     let plan = planner.plan_accepting(via, scene.correction, Start::Closest, in_class)?;
     let posture = plan.final_cycle().posture;
     free(&posture).then(|| (posture, plan.summary()))

@@ -35,6 +35,9 @@ pub const INITIAL_SPREAD: f64 = 10.0;
 pub const SHRINK: f64 = 0.6;
 /// See [`SHRINK`].
 pub const SHRINK_AFTER: u32 = 20;
+/// How many stored postures instance generation starts again from when its first run ends
+/// without meeting A.
+pub const RESTARTS: usize = 4;
 
 /// What follows eq. 12 when it ends without meeting A (docs/model.md §4); `params.refine` in a
 /// scenario file.
@@ -524,13 +527,37 @@ impl<'a> Planner<'a> {
         let (adopted, refinement) = match from {
             None => (last, None),
             Some((from_cycle, from, accepted)) => {
-                let (found, refinement) = self.generate(
+                let mut refinement = Refinement {
+                    from_cycle,
+                    generated: 0,
+                    kept: Vec::new(),
+                };
+                let mut found = self.generate(
                     target,
                     (from, accepted),
-                    from_cycle,
                     correction,
                     &mut accept,
+                    &mut refinement,
                 );
+                for seed in
+                    self.restart_seeds(target, from, correction, found.as_ref(), &mut accept)
+                {
+                    let restart = self.generate(
+                        target,
+                        (seed, true),
+                        correction,
+                        &mut accept,
+                        &mut refinement,
+                    );
+                    if let Some(r) = restart
+                        && found.is_none_or(|f| r.error < f.error)
+                    {
+                        found = Some(r);
+                    }
+                    if found.is_some_and(|f| within(f.error)) {
+                        break;
+                    }
+                }
                 (found.unwrap_or(last), Some(refinement))
             }
         };
@@ -579,30 +606,25 @@ impl<'a> Planner<'a> {
     /// from, so the same task always generates the same postures.
     /// `from` says whether its posture passed `accept`; when it did not, the first accepted
     /// posture is kept whatever its error. The result is the best accepted posture, `None`
-    /// when none was.
+    /// when none was; `refinement` counts what was generated, and records a posture as kept
+    /// when it is more accurate than every one recorded before.
     fn generate(
         &self,
         target: DVec2,
         (from, accepted): (Cycle, bool),
-        from_cycle: usize,
         correction: &Correction,
         accept: &mut impl FnMut(&Posture) -> bool,
-    ) -> (Option<Cycle>, Refinement) {
+        refinement: &mut Refinement,
+    ) -> Option<Cycle> {
         let limits = self.body.limits();
         let mut rng = ChaCha8Rng::seed_from_u64(generation_seed(target, &from.posture));
         let mut best = from;
         let mut best_error = if accepted { from.error } else { f64::INFINITY };
-        let mut refinement = Refinement {
-            from_cycle,
-            generated: 0,
-            kept: Vec::new(),
-        };
         let mut spread = INITIAL_SPREAD;
         let mut stale = 0;
-        while best_error > correction.acceptable_distance
-            && refinement.generated < correction.refine_budget
-        {
-            refinement.generated += 1;
+        let mut generated = 0;
+        while best_error > correction.acceptable_distance && generated < correction.refine_budget {
+            generated += 1;
             let posture = Posture(std::array::from_fn(|j| {
                 let [low, high] = limits[j];
                 (best.posture.0[j] + spread * standard_normal(&mut rng)).clamp(low, high)
@@ -617,7 +639,13 @@ impl<'a> Planner<'a> {
                     error,
                     ..best
                 };
-                refinement.kept.push(posture);
+                let record = refinement
+                    .kept
+                    .last()
+                    .is_none_or(|k| error < self.body.contact(k, &self.contact).distance(target));
+                if record {
+                    refinement.kept.push(posture);
+                }
                 stale = 0;
             } else {
                 stale += 1;
@@ -627,7 +655,46 @@ impl<'a> Planner<'a> {
                 }
             }
         }
-        (best_error.is_finite().then_some(best), refinement)
+        refinement.generated += generated;
+        best_error.is_finite().then_some(best)
+    }
+
+    /// Where instance generation starts again when its first run ends without meeting A
+    /// (docs/model.md §4): the [`RESTARTS`] most accurate stored postures that take part and
+    /// that `accept` passes, each closer to the target than the best found so far, as cycles
+    /// that keep `from`'s virtual target and σ.
+    fn restart_seeds(
+        &self,
+        target: DVec2,
+        from: Cycle,
+        correction: &Correction,
+        found: Option<&Cycle>,
+        accept: &mut impl FnMut(&Posture) -> bool,
+    ) -> Vec<Cycle> {
+        if found.is_some_and(|f| f.error <= correction.acceptable_distance) {
+            return Vec::new();
+        }
+        let mut order: Vec<(f64, usize)> = self
+            .locations
+            .iter()
+            .zip(&self.selected)
+            .enumerate()
+            .filter(|(_, (_, s))| **s)
+            .map(|(i, (l, _))| (l.distance(target), i))
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let postures = self.knowledge.postures();
+        order
+            .into_iter()
+            .filter(|&(_, i)| accept(&postures[i]))
+            .take(RESTARTS)
+            .map(|(error, i)| Cycle {
+                posture: postures[i],
+                contact: self.locations[i],
+                error,
+                ..from
+            })
+            .collect()
     }
 
     /// [`Planner::plan`] for a planner that has left no posture out, which always has a result

@@ -122,6 +122,10 @@ pub struct SideSwitchReport {
     pub to: String,
     /// Whether the other side's target posture was collision-free and within A and tried.
     pub taken: bool,
+    /// When it was not taken: whether the search went on with the same target posture and
+    /// the via points on the other side of the obstacle.
+    #[serde(default)]
+    pub around: bool,
     /// Whether the other side then gave a collision-free movement.
     pub won: bool,
     pub candidate: CandidateReport,
@@ -136,6 +140,7 @@ impl From<&SideSwitch> for SideSwitchReport {
             from: s.from.name().to_owned(),
             to: s.candidate.side.name().to_owned(),
             taken: s.taken,
+            around: s.around,
             won: s.won,
             candidate: CandidateReport::from(&s.candidate),
             explanation: s.explanation(),
@@ -313,6 +318,10 @@ pub struct StraightReport {
 pub struct ViaReport {
     /// The obstacle this via point goes around.
     pub obstacle: usize,
+    /// The side of the obstacle's JTO line the via point lies on (`above` or `below`): the
+    /// avoidance side, or the other when every via point there failed.
+    #[serde(default)]
+    pub around: String,
     pub point: [f64; 2],
     /// `beams` (Fig. 11) or `extreme_point` (the fallback).
     pub method: String,
@@ -509,6 +518,7 @@ impl From<&ViaStep> for ViaReport {
     fn from(s: &ViaStep) -> Self {
         Self {
             obstacle: s.obstacle,
+            around: s.around.name().to_owned(),
             point: s.via.point.to_array(),
             method: match s.via.method {
                 ViaMethod::Beams => "beams",
