@@ -33,8 +33,17 @@ pub const DEFAULT_CLEARANCE_STEP: f64 = 5.0;
 pub const DEFAULT_MAX_CLEARANCE: f64 = 40.0;
 /// The delays searched: 10 % … 100 % of the first movement, in steps of 10 %.
 pub const DELAYS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
-/// The most obstacles that get a via point of their own in one reach.
+/// The most via points one reach goes through.
 pub const MAX_VIA_POINTS: usize = 4;
+/// The most via points around one obstacle: the first, and a second from the first's via
+/// posture when the movement reached it and hit the obstacle after it (docs/model.md §7).
+pub const VIA_POINTS_PER_OBSTACLE: usize = 2;
+
+/// The most via points a reach among `obstacles` obstacles goes through: one for each and a
+/// second around one of them, at most [`MAX_VIA_POINTS`].
+pub fn via_stages(obstacles: usize) -> usize {
+    (obstacles + 1).min(MAX_VIA_POINTS)
+}
 /// The most clearances one search tries.
 pub const MAX_CLEARANCES: usize = 100;
 /// Between two samples, the gap is refined down to intervals in which no point moves more than
@@ -573,7 +582,8 @@ struct ViaStage {
     around: Side,
     goal: Posture,
     clearance: usize,
-    /// The first movement that cleared this obstacle but hit another, to go on from.
+    /// The first movement that cleared this obstacle but hit another, or that reached its via
+    /// posture and hit this one after it, to go on from toward the obstacle it hit.
     next: Option<(ViaStep, usize)>,
     classes: OnceCell<Vec<Side>>,
     /// The via planner's contact locations and eq. 20 travel costs, the same for every via
@@ -667,7 +677,8 @@ impl Search {
     /// are used up.
     fn around(&mut self, scene: &Scene, obstacle: usize, goal: Posture) {
         let served = &self.avoidance.via_steps;
-        if served.len() >= MAX_VIA_POINTS || served.iter().any(|s| s.obstacle == obstacle) {
+        let serves = served.iter().filter(|s| s.obstacle == obstacle).count();
+        if served.len() >= via_stages(scene.obstacles.len()) || serves >= VIA_POINTS_PER_OBSTACLE {
             self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
             return;
         }
@@ -789,8 +800,19 @@ impl Search {
                 }
                 Some(hit) => {
                     let other = hit.hit.obstacle;
-                    let new = other != obstacle
-                        && self.avoidance.via_steps.iter().all(|s| s.obstacle != other);
+                    let serves = |o: usize| {
+                        self.avoidance
+                            .via_steps
+                            .iter()
+                            .filter(|s| s.obstacle == o)
+                            .count()
+                    };
+                    let new = if other == obstacle {
+                        let via_plan = &plans[self.stops.len() - 1];
+                        delay >= 1.0 && hit.t_ms > via_plan.end_ms() && serves(other) == 0
+                    } else {
+                        serves(other) == 0
+                    };
                     if new && stage.next.is_none() {
                         stage.next = Some((step, other));
                     }

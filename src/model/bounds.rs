@@ -10,14 +10,14 @@
 //! spread so that the whole search checks at most [`MAX_SEARCH_SAMPLES`] samples.
 
 use super::InputError;
-use super::avoidance::{AvoidanceParams, DELAYS, MAX_VIA_POINTS};
+use super::avoidance::{AvoidanceParams, DELAYS, via_stages};
 use super::movement::MAX_SAMPLES;
 
 /// The most stored-posture costs one plan may compute (one posture in one correction cycle
 /// of one target or via posture, or one of its limbs, a tool too, tested against one
 /// obstacle): about 25 ns each on a busy 2-core machine, so under a second in all. The
 /// 100,000-posture reach around an obstacle that the page's tests plan is just within.
-pub const MAX_POSTURE_COSTS: f64 = 3.7e7;
+pub const MAX_POSTURE_COSTS: f64 = 7.4e7;
 /// The most (movement, obstacle) pairs the avoidance search may check: enough for the default
 /// search among the most obstacles a scenario may hold (2 × (1 + 8 × 10 × 4) movements × 32
 /// obstacles = 20,544), with the samples of all of them shared out of [`MAX_SEARCH_SAMPLES`].
@@ -47,7 +47,7 @@ impl SearchSize {
                 movements: 1,
             };
         }
-        let via_points = avoidance.clearances().len() * obstacles.min(MAX_VIA_POINTS);
+        let via_points = avoidance.clearances().len() * via_stages(obstacles);
         let delays = avoidance.delay.map_or(DELAYS.len(), |_| 1);
         Self {
             postures: 3 + 4 * via_points,
