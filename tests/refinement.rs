@@ -7,7 +7,7 @@
 
 use reach::model::learning::reachable_targets;
 use reach::model::obstacle::Collider;
-use reach::model::planning::Refine;
+use reach::model::planning::{RESTARTS, Refine};
 use reach::model::scenario::{CircleSpec, ObstacleSpec};
 use reach::model::task::{Outcome, ReachStatus};
 use reach::model::via::ViaMethod;
@@ -142,7 +142,11 @@ fn an_insoluble_verdict_quotes_the_best_error_achieved_and_names_every_heuristic
         why.explanation()
     );
     let refinement = plan.refinement.as_ref().expect("instance generation ran");
-    assert_eq!(refinement.generated, 300);
+    assert_eq!(
+        refinement.generated,
+        300 * (1 + RESTARTS as u32),
+        "the whole budget, from the best cycle and from each restart"
+    );
     let candidates = &outcome.avoidance.as_ref().unwrap().candidates;
     assert_eq!(candidates.len(), 2, "both classes were blended and refined");
     assert!(candidates.iter().all(|c| c.plan.refinement.is_some()));
@@ -160,4 +164,38 @@ fn when_the_search_fails_on_one_side_the_other_sides_target_posture_is_weighed()
     assert!(!switch.won && outcome.status != ReachStatus::Reached);
     let text = switch.explanation();
     assert!(text.contains(switch.from.name()) && text.contains(switch.candidate.side.name()));
+}
+
+/// The thesis's very large obstacle: the hand in the lap under a table that reaches from 20 cm
+/// in front of the hip to far beyond the reach, its top `top` cm above the hip, the target
+/// 1 cm above the top. The reach succeeds, and every via point around the table lies above its
+/// top and not behind the hip (docs/model.md §7).
+fn reaches_onto_the_table(top: u32) {
+    let (task, outcome) = solve(&read(&format!("scenarios/table-top-{top}.json")));
+    assert_eq!(outcome.status, ReachStatus::Reached, "table top {top} cm");
+    let hip = task.body.hip();
+    for step in &outcome.avoidance.as_ref().unwrap().via_steps {
+        let via = step.via.point;
+        assert!(
+            via.x >= hip.x && via.y > f64::from(top),
+            "table top {top} cm: via point {via}"
+        );
+    }
+}
+
+#[test]
+fn the_hand_in_the_lap_reaches_onto_a_table_25_cm_above_the_hip() {
+    reaches_onto_the_table(25);
+}
+
+#[test]
+#[ignore = "not met yet: reached, but the second via point lies 11 cm behind the hip"]
+fn the_hand_in_the_lap_reaches_onto_a_table_30_cm_above_the_hip() {
+    reaches_onto_the_table(30);
+}
+
+#[test]
+#[ignore = "not met yet: insoluble; the forearm meets the table's near edge on the way to every via point"]
+fn the_hand_in_the_lap_reaches_onto_a_table_35_cm_above_the_hip() {
+    reaches_onto_the_table(35);
 }

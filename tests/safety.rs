@@ -80,8 +80,9 @@ fn the_largest_search_plans_in_bounded_samples_and_output() {
     let (task, outcome) = plan(&corpus("big-body-one-obstacle"));
     let avoidance = outcome.avoidance.as_ref().unwrap();
     let size = SearchSize::new(task.obstacles.len(), &task.avoidance);
-    // One side's search, then the other side's (docs/model.md §7).
-    assert_eq!(size.movements, 2 * 1001);
+    // One side's search, then the other side's (docs/model.md §7), each with up to two via
+    // points around the obstacle.
+    assert_eq!(size.movements, 2 * (1 + 2 * 1000));
     let straight = &avoidance.straight.as_ref().unwrap().0;
     assert!(straight.samples.len() <= size.samples_per_movement(1));
     assert!(straight.max_step > MAX_SAMPLE_STEP);

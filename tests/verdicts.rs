@@ -21,6 +21,9 @@ use reach::model::task::{Outcome, ReachStatus};
 use reach::model::{Body, ContactPoint, Scenario, Task};
 
 const SCENARIOS: usize = 200;
+/// How far (cm) a collision-free posture of the model may come closer to the target than the
+/// check's closest one: a twentieth of the default A.
+const CLOSEST_SLACK: f64 = 0.05;
 
 /// An obstacle across the straight hand path from the start to `target`: centred 30–70 % of
 /// the way, a circle of radius 3–10 cm or a turned rectangle of sides 4–20 cm.
@@ -103,10 +106,14 @@ fn the_model_and_the_check_agree_on_every_verdict() {
                 assert!(!solvable);
                 assert!(matches!(outcome.status, ReachStatus::Insoluble(_)));
                 if let Proof::NoPosture { closest } = proof {
-                    // No posture the model adopted beats the check's closest.
+                    // No posture the model adopted beats the check's closest by more than
+                    // CLOSEST_SLACK: the check's closest is a pattern search's local optimum
+                    // along the obstacle's edge, and instance generation's restarts find
+                    // collision-free postures a little closer (1.644 against 1.672 cm and
+                    // 4.989 against 4.992 cm in this sweep), still far outside A.
                     let model = outcome.plan.as_ref().map(|p| p.final_cycle().error);
                     assert!(
-                        model.is_none_or(|e| e >= closest - 1e-9),
+                        model.is_none_or(|e| e >= closest - CLOSEST_SLACK),
                         "{model:?} < {closest}"
                     );
                 }
@@ -131,19 +138,10 @@ fn every_reached_movement_of_the_sweep_misses_the_obstacle_when_checked_ten_time
     }
 }
 
-/// What the model reaches today, with instance generation and the other side's try: 153 of
-/// the 186 tasks the check finds solvable (82 %); the goal of 95 % is the ignored test below.
+/// Issue 9's goal: with instance generation's restarts, the via points around the other side
+/// and the second via point (docs/model.md §4, §7), the model reaches 181 of the 186 tasks the
+/// check finds solvable (97 %; before them, 153, 82 %).
 #[test]
-fn the_model_reaches_at_least_80_percent_of_what_the_check_finds_solvable() {
-    let (reached, solvable) = reach_rate(sweep());
-    assert!(
-        reached * 100 >= 80 * solvable,
-        "reached {reached} of {solvable}"
-    );
-}
-
-#[test]
-#[ignore = "the goal of issue 9, not met yet: 153 of 186 (82 %) with instance generation and the other side's try"]
 fn the_model_reaches_at_least_95_percent_of_what_the_check_finds_solvable() {
     let (reached, solvable) = reach_rate(sweep());
     assert!(

@@ -8,7 +8,9 @@
 //! Several obstacles (the thesis's "Multiple Obstacles", beyond it): every check covers all of
 //! them; when the movement through a via point stops hitting the obstacle it serves but hits
 //! another, that via posture is kept and the search repeats from it for the next obstacle, for
-//! up to [`MAX_VIA_POINTS`] obstacles.
+//! up to [`MAX_VIA_POINTS`] via points. The same happens around one obstacle once more (Reach's
+//! second via point, docs/model.md §7) when the movement reached its via posture and hit the
+//! obstacle after it.
 
 use std::cell::OnceCell;
 
@@ -561,6 +563,10 @@ pub struct Search {
     hits: Vec<Option<Hit>>,
     clearances: Vec<f64>,
     delays: Vec<f64>,
+    /// Via points tried so far, and the most the search may try: every clearance for each
+    /// via point, on each of its two searches.
+    tried: usize,
+    most: usize,
     /// The most samples of each movement tried (docs/model.md §9).
     samples: usize,
     plan: Option<TargetPlan>,
@@ -610,6 +616,8 @@ impl Search {
             hits,
             clearances: scene.avoidance.clearances(),
             delays: scene.avoidance.delays(),
+            tried: 0,
+            most: 2 * via_stages(scene.obstacles.len()) * scene.avoidance.clearances().len(),
             samples: SearchSize::new(scene.obstacles.len(), scene.avoidance)
                 .samples_per_movement(scene.obstacles.len()),
             plan: None,
@@ -697,14 +705,12 @@ impl Search {
         });
     }
 
-    /// How far the search has come: (via points tried around the current obstacle, on both
-    /// sides, how many it may try), or the whole when it is done.
+    /// How far the search has come: (via points tried, the most it may try), or the whole
+    /// when it is done.
     pub fn progress(&self) -> (usize, usize) {
-        let all = 2 * self.clearances.len();
-        match (&self.result, &self.stage) {
-            (None, Some(stage)) if stage.around == stage.side => (stage.clearance, all),
-            (None, Some(stage)) => (self.clearances.len() + stage.clearance, all),
-            _ => (all, all),
+        match self.result {
+            None => (self.tried.min(self.most), self.most),
+            Some(_) => (self.most, self.most),
         }
     }
 
@@ -734,6 +740,7 @@ impl Search {
         };
         let first_clearance = stage.clearance == 0;
         stage.clearance += 1;
+        self.tried += 1;
         let from = *self.stops.last().expect("the start is a stop");
         let hands = [from, goal].map(|p| scene.body.contact(&p, &scene.contact));
         let via = via_point(

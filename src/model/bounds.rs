@@ -15,8 +15,9 @@ use super::movement::MAX_SAMPLES;
 
 /// The most stored-posture costs one plan may compute (one posture in one correction cycle
 /// of one target or via posture, or one of its limbs, a tool too, tested against one
-/// obstacle): about 25 ns each on a busy 2-core machine, so under a second in all. The
-/// 100,000-posture reach around an obstacle that the page's tests plan is just within.
+/// obstacle): about 25 ns each on a busy 2-core machine, so about two seconds at most. The
+/// 50,000-posture reach around one obstacle that the page's tests open is within
+/// (docs/model.md §9).
 pub const MAX_POSTURE_COSTS: f64 = 7.4e7;
 /// The most (movement, obstacle) pairs the avoidance search may check: enough for the default
 /// search among the most obstacles a scenario may hold (2 × (1 + 8 × 10 × 4) movements × 32
@@ -32,10 +33,11 @@ pub struct SearchSize {
     /// Target and via postures planned, each over every stored posture: 1 with no obstacles;
     /// with obstacles, the first blend and the two classes' (Fig. 9, together one blend of
     /// every posture), the other side's class once more, then up to two per via point on
-    /// each side (docs/model.md §7: the other side is searched when the first fails).
+    /// each of the two searches (docs/model.md §7: the other side is searched when the first
+    /// fails), for up to [`via_stages`] via points each.
     pub postures: usize,
-    /// Movements tried on each of the two sides: the straight one, then every clearance and
-    /// delay around each of up to [`MAX_VIA_POINTS`] obstacles.
+    /// Movements tried on each of the two searches: the straight one, then every clearance and
+    /// delay for each of up to [`via_stages`] via points.
     pub movements: usize,
 }
 
@@ -112,8 +114,8 @@ mod tests {
         assert_eq!(
             size,
             SearchSize {
-                postures: 35,
-                movements: 162
+                postures: 67,
+                movements: 322
             }
         );
         assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
@@ -136,7 +138,7 @@ mod tests {
         let err = check(3000, 20, 32, &wide).unwrap_err();
         assert_eq!(err.field, "knowledge.count");
         assert!(
-            err.problem.contains("at most 1149 stored postures"),
+            err.problem.contains("at most 2298 stored postures"),
             "{}",
             err.problem
         );

@@ -837,7 +837,11 @@ mod tests {
             ..Correction::default()
         };
         let r = plan(&body, &kb, beyond, &small).refinement.unwrap();
-        assert_eq!(r.generated, 17);
+        assert_eq!(
+            r.generated,
+            17 * (1 + RESTARTS as u32),
+            "the first run and every restart"
+        );
         let mut planner = Planner::new(
             &body,
             &kb,
