@@ -9,7 +9,8 @@
 //! - `plan with instance generation, 600 postures`: a whole plan from scratch where eq. 12 misses
 //!   A and instance generation (docs/model.md §4) follows: "typical" is the reachable target of
 //!   300 that needs the median number of generated postures, "worst" a target beyond reach,
-//!   which spends the whole budget of 300.
+//!   which spends the whole budget of 300 from the best cycle and again from each of the
+//!   [`RESTARTS`](reach::model::planning::RESTARTS) stored postures closest to it.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
