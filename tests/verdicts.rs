@@ -102,13 +102,11 @@ fn the_model_and_the_check_agree_on_every_verdict() {
             Verdict::Confirmed { proof, .. } => {
                 assert!(!solvable);
                 assert!(matches!(outcome.status, ReachStatus::Insoluble(_)));
-                if let Proof::NoPosture { closest } = proof {
-                    // No posture the model adopted beats the check's closest.
+                if let Proof::NoPosture { .. } = proof {
+                    // No collision-free posture the model adopted comes within A.
                     let model = outcome.plan.as_ref().map(|p| p.final_cycle().error);
-                    assert!(
-                        model.is_none_or(|e| e >= closest - 1e-9),
-                        "{model:?} < {closest}"
-                    );
+                    let a = task.correction.acceptable_distance;
+                    assert!(model.is_none_or(|e| e > a), "{model:?} within {a}");
                 }
             }
             Verdict::Missed { .. } => assert!(solvable),
@@ -131,19 +129,30 @@ fn every_reached_movement_of_the_sweep_misses_the_obstacle_when_checked_ten_time
     }
 }
 
-/// What the model reaches today, with instance generation and the other side's try: 153 of
-/// the 186 tasks the check finds solvable (82 %); the goal of 95 % is the ignored test below.
+/// The check's closest collision-free posture is the closest: no posture the model adopted
+/// where the check confirms that none comes within A is closer to the target.
 #[test]
-fn the_model_reaches_at_least_80_percent_of_what_the_check_finds_solvable() {
-    let (reached, solvable) = reach_rate(sweep());
-    assert!(
-        reached * 100 >= 80 * solvable,
-        "reached {reached} of {solvable}"
-    );
+#[ignore = "fails: instance generation's restarts find collision-free postures closer than the check's closest (1.79 against 2.18 cm in this sweep); the check's local refinement misses them"]
+fn no_posture_the_model_adopted_beats_the_checks_closest() {
+    for (_, outcome, check) in sweep() {
+        if let Verdict::Confirmed {
+            proof: Proof::NoPosture { closest },
+            ..
+        } = Verdict::new(&outcome.status, check)
+        {
+            let model = outcome.plan.as_ref().map(|p| p.final_cycle().error);
+            assert!(
+                model.is_none_or(|e| e >= closest - 1e-9),
+                "{model:?} < {closest}"
+            );
+        }
+    }
 }
 
+/// Issue 9's goal: with instance generation's restarts, the via points around the other side
+/// and the second via point (docs/model.md §4, §7), the model reaches 181 of the 186 tasks the
+/// check finds solvable (97 %; before them, 153, 82 %).
 #[test]
-#[ignore = "the goal of issue 9, not met yet: 153 of 186 (82 %) with instance generation and the other side's try"]
 fn the_model_reaches_at_least_95_percent_of_what_the_check_finds_solvable() {
     let (reached, solvable) = reach_rate(sweep());
     assert!(

@@ -8,7 +8,9 @@
 //! Several obstacles (the thesis's "Multiple Obstacles", beyond it): every check covers all of
 //! them; when the movement through a via point stops hitting the obstacle it serves but hits
 //! another, that via posture is kept and the search repeats from it for the next obstacle, for
-//! up to [`MAX_VIA_POINTS`] obstacles.
+//! up to [`MAX_VIA_POINTS`] via points. The same happens around one obstacle once more (Reach's
+//! second via point, docs/model.md §7) when the movement reached its via posture and hit the
+//! obstacle after it.
 
 use std::cell::OnceCell;
 
@@ -36,8 +38,17 @@ pub const DEFAULT_CLEARANCE_STEP: f64 = 5.0;
 pub const DEFAULT_MAX_CLEARANCE: f64 = 40.0;
 /// The delays searched: 10 % … 100 % of the first movement, in steps of 10 %.
 pub const DELAYS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
-/// The most obstacles that get a via point of their own in one reach.
+/// The most via points one reach goes through.
 pub const MAX_VIA_POINTS: usize = 4;
+/// The most via points around one obstacle: the first, and a second from the first's via
+/// posture when the movement reached it and hit the obstacle after it (docs/model.md §7).
+pub const VIA_POINTS_PER_OBSTACLE: usize = 2;
+
+/// The most via points a reach among `obstacles` obstacles goes through: one for each and a
+/// second around one of them, at most [`MAX_VIA_POINTS`].
+pub fn via_stages(obstacles: usize) -> usize {
+    (obstacles + 1).min(MAX_VIA_POINTS)
+}
 /// The most clearances one search tries.
 pub const MAX_CLEARANCES: usize = 100;
 /// Between two samples, the gap is refined down to intervals in which no point moves more than
@@ -281,6 +292,10 @@ pub struct ViaStep {
     pub obstacle: usize,
     /// The avoidance side: the class of the target posture for this obstacle's JTO line.
     pub side: Side,
+    /// The side of the JTO line the via point lies on: the avoidance side, or the other one
+    /// when no via point there gave a collision-free movement (Reach's refinement,
+    /// docs/model.md §7).
+    pub around: Side,
     pub jto: JtoLine,
     pub via: ViaPoint,
     pub clearance: f64,
@@ -302,6 +317,9 @@ pub struct SideSwitch {
     pub candidate: Candidate,
     /// Whether it was collision-free and within A, so the search went on with it.
     pub taken: bool,
+    /// When it was not taken: the search went on with the same target posture and the via
+    /// points on the other side of the obstacle.
+    pub around: bool,
     /// Whether the search then found a collision-free movement: the other side won.
     pub won: bool,
 }
@@ -320,12 +338,25 @@ impl SideSwitch {
             (true, false) => format!(
                 "{why}, nor {to} it with the target posture there ({error:.2} cm from the target)"
             ),
-            (false, _) if self.candidate.hit.is_some() => format!(
-                "{why}; the target posture {to} it touches an obstacle, so it was not tried"
-            ),
-            (false, _) => format!(
-                "{why}; the target posture {to} it misses the target by {error:.2} cm, more than the acceptable distance, so it was not tried"
-            ),
+            (false, _) => {
+                let not_tried = if self.candidate.hit.is_some() {
+                    format!("the target posture {to} it touches an obstacle, so it was not tried")
+                } else {
+                    format!(
+                        "the target posture {to} it misses the target by {error:.2} cm, more than the acceptable distance, so it was not tried"
+                    )
+                };
+                let around = match (self.around, self.won) {
+                    (false, _) => String::new(),
+                    (true, true) => format!(
+                        "; with the same target posture, via points {to} the obstacle did, so going around {to} it won"
+                    ),
+                    (true, false) => format!(
+                        "; with the same target posture, via points {to} the obstacle did not either"
+                    ),
+                };
+                format!("{why}; {not_tried}{around}")
+            }
         }
     }
 }
@@ -549,6 +580,10 @@ pub struct Search {
     hits: Vec<Option<Hit>>,
     clearances: Vec<f64>,
     delays: Vec<f64>,
+    /// Via points tried so far, and the most the search may try: every clearance for each
+    /// via point, on each of its two searches.
+    tried: usize,
+    most: usize,
     /// The most samples of each movement tried (docs/model.md §9).
     samples: usize,
     plan: Option<TargetPlan>,
@@ -566,9 +601,12 @@ struct ViaStage {
     obstacle: usize,
     jto: JtoLine,
     side: Side,
+    /// The side the via points go around: first the avoidance side, then the other.
+    around: Side,
     goal: Posture,
     clearance: usize,
-    /// The first movement that cleared this obstacle but hit another, to go on from.
+    /// The first movement that cleared this obstacle but hit another, or that reached its via
+    /// posture and hit this one after it, to go on from toward the obstacle it hit.
     next: Option<(ViaStep, usize)>,
     classes: OnceCell<Vec<Side>>,
     /// The via planner's contact locations and eq. 20 travel costs, the same for every via
@@ -592,6 +630,8 @@ impl Search {
             hits,
             clearances: scene.avoidance.clearances(),
             delays: scene.avoidance.delays(),
+            tried: 0,
+            most: 2 * via_stages(scene.obstacles.len()) * scene.avoidance.clearances().len(),
             samples: SearchSize::new(scene.obstacles.len(), scene.avoidance)
                 .samples_per_movement(scene.obstacles.len()),
             plan: None,
@@ -670,15 +710,18 @@ impl Search {
     /// are used up.
     fn around(&mut self, scene: &Scene, obstacle: usize, goal: Posture) {
         let served = &self.avoidance.via_steps;
-        if served.len() >= MAX_VIA_POINTS || served.iter().any(|s| s.obstacle == obstacle) {
+        let serves = served.iter().filter(|s| s.obstacle == obstacle).count();
+        if served.len() >= via_stages(scene.obstacles.len()) || serves >= VIA_POINTS_PER_OBSTACLE {
             self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
             return;
         }
         let jto = scene.jto(obstacle);
+        let side = scene.side_of(&jto, &goal);
         self.stage = Some(ViaStage {
             obstacle,
             jto,
-            side: scene.side_of(&jto, &goal),
+            side,
+            around: side,
             goal,
             clearance: 0,
             next: None,
@@ -687,12 +730,12 @@ impl Search {
         });
     }
 
-    /// How far the search has come: (via points tried around the current obstacle, how many
-    /// it may try), or the whole when it is done.
+    /// How far the search has come: (via points tried, the most it may try), or the whole
+    /// when it is done.
     pub fn progress(&self) -> (usize, usize) {
-        match (&self.result, &self.stage) {
-            (None, Some(stage)) => (stage.clearance, self.clearances.len()),
-            _ => (self.clearances.len(), self.clearances.len()),
+        match self.result {
+            None => (self.tried.min(self.most), self.most),
+            Some(_) => (self.most, self.most),
         }
     }
 
@@ -722,12 +765,13 @@ impl Search {
         };
         let first_clearance = stage.clearance == 0;
         stage.clearance += 1;
+        self.tried += 1;
         let from = *self.stops.last().expect("the start is a stop");
         let hands = [from, goal].map(|p| scene.body.contact(&p, &scene.contact));
         let via = via_point(
             &scene.obstacles[obstacle],
             &stage.jto,
-            stage.side,
+            stage.around,
             hands,
             clearance,
             scene.reach(),
@@ -778,6 +822,7 @@ impl Search {
             let step = ViaStep {
                 obstacle,
                 side: stage.side,
+                around: stage.around,
                 jto: stage.jto,
                 via,
                 clearance,
@@ -798,8 +843,19 @@ impl Search {
                 }
                 Some(hit) => {
                     let other = hit.hit.obstacle;
-                    let new = other != obstacle
-                        && self.avoidance.via_steps.iter().all(|s| s.obstacle != other);
+                    let serves = |o: usize| {
+                        self.avoidance
+                            .via_steps
+                            .iter()
+                            .filter(|s| s.obstacle == o)
+                            .count()
+                    };
+                    let new = if other == obstacle {
+                        let via_plan = &plans[self.stops.len() - 1];
+                        delay >= 1.0 && hit.t_ms > via_plan.end_ms() && serves(other) == 0
+                    } else {
+                        serves(other) == 0
+                    };
                     if new && stage.next.is_none() {
                         stage.next = Some((step, other));
                     }
@@ -810,8 +866,9 @@ impl Search {
     }
 
     /// After the search around `obstacle` failed on `side`: the other side's class-wise target
-    /// posture, and the search again with it if it is collision-free and within A (Reach's
-    /// refinement, docs/model.md §7); once per reach.
+    /// posture, and the search again with it if it is collision-free and within A; if it is
+    /// not, the search again with the same target posture and the via points on the other
+    /// side of the obstacle (Reach's refinements, docs/model.md §7); once per reach.
     async fn switch_side(
         &mut self,
         scene: &Scene<'_>,
@@ -848,10 +905,11 @@ impl Search {
             from: side,
             candidate,
             taken,
+            around: false,
             won: false,
         });
         if !taken {
-            self.result = Some(Err(Insoluble::NoCollisionFreeMovement));
+            self.go_around_the_other_way();
             return;
         }
         self.stops.truncate(1);
@@ -859,6 +917,20 @@ impl Search {
         self.avoidance.via_steps.clear();
         self.stage = None;
         self.go_to(scene, plan, weights, work).await;
+    }
+
+    /// The search around the current obstacle again from the first clearance, its via points
+    /// on the other side of the JTO line from the avoidance side.
+    fn go_around_the_other_way(&mut self) {
+        let stage = self
+            .stage
+            .as_mut()
+            .expect("a search around an obstacle failed");
+        stage.around = stage.side.flipped();
+        stage.clearance = 0;
+        if let Some(switch) = self.avoidance.side_switch.as_mut() {
+            switch.around = true;
+        }
     }
 
     /// The solution, once [`Search::step`] has said the search is over (or as far as it got).
@@ -869,7 +941,7 @@ impl Search {
             None => (Err(Insoluble::NoCollisionFreeMovement), Vec::new()),
         };
         if let Some(switch) = self.avoidance.side_switch.as_mut() {
-            switch.won = switch.taken && result.is_ok();
+            switch.won = (switch.taken || switch.around) && result.is_ok();
         }
         Solution {
             result,
@@ -1081,8 +1153,8 @@ async fn via_posture(
         let _ = stage.classes.set(scene.classes(&stage.jto, work).await);
     }
     let sides = stage.classes.get().expect("the classes were just found");
-    planner.select(|i| hits[i].is_none() && sides[i] == stage.side);
-    let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.side;
+    planner.select(|i| hits[i].is_none() && sides[i] == stage.around);
+    let in_class = |p: &Posture| free(p) && scene.side_of(&stage.jto, p) == stage.around;
     let plan = planner
         .plan_accepting(via, scene.correction, Start::Closest, in_class, work)
         .await?;
