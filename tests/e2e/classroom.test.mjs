@@ -8,8 +8,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { join } from 'node:path';
-import { REPO, shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng } from './support.mjs';
+import { shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng, readmeScreenshot } from './support.mjs';
 
 const require = createRequire(import.meta.url);
 const shared = shareBrowser();
@@ -118,14 +117,14 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
   test('the README screenshots: a phone and a projector', async () => {
     const phone = await open(VIEWPORTS['phone, portrait'], hashFor(AROUND, ['obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure']));
     await waitForStill(phone.page);
-    await phone.page.screenshot({ path: join(REPO, 'docs', 'phone.png') });
+    await readmeScreenshot(phone.page, 'phone.png');
     const projector = await open(VIEWPORTS.projector);
     await projector.page.selectOption('#preset', '4');
     await projector.page.fill('#learning-targets', '20');
     await projector.page.fill('#learning-trials', '1');
     await projector.page.click('#run-fig5');
     await projector.page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
-    await projector.page.screenshot({ path: join(REPO, 'docs', 'projector.png') });
+    await readmeScreenshot(projector.page, 'projector.png');
   });
 
   test('axe-core finds no violations: at first, with each panel open, and after a learning run', async () => {

@@ -3,10 +3,8 @@
 // fallback, high-DPI, resizing, the page without a GPU, and errors shown in the page.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
-import { join } from 'node:path';
 import {
-  REPO, BROWSER, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result,
+  BROWSER, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result, readmeScreenshot,
 } from './support.mjs';
 
 /** The default scenario with only the figure drawn, for pixel checks. */
@@ -27,7 +25,7 @@ async function withBrowser(capabilities, body) {
   }
 }
 
-describe('the page', { timeout: 120_000 }, () => {
+describe('the page', { timeout: 300_000 }, () => {
   test('WebGL2 draws the figure where forward kinematics puts it', async () => {
     await withBrowser([], async (browser) => {
       const { page, problems } = await openPage(browser, `${server.url}?backend=webgl2${FIGURE_ONLY}`, { viewport: VIEWPORT });
@@ -50,8 +48,7 @@ describe('the page', { timeout: 120_000 }, () => {
       await waitForFrames(page);
       await waitForStill(page);
       assert.match(await page.textContent('#status'), /^reached · .* avoidance side (above|below) · delay \d+ % · clearance \d+ cm/);
-      mkdirSync(join(REPO, 'docs'), { recursive: true });
-      await page.screenshot({ path: join(REPO, 'docs', 'screenshot.png') });
+      await readmeScreenshot(page, 'screenshot.png');
     });
   });
 

@@ -97,10 +97,15 @@ async function launchChromium(extra = []) {
   });
 }
 
+/** Firefox's preferences that turn WebGL and WebGPU off, as Chromium's `noGpu` flags do. */
+const FIREFOX_NO_GPU = { 'webgl.disabled': true, 'dom.webgpu.enabled': false };
+
 /**
  * Debian's Firefox ESR over WebDriver BiDi (Playwright's `moz-firefox` channel drives a
- * stock Firefox). With WebGL it runs headed on an X display (a virtual one when there is none):
- * headless Firefox has no WebGL here; without, it runs headless.
+ * stock Firefox through the WebDriver BiDi server built into it, so no geckodriver is needed).
+ * With WebGL it runs headed on an X display (a virtual one when there is none): headless
+ * Firefox has no WebGL here. Without, it runs headless with WebGL turned off by preference,
+ * since whether headless Firefox finds a GL depends on the display around it.
  */
 async function launchFirefox(noGpu) {
   if (!noGpu) await ensureDisplay();
@@ -112,6 +117,7 @@ async function launchFirefox(noGpu) {
       'browser.shell.checkDefaultBrowser': false,
       'datareporting.policy.dataSubmissionEnabled': false,
       'app.update.enabled': false,
+      ...(noGpu ? FIREFOX_NO_GPU : {}),
     },
   });
 }
@@ -147,6 +153,14 @@ export function shareBrowser(capabilities = []) {
     await shared.server?.close();
   });
   return shared;
+}
+
+/**
+ * Screenshots `page` for the README as docs/`name`. The README shows Chromium's pictures, so in
+ * another browser the screenshot is taken, and must succeed, but is not saved.
+ */
+export async function readmeScreenshot(page, name) {
+  return page.screenshot(BROWSER === 'chromium' ? { path: join(REPO, 'docs', name) } : {});
 }
 
 /** Opens `url` in a new page and waits until the canvas reports at least one drawn frame. */
