@@ -1,11 +1,11 @@
-// End-to-end tests of the interactive page in headless Chromium on the WebGL2 path: dragging,
+// End-to-end tests of the interactive page in the browser under test (support.mjs) on the WebGL2 path: dragging,
 // sliders, the URL, import and export, bad input, pixels where the model puts things,
 // keyboard-only operation, playback, and heavy settings that must not freeze the page.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   shareBrowser, openPage, waitForFrames, waitForStill, hashFor, result,
-  checkCanvas, decodePng, COLOURS, sameColour,
+  checkCanvas, decodePng, COLOURS, sameColour, offeredFile,
 } from './support.mjs';
 
 const VIEWPORT = { width: 1280, height: 800 };
@@ -243,13 +243,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
 
   test('exports: the scenario, the result, the trajectory as CSV, and a PNG of the canvas', async () => {
     const { page } = await open(hashFor(AROUND, ALL));
-    const download = async (id) => {
-      const [file] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
-      const stream = await file.createReadStream();
-      const chunks = [];
-      for await (const chunk of stream) chunks.push(chunk);
-      return { name: file.suggestedFilename(), data: Buffer.concat(chunks) };
-    };
+    const download = (id) => offeredFile(page, `#${id}`);
     const scenario = await download('export-scenario');
     assert.equal(scenario.name, 'reach-scenario.json');
     assert.deepEqual(JSON.parse(scenario.data).obstacles, AROUND.obstacles);

@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  BROWSER, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result, readmeScreenshot,
+  BROWSER, serveDist, launchBrowser, supports, openPage, waitForFrames, waitForStill, checkCanvas, hashFor, result, readmeScreenshot, offeredFile,
 } from './support.mjs';
 
 /** The default scenario with only the figure drawn, for pixel checks. */
@@ -130,10 +130,8 @@ describe('the page', { timeout: 300_000 }, () => {
         return data.some((v, i) => i % 4 === 3 && v > 0);
       });
       assert.ok(plotted, 'the speed plot is drawn');
-      const [file] = await Promise.all([page.waitForEvent('download'), page.click('#export-result')]);
-      const chunks = [];
-      for await (const chunk of await file.createReadStream()) chunks.push(chunk);
-      assert.deepEqual(JSON.parse(Buffer.concat(chunks)), await result(page));
+      const file = await offeredFile(page, '#export-result');
+      assert.deepEqual(JSON.parse(file.data), await result(page));
       await page.click('#save-png');
       await page.waitForFunction(() => /there is no picture to save/.test(document.getElementById('status').textContent));
       assert.deepEqual(problems, []);

@@ -163,6 +163,44 @@ export async function readmeScreenshot(page, name) {
   return page.screenshot(BROWSER === 'chromium' ? { path: join(REPO, 'docs', name) } : {});
 }
 
+/**
+ * Clicks `selector` and returns the file the page then offers for download, as { name, data }.
+ * Firefox ESR's WebDriver BiDi announces a download without the download id that Playwright
+ * waits for, so there no download event comes: the page's own link is read instead, in the page,
+ * as it is clicked (its file name, and the bytes at its address, fetched before the page lets
+ * the address go).
+ */
+export async function offeredFile(page, selector) {
+  if (BROWSER === 'chromium') {
+    const [file] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+    const chunks = [];
+    for await (const chunk of await file.createReadStream()) chunks.push(chunk);
+    return { name: file.suggestedFilename(), data: Buffer.concat(chunks) };
+  }
+  const count = await page.evaluate(() => {
+    if (!window.offeredFiles) {
+      window.offeredFiles = [];
+      const click = HTMLAnchorElement.prototype.click;
+      HTMLAnchorElement.prototype.click = function offer() {
+        if (this.download) {
+          const file = fetch(this.href).then((r) => r.blob()).then((blob) => new Promise((ok) => {
+            const reader = new FileReader();
+            reader.onload = () => ok({ name: this.download, base64: reader.result.split(',')[1] });
+            reader.readAsDataURL(blob);
+          }));
+          window.offeredFiles.push(file);
+        }
+        return click.call(this);
+      };
+    }
+    return window.offeredFiles.length;
+  });
+  await page.click(selector);
+  await page.waitForFunction((n) => window.offeredFiles.length > n, count, { timeout: 30_000 });
+  const { name, base64 } = await page.evaluate((n) => window.offeredFiles[n], count);
+  return { name, data: Buffer.from(base64, 'base64') };
+}
+
 /** Opens `url` in a new page and waits until the canvas reports at least one drawn frame. */
 export async function openPage(browser, url, options = {}) {
   const page = await browser.newPage(options);
