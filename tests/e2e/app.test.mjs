@@ -5,7 +5,7 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   shareBrowser, openPage, waitForFrames, waitForStill, hashFor, result,
-  checkCanvas, decodePng, COLOURS, sameColour, offeredFile,
+  checkCanvas, decodePng, COLOURS, sameColour, offeredFile, fillField,
 } from './support.mjs';
 
 const VIEWPORT = { width: 1280, height: 800 };
@@ -133,7 +133,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
   test('an out-of-range value typed into a control is refused, named, and the previous state kept', async () => {
     const { page } = await open();
     const before = await result(page);
-    await page.fill('#seed', '-5');
+    await fillField(page, '#seed', '-5');
     await page.dispatchEvent('#seed', 'change');
     const status = page.locator('#status.error');
     await status.waitFor({ timeout: 10_000 });
@@ -184,7 +184,8 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     assert.ok(wanted.length > 40, `${wanted.length} controls`);
     const reached = new Set();
     await page.evaluate(() => document.activeElement?.blur());
-    for (let i = 0; i < 120 && reached.size < wanted.length; i++) {
+    // Until every control was reached: Firefox also stops on the scrolling side panel.
+    for (let i = 0; i < 120 && wanted.some((id) => !reached.has(id)); i++) {
       await page.keyboard.press('Tab');
       const id = await page.evaluate(() => document.activeElement?.id);
       if (id) reached.add(id);

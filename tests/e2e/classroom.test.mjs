@@ -8,7 +8,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng, readmeScreenshot } from './support.mjs';
+import { shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng, readmeScreenshot, fillField } from './support.mjs';
 
 const require = createRequire(import.meta.url);
 const shared = shareBrowser();
@@ -120,8 +120,8 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
     await readmeScreenshot(phone.page, 'phone.png');
     const projector = await open(VIEWPORTS.projector);
     await projector.page.selectOption('#preset', '4');
-    await projector.page.fill('#learning-targets', '20');
-    await projector.page.fill('#learning-trials', '1');
+    await fillField(projector.page, '#learning-targets', '20');
+    await fillField(projector.page, '#learning-trials', '1');
     await projector.page.click('#run-fig5');
     await projector.page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
     await readmeScreenshot(projector.page, 'projector.png');
@@ -141,8 +141,8 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
     await page.click('#toggle-cspace');
     await page.click('#toggle-learning');
     await audit('the learning panel open');
-    await page.fill('#learning-targets', '20');
-    await page.fill('#learning-trials', '1');
+    await fillField(page, '#learning-targets', '20');
+    await fillField(page, '#learning-trials', '1');
     await page.click('#run-fig5');
     await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
     await audit('after a learning run');

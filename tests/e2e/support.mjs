@@ -130,6 +130,8 @@ async function ensureDisplay() {
   let number = 90 + (process.pid % 400);
   while (existsSync(`/tmp/.X11-unix/X${number}`) || existsSync(`/tmp/.X${number}-lock`)) number += 1;
   display = spawn('Xvfb', [`:${number}`, '-screen', '0', '1920x1080x24', '-nolisten', 'tcp'], { stdio: 'ignore' });
+  // The display must not keep the test process alive once its tests are done; it ends with it.
+  display.unref();
   process.on('exit', () => display.kill());
   process.env.DISPLAY = `:${number}`;
   for (let i = 0; i < 100 && !existsSync(`/tmp/.X11-unix/X${number}`); i++) {
@@ -161,6 +163,16 @@ export function shareBrowser(capabilities = []) {
  */
 export async function readmeScreenshot(page, name) {
   return page.screenshot(BROWSER === 'chromium' ? { path: join(REPO, 'docs', name) } : {});
+}
+
+/**
+ * Types `text` into the field `selector` in place of what it held, as `page.fill` does. In
+ * Firefox `page.fill` cannot select a number field's text first (number inputs have no text
+ * selection there) and would add to the old value, so there the field is emptied first.
+ */
+export async function fillField(page, selector, text) {
+  if (BROWSER === 'firefox') await page.fill(selector, '');
+  await page.fill(selector, text);
 }
 
 /**

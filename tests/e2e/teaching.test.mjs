@@ -4,7 +4,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour } from './support.mjs';
+import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour, fillField } from './support.mjs';
 
 const shared = shareBrowser();
 
@@ -76,8 +76,8 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     const { page } = await open();
     await page.selectOption('#preset', '4');
     assert.equal(await page.isVisible('#learning'), true, 'Fig. 5 opens the learning panel');
-    await page.fill('#learning-targets', '1000');
-    await page.fill('#learning-trials', '5');
+    await fillField(page, '#learning-targets', '1000');
+    await fillField(page, '#learning-trials', '5');
     await page.click('#run-fig5');
     await page.waitForFunction(() => Number(document.getElementById('learning-progress').getAttribute('value')) > 0);
     const part = Number(await page.getAttribute('#learning-progress', 'value'));
@@ -86,21 +86,21 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     await page.click('#cancel-learning');
     assert.equal(await page.textContent('#learning-state'), 'cancelled');
 
-    await page.fill('#learning-targets', '20');
-    await page.fill('#learning-trials', '1');
-    await page.fill('#learning-seed', '3');
+    await fillField(page, '#learning-targets', '20');
+    await fillField(page, '#learning-trials', '1');
+    await fillField(page, '#learning-seed', '3');
     await page.click('#run-fig5');
     await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
     assertSameNumbers(rows(await page.textContent('#learning-data')), cli(['postures', '--targets', '20', '--trials', '1', '--seed', '3']));
 
     await page.selectOption('#preset', '5');
-    await page.fill('#learning-presentations', '50');
-    await page.fill('#learning-practice-seed', '2');
+    await fillField(page, '#learning-presentations', '50');
+    await fillField(page, '#learning-practice-seed', '2');
     await page.click('#run-fig6');
     await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
     assertSameNumbers(rows(await page.textContent('#learning-data')), cli(['learning', '--trials', '50', '--every', '50', '--seed', '2']));
 
-    await page.fill('#learning-presentations', '100000');
+    await fillField(page, '#learning-presentations', '100000');
     await page.click('#run-fig6');
     await page.waitForFunction(() => Number(document.getElementById('learning-progress').getAttribute('value')) > 0);
     await page.click('#cancel-learning');
@@ -110,7 +110,7 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     assert.equal(await page.getAttribute('#learning-progress', 'value'), stopped, 'nothing more runs after cancel');
     assert.ok(Number(stopped) < 100000);
 
-    await page.fill('#learning-presentations', '0');
+    await fillField(page, '#learning-presentations', '0');
     await page.click('#run-fig6');
     assert.match(await page.textContent('#learning-state'), /not started: presentations: must be a whole number from 1 to 100000/);
   });
