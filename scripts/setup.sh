@@ -93,6 +93,7 @@ ensure_browser() {
 }
 
 # Firefox ESR, and Xvfb to run it headed (headless Firefox has no WebGL); Mesa gives it GL.
+# Playwright drives it through the WebDriver BiDi server built into Firefox: no geckodriver.
 ensure_firefox() {
   apt_install firefox-esr xvfb libgl1-mesa-dri
 }
