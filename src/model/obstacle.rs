@@ -260,11 +260,22 @@ impl Collider {
         best
     }
 
+    /// The distance from the segment a–b to `shape` at `pose`, less the limbs' radius. These
+    /// are the two functions parry's `query::distance` picks for a segment and a ball or a
+    /// cuboid; called directly, its dispatcher, with every other pair of shapes it can measure,
+    /// stays out of the page's wasm (README.md, "Page size and speed").
     fn exact_gap(&self, a: DVec2, b: DVec2, pose: &Pose, shape: &dyn Shape) -> f64 {
         let segment = Segment::new(a, b);
-        let distance = query::distance(&Pose::IDENTITY, &segment, pose, shape)
-            .map(|d| d.distance)
-            .unwrap_or(0.0);
+        let pos12 = Pose::IDENTITY.inv_mul(pose);
+        let distance = match (shape.as_ball(), shape.as_support_map()) {
+            (Some(ball), _) => {
+                query::details::distance_convex_polyhedron_ball(&pos12, &segment, ball)
+            }
+            (None, Some(solid)) => {
+                query::details::distance_support_map_support_map(&pos12, &segment, solid)
+            }
+            (None, None) => 0.0,
+        };
         distance - self.limb_radius
     }
 

@@ -89,8 +89,10 @@ impl JtoLine {
         }
         for (a, b) in arm {
             let limb = Segment::new(a, b);
-            let crossing = query::intersection_test(&Pose::IDENTITY, &limb, &Pose::IDENTITY, &jto);
-            if crossing.is_ok_and(|c| c.intersecting) {
+            // What parry's `query::intersection_test` picks for two segments, called directly
+            // (see `Collider::exact_gap`).
+            let pos12 = Pose::IDENTITY.inv_mul(&Pose::IDENTITY);
+            if query::details::intersection_test_support_map_support_map(&pos12, &limb, &jto) {
                 side = side.flipped();
             }
         }
