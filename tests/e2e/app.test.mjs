@@ -219,6 +219,8 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const t1 = await time();
     assert.ok(t1 > 0 && t1 < duration, `playing at 0.25×: ${t1} of ${duration} ms`);
     await page.click('#play');
+    // Firefox's click can return before the page has handled it: wait for the page to say so.
+    await page.waitForFunction(() => document.getElementById('play').textContent === 'Play');
     const paused = await time();
     await page.waitForTimeout(200);
     assert.equal(await time(), paused, 'paused');

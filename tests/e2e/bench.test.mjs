@@ -1,4 +1,4 @@
-// The frame-time benchmark page (bench.html) and the download size, in headless Chromium.
+// The frame-time benchmark page (bench.html) and the download size, in the browser under test.
 // Prints the figures the README reports; the test asserts only that the benchmark ran to the
 // end and that the page stays within its size budget, never a time.
 import { after, before, test } from 'node:test';
@@ -31,9 +31,8 @@ test('the benchmark page drags the target for 240 frames, then plans a worst cas
   }
 });
 
-// Issue 12 asks for 1.0 MB; the merged page (figures as panels, the ground-truth check, instance
-// generation) measured 1.05 MB after wasm-opt -Oz, so the bound is 1.1 MB until it shrinks again.
-test('the wasm and JavaScript the page loads stay within 1.1 MB gzip-compressed', () => {
+// The page's budget (issue 12): 1.0 MB, that is 1,000,000 bytes, gzip-compressed.
+test('the wasm and JavaScript the page loads stay within 1.0 MB gzip-compressed', () => {
   const files = [
     ...readdirSync(join(DIST, 'pkg')).map((f) => join(DIST, 'pkg', f)),
     // index.html loads web/main.js; web/bench.js is the benchmark page's.
@@ -42,5 +41,5 @@ test('the wasm and JavaScript the page loads stay within 1.1 MB gzip-compressed'
   const sizes = Object.fromEntries(files.map((f) => [f.slice(DIST.length + 1), gzipSync(readFileSync(f), { level: 9 }).length]));
   const total = Object.values(sizes).reduce((a, b) => a + b, 0);
   console.log(`gzip -9 sizes: ${JSON.stringify(sizes)}, total ${total} bytes`);
-  assert.ok(total < 1.1e6, `${total} bytes`);
+  assert.ok(total <= 1.0e6, `${total} bytes`);
 });
