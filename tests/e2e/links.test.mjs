@@ -14,9 +14,11 @@ const VIEWPORT = { width: 1280, height: 800 };
 const LAYERS = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 const shared = shareBrowser();
 
-/** Records every long task's start and duration in window.longTasks, from the page's start. */
+/** Records every long task's start and duration in window.longTasks, from the page's start;
+ * null where the browser reports no long tasks (Firefox). */
 function observeLongTasks() {
-  window.longTasks = [];
+  window.longTasks = PerformanceObserver.supportedEntryTypes.includes('longtask') ? [] : null;
+  if (window.longTasks === null) return;
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) window.longTasks.push([e.startTime, e.duration]);
   }).observe({ type: 'longtask', buffered: true });
@@ -62,12 +64,17 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
       const state = await shown(page);
       const tasks = await page.evaluate(() => {
         const loaded = performance.getEntriesByName('reach-started')[0]?.startTime ?? 0;
-        return window.longTasks.filter(([start, duration]) => start + duration > loaded);
+        return window.longTasks?.filter(([start, duration]) => start + duration > loaded);
       });
-      const longest = Math.max(0, ...tasks.map(([, d]) => d));
-      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms); ${state.summary}`);
       const limit = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
-      assert.ok(longest < limit, `the longest task took ${longest} ms`);
+      if (tasks === undefined) {
+        console.log(`${name}: this browser reports no long tasks; ${state.summary}`);
+        assert.equal(limit, Infinity, 'REACH_LONGTASK_MS needs a browser that reports long tasks');
+      } else {
+        const longest = Math.max(0, ...tasks.map(([, d]) => d));
+        console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms); ${state.summary}`);
+        assert.ok(longest < limit, `the longest task took ${longest} ms`);
+      }
       await page.close();
     });
   }
