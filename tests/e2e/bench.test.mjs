@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { DIST, serveDist, launchBrowser } from './support.mjs';
+import { BROWSER, DIST, serveDist, launchBrowser } from './support.mjs';
 
 let server;
 before(async () => { server = await serveDist(); });
@@ -21,7 +21,8 @@ test('the benchmark page drags the target for 240 frames, then plans a worst cas
     const text = await page.textContent('#results');
     assert.doesNotMatch(text, /^failed/);
     const results = JSON.parse(text);
-    console.log(`benchmark (headless Chromium, WebGL2 on SwiftShader): ${JSON.stringify(results)}`);
+    const where = BROWSER === 'chromium' ? 'headless Chromium, WebGL2 on SwiftShader' : 'Firefox ESR under Xvfb, WebGL2 on Mesa';
+    console.log(`benchmark (${where}): ${JSON.stringify(results)}`);
     assert.equal(results.drag.frames, 240);
     assert.ok(results.drag.plan_and_draw.median_ms > 0);
     assert.match(results.heavy.status, /^insoluble/);
