@@ -1,11 +1,11 @@
-// End-to-end tests of the interactive page in headless Chromium on the WebGL2 path: dragging,
+// End-to-end tests of the interactive page in the browser under test (support.mjs) on the WebGL2 path: dragging,
 // sliders, the URL, import and export, bad input, pixels where the model puts things,
 // keyboard-only operation, playback, and heavy settings that must not freeze the page.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   shareBrowser, openPage, waitForFrames, waitForStill, hashFor, result,
-  checkCanvas, decodePng, COLOURS, sameColour,
+  checkCanvas, decodePng, COLOURS, sameColour, offeredFile, fillField,
 } from './support.mjs';
 
 const VIEWPORT = { width: 1280, height: 800 };
@@ -133,7 +133,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
   test('an out-of-range value typed into a control is refused, named, and the previous state kept', async () => {
     const { page } = await open();
     const before = await result(page);
-    await page.fill('#seed', '-5');
+    await fillField(page, '#seed', '-5');
     await page.dispatchEvent('#seed', 'change');
     const status = page.locator('#status.error');
     await status.waitFor({ timeout: 10_000 });
@@ -184,7 +184,8 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     assert.ok(wanted.length > 40, `${wanted.length} controls`);
     const reached = new Set();
     await page.evaluate(() => document.activeElement?.blur());
-    for (let i = 0; i < 120 && reached.size < wanted.length; i++) {
+    // Until every control was reached: Firefox also stops on the scrolling side panel.
+    for (let i = 0; i < 120 && wanted.some((id) => !reached.has(id)); i++) {
       await page.keyboard.press('Tab');
       const id = await page.evaluate(() => document.activeElement?.id);
       if (id) reached.add(id);
@@ -218,6 +219,8 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const t1 = await time();
     assert.ok(t1 > 0 && t1 < duration, `playing at 0.25×: ${t1} of ${duration} ms`);
     await page.click('#play');
+    // Firefox's click can return before the page has handled it: wait for the page to say so.
+    await page.waitForFunction(() => document.getElementById('play').textContent === 'Play');
     const paused = await time();
     await page.waitForTimeout(200);
     assert.equal(await time(), paused, 'paused');
@@ -243,13 +246,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
 
   test('exports: the scenario, the result, the trajectory as CSV, and a PNG of the canvas', async () => {
     const { page } = await open(hashFor(AROUND, ALL));
-    const download = async (id) => {
-      const [file] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
-      const stream = await file.createReadStream();
-      const chunks = [];
-      for await (const chunk of stream) chunks.push(chunk);
-      return { name: file.suggestedFilename(), data: Buffer.concat(chunks) };
-    };
+    const download = (id) => offeredFile(page, `#${id}`);
     const scenario = await download('export-scenario');
     assert.equal(scenario.name, 'reach-scenario.json');
     assert.deepEqual(JSON.parse(scenario.data).obstacles, AROUND.obstacles);

@@ -18,10 +18,12 @@ const shared = shareBrowser();
 
 /**
  * Records every long task's start and duration in window.longTasks, from the page's start, and
- * marks 'reach-first-frame' once the first frame is drawn.
+ * marks 'reach-first-frame' once the first frame is drawn; null where the browser reports no
+ * long tasks (Firefox).
  */
 function observeLongTasks() {
-  window.longTasks = [];
+  window.longTasks = PerformanceObserver.supportedEntryTypes.includes('longtask') ? [] : null;
+  if (window.longTasks === null) return;
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) window.longTasks.push([e.startTime, e.duration]);
   }).observe({ type: 'longtask', buffered: true });
@@ -70,15 +72,22 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
       }
       await waitForFrames(page, frames + 5);
       const state = await shown(page);
-      const { startUp, tasks } = await page.evaluate(() => {
+      const measured = await page.evaluate(() => {
+        if (window.longTasks === null) return undefined;
         const drawn = performance.getEntriesByName('reach-first-frame')[0].startTime;
         const first = window.longTasks.filter(([start]) => start < drawn);
         return { startUp: Math.max(0, ...first.map(([, d]) => d)), tasks: window.longTasks.filter(([start]) => start >= drawn) };
       });
-      const longest = Math.max(0, ...tasks.map(([, d]) => d));
-      console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms) after the start-up's ${startUp.toFixed(0)} ms; ${state.summary}`);
       const limit = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
-      assert.ok(longest < limit, `the longest task took ${longest} ms`);
+      if (measured === undefined) {
+        console.log(`${name}: this browser reports no long tasks; ${state.summary}`);
+        assert.equal(limit, Infinity, 'REACH_LONGTASK_MS needs a browser that reports long tasks');
+      } else {
+        const { startUp, tasks } = measured;
+        const longest = Math.max(0, ...tasks.map(([, d]) => d));
+        console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms) after the start-up's ${startUp.toFixed(0)} ms; ${state.summary}`);
+        assert.ok(longest < limit, `the longest task took ${longest} ms`);
+      }
       await page.close();
     });
   }

@@ -97,10 +97,15 @@ async function launchChromium(extra = []) {
   });
 }
 
+/** Firefox's preferences that turn WebGL and WebGPU off, as Chromium's `noGpu` flags do. */
+const FIREFOX_NO_GPU = { 'webgl.disabled': true, 'dom.webgpu.enabled': false };
+
 /**
  * Debian's Firefox ESR over WebDriver BiDi (Playwright's `moz-firefox` channel drives a
- * stock Firefox). With WebGL it runs headed on an X display (a virtual one when there is none):
- * headless Firefox has no WebGL here; without, it runs headless.
+ * stock Firefox through the WebDriver BiDi server built into it, so no geckodriver is needed).
+ * With WebGL it runs headed on an X display (a virtual one when there is none): headless
+ * Firefox has no WebGL here. Without, it runs headless with WebGL turned off by preference,
+ * since whether headless Firefox finds a GL depends on the display around it.
  */
 async function launchFirefox(noGpu) {
   if (!noGpu) await ensureDisplay();
@@ -112,6 +117,7 @@ async function launchFirefox(noGpu) {
       'browser.shell.checkDefaultBrowser': false,
       'datareporting.policy.dataSubmissionEnabled': false,
       'app.update.enabled': false,
+      ...(noGpu ? FIREFOX_NO_GPU : {}),
     },
   });
 }
@@ -124,6 +130,8 @@ async function ensureDisplay() {
   let number = 90 + (process.pid % 400);
   while (existsSync(`/tmp/.X11-unix/X${number}`) || existsSync(`/tmp/.X${number}-lock`)) number += 1;
   display = spawn('Xvfb', [`:${number}`, '-screen', '0', '1920x1080x24', '-nolisten', 'tcp'], { stdio: 'ignore' });
+  // The display must not keep the test process alive once its tests are done; it ends with it.
+  display.unref();
   process.on('exit', () => display.kill());
   process.env.DISPLAY = `:${number}`;
   for (let i = 0; i < 100 && !existsSync(`/tmp/.X11-unix/X${number}`); i++) {
@@ -147,6 +155,62 @@ export function shareBrowser(capabilities = []) {
     await shared.server?.close();
   });
   return shared;
+}
+
+/**
+ * Screenshots `page` for the README as docs/`name`. The README shows Chromium's pictures, so in
+ * another browser the screenshot is taken, and must succeed, but is not saved.
+ */
+export async function readmeScreenshot(page, name) {
+  return page.screenshot(BROWSER === 'chromium' ? { path: join(REPO, 'docs', name) } : {});
+}
+
+/**
+ * Types `text` into the field `selector` in place of what it held, as `page.fill` does. In
+ * Firefox `page.fill` cannot select a number field's text first (number inputs have no text
+ * selection there) and would add to the old value, so there the field is emptied first.
+ */
+export async function fillField(page, selector, text) {
+  if (BROWSER === 'firefox') await page.fill(selector, '');
+  await page.fill(selector, text);
+}
+
+/**
+ * Clicks `selector` and returns the file the page then offers for download, as { name, data }.
+ * Firefox ESR's WebDriver BiDi announces a download without the download id that Playwright
+ * waits for, so there no download event comes: the page's own link is read instead, in the page,
+ * as it is clicked (its file name, and the bytes at its address, fetched before the page lets
+ * the address go).
+ */
+export async function offeredFile(page, selector) {
+  if (BROWSER === 'chromium') {
+    const [file] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+    const chunks = [];
+    for await (const chunk of await file.createReadStream()) chunks.push(chunk);
+    return { name: file.suggestedFilename(), data: Buffer.concat(chunks) };
+  }
+  const count = await page.evaluate(() => {
+    if (!window.offeredFiles) {
+      window.offeredFiles = [];
+      const click = HTMLAnchorElement.prototype.click;
+      HTMLAnchorElement.prototype.click = function offer() {
+        if (this.download) {
+          const file = fetch(this.href).then((r) => r.blob()).then((blob) => new Promise((ok) => {
+            const reader = new FileReader();
+            reader.onload = () => ok({ name: this.download, base64: reader.result.split(',')[1] });
+            reader.readAsDataURL(blob);
+          }));
+          window.offeredFiles.push(file);
+        }
+        return click.call(this);
+      };
+    }
+    return window.offeredFiles.length;
+  });
+  await page.click(selector);
+  await page.waitForFunction((n) => window.offeredFiles.length > n, count, { timeout: 30_000 });
+  const { name, base64 } = await page.evaluate((n) => window.offeredFiles[n], count);
+  return { name, data: Buffer.from(base64, 'base64') };
 }
 
 /** Opens `url` in a new page and waits until the canvas reports at least one drawn frame. */
