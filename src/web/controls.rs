@@ -12,7 +12,8 @@ use web_sys::{
 use super::dom::{self, append, element, listen, typed};
 use super::inbox::Inbox;
 use super::interaction::{CONTROLS, ControlKind};
-use super::presets::{GLOSSARY, PRESETS, Panel};
+use super::presets::{Panel, Term, glossary, presets};
+use super::print;
 use super::state::{
     Choice, Export, Msg, ObstacleSlider, State, contact_name, handle_id, handle_name,
 };
@@ -350,7 +351,7 @@ impl Controls {
     fn sync_tour(&self, app: &State) {
         let t = &self.tour;
         let (value, caption) = match app.preset() {
-            Some((i, _)) => (i.to_string(), PRESETS[i].caption),
+            Some((i, _)) => (i.to_string(), presets()[i].caption.as_str()),
             None => (
                 "none".to_owned(),
                 "Choose a figure to open its scenario, with the layers that show it and what to look for. Previous and Next step through all twenty as a tour.",
@@ -358,7 +359,10 @@ impl Controls {
         };
         dom::set_choice(&t.list, &value);
         dom::set_text(&t.caption, caption);
-        let question = app.preset().map(|(i, _)| &PRESETS[i].question);
+        // The figure's name, which the print stylesheet puts before the caption.
+        let heading = print::caption(app).heading;
+        let _ = t.caption.set_attribute("data-figure", &heading);
+        let question = app.preset().map(|(i, _)| &presets()[i].question);
         let _ = t
             .question
             .toggle_attribute_with_force("hidden", question.is_none());
@@ -369,12 +373,12 @@ impl Controls {
             dom::set_text(&t.ask, &format!("Try this: {}", q.ask));
             dom::set_text(&t.answer, &format!("The model: {}", q.answer));
         }
-        let labels: Vec<&str> = app
-            .preset()
-            .map_or(Vec::new(), |(i, _)| match PRESETS[i].panels {
-                [_] => Vec::new(),
-                panels => panels.iter().map(|p| p.title).collect(),
-            });
+        let labels: Vec<&str> =
+            app.preset()
+                .map_or(Vec::new(), |(i, _)| match presets()[i].panels.as_slice() {
+                    [_] => Vec::new(),
+                    panels => panels.iter().map(|p| p.title.as_str()).collect(),
+                });
         let shown: Vec<String> = (0..t.variants.child_element_count())
             .filter_map(|k| t.variants.query_selector_all("button").ok()?.item(k))
             .map(|e| e.text_content().unwrap_or_default())
@@ -439,7 +443,7 @@ impl Controls {
 fn tour_controls(app: &Shared, set: &Element) -> Tour {
     let mut options = vec![("none".to_owned(), "— choose a figure —".to_owned())];
     options.extend(
-        PRESETS
+        presets()
             .iter()
             .enumerate()
             .map(|(i, p)| (i.to_string(), format!("Fig. {}: {}", p.figure, p.title))),
@@ -485,7 +489,7 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
     append(&question, &ask);
     append(&question, &answer);
     append(set, &question);
-    append(set, &glossary());
+    append(set, &glossary_list());
     let panels_row = element("div", &[("class", "row")], None);
     append(set, &panels_row);
     let panels = [
@@ -550,15 +554,15 @@ fn tour_controls(app: &Shared, set: &Element) -> Tour {
 }
 
 /// The glossary of the model's words, reachable from every caption: a `details` listing
-/// [`GLOSSARY`].
-fn glossary() -> Element {
+/// the [`glossary`].
+fn glossary_list() -> Element {
     let details = element("details", &[("id", "glossary")], None);
     append(
         &details,
         &element("summary", &[], Some("Glossary: the model's words")),
     );
     let list = element("dl", &[], None);
-    for (term, meaning) in GLOSSARY {
+    for Term { term, meaning } in glossary() {
         append(&list, &element("dt", &[], Some(term)));
         append(&list, &element("dd", &[], Some(meaning)));
     }
@@ -801,6 +805,11 @@ fn share_buttons(app: &Shared, set: &Element) {
             Msg::Export(Export::Trajectory),
         ),
         ("save-png", "Save picture (PNG)", Msg::SavePng),
+        (
+            "save-figure",
+            "Save figure for print (PNG)",
+            Msg::SaveFigure,
+        ),
     ] {
         on_click(app, &button(&row, id, text), msg);
     }

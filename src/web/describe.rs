@@ -3,7 +3,7 @@
 //! target, the obstacles, the outcome and the avoidance side, and changes with them; playback
 //! does not change it, so it stays quiet while the movement plays.
 
-use super::presets::PRESETS;
+use super::presets::presets;
 use super::state::State;
 use crate::model::obstacle::Obstacle;
 use crate::model::task::ReachStatus;
@@ -11,7 +11,7 @@ use crate::model::task::ReachStatus;
 /// The scene of `state`, in a few sentences.
 pub fn describe(state: &State) -> String {
     let mut text = match state.preset() {
-        Some((i, _)) => format!("Fig. {}: {}. ", PRESETS[i].figure, PRESETS[i].title),
+        Some((i, _)) => format!("Fig. {}: {}. ", presets()[i].figure, presets()[i].title),
         None => String::new(),
     };
     let task = state.task();

@@ -12,6 +12,7 @@ pub mod interaction;
 pub mod learning;
 pub mod link;
 pub mod presets;
+pub mod print;
 pub mod state;
 
 #[cfg(test)]
@@ -21,6 +22,8 @@ mod classroom_tests;
 mod controls;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod dom;
+#[cfg(all(target_arch = "wasm32", feature = "render"))]
+mod export;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod gpu;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]

@@ -22,7 +22,7 @@ use super::learning_panel::LearningPanel;
 use super::plots::Plot;
 use super::presets::Panel;
 use super::state::{Effect, Msg, State, status_code};
-use super::{input, panic};
+use super::{export, input, panic, print};
 use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::reach as reach_scene;
 use crate::render::scene::BACKGROUND;
@@ -223,6 +223,10 @@ impl Shell {
                 let saved = self.snapshot();
                 saved.map(|url| dom::download_url("reach.png", &url)).err()
             }
+            Effect::SaveFigure { name } => {
+                let saved = self.figure_for_print();
+                saved.map(|url| dom::download_url(&name, &url)).err()
+            }
             Effect::WriteUrl(hash) => {
                 write_url(&hash);
                 None
@@ -254,6 +258,41 @@ impl Shell {
         page.canvas
             .to_data_url_with_type("image/png")
             .map_err(|_| "the browser refused to save the canvas".to_owned())
+    }
+
+    /// Draws the figure at print size ([`print::print_size`]) and returns it with its labels and
+    /// caption band as a PNG data URL; then the page is sized back and redrawn as it was.
+    fn figure_for_print(&self) -> Result<String, String> {
+        let (size, pixel_ratio) = {
+            let state = self.state.borrow();
+            (state.size(), state.pixel_ratio())
+        };
+        let (print_size, scale) = print::print_size(size, pixel_ratio);
+        let print_resize = Msg::Resize {
+            size: print_size,
+            pixel_ratio: scale,
+        };
+        self.state.borrow_mut().update(print_resize);
+        let composed = {
+            let state = self.state.borrow();
+            let mut page = self.page.borrow_mut();
+            if page.drawing.is_none() {
+                Err(format!("there is no figure to save: {NO_FIGURE}"))
+            } else {
+                page.fit(print_size);
+                page.draw(&state);
+                export::compose(
+                    &page.canvas,
+                    &state.labels(),
+                    scale,
+                    &print::caption(&state),
+                )
+            }
+        };
+        self.state
+            .borrow_mut()
+            .update(Msg::Resize { size, pixel_ratio });
+        composed
     }
 
     /// Shows the state in the controls and draws it, if anything changed.

@@ -16,7 +16,7 @@ use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
-use super::presets::{PRESETS, Panel};
+use super::presets::{Panel, presets};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
@@ -141,6 +141,8 @@ pub enum Msg {
     Reset,
     Export(Export),
     SavePng,
+    /// Save the figure for print: its panels, labels and caption at A4 width and 300 dpi.
+    SaveFigure,
     /// Starts a learning run with its fields' values.
     RunLearning {
         run: Run,
@@ -207,6 +209,9 @@ pub enum Effect {
     },
     /// Draw now and offer the canvas as `reach.png`.
     SavePng,
+    /// Draw the figure at print size ([`print`](super::print)) and offer it, with its labels
+    /// and caption band, as `name`.
+    SaveFigure { name: String },
     /// Replace the address's fragment.
     WriteUrl(String),
     /// Give the canvas the keyboard focus.
@@ -454,7 +459,7 @@ impl State {
             }
             Msg::Preset { index, variant } => self.open_preset(index, variant),
             Msg::PresetStep(step) => {
-                let count = PRESETS.len() as isize;
+                let count = presets().len() as isize;
                 let at = self
                     .preset
                     .map_or(if step > 0 { -1 } else { count }, |(i, _)| i as isize);
@@ -495,6 +500,12 @@ impl State {
             Msg::Reset => self.reset(),
             Msg::Export(export) => effects.push(self.export(export)),
             Msg::SavePng => effects.push(Effect::SavePng),
+            Msg::SaveFigure => effects.push(Effect::SaveFigure {
+                name: match self.preset {
+                    Some((i, _)) => format!("reach-fig-{:02}.png", presets()[i].figure),
+                    None => "reach-figure.png".to_owned(),
+                },
+            }),
             Msg::RunLearning { run, values } => self.start_learning(run, values),
             Msg::CancelLearning => {
                 if self.learning.take().is_some() {
@@ -643,7 +654,7 @@ impl State {
     /// other panels planned beside it, the layers and the tool panel of that figure, and its
     /// caption; the movement plays from its start.
     fn open_preset(&mut self, index: usize, variant: usize) {
-        let Some(preset) = PRESETS.get(index) else {
+        let Some(preset) = presets().get(index) else {
             return;
         };
         let Some(live) = preset.panels.get(variant) else {
@@ -1022,6 +1033,11 @@ impl State {
         self.size
     }
 
+    /// Physical pixels per CSS pixel.
+    pub fn pixel_ratio(&self) -> f64 {
+        self.pixel_ratio
+    }
+
     pub fn learning(&self) -> &learning::Shown {
         &self.learning_shown
     }
@@ -1096,7 +1112,7 @@ impl State {
     pub fn panel_rects(&self) -> Vec<[u32; 4]> {
         match self.preset {
             Some((i, _)) => figure::panel_rects(
-                PRESETS[i].panels.len(),
+                presets()[i].panels.len(),
                 self.size,
                 (figure::TITLE_CSS_PX * self.pixel_ratio) as u32,
             ),
@@ -1124,7 +1140,7 @@ impl State {
                 rect: rects[0],
             }];
         };
-        PRESETS[i]
+        presets()[i]
             .panels
             .iter()
             .zip(&self.figure_panels)
@@ -1140,7 +1156,7 @@ impl State {
                     self.fit_view([rect[2], rect[3]])
                 };
                 PanelShown {
-                    title: panel.title,
+                    title: panel.title.as_str(),
                     task,
                     outcome,
                     view,
@@ -1169,7 +1185,7 @@ impl State {
 
     /// The labels over the canvas: every panel's title and the names of what it draws.
     pub fn labels(&self) -> Vec<Label> {
-        let angles = self.preset.is_some_and(|(i, _)| PRESETS[i].angles);
+        let angles = self.preset.is_some_and(|(i, _)| presets()[i].angles);
         self.panels_shown()
             .iter()
             .flat_map(|p| {

@@ -496,7 +496,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     let mut state = sized("", still);
     state.update(Msg::PresetStep(1));
     assert_eq!(state.preset(), Some((0, 0)));
-    assert_eq!(state.layers(), PRESETS[0].layers());
+    assert_eq!(state.layers(), presets()[0].layers());
     assert!(state.playback().playing && state.playback().time_ms == 0.0);
     state.update(Msg::PresetStep(-1));
     assert_eq!(state.preset(), Some((19, 0)));
@@ -511,7 +511,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     assert_eq!(state.preset(), Some((16, 1)));
     assert_eq!(
         state.scenario(),
-        &Scenario::from_json(PRESETS[16].panels[1].scenario).unwrap()
+        &Scenario::from_json(presets()[16].panels[1].scenario).unwrap()
     );
     state.update(Msg::Preset {
         index: 7,
@@ -620,6 +620,16 @@ fn exports_are_the_scenario_the_result_and_the_trajectory() {
         state.outcome().trajectory.samples.len()
     );
     assert_eq!(state.update(Msg::SavePng), vec![Effect::SavePng]);
+    let name = |state: &mut State| match state.update(Msg::SaveFigure).as_slice() {
+        [Effect::SaveFigure { name }] => name.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(name(&mut state), "reach-figure.png");
+    state.update(Msg::Preset {
+        index: 12,
+        variant: 0,
+    });
+    assert_eq!(name(&mut state), "reach-fig-13.png");
     assert_eq!(
         state.update(Msg::PointerDown(DVec2::ZERO)),
         vec![Effect::FocusCanvas]

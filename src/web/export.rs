@@ -1,0 +1,107 @@
+//! The figure for print, composed in a 2-D canvas: the drawing (drawn at print size just
+//! before), its labels drawn as text where the page places them over the canvas, and the
+//! caption band under it (the figure's number and title, its caption) — one PNG that carries
+//! all the figure says (sizes in [`print`]).
+
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+use super::dom;
+use super::figure::{Label, LabelKind};
+use super::print::{self, PrintCaption};
+
+/// The page's paper and ink (`--paper` and `--ink` in web/style.css).
+const PAPER: &str = "#f8f6f1";
+const INK: &str = "#14213d";
+/// The labels' backing, the paper at 80 % (as `.label` in web/style.css).
+const LABEL_BACKING: &str = "rgba(248, 246, 241, 0.8)";
+const FONT: &str = "system-ui, sans-serif";
+
+/// `figure` (the canvas just drawn at print size) with `labels` (placed in CSS pixels, `scale`
+/// print pixels each) and the caption band under it, as a PNG data URL.
+pub fn compose(
+    figure: &HtmlCanvasElement,
+    labels: &[Label],
+    scale: f64,
+    caption: &PrintCaption,
+) -> Result<String, String> {
+    let sheet: HtmlCanvasElement = dom::typed("canvas", &[], None);
+    sheet.set_width(figure.width());
+    let c = context(&sheet)?;
+    let width = f64::from(figure.width());
+    c.set_font(&format!("{}px {FONT}", print::TEXT_PX));
+    let lines = print::wrap(&caption.text, width - 2.0 * print::MARGIN_PX, |s| {
+        c.measure_text(s).map_or(0.0, |m| m.width())
+    });
+    let top = f64::from(figure.height());
+    // Sizing the canvas clears it and its context's settings: size it before drawing.
+    sheet.set_height((top + print::band_height(lines.len())).ceil() as u32);
+    c.set_fill_style_str(PAPER);
+    c.fill_rect(0.0, 0.0, width, f64::from(sheet.height()));
+    c.draw_image_with_html_canvas_element(figure, 0.0, 0.0)
+        .map_err(|_| "the browser could not copy the figure for print")?;
+    for label in labels {
+        draw_label(&c, label, scale);
+    }
+    draw_caption(&c, caption, &lines, top, width);
+    sheet
+        .to_data_url_with_type("image/png")
+        .map_err(|_| "the browser refused to save the figure".to_owned())
+}
+
+fn context(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, String> {
+    canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+        .ok_or_else(|| "the browser gave no 2-D context to compose the figure in".to_owned())
+}
+
+/// A label as the page shows it (`.label` in web/style.css): centred on its point, or, for
+/// postures and angles, starting there; on a backing of paper.
+fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
+    let (weight, size) = match label.kind {
+        LabelKind::Title => ("600 ", 14.0),
+        _ => ("", 12.0),
+    };
+    c.set_font(&format!("{weight}{}px {FONT}", size * scale));
+    let starts_at_point = matches!(label.kind, LabelKind::Posture | LabelKind::Angle);
+    c.set_text_align(if starts_at_point { "left" } else { "center" });
+    c.set_text_baseline("middle");
+    let [x, y] = label.at.map(|v| v * scale);
+    let text_width = c.measure_text(&label.text).map_or(0.0, |m| m.width());
+    let (pad, height) = (2.0 * scale, 1.2 * size * scale);
+    let left = if starts_at_point {
+        x
+    } else {
+        x - text_width / 2.0
+    };
+    c.set_fill_style_str(LABEL_BACKING);
+    c.fill_rect(left - pad, y - height / 2.0, text_width + 2.0 * pad, height);
+    c.set_fill_style_str(INK);
+    let _ = c.fill_text(&label.text, x, y);
+}
+
+/// The caption band from `top`: a rule, the heading, then the caption's `lines`.
+fn draw_caption(
+    c: &CanvasRenderingContext2d,
+    caption: &PrintCaption,
+    lines: &[String],
+    top: f64,
+    width: f64,
+) {
+    let m = print::MARGIN_PX;
+    c.set_fill_style_str(INK);
+    c.fill_rect(m, top + m / 2.0, width - 2.0 * m, 2.0);
+    c.set_text_align("left");
+    c.set_text_baseline("top");
+    c.set_font(&format!("600 {}px {FONT}", print::HEADING_PX));
+    let _ = c.fill_text(&caption.heading, m, top + m);
+    c.set_font(&format!("{}px {FONT}", print::TEXT_PX));
+    let mut y = top + m + print::HEADING_PX * print::LINE_HEIGHT;
+    for line in lines {
+        let _ = c.fill_text(line, m, y);
+        y += print::TEXT_PX * print::LINE_HEIGHT;
+    }
+}
