@@ -406,7 +406,6 @@ fn fig16_a_large_obstacle_recruits_the_torso() {
 /// The thesis's Fig. 16 (docs/model.md §8): a via point with the small and the large obstacle,
 /// and with the large one the torso leaning back (θ1 above its start) to bring the elbow around.
 #[test]
-#[ignore = "the model does not yet lean the torso back for very large obstacles (issue 9)"]
 fn fig16_both_obstacles_need_a_via_point_and_the_large_one_leans_the_torso_back() {
     let free = scenario("fig16-no-obstacle");
     for name in ["fig16-small-obstacle", "fig16-large-obstacle"] {
