@@ -108,6 +108,12 @@ impl Reach {
         self.shell.state.borrow().report_json()
     }
 
+    /// Every panel's result of the figure open, left to right, as `reach plan` prints it (a
+    /// JSON array).
+    pub fn panel_results_json(&self) -> String {
+        self.shell.state.borrow().panel_reports_json()
+    }
+
     /// The current scenario, in the scenario file format.
     pub fn scenario_json(&self) -> String {
         self.shell.state.borrow().scenario().to_json()

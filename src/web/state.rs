@@ -963,6 +963,17 @@ impl State {
         PlanReport::new(&self.task, &self.outcome).to_json()
     }
 
+    /// Every panel's result, left to right, as `reach plan` prints it: a JSON array (one
+    /// element with no figure open).
+    pub fn panel_reports_json(&self) -> String {
+        let reports: Vec<String> = self
+            .panels_shown()
+            .iter()
+            .map(|p| PlanReport::new(p.task, p.outcome).to_json())
+            .collect();
+        format!("[{}]", reports.join(","))
+    }
+
     /// The trajectory as CSV: time, posture, joint positions, contact point and speed.
     pub fn trajectory_csv(&self) -> String {
         let mut csv = String::from(

@@ -692,6 +692,29 @@ fn the_handle_reports_what_is_shown_as_data() {
     assert_eq!(shown["learning"]["state"], "ready");
 }
 
+/// The handle gives every panel's result of the open figure, each as `reach plan` prints it.
+#[test]
+fn the_handle_reports_every_panels_result() {
+    let mut state = sized("", still);
+    let one: Vec<serde_json::Value> = serde_json::from_str(&state.panel_reports_json()).unwrap();
+    assert_eq!(one.len(), 1);
+    state.update(Msg::Preset {
+        index: 15,
+        variant: 1,
+    });
+    let panels: Vec<serde_json::Value> = serde_json::from_str(&state.panel_reports_json()).unwrap();
+    let via_points: Vec<usize> = panels
+        .iter()
+        .map(|p| p["avoidance"]["via_points"].as_array().map_or(0, Vec::len))
+        .collect();
+    assert_eq!(via_points, [0, 1, 1], "Fig. 16: no obstacle, small, large");
+    let live: serde_json::Value = serde_json::from_str(&state.report_json()).unwrap();
+    assert_eq!(
+        panels[1], live,
+        "the live panel is the one the controls edit"
+    );
+}
+
 /// A figure's panels lie side by side under their titles, and its labels sit where the model
 /// puts what they name: V1 on Fig. 15's first via point, A, B, C on Fig. 3's stored postures
 /// with their weights, θ1…θ3 on Fig. 2's joints.
