@@ -1,0 +1,198 @@
+// End-to-end tests of the twenty figures in headless Chromium, in one page, preset after
+// preset: each figure's claim checked on the planned result of every one of its panels, read
+// through the page's handle (window.reach.panel_results_json, src/web/shell.rs), and no two
+// figures showing the same picture; then a figure saved for print (A4 width at 300 dpi, with
+// its caption band) and the page printed (the figure and its caption, no controls).
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown } from './support.mjs';
+
+const shared = shareBrowser();
+
+async function open() {
+  const { page, problems } = await openPage(shared.browser, `${shared.server.url}?backend=webgl2`, { viewport: { width: 1280, height: 800 } });
+  await waitForFrames(page);
+  return { page, problems };
+}
+
+/** Opens figure `n` (1 to 20) and waits until it is planned and its movement played out. */
+async function openFigure(page, n) {
+  await page.selectOption('#preset', String(n - 1));
+  await page.waitForFunction(() => !JSON.parse(window.reach.shown()).pending);
+  await waitForStill(page);
+  return JSON.parse(await page.evaluate(() => window.reach.panel_results_json()));
+}
+
+const START_HIP = 90;
+const viaPoints = (r) => r.avoidance?.via_points?.length ?? 0;
+const hipHighest = (r) => Math.max(...r.trajectory.postures.map((p) => p[0]));
+const firstContact = (r) => r.avoidance?.straight?.collision?.segment ?? null;
+const largest = (weights) => weights.indexOf(Math.max(...weights));
+const differs = (a, b, by) => a.some((v, j) => Math.abs(v - b[j]) > by);
+
+/** Peaks of the hand's speed above a fifth of its highest. */
+function speedPeaks(r) {
+  const s = r.trajectory.contact_speed;
+  const top = Math.max(...s);
+  let peaks = 0;
+  for (let i = 1; i + 1 < s.length; i++) if (s[i] > s[i - 1] && s[i] >= s[i + 1] && s[i] > 0.2 * top) peaks += 1;
+  return peaks;
+}
+
+/** Each figure's claim (docs/model.md §8), on its panels' results `r`, left to right. */
+const CLAIMS = {
+  1: async (r) => {
+    const [edge, many] = r;
+    assert.ok(edge.target_posture[0] < 45 && edge.target_posture[2] < 25, 'A: the torso leant, the arm straight');
+    assert.ok(many.weights.filter((w) => w > 0.02).length >= 3, 'B: several stored postures share the weight');
+  },
+  2: async (r, page) => {
+    assert.deepEqual(r[0].trajectory.postures[0], [90, 180, 90], 'upright, arm hanging, forearm forward');
+    const angles = await page.$$eval('#labels .label-angle', (ls) => ls.map((l) => l.textContent));
+    assert.deepEqual(angles.map((a) => a.slice(0, 2)), ['θ1', 'θ2', 'θ3'], 'the angles are labelled');
+  },
+  3: async (r, page) => {
+    const [accuracy, economy] = r.map((p) => p.weights);
+    assert.equal(largest(accuracy), 1, 'wd 0.79: B weighs most');
+    assert.equal(largest(economy), 0, 'wd 0.21: A weighs most');
+    assert.ok(accuracy[2] < 0.05 && economy[2] < 0.05, 'C gets almost nothing');
+    const names = await page.$$eval('#labels .label-posture', (ls) => ls.map((l) => l.textContent[0]));
+    assert.deepEqual(names, ['A', 'B', 'C', 'A', 'B', 'C']);
+  },
+  4: async (r) => assert.equal(r[0].weights.length, 600, '600 stored postures'),
+  5: async (r, page) => assert.ok(await page.isVisible('#learning'), 'the learning panel opens'),
+  6: async (r, page) => assert.ok(await page.isVisible('#learning'), 'the learning panel opens'),
+  7: async (r) => assert.ok(differs(r[0].target_posture, r[1].target_posture, 1), 'another target posture with the obstacle'),
+  8: async (r, page) => assert.notEqual(await page.getAttribute('#scene', 'data-space'), 'null', 'the configuration space is shown'),
+  9: async (r) => {
+    const sides = new Set(r[0].avoidance.candidates.map((c) => c.side));
+    assert.deepEqual([...sides].sort(), ['above', 'below'], 'each side blended apart');
+  },
+  10: async (r) => {
+    assert.ok(firstContact(r[0]), 'the straight move collides');
+    assert.equal(viaPoints(r[0]), 1, 'so the figure goes through a via point');
+  },
+  11: async (r) => r.forEach((p) => assert.equal(p.avoidance.via_points[0].method, 'beams', 'the via point from the beams')),
+  12: async (r) => {
+    assert.ok(r.every((p) => viaPoints(p) === 1));
+    assert.ok(differs(r[0].avoidance.via_points[0].posture, r[1].avoidance.via_points[0].posture, 1), 'anticipation changes the via posture');
+  },
+  13: async (r) => {
+    assert.deepEqual(r.map((p) => p.status), ['reached', 'reached']);
+    assert.deepEqual(r.map((p) => p.avoidance.delay), [0.1, 0.6]);
+    assert.deepEqual(r.map(speedPeaks), [1, 2], 'one speed peak at 10 %, two at 60 %');
+  },
+  14: async (r) => {
+    assert.ok(r[0].attempts[0].collision, 'the first delay collides');
+    assert.ok(r[0].avoidance.delay > r[0].attempts[0].delay, 'a later, larger delay works');
+  },
+  15: async (r) => {
+    assert.equal(r[0].avoidance.stage, 'clearance', 'no delay works with the first via point');
+    const clearances = new Set(r[0].attempts.map((a) => a.clearance));
+    assert.ok(clearances.size >= 2, 'the via point moves out');
+  },
+  16: async (r) => {
+    const [free, small, large] = r;
+    assert.deepEqual([viaPoints(free), viaPoints(small), viaPoints(large)], [0, 1, 1], 'a via point with both obstacles');
+    assert.ok(hipHighest(large) > START_HIP + 5, `the large one leans the torso back: θ1 up to ${hipHighest(large)}°`);
+    assert.ok(hipHighest(small) < START_HIP + 5, 'the small one hardly moves the torso');
+  },
+  17: async (r) => {
+    assert.ok(r.every((p) => viaPoints(p) === 1));
+    assert.notEqual(firstContact(r[0]), firstContact(r[1]), 'different body parts at risk');
+  },
+  18: async (r) => assert.equal(r[0].avoidance.side, 'below'),
+  19: async (r, page) => {
+    assert.equal(r[0].avoidance.side, 'above');
+    assert.ok(JSON.parse(await page.evaluate(() => window.reach.scenario_json())).obstacles[0].circle, 'a circle');
+  },
+  20: async (r, page) => {
+    assert.equal(r[0].status, 'insoluble');
+    const before = await page.locator('#scene').screenshot();
+    await page.click('#run-check');
+    await page.waitForFunction(() => JSON.parse(window.reach.shown()).check.verdict !== null, null, { timeout: 60_000 });
+    assert.match((await shown(page)).check.verdict, /^confirmed/, 'the check confirms it');
+    await page.waitForFunction(() => !JSON.parse(window.reach.shown()).check.running);
+    const after = await page.locator('#scene').screenshot();
+    assert.ok(pixelsDiffering(decodePng(before), decodePng(after)) > 200, 'the extreme postures A and B are drawn');
+  },
+};
+
+/** How many of every third pixel differ between two pictures of the same size. */
+function pixelsDiffering(a, b) {
+  let n = 0;
+  for (let y = 0; y < a.height; y += 3) {
+    for (let x = 0; x < a.width; x += 3) {
+      const [p, q] = [a.pixel(x, y), b.pixel(x, y)];
+      if (p.some((v, i) => Math.abs(v - q[i]) > 24)) n += 1;
+    }
+  }
+  return n;
+}
+
+describe('the twenty figures', { timeout: 600_000 }, () => {
+  test('each figure shows its claim on every panel, and no two show the same picture', async () => {
+    const { page, problems } = await open();
+    const pictures = [];
+    for (let n = 1; n <= 20; n++) {
+      const results = await openFigure(page, n);
+      assert.equal(results.length, (await page.locator('#labels .label-title').count()) || 1, `Fig. ${n}: a result per panel`);
+      await CLAIMS[n](results, page);
+      pictures.push(decodePng(await page.locator('.canvas-wrap').screenshot()));
+    }
+    for (let i = 0; i < pictures.length; i++) {
+      for (let j = i + 1; j < pictures.length; j++) {
+        const [a, b] = [pictures[i], pictures[j]];
+        const alike = a.width === b.width && a.height === b.height && pixelsDiffering(a, b) < 100;
+        assert.ok(!alike, `Fig. ${i + 1} and Fig. ${j + 1} look the same`);
+      }
+    }
+    assert.deepEqual(problems, []);
+  });
+
+  test('a figure saved for print is A4 wide at 300 dpi, with its caption band under the drawing', async () => {
+    const { page } = await open();
+    await openFigure(page, 13);
+    const [file] = await Promise.all([page.waitForEvent('download'), page.click('#save-figure')]);
+    assert.equal(file.suggestedFilename(), 'reach-fig-13.png');
+    const chunks = [];
+    for await (const chunk of await file.createReadStream()) chunks.push(chunk);
+    const image = decodePng(Buffer.concat(chunks));
+    assert.equal(image.width, 2480, 'A4 width (210 mm) at 300 dpi');
+    const [cssWidth, cssHeight] = await page.$eval('#scene', (c) => [c.clientWidth, c.clientHeight]);
+    const drawing = Math.round((cssHeight * 2480) / cssWidth);
+    assert.ok(image.height > drawing + 200, `a caption band under the ${drawing} px drawing: ${image.height} px in all`);
+    let ink = 0;
+    for (let y = drawing; y < image.height; y += 2) {
+      for (let x = 0; x < image.width; x += 2) {
+        const [r, g, b] = image.pixel(x, y);
+        if (r + g + b < 300) ink += 1;
+      }
+    }
+    assert.ok(ink > 2000, `the caption band has text: ${ink} dark pixels`);
+    const colours = new Set();
+    for (let y = 0; y < drawing; y += 23) for (let x = 0; x < image.width; x += 23) colours.add(image.pixel(x, y).join());
+    assert.ok(colours.size > 5, 'the drawing is there');
+    await page.waitForFunction(() => document.getElementById('scene').width < 2480, null, { timeout: 5_000 });
+  });
+
+  test('printing shows the figure and its caption on the page, and hides the controls', async () => {
+    const { page } = await open();
+    await openFigure(page, 16);
+    await page.emulateMedia({ media: 'print' });
+    const frames = Number(await page.getAttribute('#scene', 'data-frames'));
+    await waitForFrames(page, frames + 1);
+    for (const shownOnPaper of ['#scene', '#caption']) assert.ok(await page.isVisible(shownOnPaper), `${shownOnPaper} is printed`);
+    for (const hidden of ['#preset', '#save-figure', '#status', '#speed-plot', '#playback', '#try-this', '#glossary']) {
+      assert.equal(await page.isVisible(hidden), false, `${hidden} is not printed`);
+    }
+    assert.equal(await page.getAttribute('#caption', 'data-figure'), 'Fig. 16: A small and a large obstacle');
+    const heading = await page.$eval('#caption', (c) => getComputedStyle(c, '::before').content);
+    assert.ok(!['none', 'normal', ''].includes(heading), `the figure's name is printed before its caption: ${heading}`);
+    const [scene, caption] = await Promise.all(['#scene', '#caption'].map((s) => page.locator(s).boundingBox()));
+    assert.ok(caption.y >= scene.y + scene.height - 1, 'the caption under the figure');
+    const a4Height = (297 - 24) * (96 / 25.4);
+    assert.ok(caption.y + caption.height - scene.y < a4Height, 'both on one A4 page');
+    await page.emulateMedia({ media: 'screen' });
+  });
+});
