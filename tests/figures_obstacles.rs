@@ -376,15 +376,20 @@ fn fig15_a_case_that_only_a_larger_clearance_solves() {
     assert_collision_free(&task, &outcome);
 }
 
-fn torso_sweep(outcome: &Outcome) -> f64 {
+/// How far the torso leans back past its start during the movement (°): θ1's highest value
+/// above the start's.
+fn lean_back(outcome: &Outcome) -> f64 {
     outcome
         .trajectory
         .samples
         .iter()
-        .map(|s| (s.posture.0[0] - DEFAULT_START.0[0]).abs())
+        .map(|s| s.posture.0[0] - DEFAULT_START.0[0])
         .fold(0.0, f64::max)
 }
 
+/// The thesis's Fig. 16: with the small obstacle the torso stays as it moves without one (the
+/// arm does the avoiding); with the large one the whole body is recruited, the torso leaning
+/// back and ending in a markedly different target posture.
 #[test]
 fn fig16_a_large_obstacle_recruits_the_torso() {
     let large = scenario("fig16-large-obstacle");
@@ -393,13 +398,21 @@ fn fig16_a_large_obstacle_recruits_the_torso() {
     let (_, free) = solve(&without_obstacles(&large));
     assert_collision_free(&task, &with_large);
     let (l, s, f) = (
-        torso_sweep(&with_large),
-        torso_sweep(&with_small),
-        torso_sweep(&free),
+        lean_back(&with_large),
+        lean_back(&with_small),
+        lean_back(&free),
     );
     assert!(
-        l > f + 10.0 && l > s + 10.0,
-        "torso moves {l}° with the large obstacle, {s}° with the small, {f}° with none"
+        l > 10.0 && s < 1.0 && f < 1.0,
+        "the torso leans back {l}° with the large obstacle, {s}° with the small, {f}° with none"
+    );
+    let hip = |o: &Outcome| o.trajectory.samples.last().unwrap().posture.0[0];
+    assert!(
+        (hip(&with_small) - hip(&free)).abs() < 3.0 && hip(&with_large) - hip(&free) > 20.0,
+        "the hip ends at {}° with the small obstacle, {}° with the large, {}° with none",
+        hip(&with_small),
+        hip(&with_large),
+        hip(&free)
     );
 }
 

@@ -180,8 +180,6 @@ describe('the twenty figures', { timeout: 600_000 }, () => {
     const { page } = await open();
     await openFigure(page, 16);
     await page.emulateMedia({ media: 'print' });
-    const frames = Number(await page.getAttribute('#scene', 'data-frames'));
-    await waitForFrames(page, frames + 1);
     for (const shownOnPaper of ['#scene', '#caption']) assert.ok(await page.isVisible(shownOnPaper), `${shownOnPaper} is printed`);
     for (const hidden of ['#preset', '#save-figure', '#status', '#speed-plot', '#playback', '#try-this', '#glossary']) {
       assert.equal(await page.isVisible(hidden), false, `${hidden} is not printed`);
