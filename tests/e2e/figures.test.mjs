@@ -108,13 +108,19 @@ const CLAIMS = {
   },
   20: async (r, page) => {
     assert.equal(r[0].status, 'insoluble');
-    const before = await page.locator('#scene').screenshot();
-    await page.click('#run-check');
-    await page.waitForFunction(() => JSON.parse(window.reach.shown()).check.verdict !== null, null, { timeout: 60_000 });
+    if ((await shown(page)).check.verdict === null) await page.click('#run-check');
+    await page.waitForFunction(() => {
+      const { check } = JSON.parse(window.reach.shown());
+      return check.verdict !== null && !check.running;
+    }, null, { timeout: 60_000 });
     assert.match((await shown(page)).check.verdict, /^confirmed/, 'the check confirms it');
-    await page.waitForFunction(() => !JSON.parse(window.reach.shown()).check.running);
-    const after = await page.locator('#scene').screenshot();
-    assert.ok(pixelsDiffering(decodePng(before), decodePng(after)) > 200, 'the extreme postures A and B are drawn');
+    const withTruth = decodePng(await page.locator('#scene').screenshot());
+    const frames = Number(await page.getAttribute('#scene', 'data-frames'));
+    await page.uncheck('#layer-truth');
+    await waitForFrames(page, frames + 1);
+    const without = decodePng(await page.locator('#scene').screenshot());
+    await page.check('#layer-truth');
+    assert.ok(pixelsDiffering(withTruth, without) > 100, 'the extreme postures A and B are drawn');
   },
 };
 
