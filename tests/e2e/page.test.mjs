@@ -42,14 +42,16 @@ describe('the page', { timeout: 120_000 }, () => {
     });
   });
 
-  test('the README screenshot: a reach around an obstacle, every layer but the attempts', async () => {
+  test('the README screenshot: Fig. 16, the same reach with no, a small and a large obstacle', async () => {
     await withBrowser([], async (browser) => {
-      const scenario = { target: [50.3, 102.4], obstacles: [{ circle: { center: [50.3, 19.4], radius: 4.4 } }] };
-      const layers = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'strobe', 'path', 'target', 'figure'];
-      const { page } = await openPage(browser, `${server.url}?backend=webgl2${hashFor(scenario, layers)}`, { viewport: { width: 1280, height: 800 } });
+      const { page } = await openPage(browser, `${server.url}?backend=webgl2`, { viewport: { width: 1280, height: 800 } });
       await waitForFrames(page);
+      await page.selectOption('#preset', '15');
+      await page.waitForFunction(() => !JSON.parse(window.reach.shown()).pending);
       await waitForStill(page);
-      assert.match(await page.textContent('#status'), /^reached · .* avoidance side (above|below) · delay \d+ % · clearance \d+ cm/);
+      assert.match(await page.textContent('#status'), /^reached · /);
+      const titles = await page.$$eval('#labels .label-title', (ls) => ls.map((l) => l.textContent));
+      assert.deepEqual(titles, ['No obstacle', 'A: small obstacle', 'B: large obstacle']);
       mkdirSync(join(REPO, 'docs'), { recursive: true });
       await page.screenshot({ path: join(REPO, 'docs', 'screenshot.png') });
     });
