@@ -6,6 +6,7 @@
 
 use glam::DVec2;
 
+use super::annotate;
 use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
@@ -49,6 +50,15 @@ pub mod palette {
     pub const REFINED: Color = Color([34, 113, 160, 230]);
     /// Near-black: the ground-truth check's postures and path.
     pub const TRUTH: Color = Color([40, 40, 40, 190]);
+    /// The stored postures above and below the JTO line (Fig. 9), here and in the
+    /// configuration-space panel: blue and vermillion, apart under every colour blindness, and
+    /// drawn as discs and diamonds.
+    pub const ABOVE: Color = Color([0, 114, 178, 200]);
+    pub const BELOW: Color = Color([196, 82, 0, 230]);
+    /// The outline of an obstacle's part within reach, dashed.
+    pub const WITHIN: Color = super::JOINT;
+    /// The scale bar.
+    pub const SCALE: Color = super::JOINT;
     /// Text and axes of the plots, and the page's muted text.
     pub const MUTED: Color = Color::hex(0x5c6270);
     /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's),
@@ -65,7 +75,7 @@ pub mod palette {
 
     /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
     /// that the page, the plots and the scene share one palette.
-    pub const CSS_PROPERTIES: [(&str, Color); 11] = [
+    pub const CSS_PROPERTIES: [(&str, Color); 14] = [
         ("--paper", super::BACKGROUND),
         ("--ink", super::JOINT),
         ("--muted", MUTED),
@@ -77,6 +87,9 @@ pub mod palette {
         ("--page", PAGE),
         ("--panel", PANEL),
         ("--error", ERROR),
+        ("--obstacle", OBSTACLE),
+        ("--above", ABOVE),
+        ("--below", BELOW),
     ];
 }
 
@@ -95,6 +108,10 @@ pub struct Layers {
     pub figure: bool,
     pub refinement: bool,
     pub truth: bool,
+    pub angles: bool,
+    pub classes: bool,
+    pub within: bool,
+    pub scale: bool,
 }
 
 impl Layers {
@@ -112,6 +129,10 @@ impl Layers {
         figure: true,
         refinement: true,
         truth: true,
+        angles: true,
+        classes: true,
+        within: true,
+        scale: true,
     };
 
     /// Every layer off: only the scenery and the handles are drawn.
@@ -128,12 +149,20 @@ impl Layers {
         figure: false,
         refinement: false,
         truth: false,
+        angles: false,
+        classes: false,
+        within: false,
+        scale: false,
     };
 
-    /// What the page shows at first: everything but the tried movements and the strobe.
+    /// What the page shows at first: everything but the tried movements, the strobe, the
+    /// joint angles and the stored postures' classes (Fig. 9's, which would recolour the
+    /// knowledge base whenever there is an obstacle).
     pub const FIRST: Self = Self {
         attempts: false,
         strobe: false,
+        angles: false,
+        classes: false,
         ..Self::ALL
     };
 }
@@ -205,82 +234,125 @@ pub fn angle_handle(obstacle: &Obstacle) -> DVec2 {
 
 /// The scene for `input`.
 pub fn scene(input: &ReachInput) -> Scene {
+    drawn_scene(input).0
+}
+
+/// The scene for `input` and the layers that drew something in it: what its legend lists.
+pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     let px = 1.0 / input.view.scale;
-    let mut scene = Scene::new(BACKGROUND);
-    let task = input.task;
-    let layers = input.layers;
-    if layers.knowledge {
-        knowledge(&mut scene, task, input.weights, px);
+    let mut drawing = Drawing {
+        scene: Scene::new(BACKGROUND),
+        drawn: Layers::NONE,
+        on: input.layers,
+    };
+    let (task, outcome) = (input.task, input.outcome);
+    drawing.layer(
+        |l| &mut l.knowledge,
+        |s| knowledge(s, task, input.weights, px),
+    );
+    drawing.layer(|l| &mut l.classes, |s| annotate::draw_classes(s, task, px));
+    drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
+    drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
+    if let Some(avoidance) = &outcome.avoidance {
+        drawing.layer(|l| &mut l.attempts, |s| attempts(s, avoidance, px));
+        drawing.layer(|l| &mut l.straight, |s| straight(s, task, avoidance, px));
     }
-    if layers.obstacles {
-        obstacles(&mut scene, task, px);
+    drawing.scene.scenery(&task.body);
+    drawing.layer(|l| &mut l.ghosts, |s| ghosts(s, input));
+    drawing.layer(|l| &mut l.refinement, |s| refinement(s, input, px));
+    if let Some(check) = input.check {
+        drawing.layer(|l| &mut l.truth, |s| truth(s, task, check, px));
     }
-    if let Some(avoidance) = &input.outcome.avoidance {
-        if layers.construction {
-            construction(&mut scene, avoidance, px);
+    drawing.layer(|l| &mut l.strobe, |s| strobe(s, task, &outcome.trajectory));
+    drawing.layer(
+        |l| &mut l.path,
+        |s| s.path(&outcome.trajectory.contact_path(), 1.5 * px, palette::PATH),
+    );
+    let posture = outcome
+        .trajectory
+        .sample_at(input.time_ms)
+        .map_or(task.start, |s| s.posture);
+    drawing.layer(|l| &mut l.figure, |s| figure(s, task, &posture, px));
+    // The construction over the figure, whose limbs would hide the beams and via points.
+    if let Some(avoidance) = &outcome.avoidance {
+        drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
+    }
+    drawing.layer(
+        |l| &mut l.angles,
+        |s| annotate::angles(s, &task.body, &posture, px),
+    );
+    drawing.layer(|l| &mut l.target, |s| target(s, task.target, px));
+    drawing.layer(
+        |l| &mut l.scale,
+        |s| annotate::draw_scale_bar(s, input.view),
+    );
+    let Drawing {
+        mut scene, drawn, ..
+    } = drawing;
+    handles_and_focus(&mut scene, input, px);
+    (scene, drawn)
+}
+
+/// A scene being drawn layer by layer, noting which layers drew something.
+struct Drawing {
+    scene: Scene,
+    drawn: Layers,
+    on: Layers,
+}
+
+impl Drawing {
+    /// Draws the layer whose flag `flag` picks, if it is on, with `draw`.
+    fn layer(&mut self, flag: fn(&mut Layers) -> &mut bool, draw: impl FnOnce(&mut Scene)) {
+        if !*flag(&mut self.on) {
+            return;
         }
-        if layers.attempts {
-            for attempt in &avoidance.attempts {
-                scene.dashed_path(
-                    &attempt.path,
-                    1.0 * px,
-                    DOTTED.map(|d| d * px),
-                    palette::ATTEMPT,
-                );
-            }
-        }
-        if layers.straight {
-            straight(&mut scene, task, avoidance, px);
+        let before = self.scene.primitives.len();
+        draw(&mut self.scene);
+        if self.scene.primitives.len() > before {
+            *flag(&mut self.drawn) = true;
         }
     }
-    scene.scenery(&task.body);
-    if layers.ghosts {
-        ghosts(&mut scene, input);
-    }
-    if layers.refinement {
-        refinement(&mut scene, input, px);
-    }
-    if layers.truth
-        && let Some(check) = input.check
-    {
-        truth(&mut scene, task, check, px);
-    }
-    if layers.strobe {
-        strobe(&mut scene, task, &input.outcome.trajectory);
-    }
-    if layers.path {
-        scene.path(
-            &input.outcome.trajectory.contact_path(),
-            1.5 * px,
-            palette::PATH,
+}
+
+/// Every movement tried, dotted, and its via point, a hollow diamond (Fig. 15).
+fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
+    for attempt in &avoidance.attempts {
+        let size = DVec2::splat(7.0 * px);
+        scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
+        scene.dashed_path(
+            &attempt.path,
+            1.0 * px,
+            DOTTED.map(|d| d * px),
+            palette::ATTEMPT,
         );
     }
-    if layers.figure {
-        let sample = input.outcome.trajectory.sample_at(input.time_ms);
-        let posture = sample.map_or(task.start, |s| s.posture);
-        scene.figure_at(&task.body.joints(&posture), FigureStyle::SOLID);
-        let contact = task.body.contact(&posture, &task.contact);
-        if contact != task.body.joints(&posture).fingertip() {
-            let tip = task.body.joints(&posture).fingertip();
-            scene.line(tip, contact, LIMB_RADIUS * 0.5, LIMB);
-            scene.disc(contact, 3.0 * px, FINGERTIP);
-        }
+}
+
+/// The figure at `posture`, and the contact point where it is not the fingertip.
+fn figure(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
+    let joints = task.body.joints(posture);
+    scene.figure_at(&joints, FigureStyle::SOLID);
+    let contact = task.body.contact(posture, &task.contact);
+    if contact != joints.fingertip() {
+        scene.line(joints.fingertip(), contact, LIMB_RADIUS * 0.5, LIMB);
+        scene.disc(contact, 3.0 * px, FINGERTIP);
     }
-    if layers.target {
-        target(&mut scene, task.target, px);
-    }
+}
+
+/// The focus ring around the focused handle, and the obstacles' size and angle handles.
+fn handles_and_focus(scene: &mut Scene, input: &ReachInput, px: f64) {
+    let task = input.task;
     if let Some(focus) = input.focus
         && let Some((_, at)) = handles(task).into_iter().find(|(h, _)| *h == focus)
     {
         scene.ring(at, 17.0 * px, 3.0 * px, palette::FOCUS);
     }
     for (handle, at) in handles(task) {
-        if matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)) && layers.obstacles
-        {
+        let sized = matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_));
+        if sized && input.layers.obstacles {
             scene.disc(at, 4.0 * px, palette::OBSTACLE_EDGE);
         }
     }
-    scene
 }
 
 /// The straight move's dashes and gaps, and the tried movements' dots, in pixels.
@@ -350,8 +422,10 @@ fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
     }
 }
 
-/// The JTO lines with a mark on each obstacle's avoidance side, the beams, the via-point
-/// lines and the via points (Fig. 9, 11).
+/// The JTO lines with a mark on each obstacle's avoidance side, the beams from the start and
+/// target hands through their touching points to where they meet, each touching point ringed,
+/// the via-point line dashed from there through the via point, and the via points (Fig. 9,
+/// 11).
 fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for (jto, side) in &avoidance.sides {
         scene.line(jto.hip, jto.center, 0.75 * px, palette::JTO);
@@ -370,13 +444,20 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     }
     for step in &avoidance.via_steps {
         let via = &step.via;
-        if let (Some([t1, t2]), Some(x)) = (via.touching, via.intersection) {
-            scene.line(t1, x, 0.75 * px, palette::CONSTRUCTION);
-            scene.line(t2, x, 0.75 * px, palette::CONSTRUCTION);
-            scene.line(
-                x,
-                via.point + via.direction * 10.0,
+        if let (Some(touching), Some(x)) = (via.touching, via.intersection) {
+            for (hand, touch) in via.hands.into_iter().zip(touching) {
+                let far = if hand.distance(x) > hand.distance(touch) {
+                    x
+                } else {
+                    touch
+                };
+                scene.line(hand, far, 0.75 * px, palette::CONSTRUCTION);
+                scene.ring(touch, 3.5 * px, 1.25 * px, palette::CONSTRUCTION);
+            }
+            scene.dashed_path(
+                &[x, via.point + via.direction * 12.0 * px],
                 0.75 * px,
+                DASHED.map(|d| d * px),
                 palette::CONSTRUCTION,
             );
         }
@@ -495,6 +576,8 @@ fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
 mod tests {
     use super::*;
     use crate::model::Scenario;
+    use crate::model::obstacle::distance_to_segment;
+    use crate::render::Shape;
 
     fn solved(text: &str) -> (Task, Outcome) {
         let task = Scenario::from_json(text).unwrap().to_task().unwrap();
@@ -604,6 +687,104 @@ mod tests {
                 "{name}"
             );
         }
+    }
+
+    fn view() -> View {
+        View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 10.0)
+    }
+
+    fn input<'a>(
+        task: &'a Task,
+        outcome: &'a Outcome,
+        view: &'a View,
+        layers: Layers,
+    ) -> ReachInput<'a> {
+        ReachInput {
+            task,
+            outcome,
+            time_ms: 0.0,
+            layers,
+            view,
+            weights: None,
+            focus: None,
+            check: None,
+        }
+    }
+
+    #[test]
+    fn the_beams_run_from_the_hands_through_the_tangent_points_the_model_found() {
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig11-via-line-circle.json"
+        ));
+        let Obstacle::Circle { center, radius } = task.obstacles[0] else {
+            panic!("Fig. 11's first panel has a circle")
+        };
+        let view = view();
+        let only = Layers {
+            construction: true,
+            ..Layers::NONE
+        };
+        let drawn = scene(&input(&task, &outcome, &view, only));
+        let lines: Vec<(DVec2, DVec2)> = drawn
+            .primitives
+            .iter()
+            .filter_map(|p| match p.shape {
+                Shape::Capsule { a, b, .. } if a != b => Some((a, b)),
+                _ => None,
+            })
+            .collect();
+        let steps = &outcome.avoidance.as_ref().unwrap().via_steps;
+        assert!(!steps.is_empty(), "Fig. 11 has a via point");
+        for step in steps {
+            let via = &step.via;
+            let start_hand = task.body.contact(&task.start, &task.contact);
+            assert!(via.hands[0].distance(start_hand) < 1e-9 || steps.len() > 1);
+            for (hand, touch) in via.hands.into_iter().zip(via.touching.unwrap()) {
+                // Tangent: on the circle, and the radius there square to the beam.
+                assert!((touch.distance(center) - radius).abs() < 1e-9);
+                assert!((touch - hand).dot(touch - center).abs() < 1e-6);
+                let beam = lines
+                    .iter()
+                    .find(|(a, _)| *a == hand)
+                    .expect("a beam from the hand");
+                let along = distance_to_segment(touch, beam.0, beam.1);
+                assert!(
+                    along < 1e-9,
+                    "the beam passes through its tangent point: {along}"
+                );
+                let x = via.intersection.unwrap();
+                assert!(
+                    distance_to_segment(x, beam.0, beam.1) < 1e-9,
+                    "and reaches the intersection"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_scene_reports_the_layers_that_drew_something() {
+        let view = view();
+        let (free, planned) = solved("{}");
+        let (_, drawn) = drawn_scene(&input(&free, &planned, &view, Layers::ALL));
+        assert!(drawn.knowledge && drawn.path && drawn.figure && drawn.scale && drawn.angles);
+        assert!(
+            !(drawn.obstacles
+                || drawn.construction
+                || drawn.classes
+                || drawn.within
+                || drawn.truth),
+            "nothing to draw without obstacles or a check: {drawn:?}"
+        );
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig09-partitioning.json"
+        ));
+        let classes = Layers {
+            classes: true,
+            ..Layers::FIRST
+        };
+        let (_, drawn) = drawn_scene(&input(&task, &outcome, &view, classes));
+        assert!(drawn.obstacles && drawn.construction && drawn.classes);
+        assert!(!drawn.angles && !drawn.attempts, "layers off are not drawn");
     }
 
     #[test]

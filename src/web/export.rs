@@ -1,13 +1,13 @@
 //! The figure for print, composed in a 2-D canvas: the drawing (drawn at print size just
-//! before), its labels drawn as text where the page places them over the canvas, and the
-//! caption band under it (the figure's number and title, its caption) — one PNG that carries
-//! all the figure says (sizes in [`print`]).
+//! before), its labels drawn as text where the page places them over the canvas, and under it
+//! the legend of the layers drawn and the caption band (the figure's number and title, its
+//! caption) — one PNG that carries all the figure says (sizes in [`print`]).
 
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::dom;
-use super::figure::{Label, LabelKind};
+use super::figure::{Label, LabelKind, LegendEntry};
 use super::print::{self, PrintCaption};
 
 /// The page's paper and ink (`--paper` and `--ink` in web/style.css).
@@ -18,10 +18,11 @@ const LABEL_BACKING: &str = "rgba(248, 246, 241, 0.8)";
 const FONT: &str = "system-ui, sans-serif";
 
 /// `figure` (the canvas just drawn at print size) with `labels` (placed in CSS pixels, `scale`
-/// print pixels each) and the caption band under it, as a PNG data URL.
+/// print pixels each), the `legend` and the caption band under it, as a PNG data URL.
 pub fn compose(
     figure: &HtmlCanvasElement,
     labels: &[Label],
+    legend: &[LegendEntry],
     scale: f64,
     caption: &PrintCaption,
 ) -> Result<String, String> {
@@ -33,7 +34,14 @@ pub fn compose(
     let lines = print::wrap(&caption.text, width - 2.0 * print::MARGIN_PX, |s| {
         c.measure_text(s).map_or(0.0, |m| m.width())
     });
-    let top = f64::from(figure.height());
+    c.set_font(&format!("{}px {FONT}", print::LEGEND_PX));
+    let items: Vec<(&LegendEntry, f64)> = legend
+        .iter()
+        .map(|e| (e, c.measure_text(e.label).map_or(0.0, |m| m.width())))
+        .collect();
+    let rows = print::legend_rows(&items, width - 2.0 * print::MARGIN_PX);
+    let legend_top = f64::from(figure.height());
+    let top = legend_top + print::legend_height(rows.len());
     // Sizing the canvas clears it and its context's settings: size it before drawing.
     sheet.set_height((top + print::band_height(lines.len())).ceil() as u32);
     c.set_fill_style_str(PAPER);
@@ -43,6 +51,7 @@ pub fn compose(
     for label in labels {
         draw_label(&c, label, scale);
     }
+    draw_legend(&c, &rows, legend_top);
     draw_caption(&c, caption, &lines, top, width);
     sheet
         .to_data_url_with_type("image/png")
@@ -81,6 +90,33 @@ fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
     c.fill_rect(left - pad, y - height / 2.0, text_width + 2.0 * pad, height);
     c.set_fill_style_str(INK);
     let _ = c.fill_text(&label.text, x, y);
+}
+
+/// The legend's `rows` from `top`: each layer's swatches in their colours, then its name.
+fn draw_legend(c: &CanvasRenderingContext2d, rows: &[Vec<(&LegendEntry, f64)>], top: f64) {
+    c.set_font(&format!("{}px {FONT}", print::LEGEND_PX));
+    c.set_text_align("left");
+    c.set_text_baseline("middle");
+    let line = print::LEGEND_PX * print::LINE_HEIGHT;
+    for (row, items) in rows.iter().enumerate() {
+        let y = top + print::MARGIN_PX / 2.0 + line * (row as f64 + 0.5);
+        let mut x = print::MARGIN_PX;
+        for (entry, text_width) in items {
+            for (_, colour) in &entry.swatches {
+                c.set_fill_style_str(&colour.css());
+                c.fill_rect(
+                    x,
+                    y - print::SWATCH_PX / 2.0,
+                    print::SWATCH_PX,
+                    print::SWATCH_PX,
+                );
+                x += print::SWATCH_PX + print::GAP_PX / 2.0;
+            }
+            c.set_fill_style_str(INK);
+            let _ = c.fill_text(entry.label, x, y);
+            x += text_width + 2.0 * print::GAP_PX;
+        }
+    }
 }
 
 /// The caption band from `top`: a rule, the heading, then the caption's `lines`.

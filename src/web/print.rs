@@ -3,6 +3,7 @@
 //! draws the figure at this size, puts the labels and the caption band under it, and offers it
 //! as a PNG (`Effect::SaveFigure`); this half is plain data, so that it is tested natively.
 
+use super::figure::LegendEntry;
 use super::presets::presets;
 use super::state::State;
 
@@ -19,6 +20,10 @@ pub const HEADING_PX: f64 = 50.0;
 pub const TEXT_PX: f64 = 42.0;
 /// The caption band's line height, as a multiple of the font size.
 pub const LINE_HEIGHT: f64 = 1.35;
+/// The legend's font size, its swatches' side and the gap between its items, in print pixels.
+pub const LEGEND_PX: f64 = 34.0;
+pub const SWATCH_PX: f64 = 26.0;
+pub const GAP_PX: f64 = 24.0;
 
 /// The size of the figure for print, in pixels, and the print pixels per CSS pixel, for a
 /// canvas of `size` physical pixels at `pixel_ratio` physical pixels per CSS pixel: as wide as
@@ -78,6 +83,39 @@ pub fn wrap(text: &str, width: f64, measure: impl Fn(&str) -> f64) -> Vec<String
     lines
 }
 
+/// The legend's items (each with its swatches and its text's width) in rows no wider than
+/// `width`, in order.
+pub fn legend_rows<'a>(
+    items: &[(&'a LegendEntry, f64)],
+    width: f64,
+) -> Vec<Vec<(&'a LegendEntry, f64)>> {
+    let item_width = |(entry, text): &(&LegendEntry, f64)| {
+        entry.swatches.len() as f64 * (SWATCH_PX + GAP_PX / 2.0) + text + 2.0 * GAP_PX
+    };
+    let mut rows: Vec<Vec<(&LegendEntry, f64)>> = Vec::new();
+    let mut used = 0.0;
+    for item in items {
+        let w = item_width(item);
+        match rows.last_mut() {
+            Some(row) if used + w <= width => row.push(*item),
+            _ => {
+                rows.push(vec![*item]);
+                used = 0.0;
+            }
+        }
+        used += w;
+    }
+    rows
+}
+
+/// The legend's height for `rows` rows, in print pixels (none without a legend).
+pub fn legend_height(rows: usize) -> f64 {
+    if rows == 0 {
+        return 0.0;
+    }
+    MARGIN_PX / 2.0 + LEGEND_PX * LINE_HEIGHT * rows as f64
+}
+
 /// The caption band's height for `lines` lines of text under the heading, in print pixels.
 pub fn band_height(lines: usize) -> f64 {
     2.0 * MARGIN_PX + (HEADING_PX + TEXT_PX * lines as f64) * LINE_HEIGHT
@@ -107,6 +145,24 @@ mod tests {
             ["a", "extraordinarily", "b"]
         );
         assert!(band_height(3) > band_height(2));
+    }
+
+    #[test]
+    fn the_legend_flows_into_rows_within_the_width() {
+        let entries = crate::web::figure::legend(crate::render::reach::Layers::FIRST);
+        assert!(entries.len() >= 3);
+        let items: Vec<(&LegendEntry, f64)> = entries.iter().map(|e| (e, 300.0)).collect();
+        let one_each = legend_rows(&items, 1.0);
+        assert_eq!(
+            one_each.len(),
+            items.len(),
+            "an item wider than the row stands alone"
+        );
+        let wide = legend_rows(&items, 1e6);
+        assert_eq!(wide.len(), 1);
+        assert_eq!(wide[0].len(), items.len());
+        assert_eq!(legend_height(0), 0.0);
+        assert!(legend_height(2) > legend_height(1));
     }
 
     #[test]

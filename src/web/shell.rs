@@ -15,7 +15,7 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
-use super::figure::Label;
+use super::figure::{self, Label, LegendEntry};
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
@@ -24,7 +24,8 @@ use super::presets::Panel;
 use super::state::{Effect, Msg, State, status_code};
 use super::{export, input, panic, print};
 use crate::render::cspace::{self, Slice, SpaceMap};
-use crate::render::reach as reach_scene;
+use crate::render::layer;
+use crate::render::reach::{self as reach_scene, Layers};
 use crate::render::scene::BACKGROUND;
 use crate::render::{Renderer, Scene, View};
 
@@ -50,6 +51,9 @@ struct Page {
     /// The labels' layer over the canvas, and the labels it shows.
     labels: Element,
     labels_shown: Vec<Label>,
+    /// The legend under the canvas, and the rows it shows.
+    legend: Element,
+    legend_shown: Vec<LegendEntry>,
     frames: u32,
 }
 
@@ -176,6 +180,8 @@ async fn launch(
         drawing,
         labels: label_layer(&canvas)?,
         labels_shown: Vec::new(),
+        legend: legend_strip(&canvas)?,
+        legend_shown: Vec::new(),
         frames: 0,
     };
     let shell = Rc::new(Shell {
@@ -287,12 +293,9 @@ impl Shell {
             } else {
                 page.fit(print_size);
                 page.draw(&state);
-                export::compose(
-                    &page.canvas,
-                    &state.labels(),
-                    scale,
-                    &print::caption(&state),
-                )
+                let legend = page.legend_shown.clone();
+                let caption = print::caption(&state);
+                export::compose(&page.canvas, &state.labels(), &legend, scale, &caption)
             }
         };
         self.state
@@ -335,7 +338,8 @@ impl Page {
         }
         let view = state.view();
         if let Some(drawing) = &mut self.drawing {
-            drawing.draw(state, &view, &self.status);
+            let drawn = drawing.draw(state, &view, &self.status);
+            self.show_legend(figure::legend(drawn));
         }
         self.show_labels(state);
         if let Some((speed, angles)) = &self.plots {
@@ -349,14 +353,16 @@ impl Page {
 }
 
 impl Drawing {
-    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) {
+    /// Draws every panel and the configuration-space panel; returns the layers that drew
+    /// something, for the legend.
+    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) -> Layers {
         let frame = match self.gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(frame)
             | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
             other => {
                 let problem = format!("the canvas gave no frame to draw into ({other:?})");
                 show(status, &problem, true);
-                return;
+                return Layers::NONE;
             }
         };
         let target = frame
@@ -365,8 +371,10 @@ impl Drawing {
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer
             .draw(device, queue, &target, &Scene::new(BACKGROUND), view);
+        let mut drawn = Layers::NONE;
         for panel in state.panels_shown() {
-            let scene = reach_scene::scene(&state.panel_input(&panel));
+            let (scene, in_panel) = reach_scene::drawn_scene(&state.panel_input(&panel));
+            drawn = layer::union(drawn, in_panel);
             self.renderer
                 .draw_in(device, queue, &target, &scene, &panel.view, panel.rect);
         }
@@ -374,6 +382,7 @@ impl Drawing {
             self.draw_space(state, &target);
         }
         self.gpu.queue.present(frame);
+        drawn
     }
 
     /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
@@ -426,6 +435,42 @@ impl Page {
             .collect();
         self.labels.set_inner_html(&html);
         self.labels_shown = labels;
+    }
+
+    /// Lists the layers drawn in the legend under the canvas, each with its swatches (rebuilt
+    /// only when they change); hidden when nothing is drawn.
+    fn show_legend(&mut self, legend: Vec<LegendEntry>) {
+        if legend == self.legend_shown {
+            return;
+        }
+        let rows: String = legend
+            .iter()
+            .map(|entry| {
+                let swatches: String = entry
+                    .swatches
+                    .iter()
+                    .map(|(mark, colour)| {
+                        format!(
+                            "<span class=\"mark mark-{}\" style=\"--mark:{}\"></span>",
+                            mark.name(),
+                            colour.css()
+                        )
+                    })
+                    .collect();
+                format!(
+                    "<li data-layer=\"{}\">{swatches}<span>{}</span></li>",
+                    entry.name,
+                    escape(entry.label)
+                )
+            })
+            .collect();
+        self.legend
+            .set_inner_html(&format!("<ul aria-label=\"legend\">{rows}</ul>"));
+        let _ = self
+            .legend
+            .class_list()
+            .toggle_with_force("empty", legend.is_empty());
+        self.legend_shown = legend;
     }
 
     /// Tells the status line, and tests, what is shown: the status line, the backend, the
@@ -495,6 +540,19 @@ fn explain_missing_figure(problem: &str) {
         &dom::element("p", &[("class", "hint")], Some(&details)),
     );
     message.set_hidden(false);
+}
+
+/// The legend's strip, right under the drawing (after the box that holds the canvas): there it
+/// covers nothing drawn at any size, and a screenshot of the figure still shows it.
+fn legend_strip(canvas: &HtmlCanvasElement) -> Result<Element, String> {
+    let parent = canvas
+        .parent_element()
+        .ok_or("the canvas has no parent to put the legend after")?;
+    let strip = dom::element("div", &[("id", "legend"), ("class", "legend empty")], None);
+    parent
+        .insert_adjacent_element("afterend", &strip)
+        .map_err(|_| "the legend could not be placed under the canvas")?;
+    Ok(strip)
 }
 
 /// The layer the labels are placed in: a box over the canvas, in the canvas's parent, that
