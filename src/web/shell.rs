@@ -22,7 +22,7 @@ use super::learning_panel::LearningPanel;
 use super::plots::Plot;
 use super::presets::Panel;
 use super::state::{Effect, Msg, State, status_code};
-use super::{input, panic};
+use super::{export, input, panic, print};
 use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::layer;
 use crate::render::reach::{self as reach_scene, Layers};
@@ -110,6 +110,12 @@ impl Reach {
     /// The current result, as `reach plan` prints it.
     pub fn result_json(&self) -> String {
         self.shell.state.borrow().report_json()
+    }
+
+    /// Every panel's result of the figure open, left to right, as `reach plan` prints it (a
+    /// JSON array).
+    pub fn panel_results_json(&self) -> String {
+        self.shell.state.borrow().panel_reports_json()
     }
 
     /// The current scenario, in the scenario file format.
@@ -229,6 +235,10 @@ impl Shell {
                 let saved = self.snapshot();
                 saved.map(|url| dom::download_url("reach.png", &url)).err()
             }
+            Effect::SaveFigure { name } => {
+                let saved = self.figure_for_print();
+                saved.map(|url| dom::download_url(&name, &url)).err()
+            }
             Effect::WriteUrl(hash) => {
                 write_url(&hash);
                 None
@@ -260,6 +270,38 @@ impl Shell {
         page.canvas
             .to_data_url_with_type("image/png")
             .map_err(|_| "the browser refused to save the canvas".to_owned())
+    }
+
+    /// Draws the figure at print size ([`print::print_size`]) and returns it with its labels and
+    /// caption band as a PNG data URL; then the page is sized back and redrawn as it was.
+    fn figure_for_print(&self) -> Result<String, String> {
+        let (size, pixel_ratio) = {
+            let state = self.state.borrow();
+            (state.size(), state.pixel_ratio())
+        };
+        let (print_size, scale) = print::print_size(size, pixel_ratio);
+        let print_resize = Msg::Resize {
+            size: print_size,
+            pixel_ratio: scale,
+        };
+        self.state.borrow_mut().update(print_resize);
+        let composed = {
+            let state = self.state.borrow();
+            let mut page = self.page.borrow_mut();
+            if page.drawing.is_none() {
+                Err(format!("there is no figure to save: {NO_FIGURE}"))
+            } else {
+                page.fit(print_size);
+                page.draw(&state);
+                let legend = page.legend_shown.clone();
+                let caption = print::caption(&state);
+                export::compose(&page.canvas, &state.labels(), &legend, scale, &caption)
+            }
+        };
+        self.state
+            .borrow_mut()
+            .update(Msg::Resize { size, pixel_ratio });
+        composed
     }
 
     /// Shows the state in the controls and draws it, if anything changed.

@@ -16,7 +16,7 @@ use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
-use super::presets::{PRESETS, Panel, Preset};
+use super::presets::{Panel, Preset, presets};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
@@ -144,6 +144,8 @@ pub enum Msg {
     Reset,
     Export(Export),
     SavePng,
+    /// Save the figure for print: its panels, labels and caption at A4 width and 300 dpi.
+    SaveFigure,
     /// Starts a learning run with its fields' values.
     RunLearning {
         run: Run,
@@ -210,6 +212,9 @@ pub enum Effect {
     },
     /// Draw now and offer the canvas as `reach.png`.
     SavePng,
+    /// Draw the figure at print size ([`print`](super::print)) and offer it, with its labels
+    /// and caption band, as `name`.
+    SaveFigure { name: String },
     /// Replace the address's fragment.
     WriteUrl(String),
     /// Give the canvas the keyboard focus.
@@ -457,7 +462,7 @@ impl State {
             }
             Msg::Preset { index, variant } => self.open_preset(index, variant),
             Msg::PresetStep(step) => {
-                let count = PRESETS.len() as isize;
+                let count = presets().len() as isize;
                 let at = self
                     .preset
                     .map_or(if step > 0 { -1 } else { count }, |(i, _)| i as isize);
@@ -498,6 +503,12 @@ impl State {
             Msg::Reset => self.reset(),
             Msg::Export(export) => effects.push(self.export(export)),
             Msg::SavePng => effects.push(Effect::SavePng),
+            Msg::SaveFigure => effects.push(Effect::SaveFigure {
+                name: match self.preset {
+                    Some((i, _)) => format!("reach-fig-{:02}.png", presets()[i].figure),
+                    None => "reach-figure.png".to_owned(),
+                },
+            }),
             Msg::RunLearning { run, values } => self.start_learning(run, values),
             Msg::CancelLearning => {
                 if self.learning.take().is_some() {
@@ -646,7 +657,7 @@ impl State {
     /// other panels planned beside it, the layers and the tool panel of that figure, and its
     /// caption; the movement plays from its start.
     fn open_preset(&mut self, index: usize, variant: usize) {
-        let Some(preset) = PRESETS.get(index) else {
+        let Some(preset) = presets().get(index) else {
             return;
         };
         let Some(live) = preset.panels.get(variant) else {
@@ -955,6 +966,17 @@ impl State {
         PlanReport::new(&self.task, &self.outcome).to_json()
     }
 
+    /// Every panel's result, left to right, as `reach plan` prints it: a JSON array (one
+    /// element with no figure open).
+    pub fn panel_reports_json(&self) -> String {
+        let reports: Vec<String> = self
+            .panels_shown()
+            .iter()
+            .map(|p| PlanReport::new(p.task, p.outcome).to_json())
+            .collect();
+        format!("[{}]", reports.join(","))
+    }
+
     /// The trajectory as CSV: time, posture, joint positions, contact point and speed.
     pub fn trajectory_csv(&self) -> String {
         let mut csv = String::from(
@@ -1023,6 +1045,11 @@ impl State {
 
     pub fn size(&self) -> [u32; 2] {
         self.size
+    }
+
+    /// Physical pixels per CSS pixel.
+    pub fn pixel_ratio(&self) -> f64 {
+        self.pixel_ratio
     }
 
     pub fn learning(&self) -> &learning::Shown {
@@ -1099,7 +1126,7 @@ impl State {
     pub fn panel_rects(&self) -> Vec<[u32; 4]> {
         match self.preset {
             Some((i, _)) => figure::panel_rects(
-                PRESETS[i].panels.len(),
+                presets()[i].panels.len(),
                 self.size,
                 (figure::TITLE_CSS_PX * self.pixel_ratio) as u32,
             ),
@@ -1127,7 +1154,7 @@ impl State {
                 rect: rects[0],
             }];
         };
-        PRESETS[i]
+        presets()[i]
             .panels
             .iter()
             .zip(&self.figure_panels)
@@ -1143,7 +1170,7 @@ impl State {
                     self.fit_view([rect[2], rect[3]])
                 };
                 PanelShown {
-                    title: panel.title,
+                    title: panel.title.as_str(),
                     task,
                     outcome,
                     view,

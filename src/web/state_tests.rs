@@ -519,7 +519,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     assert_eq!(state.preset(), Some((0, 0)));
     let scale = Layers {
         scale: true,
-        ..PRESETS[0].layers()
+        ..presets()[0].layers()
     };
     assert_eq!(
         state.layers(),
@@ -537,7 +537,7 @@ fn presets_open_their_scenario_layers_and_panel_and_the_tour_wraps() {
     assert_eq!(state.preset(), Some((16, 1)));
     assert_eq!(
         state.scenario(),
-        &Scenario::from_json(PRESETS[16].panels[1].scenario).unwrap()
+        &Scenario::from_json(presets()[16].panels[1].scenario).unwrap()
     );
     open_preset(&mut state, 7, 0);
     assert_eq!(state.panel(), Panel::ConfigurationSpace);
@@ -643,6 +643,16 @@ fn exports_are_the_scenario_the_result_and_the_trajectory() {
         state.outcome().trajectory.samples.len()
     );
     assert_eq!(state.update(Msg::SavePng), vec![Effect::SavePng]);
+    let name = |state: &mut State| match state.update(Msg::SaveFigure).as_slice() {
+        [Effect::SaveFigure { name }] => name.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(name(&mut state), "reach-figure.png");
+    state.update(Msg::Preset {
+        index: 12,
+        variant: 0,
+    });
+    assert_eq!(name(&mut state), "reach-fig-13.png");
     assert_eq!(
         state.update(Msg::PointerDown(DVec2::ZERO)),
         vec![Effect::FocusCanvas]
@@ -703,6 +713,29 @@ fn the_handle_reports_what_is_shown_as_data() {
     assert_eq!(shown["pending"], false);
     assert_eq!(shown["playing"], true);
     assert_eq!(shown["learning"]["state"], "ready");
+}
+
+/// The handle gives every panel's result of the open figure, each as `reach plan` prints it.
+#[test]
+fn the_handle_reports_every_panels_result() {
+    let mut state = sized("", still);
+    let one: Vec<serde_json::Value> = serde_json::from_str(&state.panel_reports_json()).unwrap();
+    assert_eq!(one.len(), 1);
+    state.update(Msg::Preset {
+        index: 15,
+        variant: 1,
+    });
+    let panels: Vec<serde_json::Value> = serde_json::from_str(&state.panel_reports_json()).unwrap();
+    let via_points: Vec<usize> = panels
+        .iter()
+        .map(|p| p["avoidance"]["via_points"].as_array().map_or(0, Vec::len))
+        .collect();
+    assert_eq!(via_points, [0, 1, 1], "Fig. 16: no obstacle, small, large");
+    let live: serde_json::Value = serde_json::from_str(&state.report_json()).unwrap();
+    assert_eq!(
+        panels[1], live,
+        "the live panel is the one the controls edit"
+    );
 }
 
 /// A figure's panels lie side by side under their titles, and its labels sit where the model
