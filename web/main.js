@@ -68,9 +68,6 @@ async function main() {
   // start() shows its own errors in the status line (and, without a GPU, in the drawing
   // area); the rejection is kept for the console.
   window.reach = await start('scene', 'status').catch((error) => console.error(error));
-  // The tests measure the page's longest tasks from here on (tests/e2e/freeze.test.mjs): the
-  // link's scenario is planned from the first frame on.
-  performance.mark('reach-started');
 }
 
 main();
