@@ -107,10 +107,12 @@ gzipped_size() {
   gzip -9 -c "$1" | wc -c
 }
 
-# The build tools' npm packages (tools/package.json: binaryen's wasm-opt and terser, pinned), installed
-# once from the lock file.
+# The build tools: the npm packages of tools/package.json (binaryen's wasm-opt and terser,
+# pinned), installed once from the lock file, and Debian's zopfli, a gzip compressor that packs
+# tighter than gzip -9 (the files it writes are ordinary gzip).
 ensure_build_tools() {
   ensure_node
+  apt_install zopfli
   if [ ! -x tools/node_modules/.bin/wasm-opt ]; then
     say "installing the build tools' npm packages (binaryen)"
     npm ci --prefix tools --no-audit --no-fund --silent
@@ -120,9 +122,9 @@ ensure_build_tools() {
 # Builds the release page into dist/: index.html, bench.html, web/ and pkg/, with relative
 # paths only, so the folder can be uploaded to any static web host as it is. The wasm is
 # built for size (opt-level "z", one codegen unit, no debug info), then wasm-opt -Oz shrinks it
-# further and terser minifies wasm-bindgen's JavaScript; every .wasm, .js, .css and .html also gets a gzip-compressed copy beside it
-# (FILE.gz) for servers that send precompressed files (scripts/serve does). README.md's
-# "Download size" gives what each step measured.
+# further and terser minifies wasm-bindgen's JavaScript; every .wasm, .js, .css and .html also
+# gets a gzip-compressed copy beside it (FILE.gz, by zopfli) for servers that send precompressed
+# files (scripts/serve does). README.md's "Download size" gives what each step measured.
 build_site() {
   ensure_wasm_tools
   ensure_build_tools
@@ -140,6 +142,8 @@ build_site() {
   tools/node_modules/.bin/terser dist/pkg/reach.js --module --compress --mangle -o dist/pkg/reach.js
   cp index.html bench.html dist/
   cp -r web dist/web
+  say "compressing the files the page loads (zopfli)"
   find dist -type f \( -name '*.wasm' -o -name '*.js' -o -name '*.css' -o -name '*.html' \) \
-    -exec gzip -9 -k -f {} \;
+    -exec zopfli {} \;
+  say "served: $(wc -c <dist/pkg/reach_bg.wasm.gz) bytes of wasm, gzip-compressed"
 }

@@ -570,34 +570,37 @@ impl<'a> Planner<'a> {
                     generated: 0,
                     kept: Vec::new(),
                 };
-                let mut found = self
-                    .generate(
-                        target,
-                        (from, accepted),
-                        correction,
-                        &mut accept,
-                        (&mut refinement, work),
-                    )
-                    .await;
-                for seed in
-                    self.restart_seeds(target, from, correction, found.as_ref(), &mut accept)
-                {
-                    let restart = self
+                let mut found: Option<Cycle> = None;
+                let mut seeds = vec![(from, accepted)];
+                let mut restarted = false;
+                while let Some(seed) = seeds.pop() {
+                    let run = self
                         .generate(
                             target,
-                            (seed, true),
+                            seed,
                             correction,
                             &mut accept,
                             (&mut refinement, work),
                         )
                         .await;
-                    if let Some(r) = restart
+                    if let Some(r) = run
                         && found.is_none_or(|f| r.error < f.error)
                     {
                         found = Some(r);
                     }
                     if found.is_some_and(|f| within(f.error)) {
                         break;
+                    }
+                    if !restarted {
+                        restarted = true;
+                        let restarts = self.restart_seeds(
+                            target,
+                            from,
+                            correction,
+                            found.as_ref(),
+                            &mut accept,
+                        );
+                        seeds = restarts.into_iter().rev().map(|c| (c, true)).collect();
                     }
                 }
                 (found.unwrap_or(last), Some(refinement))

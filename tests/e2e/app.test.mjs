@@ -290,6 +290,8 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     assert.ok(seen.texts.some((t) => t.includes('planning around the obstacle')), `progress was shown: ${seen.texts}`);
     assert.ok(seen.frames.length > 3 && seen.frames.at(-1) > seen.frames[0], 'frames went on while it planned');
     assert.match(seen.final, /^insoluble: no via point, clearance and delay gives a movement/);
-    assert.equal((await result(page)).attempts.length, 80);
+    // Every via point of the search on the avoidance side, then with the via points on the
+    // other side, each with its second via point (docs/model.md §7), as `reach plan` gives.
+    assert.equal((await result(page)).attempts.length, 240);
   });
 });

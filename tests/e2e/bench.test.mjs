@@ -5,7 +5,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { gzipSync } from 'node:zlib';
+import { gunzipSync } from 'node:zlib';
 import { BROWSER, DIST, serveDist, launchBrowser } from './support.mjs';
 
 let server;
@@ -32,15 +32,20 @@ test('the benchmark page drags the target for 240 frames, then plans a worst cas
   }
 });
 
-// The page's budget (issue 12): 1.0 MB, that is 1,000,000 bytes, gzip-compressed.
+// The page's budget (issue 12): 1.0 MB, that is 1,000,000 bytes, gzip-compressed, as it is sent:
+// the FILE.gz copies beside the files (scripts/serve sends them), each checked to hold its file.
 test('the wasm and JavaScript the page loads stay within 1.0 MB gzip-compressed', () => {
   const files = [
     ...readdirSync(join(DIST, 'pkg')).map((f) => join(DIST, 'pkg', f)),
     // index.html loads web/main.js; web/bench.js is the benchmark page's.
     join(DIST, 'web', 'main.js'),
   ].filter((f) => f.endsWith('.js') || f.endsWith('.wasm'));
-  const sizes = Object.fromEntries(files.map((f) => [f.slice(DIST.length + 1), gzipSync(readFileSync(f), { level: 9 }).length]));
+  const sizes = Object.fromEntries(files.map((f) => {
+    const sent = readFileSync(`${f}.gz`);
+    assert.ok(gunzipSync(sent).equals(readFileSync(f)), `${f}.gz holds ${f}`);
+    return [f.slice(DIST.length + 1), sent.length];
+  }));
   const total = Object.values(sizes).reduce((a, b) => a + b, 0);
-  console.log(`gzip -9 sizes: ${JSON.stringify(sizes)}, total ${total} bytes`);
+  console.log(`gzip-compressed sizes as sent: ${JSON.stringify(sizes)}, total ${total} bytes`);
   assert.ok(total <= 1.0e6, `${total} bytes`);
 });
