@@ -136,6 +136,24 @@ function pixelsDiffering(a, b) {
   return n;
 }
 
+/**
+ * The page as printed: the print media emulated, or, where the driver does not emulate it
+ * (Firefox over WebDriver BiDi), the stylesheet's own `@media print` rules applied to the screen.
+ */
+async function emulatePrint(page) {
+  await page.emulateMedia({ media: 'print' });
+  if (await page.evaluate(() => matchMedia('print').matches)) return;
+  await page.evaluate(() => {
+    const rules = [...document.styleSheets]
+      .flatMap((sheet) => [...sheet.cssRules])
+      .filter((rule) => rule instanceof CSSMediaRule && rule.media.mediaText.includes('print'));
+    const style = document.createElement('style');
+    style.id = 'print-emulation';
+    style.textContent = rules.flatMap((rule) => [...rule.cssRules].map((r) => r.cssText)).join('\n');
+    document.head.append(style);
+  });
+}
+
 describe('the twenty figures', { timeout: 600_000 }, () => {
   test('each figure shows its claim on every panel, and no two show the same picture', async () => {
     const { page, problems } = await open();
@@ -185,7 +203,7 @@ describe('the twenty figures', { timeout: 600_000 }, () => {
   test('printing shows the figure and its caption on the page, and hides the controls', async () => {
     const { page } = await open();
     await openFigure(page, 16);
-    await page.emulateMedia({ media: 'print' });
+    await emulatePrint(page);
     for (const shownOnPaper of ['#scene', '#caption']) assert.ok(await page.isVisible(shownOnPaper), `${shownOnPaper} is printed`);
     for (const hidden of ['#preset', '#save-figure', '#status', '#speed-plot', '#playback', '#try-this', '#glossary']) {
       assert.equal(await page.isVisible(hidden), false, `${hidden} is not printed`);
@@ -198,5 +216,6 @@ describe('the twenty figures', { timeout: 600_000 }, () => {
     const a4Height = (297 - 24) * (96 / 25.4);
     assert.ok(caption.y + caption.height - scene.y < a4Height, 'both on one A4 page');
     await page.emulateMedia({ media: 'screen' });
+    await page.evaluate(() => document.getElementById('print-emulation')?.remove());
   });
 });
