@@ -347,15 +347,7 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let unlimited = Work::unlimited();
-        let travel = Travel::From(start);
-        job::at_once(Self::prepare(
-            body,
-            knowledge,
-            travel,
-            (contact, params),
-            &unlimited,
-        ))
+        Self::prepared_at_once(body, knowledge, Travel::From(start), (contact, params))
     }
 
     /// A planner for the via posture (eq. 20): each stored posture's travel cost is the mean of
@@ -369,14 +361,22 @@ impl<'a> Planner<'a> {
         contact: ContactPoint,
         params: &CostParams,
     ) -> Self {
-        let unlimited = Work::unlimited();
-        let travel = Travel::Via(from, to);
+        Self::prepared_at_once(body, knowledge, Travel::Via(from, to), (contact, params))
+    }
+
+    /// [`Planner::prepare`] run at once, without a work budget.
+    fn prepared_at_once(
+        body: &'a Body,
+        knowledge: &'a KnowledgeBase,
+        travel: Travel<'_>,
+        (contact, params): (ContactPoint, &CostParams),
+    ) -> Self {
         job::at_once(Self::prepare(
             body,
             knowledge,
             travel,
             (contact, params),
-            &unlimited,
+            &Work::unlimited(),
         ))
     }
 
