@@ -11,15 +11,23 @@
 //!   300 that needs the median number of generated postures, "worst" a target beyond reach,
 //!   which spends the whole budget of 300 from the best cycle and again from each of the
 //!   [`RESTARTS`](reach::model::planning::RESTARTS) stored postures closest to it.
+//! - `the worst accepted plans`: whole tasks at the most stored postures the work bounds accept
+//!   (docs/model.md §9), each the slowest of its kind found: with no obstacle, 500,000 postures
+//!   and a target out of reach (every correction cycle, then instance generation); around one
+//!   obstacle at the default search, the slowest of 60 random insoluble tasks, which tries
+//!   every via point, clearance and delay on both sides. Each must plan in under a second.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
+use reach::model::avoidance::AvoidanceParams;
 use reach::model::body::DEFAULT_START;
+use reach::model::bounds::{LIMBS, MAX_POSTURE_COSTS, SearchSize};
 use reach::model::cost::CostParams;
+use reach::model::knowledge::MAX_COUNT;
 use reach::model::knowledge::PostureSource;
 use reach::model::learning::reachable_targets;
 use reach::model::planning::{Correction, Planner};
-use reach::model::{Body, ContactPoint, KnowledgeBase};
+use reach::model::{Body, ContactPoint, KnowledgeBase, Scenario};
 
 /// A target that the first blend brings within A, and one that needs correcting.
 const TARGETS: [(&str, [f64; 2]); 2] = [("typical", [60.0, 45.0]), ("correcting", [55.0, 60.0])];
@@ -82,5 +90,42 @@ fn refined(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plan, refined);
+/// The most stored postures the work bounds accept around `obstacles` obstacles at the default
+/// search (docs/model.md §9), within the knowledge base's own limit.
+fn most_postures(obstacles: usize) -> usize {
+    let size = SearchSize::new(obstacles, &AvoidanceParams::default());
+    let cycles = f64::from(Correction::default().max_cycles);
+    let per_posture = cycles * size.postures as f64 + (LIMBS * obstacles) as f64;
+    ((MAX_POSTURE_COSTS / per_posture).floor() as usize).min(MAX_COUNT)
+}
+
+fn worst(c: &mut Criterion) {
+    let obstacle =
+        r#"{"rect": {"center": [40.486, 34.461], "size": [5.652, 54.977], "angle": 87.283}}"#;
+    let tasks = [
+        ("no obstacle, target out of reach", "[200, 60]", None),
+        (
+            "one obstacle, insoluble after the whole search",
+            "[117.56, 24.33]",
+            Some(obstacle),
+        ),
+    ];
+    let mut group = c.benchmark_group("the worst accepted plans");
+    group.sample_size(10);
+    for (label, target, obstacle) in tasks {
+        let count = most_postures(usize::from(obstacle.is_some()));
+        let obstacles = obstacle.unwrap_or_default();
+        let json = format!(
+            r#"{{"target": {target}, "obstacles": [{obstacles}], "knowledge": {{"count": {count}, "seed": 1}}}}"#
+        );
+        let task = || Scenario::from_json(&json).unwrap().to_task().unwrap();
+        let status = task().plan(false).unwrap().status;
+        group.bench_function(format!("{label}, {count} postures ({status:?})"), |b| {
+            b.iter(|| task().plan(false).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, plan, refined, worst);
 criterion_main!(benches);

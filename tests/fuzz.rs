@@ -13,6 +13,13 @@
 //! ```sh
 //! REACH_FUZZ_CASES=20000 cargo test --release --test fuzz
 //! ```
+//!
+//! or for a time rather than a count (each kind, in parallel, new random cases in batches
+//! until the minutes are up; `--nocapture` prints how many):
+//!
+//! ```sh
+//! REACH_FUZZ_MINUTES=60 cargo test --release --test fuzz -- --nocapture
+//! ```
 #![cfg(not(target_arch = "wasm32"))]
 
 #[path = "support/recheck.rs"]
@@ -144,11 +151,39 @@ fn check(text: &str) -> Result<Verdict, String> {
     Ok(Verdict::Reached)
 }
 
-/// Checks `short` cases of `strategy` (or `REACH_FUZZ_CASES`), and says how many were
-/// refused, planned and reached (`--nocapture` shows it).
+/// How long a timed run lasts: `REACH_FUZZ_MINUTES`, if set.
+fn minutes() -> Option<std::time::Duration> {
+    let minutes: f64 = std::env::var("REACH_FUZZ_MINUTES").ok()?.parse().ok()?;
+    Some(std::time::Duration::from_secs_f64(minutes * 60.0))
+}
+
+/// Checks `short` cases of `strategy` (or `REACH_FUZZ_CASES`, or batches of them until
+/// `REACH_FUZZ_MINUTES` are up), and says how many were refused, planned and reached
+/// (`--nocapture` shows it).
 fn fuzz(name: &str, strategy: impl Strategy<Value = Value>, short: u32) {
     let tally = std::cell::RefCell::new(std::collections::BTreeMap::new());
-    let result = runner(short).run(&strategy, |value| {
+    let started = std::time::Instant::now();
+    loop {
+        fuzz_batch(&strategy, short, &tally);
+        if minutes().is_none_or(|m| started.elapsed() >= m) {
+            break;
+        }
+    }
+    eprintln!(
+        "{name}: {:?} in {:.1} min",
+        tally.borrow(),
+        started.elapsed().as_secs_f64() / 60.0
+    );
+}
+
+/// One run of [`runner`]'s cases of `strategy`, counted into `tally`; panics on the first
+/// input that breaks the contract, naming it.
+fn fuzz_batch(
+    strategy: &impl Strategy<Value = Value>,
+    short: u32,
+    tally: &std::cell::RefCell<std::collections::BTreeMap<String, u32>>,
+) {
+    let result = runner(short).run(strategy, |value| {
         let text = value.to_string();
         let verdict =
             check(&text).map_err(|e| TestCaseError::fail(format!("{e}\n  input: {text:.2000}")))?;
@@ -161,7 +196,6 @@ fn fuzz(name: &str, strategy: impl Strategy<Value = Value>, short: u32) {
     if let Err(failure) = result {
         panic!("{failure}");
     }
-    eprintln!("{name}: {:?}", tally.borrow());
 }
 
 /// Numbers at and beyond the edges of every range, and some ordinary ones.

@@ -1,6 +1,6 @@
 // The frame-time benchmark (bench.html): drags the target around a circle, one replan and
 // redraw per animation frame, and records how long each takes and how far apart frames come;
-// then plans a worst case (every via point tried, then insoluble) with 50,000 stored postures
+// then plans a worst case (every via point tried, then insoluble) with 25,000 stored postures
 // and records the gaps between frames while that plan is carried out between them. The results
 // go to #results as JSON.
 import init, { start } from '../pkg/reach.js';
@@ -70,7 +70,7 @@ async function main() {
   const heavy = {
     target: [100.2, 27.7],
     obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }],
-    knowledge: { count: 50000, seed: 1 },
+    knowledge: { count: 25000, seed: 1 },
   };
   const t0 = performance.now();
   reach.load_scenario(JSON.stringify(heavy));
@@ -81,7 +81,7 @@ async function main() {
     drag: { frames: FRAMES, plan_and_draw: summary(work), frame_interval: summary(intervals) },
     browser: { redraw_only_interval: redrawOnly, redraw_plus_2ms_interval: redrawPlus2ms },
     heavy: {
-      stored_postures: 50000,
+      stored_postures: 25000,
       first_call_ms: blocking,
       frames: heavyIntervals.length,
       total_ms: performance.now() - t0,

@@ -17,10 +17,12 @@ use super::movement::MAX_SAMPLES;
 pub const LIMBS: usize = 4;
 /// The most stored-posture costs one plan may compute (one posture in one correction cycle
 /// of one target or via posture, or one of its limbs, a tool too, tested against one
-/// obstacle): about 25 ns each on a busy 2-core machine, so about two seconds at most. The
-/// 50,000-posture reach around one obstacle that the page's tests open is within
-/// (docs/model.md §9).
-pub const MAX_POSTURE_COSTS: f64 = 7.4e7;
+/// obstacle): about 25 ns each natively when the postures fit in the cache (about 60 ns for
+/// 500,000), so that even a plan that used the whole bound would end within a second. The
+/// worst plans found take half that (`cargo bench --bench plan -- worst`): 27,529 postures
+/// around one obstacle at the default search, and 500,000 postures with no obstacle and a
+/// target out of reach (docs/model.md §9).
+pub const MAX_POSTURE_COSTS: f64 = 3.7e7;
 /// The most (movement, obstacle) pairs the avoidance search may check: enough for the default
 /// search among the most obstacles a scenario may hold (2 × (1 + 8 × 10 × 4) movements × 32
 /// obstacles = 20,544), with the samples of all of them shared out of [`MAX_SEARCH_SAMPLES`].
@@ -121,7 +123,8 @@ mod tests {
             }
         );
         assert_eq!(size.samples_per_movement(1), MAX_SAMPLES);
-        assert!(check(50_000, 20, 1, &avoidance).is_ok());
+        assert!(check(27_529, 20, 1, &avoidance).is_ok());
+        assert!(check(27_530, 20, 1, &avoidance).is_err());
         assert!(check(250_000, 20, 0, &avoidance).is_ok());
         assert!(
             check(6_250, 20, 32, &avoidance).is_ok(),
@@ -140,7 +143,7 @@ mod tests {
         let err = check(3000, 20, 32, &wide).unwrap_err();
         assert_eq!(err.field, "knowledge.count");
         assert!(
-            err.problem.contains("at most 2298 stored postures"),
+            err.problem.contains("at most 1149 stored postures"),
             "{}",
             err.problem
         );

@@ -265,12 +265,12 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     assert.ok(colours.size > 5, 'the saved picture is not blank');
   });
 
-  test('fifty thousand stored postures among obstacles do not freeze the page', async () => {
+  test('twenty-five thousand stored postures among obstacles do not freeze the page', async () => {
     const { page } = await open();
     const heavy = {
       target: [100.2, 27.7],
       obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }],
-      knowledge: { count: 50000, seed: 1 },
+      knowledge: { count: 25000, seed: 1 },
     };
     const seen = await page.evaluate(async (scenario) => {
       const { reach } = window;

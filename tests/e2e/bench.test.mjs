@@ -12,7 +12,7 @@ let server;
 before(async () => { server = await serveDist(); });
 after(async () => { await server?.close(); });
 
-test('the benchmark page drags the target for 240 frames, then plans a worst case with 50,000 postures between frames', { timeout: 180_000 }, async () => {
+test('the benchmark page drags the target for 240 frames, then plans a worst case with 25,000 postures between frames', { timeout: 180_000 }, async () => {
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });

@@ -36,8 +36,8 @@ function observeLongTasks() {
 
 const rect = (i) => ({ rect: { center: [-100 + 7 * (i % 8), 110 - 6 * Math.floor(i / 8)], size: [3, 3], angle: 0 } });
 const LINKS = {
-  'the heaviest search: 50,000 postures, every via point tried': {
-    target: [100.2, 27.7], obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }], knowledge: { count: 50000, seed: 1 },
+  'the heaviest search: 25,000 postures, every via point tried': {
+    target: [100.2, 27.7], obstacles: [{ rect: { center: [21.8, 55.7], size: [25.4, 23.7], angle: 6 } }], knowledge: { count: 25000, seed: 1 },
   },
   '100,000 postures drawn, no obstacles': { knowledge: { count: 100000 } },
   'a 100-clearance search with 600 postures': {
