@@ -189,13 +189,11 @@ fn the_hand_in_the_lap_reaches_onto_a_table_25_cm_above_the_hip() {
 }
 
 #[test]
-#[ignore = "not met yet: reached, but the second via point lies 11 cm behind the hip"]
 fn the_hand_in_the_lap_reaches_onto_a_table_30_cm_above_the_hip() {
     reaches_onto_the_table(30);
 }
 
 #[test]
-#[ignore = "not met yet: insoluble; the forearm meets the table's near edge on the way to every via point"]
 fn the_hand_in_the_lap_reaches_onto_a_table_35_cm_above_the_hip() {
     reaches_onto_the_table(35);
 }

@@ -768,13 +768,18 @@ impl Search {
         self.tried += 1;
         let from = *self.stops.last().expect("the start is a stop");
         let hands = [from, goal].map(|p| scene.body.contact(&p, &scene.contact));
+        let again = self
+            .avoidance
+            .via_steps
+            .iter()
+            .any(|s| s.obstacle == obstacle);
         let via = via_point(
             &scene.obstacles[obstacle],
             &stage.jto,
             stage.around,
             hands,
-            clearance,
-            scene.reach(),
+            (clearance, scene.reach()),
+            again,
         );
         let found = via_posture(
             scene,

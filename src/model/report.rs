@@ -523,6 +523,7 @@ impl From<&ViaStep> for ViaReport {
             method: match s.via.method {
                 ViaMethod::Beams => "beams",
                 ViaMethod::ExtremePoint => "extreme_point",
+                ViaMethod::NearEnd => "near_end",
             }
             .to_owned(),
             fallback: s.via.fallback.map(|f| f.code().to_owned()),

@@ -25,6 +25,9 @@ pub enum ViaMethod {
     Beams,
     /// The documented fallback: the obstacle's extreme point on the avoidance side.
     ExtremePoint,
+    /// Reach's refinement for a very large obstacle, from a via posture beside it: its near
+    /// end's extreme point on the avoidance side, moved out along the JTO line's normal.
+    NearEnd,
 }
 
 /// Why the fallback was used instead of the beams.
@@ -84,17 +87,66 @@ pub const TOO_CLOSE: f64 = 0.5;
 
 /// The via point for going around `obstacle` on `side` of `jto`, from the hand at `start` to
 /// the hand at `target`, `clearance` cm out, for a body whose farthest reach is `reach` cm.
+/// `again` says that the start hand is a via posture's around the same obstacle (the second
+/// via point, docs/model.md §7): around an obstacle that reaches beyond the body's reach the
+/// via point is then [`near_end_via`]'s.
 pub fn via_point(
     obstacle: &Obstacle,
     jto: &JtoLine,
     side: Side,
     hands: [DVec2; 2],
-    clearance: f64,
-    reach: f64,
+    (clearance, reach): (f64, f64),
+    again: bool,
 ) -> ViaPoint {
+    if again && let Some(outline) = partition::outline_within_reach(obstacle, jto.hip, reach) {
+        return near_end_via(&outline, jto, side, hands, clearance);
+    }
     beams_via(obstacle, jto, side, hands, clearance, reach).unwrap_or_else(|fallback| {
         extreme_point_via(obstacle, jto, side, hands, clearance, fallback)
     })
+}
+
+/// Reach's refinement for a very large obstacle (a table reached from the lap, docs/model.md
+/// §7), once a via posture has brought the hand beside it: the body can pass only its near end,
+/// so the via point is the point of its part within reach (`outline`) farthest to `side` of the
+/// JTO line, moved `clearance` further out along the line's normal. The beams would touch the
+/// part where the reach disc cuts it, and their bisector run along the table and behind the
+/// body.
+fn near_end_via(
+    outline: &[DVec2],
+    jto: &JtoLine,
+    side: Side,
+    hands: [DVec2; 2],
+    clearance: f64,
+) -> ViaPoint {
+    let away = side.sign() * jto.above_normal();
+    let score = |i: &usize| away.dot(outline[*i]);
+    let end = (0..outline.len())
+        .max_by(|a, b| score(a).total_cmp(&score(b)))
+        .expect("a polygon has corners");
+    let centroid = outline.iter().sum::<DVec2>() / outline.len() as f64;
+    let n = outline.len();
+    let normal = [outline[(end + n - 1) % n], outline[(end + 1) % n]]
+        .map(|other| {
+            let normal = (other - outline[end]).perp().normalize_or(away);
+            if normal.dot(outline[end] - centroid) < 0.0 {
+                -normal
+            } else {
+                normal
+            }
+        })
+        .into_iter()
+        .max_by(|a, b| a.dot(away).total_cmp(&b.dot(away)))
+        .expect("a corner has two sides");
+    ViaPoint {
+        point: outline[end] + clearance * normal,
+        method: ViaMethod::NearEnd,
+        fallback: None,
+        hands,
+        touching: None,
+        intersection: None,
+        direction: normal,
+    }
 }
 
 fn beams_via(
@@ -246,7 +298,7 @@ mod tests {
         let line = jto(obstacle.center());
         let hands = [DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0)];
         for side in [Side::Above, Side::Below] {
-            let via = via_point(&obstacle, &line, side, hands, 5.0, REACH);
+            let via = via_point(&obstacle, &line, side, hands, (5.0, REACH), false);
             assert_eq!(via.method, ViaMethod::Beams);
             assert!(
                 side.sign() * line.offset(via.point) > 0.0,
@@ -266,7 +318,7 @@ mod tests {
         let obstacle = circle(50.0, 20.0, 5.0);
         let line = jto(obstacle.center());
         let hands = [DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0)];
-        let via = via_point(&obstacle, &line, Side::Above, hands, 3.0, REACH);
+        let via = via_point(&obstacle, &line, Side::Above, hands, (3.0, REACH), false);
         assert_eq!(via.method, ViaMethod::Beams);
         let x = via.intersection.unwrap();
         assert!((x.x - 50.0).abs() < 1e-9 && x.y > 25.0 && x.y < 40.0, "{x}");
@@ -281,7 +333,7 @@ mod tests {
         let obstacle = circle(50.0, 0.0, 5.0);
         let line = jto(obstacle.center());
         let hands = [DVec2::new(20.0, 5.0), DVec2::new(80.0, 5.0)];
-        let via = via_point(&obstacle, &line, Side::Above, hands, 3.0, REACH);
+        let via = via_point(&obstacle, &line, Side::Above, hands, (3.0, REACH), false);
         assert_eq!(via.method, ViaMethod::ExtremePoint);
         assert_eq!(via.fallback, Some(Fallback::ParallelBeams));
         assert!(
@@ -300,15 +352,15 @@ mod tests {
         };
         let line = jto(rect.center());
         let inside = [DVec2::new(50.0, 20.0), DVec2::new(90.0, 20.0)];
-        let via = via_point(&rect, &line, Side::Below, inside, 4.0, REACH);
+        let via = via_point(&rect, &line, Side::Below, inside, (4.0, REACH), false);
         assert_eq!(via.method, ViaMethod::ExtremePoint);
         assert_eq!(via.fallback, Some(Fallback::StartHandTooClose));
         assert!(line.offset(via.point) < 0.0);
         let near = [DVec2::new(20.0, 0.0), DVec2::new(60.4, 20.0)];
-        let via = via_point(&rect, &line, Side::Below, near, 4.0, REACH);
+        let via = via_point(&rect, &line, Side::Below, near, (4.0, REACH), false);
         assert_eq!(via.fallback, Some(Fallback::TargetHandTooClose));
         let clear = [DVec2::new(20.0, 0.0), DVec2::new(60.6, 20.0)];
-        let via = via_point(&rect, &line, Side::Below, clear, 4.0, REACH);
+        let via = via_point(&rect, &line, Side::Below, clear, (4.0, REACH), false);
         assert_eq!(via.method, ViaMethod::Beams);
     }
 
@@ -323,7 +375,7 @@ mod tests {
         };
         let line = JtoLine::new(&crate::model::Body::default(), &table, REACH);
         let hands = [DVec2::new(42.8, 3.0), DVec2::new(60.0, 27.0)];
-        let via = via_point(&table, &line, Side::Above, hands, 5.0, REACH);
+        let via = via_point(&table, &line, Side::Above, hands, (5.0, REACH), false);
         assert_eq!(via.method, ViaMethod::Beams);
         for t in via.touching.unwrap() {
             assert!((t.x - 20.0).abs() < 1e-9, "{t}");
