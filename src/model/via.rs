@@ -8,6 +8,10 @@
 //! the obstacle (the hand chord crosses it) or between the hand chord and the obstacle (an arm
 //! segment is what collides).
 //!
+//! Around an obstacle that reaches beyond the body's reach, the second via point (from a via
+//! posture beside it) lies above its near end instead ([`ViaMethod::NearEnd`], Reach's
+//! refinement).
+//!
 //! Fallback, only when the beams are parallel or the start or target hand is inside the
 //! obstacle or within [`TOO_CLOSE`] of it (reported with its [`Fallback`] reason): the via point
 //! is the obstacle's extreme point on the avoidance side of the line from the start hand to the
@@ -108,10 +112,11 @@ pub fn via_point(
 
 /// Reach's refinement for a very large obstacle (a table reached from the lap, docs/model.md
 /// §7), once a via posture has brought the hand beside it: the body can pass only its near end,
-/// so the via point is the point of its part within reach (`outline`) farthest to `side` of the
-/// JTO line, moved `clearance` further out along the line's normal. The beams would touch the
-/// part where the reach disc cuts it, and their bisector run along the table and behind the
-/// body.
+/// so the via point is the corner of its part within reach (`outline`) farthest to `side` of
+/// the JTO line, moved `clearance` out along the outward normal of that corner's side that
+/// faces `side` most (for a table, straight up from the near edge's top corner). The beams
+/// would touch the part where the reach disc cuts it, and their bisector run along the table
+/// and behind the body.
 fn near_end_via(
     outline: &[DVec2],
     jto: &JtoLine,
@@ -385,5 +390,42 @@ mod tests {
             "{}",
             via.point
         );
+    }
+
+    #[test]
+    fn a_second_via_point_around_a_table_beyond_reach_lies_above_its_near_edge() {
+        // From a via posture's hand beside the near edge, the via point rises straight up from
+        // the edge's top corner (20, 25), whatever side of it the hand is on; an obstacle
+        // within reach keeps the beams.
+        let table = Obstacle::Rect {
+            center: DVec2::new(270.0, 23.0),
+            size: DVec2::new(500.0, 4.0),
+            angle: 0.0,
+        };
+        let line = JtoLine::new(&crate::model::Body::default(), &table, REACH);
+        for hand in [DVec2::new(9.5, 26.0), DVec2::new(12.0, 18.0)] {
+            let hands = [hand, DVec2::new(60.0, 26.0)];
+            let via = via_point(&table, &line, Side::Above, hands, (30.0, REACH), true);
+            assert_eq!(via.method, ViaMethod::NearEnd);
+            assert!(
+                (via.point - DVec2::new(20.0, 55.0)).length() < 1e-9,
+                "{}",
+                via.point
+            );
+            assert!((via.direction - DVec2::Y).length() < 1e-9);
+            let first = via_point(&table, &line, Side::Above, hands, (30.0, REACH), false);
+            assert_eq!(first.method, ViaMethod::Beams);
+        }
+        let small = circle(50.0, 40.0, 8.0);
+        let hands = [DVec2::new(20.0, 40.0), DVec2::new(80.0, 40.0)];
+        let via = via_point(
+            &small,
+            &jto(small.center()),
+            Side::Above,
+            hands,
+            (5.0, REACH),
+            true,
+        );
+        assert_eq!(via.method, ViaMethod::Beams);
     }
 }
