@@ -132,9 +132,9 @@ fn every_reached_movement_of_the_sweep_misses_the_obstacle_when_checked_ten_time
 /// The check's closest collision-free posture is the closest: no posture the model adopted
 /// where the check confirms that none comes within A is closer to the target.
 #[test]
-#[ignore = "fails: instance generation's restarts find collision-free postures closer than the check's closest (1.79 against 2.18 cm in this sweep); the check's local refinement misses them"]
+#[ignore = "fails: instance generation's restarts find collision-free postures closer than the check's closest (first in this sweep: 4.989 against 4.992 cm at (66.6, 1.1)); the check's local refinement misses them, restarting it with turned directions did not help"]
 fn no_posture_the_model_adopted_beats_the_checks_closest() {
-    for (_, outcome, check) in sweep() {
+    for (task, outcome, check) in sweep() {
         if let Verdict::Confirmed {
             proof: Proof::NoPosture { closest },
             ..
@@ -143,7 +143,8 @@ fn no_posture_the_model_adopted_beats_the_checks_closest() {
             let model = outcome.plan.as_ref().map(|p| p.final_cycle().error);
             assert!(
                 model.is_none_or(|e| e >= closest - 1e-9),
-                "{model:?} < {closest}"
+                "target {}: the model's {model:?} < the check's {closest}",
+                task.target
             );
         }
     }
