@@ -43,20 +43,37 @@ fn the_native_plan_matches_the_golden_plan() {
     }
 }
 
-#[test]
-fn the_native_obstacle_plan_matches_the_golden_summary() {
-    let found = golden::summary(&plan_value(golden::OBSTACLE_SCENARIO));
+/// The summary of `scenario`'s plan; under `REACH_WRITE_GOLDEN` also written to
+/// `tests/golden/{file}` (the comparison still reads the file as it was compiled in).
+fn golden_summary(scenario: &str, file: &str) -> serde_json::Value {
+    let found = golden::summary(&plan_value(scenario));
     if std::env::var_os("REACH_WRITE_GOLDEN").is_some() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/golden/obstacle-plan.json"
-        );
+        let path = format!("{}/tests/golden/{file}", env!("CARGO_MANIFEST_DIR"));
         std::fs::write(path, serde_json::to_string(&found).unwrap()).unwrap();
     }
+    found
+}
+
+#[test]
+fn the_native_obstacle_plan_matches_the_golden_summary() {
+    let found = golden_summary(golden::OBSTACLE_SCENARIO, "obstacle-plan.json");
     let expected: serde_json::Value = serde_json::from_str(golden::OBSTACLE_PLAN).unwrap();
     assert_eq!(
         expected["avoidance"]["stage"], "delay",
         "the golden plan goes through a via point"
+    );
+    if let Some(difference) = golden::first_difference(&found, &expected, 1e-9, "plan") {
+        panic!("{difference}");
+    }
+}
+
+#[test]
+fn the_native_slowly_converging_plan_matches_the_golden_summary() {
+    let found = golden_summary(golden::SLOW_SCENARIO, "slow-plan.json");
+    let expected: serde_json::Value = serde_json::from_str(golden::SLOW_PLAN).unwrap();
+    assert_eq!(
+        expected["cycles"], 20,
+        "the golden plan corrects for all 20 cycles"
     );
     if let Some(difference) = golden::first_difference(&found, &expected, 1e-9, "plan") {
         panic!("{difference}");

@@ -54,18 +54,27 @@ fn the_browser_reproduces_the_native_golden_plan_to_within_1e_9() {
     }
 }
 
-#[wasm_bindgen_test]
-fn the_browser_reproduces_the_native_golden_obstacle_plan_to_within_1e_9() {
+/// Plans `scenario` in the browser and compares its summary with the native golden one.
+fn assert_the_browser_matches_the_golden_summary(scenario: &str, golden_plan: &str) {
     use reach::model::Scenario;
     use reach::model::report::PlanReport;
-    let task = Scenario::from_json(golden::OBSTACLE_SCENARIO)
-        .unwrap()
-        .to_task()
-        .unwrap();
+    let task = Scenario::from_json(scenario).unwrap().to_task().unwrap();
     let report = PlanReport::new(&task, &task.plan(true).unwrap());
     let found = golden::summary(&serde_json::to_value(&report).unwrap());
-    let expected: serde_json::Value = serde_json::from_str(golden::OBSTACLE_PLAN).unwrap();
+    let expected: serde_json::Value = serde_json::from_str(golden_plan).unwrap();
     if let Some(difference) = golden::first_difference(&found, &expected, 1e-9, "plan") {
         panic!("{difference}");
     }
+}
+
+#[wasm_bindgen_test]
+fn the_browser_reproduces_the_native_golden_obstacle_plan_to_within_1e_9() {
+    assert_the_browser_matches_the_golden_summary(golden::OBSTACLE_SCENARIO, golden::OBSTACLE_PLAN);
+}
+
+/// 20 cycles of eq. 12 that never settle carry a last-bit difference in sin or cos into degrees
+/// of target posture: this plan fails here unless both builds use one libm (docs/model.md §2).
+#[wasm_bindgen_test]
+fn the_browser_reproduces_the_native_slowly_converging_plan_to_within_1e_9() {
+    assert_the_browser_matches_the_golden_summary(golden::SLOW_SCENARIO, golden::SLOW_PLAN);
 }

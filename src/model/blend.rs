@@ -8,6 +8,7 @@
 
 use super::Posture;
 use super::body::JOINT_COUNT;
+use super::math;
 
 /// Beyond C/σ = 40 the Gaussian value exp(−C²/2σ²) < exp(−800) is exactly 0 in f64, so the
 /// exponential is skipped: the result is the same, bit for bit.
@@ -56,7 +57,7 @@ fn gaussian_value(cost: f64, sigma: f64) -> f64 {
         if ratio > NEGLIGIBLE_RATIO {
             0.0
         } else {
-            (-0.5 * ratio * ratio).exp()
+            math::exp(-0.5 * ratio * ratio)
         }
     } else if cost == 0.0 {
         1.0

@@ -7,6 +7,7 @@
 use glam::DVec2;
 
 use super::InputError;
+use super::math;
 
 /// Number of joints (and of moving segments) of the figure: hip, shoulder, elbow.
 pub const JOINT_COUNT: usize = 3;
@@ -45,7 +46,7 @@ pub type Rotations = [DVec2; JOINT_COUNT];
 impl Posture {
     /// The joints' rotations (cos θj, sin θj).
     pub fn rotations(&self) -> Rotations {
-        self.0.map(|angle| DVec2::from_angle(angle.to_radians()))
+        self.0.map(|angle| math::unit(angle.to_radians()))
     }
 }
 

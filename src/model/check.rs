@@ -27,6 +27,7 @@ use std::collections::{BinaryHeap, HashMap};
 use glam::DVec2;
 
 use super::body::{ContactPoint, JOINT_COUNT};
+use super::math;
 use super::obstacle::{Collider, Hit, Obstacle};
 use super::partition::{JtoLine, Side};
 use super::task::{ReachStatus, Task};
@@ -257,7 +258,7 @@ fn nearest_in_range(angle: f64, [low, high]: [f64; 2]) -> f64 {
 
 /// The direction of `v` in degrees.
 fn direction(v: DVec2) -> f64 {
-    v.y.atan2(v.x).to_degrees()
+    math::atan2(v.y, v.x).to_degrees()
 }
 
 /// `count` values evenly spread over `[low, high]`, both ends included.
@@ -495,7 +496,7 @@ impl Setting {
     fn candidates(&self, hip: f64) -> Vec<Posture> {
         let limits = self.body.limits();
         let l = self.body.segments();
-        let shoulder = self.body.hip() + l[0] * DVec2::from_angle(hip.to_radians());
+        let shoulder = self.body.hip() + l[0] * math::unit(hip.to_radians());
         match self.lever {
             Lever::Hip | Lever::Torso(_) => {
                 let (s, e) = (free_joint_values(limits[1]), free_joint_values(limits[2]));
@@ -526,10 +527,9 @@ impl Setting {
         let mut postures = Vec::with_capacity(8);
         let cos_elbow = (d.length_squared() - u * u - r * r) / (2.0 * u * r);
         if cos_elbow.abs() <= 1.0 {
-            let bend = cos_elbow.acos().to_degrees();
+            let bend = math::acos(cos_elbow).to_degrees();
             for elbow in [bend, -bend] {
-                let turn =
-                    direction(DVec2::new(u, 0.0) + r * DVec2::from_angle(elbow.to_radians()));
+                let turn = direction(DVec2::new(u, 0.0) + r * math::unit(elbow.to_radians()));
                 postures.push(Posture([
                     hip,
                     nearest_in_range(direction(d) - turn - hip, limits[1]),
@@ -545,12 +545,12 @@ impl Setting {
             nearest_in_range(180.0, limits[2]),
         ];
         for elbow in elbows {
-            let turn = direction(DVec2::new(u, 0.0) + r * DVec2::from_angle(elbow.to_radians()));
+            let turn = direction(DVec2::new(u, 0.0) + r * math::unit(elbow.to_radians()));
             let shoulder_angle = nearest_in_range(direction(d) - turn - hip, limits[1]);
             postures.push(Posture([hip, shoulder_angle, elbow]));
         }
         for shoulder_angle in limits[1] {
-            let upper = shoulder + u * DVec2::from_angle((hip + shoulder_angle).to_radians());
+            let upper = shoulder + u * math::unit((hip + shoulder_angle).to_radians());
             let elbow = nearest_in_range(
                 direction(self.target - upper) - hip - shoulder_angle,
                 limits[2],

@@ -3,6 +3,7 @@
 //! stopping together.
 
 use super::body::JOINT_COUNT;
+use super::math;
 use super::movement::MIN_MOVEMENT_TIME;
 use super::{InputError, Posture};
 
@@ -96,7 +97,7 @@ pub struct Travel {
 /// Written as eq. 4 writes it: `ln_1p` would gain nothing for displacements of degrees and is
 /// three times slower.
 pub fn preferred_time(expense: f64, displacement: f64) -> f64 {
-    expense * (displacement + 1.0).ln()
+    expense * math::ln(displacement + 1.0)
 }
 
 /// The common movement time T* = Σ kj αj T*j / Σ kj αj (eq. 7); 0 when nothing moves.

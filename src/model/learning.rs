@@ -14,6 +14,7 @@ use glam::DVec2;
 use super::body::{ContactPoint, DEFAULT_START};
 use super::cost::CostParams;
 use super::knowledge::PostureSource;
+use super::math;
 use super::planning::{Correction, Planner, Refine, Status};
 use super::task::MAX_TARGET_DISTANCE;
 use super::{Body, InputError, KnowledgeBase, Posture};
@@ -445,7 +446,7 @@ fn spread_around(centre: DVec2, count: usize, radius: f64) -> Vec<DVec2> {
     (0..count)
         .map(|i| {
             let r = radius * ((i as f64 + 0.5) / count as f64).sqrt();
-            centre + r * DVec2::from_angle(golden * i as f64)
+            centre + r * math::unit(golden * i as f64)
         })
         .collect()
 }

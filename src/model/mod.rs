@@ -11,6 +11,7 @@ pub mod error;
 pub mod job;
 pub mod knowledge;
 pub mod learning;
+pub mod math;
 pub mod movement;
 pub mod obstacle;
 pub mod partition;

@@ -12,6 +12,7 @@ use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, Cuboid, Segment, Shape};
 
 use super::body::{ContactPoint, JOINT_COUNT, Joints, SEGMENT_NAMES};
+use super::math;
 use super::{Body, InputError};
 
 /// The most obstacles a scenario may hold.
@@ -126,7 +127,7 @@ impl Obstacle {
                 angle,
             } => {
                 let half = size / 2.0;
-                let turn = DVec2::from_angle(angle.to_radians());
+                let turn = math::unit(angle.to_radians());
                 [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
                     .into_iter()
                     .map(|(sx, sy)| center + turn.rotate(DVec2::new(sx * half.x, sy * half.y)))
@@ -172,7 +173,7 @@ impl Obstacle {
         match *self {
             Obstacle::Circle { center, .. } => point - center,
             Obstacle::Rect { center, angle, .. } => {
-                DVec2::from_angle(-angle.to_radians()).rotate(point - center)
+                math::unit(-angle.to_radians()).rotate(point - center)
             }
         }
     }
@@ -188,7 +189,7 @@ impl Obstacle {
                 size,
                 angle,
             } => (
-                Pose::new(center, angle.to_radians()),
+                Pose::from_parts(center, math::rotation(angle.to_radians())),
                 Box::new(Cuboid::new(size / 2.0)),
             ),
         }

@@ -10,6 +10,7 @@ use parry2d_f64::shape::Segment;
 
 use super::Body;
 use super::body::Joints;
+use super::math;
 use super::obstacle::Obstacle;
 
 /// Which way around an obstacle a posture takes the body.
@@ -133,7 +134,7 @@ fn regular_polygon(center: DVec2, radius: f64) -> Vec<DVec2> {
     (0..DISC_SIDES)
         .map(|i| {
             let angle = std::f64::consts::TAU * i as f64 / DISC_SIDES as f64;
-            center + radius * DVec2::from_angle(angle)
+            center + radius * math::unit(angle)
         })
         .collect()
 }

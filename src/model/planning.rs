@@ -15,6 +15,7 @@ use super::blend::{self, Blend};
 use super::body::ContactPoint;
 use super::cost::{self, CostParams};
 use super::job::{self, Work};
+use super::math;
 use super::{Body, InputError, KnowledgeBase, Posture};
 
 /// Default acceptable distance A (cm): the thesis's 3 px ≈ 0.45 in (docs/model.md §4).
@@ -803,7 +804,7 @@ fn generation_seed(target: DVec2, posture: &Posture) -> u64 {
 fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
     let u: f64 = 1.0 - rng.random::<f64>();
     let v: f64 = rng.random::<f64>();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    (-2.0 * math::ln(u)).sqrt() * math::cos(std::f64::consts::TAU * v)
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@
 
 use glam::DVec2;
 
+use super::math;
 use super::obstacle::Obstacle;
 use super::partition::{self, JtoLine, Side};
 
@@ -160,17 +161,17 @@ fn touching_point(
 fn tangent_points(center: DVec2, radius: f64, from: DVec2) -> [DVec2; 2] {
     let to_center = center - from;
     let d = to_center.length();
-    let half = (radius / d).asin();
+    let half = math::asin(radius / d);
     let length = (d * d - radius * radius).sqrt();
     let base = to_center / d;
-    [-1.0, 1.0].map(|sign| from + length * DVec2::from_angle(sign * half).rotate(base))
+    [-1.0, 1.0].map(|sign| from + length * math::unit(sign * half).rotate(base))
 }
 
 /// The corners of a convex polygon at the extreme angles seen from `from`, outside it.
 fn extreme_corners(corners: &[DVec2], from: DVec2) -> [DVec2; 2] {
     let centroid = corners.iter().sum::<DVec2>() / corners.len() as f64;
     let axis = (centroid - from).normalize_or(DVec2::X);
-    let angle = |c: &&DVec2| axis.perp_dot(**c - from).atan2(axis.dot(**c - from));
+    let angle = |c: &&DVec2| math::atan2(axis.perp_dot(**c - from), axis.dot(**c - from));
     let by_angle = |a: &&DVec2, b: &&DVec2| angle(a).total_cmp(&angle(b));
     let min = corners
         .iter()

@@ -5,6 +5,10 @@
 //! - `obstacle-plan.json`: the plan of `obstacle-scenario.json` (a reach under an obstacle),
 //!   summarised by [`summary`] to keep the file small; `REACH_WRITE_GOLDEN=1 cargo test --test
 //!   determinism` rewrites it.
+//! - `slow-plan.json`: the same summary for `slow-scenario.json`, a plan whose feedforward
+//!   correction (eq. 12) runs all 20 cycles without settling (the target Fig. 16 had before):
+//!   the slower the convergence, the further a last-bit difference in sin or cos travels, so this
+//!   is the plan that shows the browser and the native build evaluate the same functions.
 
 use serde_json::Value;
 
@@ -12,6 +16,8 @@ pub const SCENARIO: &str = include_str!("../golden/scenario.json");
 pub const PLAN: &str = include_str!("../golden/plan.json");
 pub const OBSTACLE_SCENARIO: &str = include_str!("../golden/obstacle-scenario.json");
 pub const OBSTACLE_PLAN: &str = include_str!("../golden/obstacle-plan.json");
+pub const SLOW_SCENARIO: &str = include_str!("../golden/slow-scenario.json");
+pub const SLOW_PLAN: &str = include_str!("../golden/slow-plan.json");
 
 /// A plan without the quantities derived from each sample's posture (joint positions, contact
 /// points, speeds): every trajectory keeps its times and postures, which determine the rest.
