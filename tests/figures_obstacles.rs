@@ -449,6 +449,44 @@ fn fig16_both_obstacles_need_a_via_point_and_the_large_one_leans_the_torso_back(
     );
 }
 
+/// The body parts that the straight move to the target posture (docs/model.md §6) brings into
+/// an obstacle, as segment indices (0 torso, 1 upper arm, 2 forearm), each once, in the order
+/// they first touch.
+fn parts_at_risk(task: &Task, outcome: &Outcome) -> Vec<usize> {
+    let avoidance = outcome.avoidance.as_ref().unwrap();
+    let (straight, _) = avoidance.straight.as_ref().unwrap();
+    let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
+    let mut parts = Vec::new();
+    for sample in &straight.samples {
+        let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
+        for (k, segment) in segments.iter().enumerate() {
+            let gap = collider.clearance(std::slice::from_ref(segment), 0.0);
+            if gap.is_some_and(|(gap, _)| gap <= 0.0) && !parts.contains(&k) {
+                parts.push(k);
+            }
+        }
+    }
+    parts
+}
+
+/// The thesis's Fig. 16: "in Panel A, the lower arm was mostly at risk of collision … In Panel
+/// B, however, the upper arm was also at risk". The straight move past the small obstacle
+/// touches it with the forearm alone; past the large one with the forearm and then the upper
+/// arm too.
+#[test]
+fn fig16_the_small_obstacle_puts_the_forearm_at_risk_and_the_large_one_the_upper_arm_too() {
+    let at_risk = |name: &str| {
+        let (task, outcome) = solve(&scenario(name));
+        parts_at_risk(&task, &outcome)
+    };
+    assert_eq!(at_risk("fig16-small-obstacle"), [2], "the small one: the forearm only");
+    assert_eq!(
+        at_risk("fig16-large-obstacle"),
+        [2, 1],
+        "the large one: the forearm, then the upper arm too"
+    );
+}
+
 #[test]
 fn fig17_rectangles_and_circles_are_both_avoided_through_a_via_point() {
     for name in ["fig17-circle", "fig17-rect"] {

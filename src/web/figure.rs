@@ -78,6 +78,32 @@ pub fn panel_rects(count: usize, size: [u32; 2], title_px: u32) -> Vec<[u32; 4]>
         .collect()
 }
 
+/// The margin (cm) around what a panel framed on its obstacle shows.
+const FRAME_MARGIN_CM: f64 = 6.0;
+
+/// The world box (cm, `min`..`max`) that a panel framed on its obstacle shows (Fig. 11, 17):
+/// the obstacles' bounding circles' boxes, the hand path, the target and each via point's
+/// construction (the beams' tangent points, where the beams meet and the via point), with
+/// [`FRAME_MARGIN_CM`] around them.
+pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
+    let mut points: Vec<DVec2> = outcome.trajectory.samples.iter().map(|s| s.contact).collect();
+    points.push(task.target);
+    for obstacle in &task.obstacles {
+        let reach = DVec2::splat(obstacle.bounding_radius());
+        points.extend([obstacle.center() - reach, obstacle.center() + reach]);
+    }
+    for step in outcome.avoidance.iter().flat_map(|a| &a.via_steps) {
+        let via = &step.via;
+        points.push(via.point);
+        points.extend(via.intersection);
+        points.extend(via.touching.into_iter().flatten());
+    }
+    let min = points.iter().fold(DVec2::INFINITY, |m, p| m.min(*p));
+    let max = points.iter().fold(DVec2::NEG_INFINITY, |m, p| m.max(*p));
+    let margin = DVec2::splat(FRAME_MARGIN_CM);
+    (min - margin, max + margin)
+}
+
 /// What one panel shows: its task and planned outcome, in its view, inside its viewport.
 pub struct PanelShown<'a> {
     pub title: &'static str,
@@ -95,7 +121,7 @@ pub fn panel_labels(
     time_ms: f64,
     pixel_ratio: f64,
 ) -> Vec<Label> {
-    let [x, y, w, _] = panel.rect.map(f64::from);
+    let [x, y, w, h] = panel.rect.map(f64::from);
     let css = |world: DVec2| {
         let px = panel.view.to_px(world);
         [(x + px.x) / pixel_ratio, (y + px.y) / pixel_ratio]
@@ -149,6 +175,13 @@ pub fn panel_labels(
             kind: LabelKind::Scale,
         });
     }
+    // Only what lies in the panel is named: framed on its obstacle (Fig. 11, 17), a JTO line's
+    // "above" and "below" may lie beyond its edge, over the panel beside.
+    let [left, top, right, bottom] = [x, y, x + w, y + h].map(|v| v / pixel_ratio);
+    labels.retain(|l| {
+        l.kind == LabelKind::Title
+            || (left..right).contains(&l.at[0]) && (top..bottom).contains(&l.at[1])
+    });
     labels
 }
 

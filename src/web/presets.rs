@@ -27,6 +27,21 @@ pub enum Panel {
     Learning,
 }
 
+/// What a figure's panels are framed on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+pub enum Frame {
+    /// The whole work-space.
+    #[default]
+    #[serde(rename = "work-space")]
+    WorkSpace,
+    /// The obstacle, the hand path and the via-point construction, with a margin
+    /// ([`obstacle_frame`](super::figure::obstacle_frame)): the beams, their tangent points and
+    /// the via-point line of Fig. 11 and 17 lie a few centimetres apart, a few pixels in the
+    /// whole work-space.
+    #[serde(rename = "obstacle")]
+    Obstacle,
+}
+
 /// One panel of a figure: a scenario drawn in its own part of the canvas under its title.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -64,8 +79,9 @@ pub struct Preset {
     /// The tool panel opened beside the drawing.
     #[serde(rename = "tool")]
     pub panel: Panel,
-    /// Whether the joint angles are labelled with their values (Fig. 2).
-    pub angles: bool,
+    /// What the panels' views fit: the whole work-space unless the figure says otherwise.
+    #[serde(default)]
+    pub view: Frame,
 }
 
 /// A word of the model as the captions use it, with its plain meaning (docs/model.md).
@@ -207,7 +223,7 @@ mod tests {
         let unknown_file = FIGURES_JSON.replacen("fig02-conventions", "fig02", 1);
         let err = Figures::parse(&unknown_file).err().unwrap();
         assert_eq!(err, "Fig. 2: panels: no scenario file \"fig02\"");
-        let unknown_field = FIGURES_JSON.replacen("\"angles\"", "\"angle\"", 1);
+        let unknown_field = FIGURES_JSON.replacen("\"tool\"", "\"tools\"", 1);
         assert!(Figures::parse(&unknown_field).is_err());
     }
 

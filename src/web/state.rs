@@ -16,7 +16,7 @@ use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
 use super::link;
-use super::presets::{Panel, Preset, presets};
+use super::presets::{Frame, Panel, Preset, presets};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
@@ -267,6 +267,9 @@ pub struct State {
     /// The open figure's panels other than the live one, planned when it opened (`None` at
     /// the live panel's place, which is `task` and `outcome`).
     figure_panels: Vec<Option<(Task, Outcome)>>,
+    /// The world box each panel of the open figure is framed on, planned when it opened (so
+    /// that editing the live panel never moves its view), or empty to fit the work-space.
+    frames: Vec<(DVec2, DVec2)>,
     panel: Panel,
     /// The configuration-space panel's hip angle, and whether it follows the movement instead.
     space_hip: f64,
@@ -333,6 +336,7 @@ impl State {
             touches: Touches::default(),
             preset: None,
             figure_panels: Vec::new(),
+            frames: Vec::new(),
             panel: Panel::None,
             space_hip: 90.0,
             space_follows: true,
@@ -648,6 +652,7 @@ impl State {
         self.focus = Handle::Target;
         self.preset = None;
         self.figure_panels.clear();
+        self.frames.clear();
         self.panel = Panel::None;
         self.url_due = true;
         self.change_to(Scenario::default());
@@ -671,6 +676,10 @@ impl State {
             .enumerate()
             .map(|(k, p)| (k != variant).then(|| plan_panel(p.scenario, &mut self.cache)))
             .collect();
+        self.frames = match preset.view {
+            Frame::WorkSpace => Vec::new(),
+            Frame::Obstacle => self.obstacle_frames(preset, variant),
+        };
         self.preset = Some((index, variant));
         self.layers = annotated(preset);
         self.camera = None;
@@ -679,6 +688,19 @@ impl State {
         self.url_due = true;
         self.change_to(scenario);
         self.play_from_start();
+    }
+
+    /// The obstacle frame of each panel of `preset` (Fig. 11, 17), the live one `variant`
+    /// planned here for it, the others as planned beside it.
+    fn obstacle_frames(&mut self, preset: &Preset, variant: usize) -> Vec<(DVec2, DVec2)> {
+        let live = plan_panel(preset.panels[variant].scenario, &mut self.cache);
+        self.figure_panels
+            .iter()
+            .map(|planned| {
+                let (task, outcome) = planned.as_ref().unwrap_or(&live);
+                figure::obstacle_frame(task, outcome)
+            })
+            .collect()
     }
 
     fn remove_obstacle(&mut self, index: usize) {
@@ -1086,18 +1108,23 @@ impl State {
     pub fn view(&self) -> View {
         let live = self.preset.map_or(0, |(_, k)| k);
         let [_, _, w, h] = self.panel_rects()[live];
-        let fit = self.fit_view([w, h]);
+        let fit = self.fit_view([w, h], live);
         match self.camera {
             None => fit,
             Some((centre, zoom)) => View::centered([w, h], centre, fit.scale * zoom),
         }
     }
 
-    /// The view that fits the work-space into a viewport of `size`: when that is the whole
-    /// canvas and the configuration-space panel is open, beside or below its inset (whichever
-    /// shows it larger), so that the inset covers none of it.
-    fn fit_view(&self, size: [u32; 2]) -> View {
-        let (min, max) = Scene::workspace(&self.task.body);
+    /// The view that fits panel `k`'s frame (the work-space, or its obstacle's where the figure
+    /// is framed so) into a viewport of `size`: when that is the whole canvas and the
+    /// configuration-space panel is open, beside or below its inset (whichever shows it
+    /// larger), so that the inset covers none of it.
+    fn fit_view(&self, size: [u32; 2], k: usize) -> View {
+        let (min, max) = self
+            .frames
+            .get(k)
+            .copied()
+            .unwrap_or_else(|| Scene::workspace(&self.task.body));
         let margin = MARGIN_CSS_PX * self.pixel_ratio;
         if self.panel != Panel::ConfigurationSpace || size != self.size {
             return View::fit(min, max, size, margin);
@@ -1167,7 +1194,7 @@ impl State {
                 let view = if k == live {
                     self.view()
                 } else {
-                    self.fit_view([rect[2], rect[3]])
+                    self.fit_view([rect[2], rect[3]], k)
                 };
                 PanelShown {
                     title: panel.title.as_str(),
@@ -1366,10 +1393,28 @@ impl State {
         })
     }
 
+    /// Each panel's viewport and view in CSS pixels, for the browser tests to find where the
+    /// model's points are drawn: `rect` (x, y, width, height from the canvas's top-left corner),
+    /// `px_per_cm` and `origin`, where the world origin falls counted from the rect's corner.
+    fn views_json(&self) -> Vec<serde_json::Value> {
+        let css = |v: f64| v / self.pixel_ratio;
+        self.panels_shown()
+            .iter()
+            .map(|p| {
+                serde_json::json!({
+                    "rect": p.rect.map(|v| css(f64::from(v))),
+                    "px_per_cm": css(p.view.scale),
+                    "origin": [css(p.view.origin_px.x), css(p.view.origin_px.y)],
+                })
+            })
+            .collect()
+    }
+
     /// What the page shows, as JSON for the handle that tests and the benchmark use:
     /// `status` (the outcome's code), `pending` (a plan under way), `progress`, `notice`,
-    /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `check` (the
-    /// ground-truth check: `running`, `progress`, `verdict`'s code), `learning`.
+    /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `views` (each panel's
+    /// viewport and view), `check` (the ground-truth check: `running`, `progress`, `verdict`'s
+    /// code), `learning`.
     pub fn shown_json(&self) -> String {
         let (line, error) = self.status_line();
         serde_json::json!({
@@ -1382,6 +1427,7 @@ impl State {
             "time_ms": self.playback.time_ms,
             "movement_ms": self.outcome.movement_time,
             "playing": self.playback.playing,
+            "views": self.views_json(),
             "check": {
                 "running": self.check.is_some(),
                 "progress": self.check_progress().map(|(d, t)| [d, t]),
@@ -1403,23 +1449,21 @@ fn run_for_budget(job: &mut dyn Job, clock: fn() -> f64) -> bool {
     job::run(job, || clock() - begun >= FRAME_BUDGET_MS)
 }
 
-/// The outcome's code, as `reach plan` names it.
-/// Plans a figure panel's scenario (the presets' scenarios are tested to plan).
-/// The layers figure `preset` opens with: its own and the annotations that make its point —
-/// the scale bar always, the part within reach of an obstacle that reaches beyond it, the joint
-/// angles where the figure names them (Fig. 2), and the stored postures' classes where it shows
-/// them with the JTO lines (Fig. 9).
+/// The layers figure `preset` opens with: its own (the joint angles among them where the
+/// figure names them, Fig. 2) and the annotations that make its point — the scale bar always,
+/// the part within reach of an obstacle that reaches beyond it, and the stored postures'
+/// classes where it shows them with the JTO lines (Fig. 9).
 fn annotated(preset: &Preset) -> Layers {
     let layers = preset.layers();
     Layers {
         scale: true,
         within: layers.obstacles,
-        angles: preset.angles,
         classes: layers.knowledge && layers.construction,
         ..layers
     }
 }
 
+/// Plans a figure panel's scenario (the presets' scenarios are tested to plan).
 fn plan_panel(json: &str, cache: &mut KnowledgeCache) -> (Task, Outcome) {
     let scenario = Scenario::from_json(json).expect("the presets' scenarios are tested");
     let task = scenario
@@ -1429,6 +1473,7 @@ fn plan_panel(json: &str, cache: &mut KnowledgeCache) -> (Task, Outcome) {
     (task, outcome)
 }
 
+/// The outcome's code, as `reach plan` names it.
 pub fn status_code(status: &ReachStatus) -> &'static str {
     match status {
         ReachStatus::Reached => "reached",

@@ -5,6 +5,7 @@
 // its caption band) and the page printed (the figure and its caption, no controls).
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown } from './support.mjs';
 
 const shared = shareBrowser();
@@ -29,6 +30,57 @@ const hipHighest = (r) => Math.max(...r.trajectory.postures.map((p) => p[0]));
 const firstContact = (r) => r.avoidance?.straight?.collision?.segment ?? null;
 const largest = (weights) => weights.indexOf(Math.max(...weights));
 const differs = (a, b, by) => a.some((v, j) => Math.abs(v - b[j]) > by);
+
+/** The gap (cm) between the segment a–b and the circle at `center` of `radius`. */
+function gap([a, b], center, radius) {
+  const [dx, dy] = [b[0] - a[0], b[1] - a[1]];
+  const length2 = dx * dx + dy * dy;
+  const t = length2 === 0 ? 0 : Math.max(0, Math.min(1, ((center[0] - a[0]) * dx + (center[1] - a[1]) * dy) / length2));
+  return Math.hypot(center[0] - a[0] - t * dx, center[1] - a[1] - t * dy) - radius;
+}
+
+/**
+ * The body parts (torso, upper arm, forearm) that the straight move to the target posture
+ * brings into the scenario file's circle, each once, in the order they first touch
+ * (the limbs drawn as lines: the figures' scenarios have no limb thickness).
+ */
+function partsAtRisk(r, file) {
+  const { circle } = JSON.parse(readFileSync(new URL(`../../scenarios/figures/${file}.json`, import.meta.url))).obstacles[0];
+  const parts = [];
+  for (const joints of r.avoidance.straight.trajectory.joints) {
+    ['torso', 'upper arm', 'forearm'].forEach((part, k) => {
+      if (gap([joints[k], joints[k + 1]], circle.center, circle.radius) <= 0 && !parts.includes(part)) parts.push(part);
+    });
+  }
+  return parts;
+}
+
+/**
+ * Where the world point `p` (cm) is drawn in panel `k` of the figure shown, in CSS pixels
+ * from the canvas's top-left corner.
+ */
+async function drawnAt(page, k, [x, y]) {
+  const { rect, px_per_cm: scale, origin } = (await shown(page)).views[k];
+  return [rect[0] + origin[0] + x * scale, rect[1] + origin[1] - y * scale];
+}
+
+/**
+ * The beams' tangent points, where the beams meet and the via point of every panel lie in
+ * the panel, far enough apart to see: the tangent points `apart` CSS pixels or more, the via
+ * point its clearance away from where the beams meet, 20 pixels or more (Fig. 11, 17).
+ */
+async function beamsVisible(page, results, apart) {
+  const { views } = await shown(page);
+  for (const [k, r] of results.entries()) {
+    const { touching, intersection, point } = r.avoidance.via_points[0];
+    const [x, y, w, h] = views[k].rect;
+    const drawn = await Promise.all([...touching, intersection, point].map((p) => drawnAt(page, k, p)));
+    for (const [px, py] of drawn) assert.ok(px > x && px < x + w && py > y && py < y + h, `panel ${k}: (${px}, ${py}) in its viewport`);
+    const distance = ([a, b], [c, d]) => Math.hypot(a - c, b - d);
+    assert.ok(distance(drawn[0], drawn[1]) >= apart, `panel ${k}: the tangent points ${distance(drawn[0], drawn[1])} px apart`);
+    assert.ok(distance(drawn[2], drawn[3]) >= 20, `panel ${k}: the via point ${distance(drawn[2], drawn[3])} px from where the beams meet`);
+  }
+}
 
 /** Peaks of the hand's speed above a fifth of its highest. */
 function speedPeaks(r) {
@@ -72,7 +124,10 @@ const CLAIMS = {
     assert.ok(firstContact(r[0]), 'the straight move collides');
     assert.equal(viaPoints(r[0]), 1, 'so the figure goes through a via point');
   },
-  11: async (r) => r.forEach((p) => assert.equal(p.avoidance.via_points[0].method, 'beams', 'the via point from the beams')),
+  11: async (r, page) => {
+    r.forEach((p) => assert.equal(p.avoidance.via_points[0].method, 'beams', 'the via point from the beams'));
+    await beamsVisible(page, r, 60);
+  },
   12: async (r) => {
     assert.ok(r.every((p) => viaPoints(p) === 1));
     assert.ok(differs(r[0].avoidance.via_points[0].posture, r[1].avoidance.via_points[0].posture, 1), 'anticipation changes the via posture');
@@ -96,10 +151,13 @@ const CLAIMS = {
     assert.deepEqual([viaPoints(free), viaPoints(small), viaPoints(large)], [0, 1, 1], 'a via point with both obstacles');
     assert.ok(hipHighest(large) > START_HIP + 5, `the large one leans the torso back: θ1 up to ${hipHighest(large)}°`);
     assert.ok(hipHighest(small) < START_HIP + 5, 'the small one hardly moves the torso');
+    assert.deepEqual(partsAtRisk(small, 'fig16-small-obstacle'), ['forearm'], 'the small one puts the forearm at risk');
+    assert.deepEqual(partsAtRisk(large, 'fig16-large-obstacle'), ['forearm', 'upper arm'], 'the large one the upper arm too');
   },
-  17: async (r) => {
+  17: async (r, page) => {
     assert.ok(r.every((p) => viaPoints(p) === 1));
     assert.notEqual(firstContact(r[0]), firstContact(r[1]), 'different body parts at risk');
+    await beamsVisible(page, r, 30);
   },
   18: async (r) => assert.equal(r[0].avoidance.side, 'below'),
   19: async (r, page) => {
