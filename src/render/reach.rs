@@ -451,12 +451,12 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
                 } else {
                     touch
                 };
-                scene.line(hand, far, 0.75 * px, palette::CONSTRUCTION);
-                scene.ring(touch, 3.5 * px, 1.25 * px, palette::CONSTRUCTION);
+                scene.line(hand, far, 1.5 * px, palette::CONSTRUCTION);
+                scene.ring(touch, 5.0 * px, 1.5 * px, palette::CONSTRUCTION);
             }
             scene.dashed_path(
                 &[x, via.point + via.direction * 12.0 * px],
-                0.75 * px,
+                1.5 * px,
                 DASHED.map(|d| d * px),
                 palette::CONSTRUCTION,
             );

@@ -179,8 +179,8 @@ pub fn panel_labels(
     // "above" and "below" may lie beyond its edge, over the panel beside.
     let [left, top, right, bottom] = [x, y, x + w, y + h].map(|v| v / pixel_ratio);
     labels.retain(|l| {
-        l.kind == LabelKind::Title
-            || (left..right).contains(&l.at[0]) && (top..bottom).contains(&l.at[1])
+        let inside = (left..right).contains(&l.at[0]) && (top..bottom).contains(&l.at[1]);
+        l.kind == LabelKind::Title || inside
     });
     labels
 }

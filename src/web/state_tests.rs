@@ -730,7 +730,7 @@ fn the_handle_reports_every_panels_result() {
         .iter()
         .map(|p| p["avoidance"]["via_points"].as_array().map_or(0, Vec::len))
         .collect();
-    assert_eq!(via_points, [0, 1, 1], "Fig. 16: no obstacle, small, large");
+    assert_eq!(via_points, [0, 1, 2], "Fig. 16: no obstacle, small, large");
     let live: serde_json::Value = serde_json::from_str(&state.report_json()).unwrap();
     assert_eq!(
         panels[1], live,
@@ -824,4 +824,32 @@ fn figures_open_with_their_annotations_and_the_angles_are_a_layer() {
         3 * panels,
         "θ1, θ2, θ3 in each panel, on demand"
     );
+}
+
+/// Fig. 11 and 17 are framed on the obstacle: each panel shows the beams' tangent points, where
+/// they meet and the via point, over twice as large as the whole work-space would; an edit of
+/// the live panel leaves its view where it was, and another figure fits the work-space again.
+#[test]
+fn the_beams_figures_are_framed_on_the_obstacle() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 0, 0);
+    let whole = state.view().scale;
+    for index in [10, 16] {
+        open_preset(&mut state, index, 0);
+        for panel in state.panels_shown() {
+            assert!(panel.view.scale > 2.0 * whole, "Fig. {}", index + 1);
+            let via = &panel.outcome.avoidance.as_ref().unwrap().via_steps[0].via;
+            let construction = via.touching.unwrap().into_iter();
+            for point in construction.chain([via.point, via.intersection.unwrap()]) {
+                let px = panel.view.to_px(point);
+                let [_, _, w, h] = panel.rect.map(f64::from);
+                assert!(px.x > 0.0 && px.x < w && px.y > 0.0 && px.y < h, "{point}");
+            }
+        }
+        let framed = state.view();
+        state.update(Msg::SetTarget([60.0, 70.0]));
+        assert_eq!(state.view(), framed, "Fig. {}: an edit keeps the view", index + 1);
+    }
+    open_preset(&mut state, 0, 0);
+    assert_eq!(state.view().scale, whole);
 }

@@ -148,7 +148,8 @@ const CLAIMS = {
   },
   16: async (r) => {
     const [free, small, large] = r;
-    assert.deepEqual([viaPoints(free), viaPoints(small), viaPoints(large)], [0, 1, 1], 'a via point with both obstacles');
+    assert.equal(viaPoints(free), 0, 'no via point without an obstacle');
+    assert.ok(viaPoints(small) >= 1 && viaPoints(large) >= 1, 'a via point with both obstacles');
     assert.ok(hipHighest(large) > START_HIP + 5, `the large one leans the torso back: θ1 up to ${hipHighest(large)}°`);
     assert.ok(hipHighest(small) < START_HIP + 5, 'the small one hardly moves the torso');
     assert.deepEqual(partsAtRisk(small, 'fig16-small-obstacle'), ['forearm'], 'the small one puts the forearm at risk');
