@@ -379,7 +379,7 @@ impl Controls {
     /// Shows the time and whether the movement is playing.
     pub fn sync_playback(&self, app: &State) {
         let playback = app.playback();
-        let (time, duration) = (playback.time_ms, app.outcome().movement_time);
+        let (time, duration) = (playback.time_ms, app.duration());
         dom::set_text(&self.play, if playback.playing { "Pause" } else { "Play" });
         let fraction = if duration > 0.0 { time / duration } else { 1.0 };
         dom::set_number(&self.time.input, (fraction * 1000.0).round());

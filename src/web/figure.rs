@@ -79,7 +79,7 @@ pub fn panel_rects(count: usize, size: [u32; 2], title_px: u32) -> Vec<[u32; 4]>
 }
 
 /// The margin (cm) around what a panel framed on its obstacle shows.
-const FRAME_MARGIN_CM: f64 = 6.0;
+const FRAME_MARGIN_CM: f64 = 3.0;
 
 /// The world box (cm, `min`..`max`) that a panel framed on its obstacle shows (Fig. 11, 17):
 /// the obstacles' bounding circles' boxes, the hand path, the target and each via point's

@@ -31,6 +31,11 @@ use crate::render::{Scene, View};
 
 /// Free room around the work-space, in CSS pixels.
 const MARGIN_CSS_PX: f64 = 12.0;
+
+/// Free room around a panel framed on its obstacle, in CSS pixels: the labels beside the
+/// target and the via points, 30 pixels up and to the right of them, stay in the panel.
+const FRAMED_MARGIN_CSS_PX: f64 = 40.0;
+
 /// Time a frame, or a message, may spend on stepped work (ms): with the drawing, a frame stays
 /// a small part of the 100 ms a task may take even when a busy machine runs it several times
 /// slower.
@@ -494,7 +499,7 @@ impl State {
             Msg::Scrub(fraction) => {
                 self.playback.playing = false;
                 let fraction = if fraction.is_finite() { fraction } else { 0.0 };
-                self.playback.time_ms = fraction.clamp(0.0, 1.0) * self.outcome.movement_time;
+                self.playback.time_ms = fraction.clamp(0.0, 1.0) * self.duration();
             }
             Msg::Speed(speed) if speed.is_finite() => self.playback.speed = speed.clamp(0.25, 2.0),
             Msg::Speed(_) => {}
@@ -584,7 +589,7 @@ impl State {
         self.task = task;
         self.outcome = outcome;
         self.playback.playing = false;
-        self.playback.time_ms = self.outcome.movement_time;
+        self.playback.time_ms = self.duration();
         self.url_due |= self.in_link.as_ref() != Some(&self.scenario);
         if self.selected_obstacle().is_none() && !matches!(self.focus, Handle::Target) {
             self.focus = Handle::Target;
@@ -871,12 +876,24 @@ impl State {
 
     /// Starts or pauses the movement; starting at the end replays it.
     fn toggle_play(&mut self) {
+        let duration = self.duration();
         let p = &mut self.playback;
-        if !p.playing && p.time_ms >= self.outcome.movement_time {
+        if !p.playing && p.time_ms >= duration {
             p.time_ms = 0.0;
         }
         p.playing = !p.playing;
         p.last_tick = None;
+    }
+
+    /// How long the playback runs (ms): the longest movement of the panels shown, so that
+    /// every panel of a figure plays its movement to the end (the live panel's alone when no
+    /// figure is open).
+    pub fn duration(&self) -> f64 {
+        self.figure_panels
+            .iter()
+            .flatten()
+            .map(|(_, outcome)| outcome.movement_time)
+            .fold(self.outcome.movement_time, f64::max)
     }
 
     fn play_from_start(&mut self) {
@@ -887,7 +904,7 @@ impl State {
 
     /// Moves on by a twentieth of the movement, paused.
     fn step(&mut self) {
-        let duration = self.outcome.movement_time;
+        let duration = self.duration();
         let p = &mut self.playback;
         p.playing = false;
         p.time_ms = if p.time_ms >= duration {
@@ -924,12 +941,13 @@ impl State {
             self.url_due = false;
             self.url_written = now;
         }
+        let duration = self.duration();
         let p = &mut self.playback;
         if p.playing {
             let elapsed = p.last_tick.map_or(0.0, |last| now - last);
             p.time_ms += elapsed * p.speed;
-            if p.time_ms >= self.outcome.movement_time {
-                p.time_ms = self.outcome.movement_time;
+            if p.time_ms >= duration {
+                p.time_ms = duration;
                 p.playing = false;
             }
             p.last_tick = Some(now);
@@ -1120,12 +1138,11 @@ impl State {
     /// configuration-space panel is open, beside or below its inset (whichever shows it
     /// larger), so that the inset covers none of it.
     fn fit_view(&self, size: [u32; 2], k: usize) -> View {
-        let (min, max) = self
-            .frames
-            .get(k)
-            .copied()
-            .unwrap_or_else(|| Scene::workspace(&self.task.body));
-        let margin = MARGIN_CSS_PX * self.pixel_ratio;
+        let ((min, max), margin) = match self.frames.get(k) {
+            Some(&frame) => (frame, FRAMED_MARGIN_CSS_PX),
+            None => (Scene::workspace(&self.task.body), MARGIN_CSS_PX),
+        };
+        let margin = margin * self.pixel_ratio;
         if self.panel != Panel::ConfigurationSpace || size != self.size {
             return View::fit(min, max, size, margin);
         }

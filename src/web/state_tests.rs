@@ -853,3 +853,21 @@ fn the_beams_figures_are_framed_on_the_obstacle() {
     open_preset(&mut state, 0, 0);
     assert_eq!(state.view().scale, whole);
 }
+
+/// A figure plays until its longest movement is over, so that every panel ends in its target
+/// posture (Fig. 16's large obstacle takes longer than the reach without one).
+#[test]
+fn a_figure_plays_until_every_panel_has_ended_its_movement() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 15, 0);
+    state.update(Msg::Tick { now: 1.0 });
+    state.update(Msg::Tick { now: 100_000.0 });
+    let longest = state
+        .panels_shown()
+        .iter()
+        .map(|p| p.outcome.movement_time)
+        .fold(0.0, f64::max);
+    assert!(longest > state.outcome().movement_time);
+    assert_eq!(state.playback().time_ms, longest);
+    assert!(!state.playback().playing);
+}

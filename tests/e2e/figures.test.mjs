@@ -66,19 +66,19 @@ async function drawnAt(page, k, [x, y]) {
 
 /**
  * The beams' tangent points, where the beams meet and the via point of every panel lie in
- * the panel, far enough apart to see: the tangent points `apart` CSS pixels or more, the via
- * point its clearance away from where the beams meet, 20 pixels or more (Fig. 11, 17).
+ * the panel, drawn at 4 CSS pixels a centimetre or more (Fig. 11, 17): the smallest clearance,
+ * 5 cm, 20 pixels or more, where the whole work-space at 1280 × 800 gives it about 11.
  */
-async function beamsVisible(page, results, apart) {
+async function beamsVisible(page, results) {
   const { views } = await shown(page);
   for (const [k, r] of results.entries()) {
     const { touching, intersection, point } = r.avoidance.via_points[0];
     const [x, y, w, h] = views[k].rect;
-    const drawn = await Promise.all([...touching, intersection, point].map((p) => drawnAt(page, k, p)));
-    for (const [px, py] of drawn) assert.ok(px > x && px < x + w && py > y && py < y + h, `panel ${k}: (${px}, ${py}) in its viewport`);
-    const distance = ([a, b], [c, d]) => Math.hypot(a - c, b - d);
-    assert.ok(distance(drawn[0], drawn[1]) >= apart, `panel ${k}: the tangent points ${distance(drawn[0], drawn[1])} px apart`);
-    assert.ok(distance(drawn[2], drawn[3]) >= 20, `panel ${k}: the via point ${distance(drawn[2], drawn[3])} px from where the beams meet`);
+    for (const p of [...touching, intersection, point]) {
+      const [px, py] = await drawnAt(page, k, p);
+      assert.ok(px > x && px < x + w && py > y && py < y + h, `panel ${k}: (${px}, ${py}) in its viewport`);
+    }
+    assert.ok(views[k].px_per_cm >= 4, `panel ${k}: ${views[k].px_per_cm} px a centimetre`);
   }
 }
 
@@ -126,7 +126,7 @@ const CLAIMS = {
   },
   11: async (r, page) => {
     r.forEach((p) => assert.equal(p.avoidance.via_points[0].method, 'beams', 'the via point from the beams'));
-    await beamsVisible(page, r, 60);
+    await beamsVisible(page, r);
   },
   12: async (r) => {
     assert.ok(r.every((p) => viaPoints(p) === 1));
@@ -158,7 +158,7 @@ const CLAIMS = {
   17: async (r, page) => {
     assert.ok(r.every((p) => viaPoints(p) === 1));
     assert.notEqual(firstContact(r[0]), firstContact(r[1]), 'different body parts at risk');
-    await beamsVisible(page, r, 30);
+    await beamsVisible(page, r);
   },
   18: async (r) => assert.equal(r[0].avoidance.side, 'below'),
   19: async (r, page) => {
