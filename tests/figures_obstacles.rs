@@ -479,7 +479,11 @@ fn fig16_the_small_obstacle_puts_the_forearm_at_risk_and_the_large_one_the_upper
         let (task, outcome) = solve(&scenario(name));
         parts_at_risk(&task, &outcome)
     };
-    assert_eq!(at_risk("fig16-small-obstacle"), [2], "the small one: the forearm only");
+    assert_eq!(
+        at_risk("fig16-small-obstacle"),
+        [2],
+        "the small one: the forearm only"
+    );
     assert_eq!(
         at_risk("fig16-large-obstacle"),
         [2, 1],

@@ -86,7 +86,12 @@ const FRAME_MARGIN_CM: f64 = 3.0;
 /// construction (the beams' tangent points, where the beams meet and the via point), with
 /// [`FRAME_MARGIN_CM`] around them.
 pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
-    let mut points: Vec<DVec2> = outcome.trajectory.samples.iter().map(|s| s.contact).collect();
+    let mut points: Vec<DVec2> = outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| s.contact)
+        .collect();
     points.push(task.target);
     for obstacle in &task.obstacles {
         let reach = DVec2::splat(obstacle.bounding_radius());

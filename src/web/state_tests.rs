@@ -848,7 +848,12 @@ fn the_beams_figures_are_framed_on_the_obstacle() {
         }
         let framed = state.view();
         state.update(Msg::SetTarget([60.0, 70.0]));
-        assert_eq!(state.view(), framed, "Fig. {}: an edit keeps the view", index + 1);
+        assert_eq!(
+            state.view(),
+            framed,
+            "Fig. {}: an edit keeps the view",
+            index + 1
+        );
     }
     open_preset(&mut state, 0, 0);
     assert_eq!(state.view().scale, whole);
