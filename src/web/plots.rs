@@ -4,6 +4,9 @@
 //! under the shoulder's sweep), each with named axes, their ranges and units, and a cursor at
 //! the time shown.
 
+use std::cell::Cell;
+use std::rc::Rc;
+
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -22,6 +25,9 @@ const JOINT_DASHES: [&[f64]; 3] = [&[], &[7.0, 4.0], &[2.0, 3.0]];
 pub struct Plot {
     canvas: HtmlCanvasElement,
     context: CanvasRenderingContext2d,
+    /// The canvas's displayed size in physical pixels, where it is kept between draws
+    /// ([`Plot::keep_size`]); `None` until measured.
+    kept: Option<Rc<Cell<Option<(u32, u32)>>>>,
 }
 
 impl Plot {
@@ -38,7 +44,36 @@ impl Plot {
             .flatten()
             .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
             .ok_or("the browser gave no 2-D context for the plots")?;
-        Ok(Self { canvas, context })
+        Ok(Self {
+            canvas,
+            context,
+            kept: None,
+        })
+    }
+
+    /// Keeps the canvas's size between draws, so that drawing reads no layout (a read after
+    /// the page changed forces the browser to lay it out at once, and again at the frame's
+    /// end); the size is measured again at the first draw after the returned cell is cleared,
+    /// which whoever watches the canvas's resizes does.
+    pub fn keep_size(&mut self) -> Rc<Cell<Option<(u32, u32)>>> {
+        Rc::clone(self.kept.get_or_insert_with(Rc::default))
+    }
+
+    /// The canvas's displayed size in physical pixels: the kept one, else measured.
+    fn size(&self) -> (u32, u32) {
+        let Some(kept) = &self.kept else {
+            return dom::physical_size(&self.canvas);
+        };
+        let size = kept
+            .get()
+            .unwrap_or_else(|| dom::physical_size(&self.canvas));
+        kept.set(Some(size));
+        size
+    }
+
+    /// The plot's canvas.
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
     }
 
     /// The canvas's 2-D context.
@@ -48,7 +83,7 @@ impl Plot {
 
     /// Sizes the canvas to its displayed size and clears it; returns its size in CSS pixels.
     pub fn begin(&self) -> (f64, f64) {
-        let (w, h) = dom::physical_size(&self.canvas);
+        let (w, h) = self.size();
         if self.canvas.width() != w || self.canvas.height() != h {
             self.canvas.set_width(w);
             self.canvas.set_height(h);

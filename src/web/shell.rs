@@ -21,7 +21,7 @@ use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
 use super::plots::Plot;
 use super::presets::Panel;
-use super::state::{Effect, Msg, State, status_code};
+use super::state::{Change, Effect, Msg, State, status_code};
 use super::{export, input, panic, print};
 use crate::render::cspace::{self, Slice, SpaceMap};
 use crate::render::layer;
@@ -54,6 +54,7 @@ struct Page {
     /// The legend under the canvas, and the rows it shows.
     legend: Element,
     legend_shown: Vec<LegendEntry>,
+    /// Frames shown: drawn, or (while work goes on) with only its progress updated.
     frames: u32,
 }
 
@@ -128,7 +129,7 @@ impl Reach {
         self.shell.state.borrow().shown_json()
     }
 
-    /// Frames drawn so far.
+    /// Frames shown so far (drawn, or with only the progress of work under way updated).
     pub fn frames(&self) -> u32 {
         self.shell.page.borrow().frames
     }
@@ -196,7 +197,18 @@ async fn launch(
     let keys = Rc::clone(&shell);
     let uses_key = move |key: &str| keys.state.try_borrow().is_ok_and(|s| s.uses_key(key));
     input::attach(&canvas, &inbox, Rc::new(uses_key));
-    observe_resizes(&canvas, &inbox)?;
+    let plots = shell
+        .page
+        .borrow_mut()
+        .plots
+        .as_mut()
+        .map(|(speed, angles)| {
+            [
+                (speed.canvas().clone(), speed.keep_size()),
+                (angles.canvas().clone(), angles.keep_size()),
+            ]
+        });
+    observe_resizes(&canvas, plots.into_iter().flatten(), &inbox)?;
     inbox.send(resize_msg(&canvas));
     start_loop(&inbox);
     Ok(shell)
@@ -304,9 +316,11 @@ impl Shell {
         composed
     }
 
-    /// Shows the state in the controls and draws it, if anything changed.
+    /// Shows the state in the controls and draws it, if anything changed; while only the
+    /// progress of work under way changed, the picture is left as it is drawn.
     fn show(&self) {
-        if !self.state.borrow_mut().take_dirty() {
+        let change = self.state.borrow_mut().take_change();
+        if change == Change::Nothing {
             return;
         }
         let state = self.state.borrow();
@@ -314,8 +328,13 @@ impl Shell {
         page.controls.sync(&state);
         page.learning
             .sync(state.panel() == Panel::Learning, state.learning());
-        page.fit(state.size());
-        page.draw(&state);
+        if change == Change::All {
+            page.fit(state.size());
+            page.draw(&state);
+        } else {
+            page.frames += 1;
+            page.publish(&state, &state.view());
+        }
     }
 }
 
@@ -601,13 +620,28 @@ fn resize_msg(canvas: &HtmlCanvasElement) -> Msg {
     }
 }
 
-/// Sends the canvas's size whenever it changes, for the life of the page.
-fn observe_resizes(canvas: &HtmlCanvasElement, inbox: &Rc<Inbox>) -> Result<(), String> {
+/// Sends the canvas's size whenever it or a plot's canvas changes size, for the life of the
+/// page; a plot's kept size is cleared then, to be measured at its next draw.
+fn observe_resizes(
+    canvas: &HtmlCanvasElement,
+    plots: impl Iterator<Item = (HtmlCanvasElement, Rc<Cell<Option<(u32, u32)>>>)>,
+    inbox: &Rc<Inbox>,
+) -> Result<(), String> {
+    let plots: Vec<_> = plots.collect();
+    let kept: Vec<_> = plots.iter().map(|(_, kept)| Rc::clone(kept)).collect();
     let (i, c) = (Rc::clone(inbox), canvas.clone());
-    let on_resize = Closure::<dyn FnMut()>::new(move || i.send(resize_msg(&c)));
+    let on_resize = Closure::<dyn FnMut()>::new(move || {
+        for size in &kept {
+            size.set(None);
+        }
+        i.send(resize_msg(&c));
+    });
     let observer = web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref())
         .map_err(|_| "this browser has no ResizeObserver")?;
     observer.observe(canvas);
+    for (plot, _) in &plots {
+        observer.observe(plot);
+    }
     on_resize.forget();
     Ok(())
 }

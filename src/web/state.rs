@@ -296,7 +296,22 @@ pub struct State {
     linked: Option<Scenario>,
     backend: &'static str,
     clock: fn() -> f64,
-    dirty: bool,
+    changed: Change,
+}
+
+/// What changed since the page last showed the state.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Change {
+    /// Nothing: the page shows the state as it is.
+    #[default]
+    Nothing,
+    /// Only how far the work under way (the plan, the check, a learning run) has come: the
+    /// status line and the panels' text change, the picture does not. Redrawing it would cost
+    /// a frame its drawing for nothing (and, where the browser composites the canvas in
+    /// software, a read-back of its pixels: the longest part of such a frame).
+    Progress,
+    /// Anything, the picture included.
+    All,
 }
 
 impl State {
@@ -350,7 +365,7 @@ impl State {
             linked: None,
             backend,
             clock,
-            dirty: true,
+            changed: Change::All,
         };
         if let Some(text) = fragment.scenario {
             state.open_link(&text);
@@ -519,7 +534,7 @@ impl State {
             Msg::RunCheck => self.start_check(),
             Msg::Failed(problem) => self.notice = Some(problem),
         }
-        self.dirty = true;
+        self.changed = Change::All;
         effects
     }
 
@@ -880,19 +895,19 @@ impl State {
         let mut effects = Vec::new();
         if let Some(scenario) = self.linked.take() {
             self.plan_link(scenario);
-            self.dirty = true;
+            self.note(Change::All);
         }
         if self.plan.is_some() {
             self.work_on_plan();
-            self.dirty = true;
+            self.note_work(self.plan.is_none());
         }
         if self.learning.is_some() {
             self.work_on_learning();
-            self.dirty = true;
+            self.note_work(self.learning.is_none());
         }
         if self.check.is_some() {
             self.work_on_check();
-            self.dirty = true;
+            self.note_work(self.check.is_none());
         }
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
             let hash = link::write(&self.scenario, &self.layers);
@@ -911,9 +926,20 @@ impl State {
                 p.playing = false;
             }
             p.last_tick = Some(now);
-            self.dirty = true;
+            self.note(Change::All);
         }
         effects
+    }
+
+    /// Records `change` (the larger of it and what is already recorded).
+    fn note(&mut self, change: Change) {
+        self.changed = self.changed.max(change);
+    }
+
+    /// Records a frame's stepped work: its progress, or everything once it is `over` (its
+    /// result is shown and may be drawn).
+    fn note_work(&mut self, over: bool) {
+        self.note(if over { Change::All } else { Change::Progress });
     }
 
     fn start_learning(&mut self, run: Run, values: [f64; 3]) {
@@ -1002,9 +1028,10 @@ impl State {
         csv
     }
 
-    /// Whether something changed that must be drawn; clears the flag.
-    pub fn take_dirty(&mut self) -> bool {
-        std::mem::take(&mut self.dirty)
+    /// What changed since the last call, for the page to show (and draw, if the picture
+    /// changed).
+    pub fn take_change(&mut self) -> Change {
+        std::mem::take(&mut self.changed)
     }
 
     pub fn scenario(&self) -> &Scenario {
