@@ -21,13 +21,16 @@ const SPEED_COLOUR: Color = palette::JOINT_LINES[1];
 /// they are told apart without their colours.
 const JOINT_DASHES: [&[f64]; 3] = [&[], &[7.0, 4.0], &[2.0, 3.0]];
 
+/// A canvas's displayed size in physical pixels, kept between draws: `None` until measured (and
+/// again once a resize clears it).
+pub type KeptSize = Rc<Cell<Option<(u32, u32)>>>;
+
 /// A plot canvas and its context.
 pub struct Plot {
     canvas: HtmlCanvasElement,
     context: CanvasRenderingContext2d,
-    /// The canvas's displayed size in physical pixels, where it is kept between draws
-    /// ([`Plot::keep_size`]); `None` until measured.
-    kept: Option<Rc<Cell<Option<(u32, u32)>>>>,
+    /// The canvas's size, where it is kept between draws ([`Plot::keep_size`]).
+    kept: Option<KeptSize>,
 }
 
 impl Plot {
@@ -55,7 +58,7 @@ impl Plot {
     /// the page changed forces the browser to lay it out at once, and again at the frame's
     /// end); the size is measured again at the first draw after the returned cell is cleared,
     /// which whoever watches the canvas's resizes does.
-    pub fn keep_size(&mut self) -> Rc<Cell<Option<(u32, u32)>>> {
+    pub fn keep_size(&mut self) -> KeptSize {
         Rc::clone(self.kept.get_or_insert_with(Rc::default))
     }
 

@@ -19,7 +19,7 @@ use super::figure::{self, Label, LegendEntry};
 use super::gpu::{Gpu, Preference};
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
-use super::plots::Plot;
+use super::plots::{KeptSize, Plot};
 use super::presets::Panel;
 use super::state::{Change, Effect, Msg, State, status_code};
 use super::{export, input, panic, print};
@@ -624,7 +624,7 @@ fn resize_msg(canvas: &HtmlCanvasElement) -> Msg {
 /// page; a plot's kept size is cleared then, to be measured at its next draw.
 fn observe_resizes(
     canvas: &HtmlCanvasElement,
-    plots: impl Iterator<Item = (HtmlCanvasElement, Rc<Cell<Option<(u32, u32)>>>)>,
+    plots: impl Iterator<Item = (HtmlCanvasElement, KeptSize)>,
     inbox: &Rc<Inbox>,
 ) -> Result<(), String> {
     let plots: Vec<_> = plots.collect();

@@ -1,13 +1,15 @@
 // The largest links the page accepts open without freezing it: each is planned through the
-// stepped path (the status line shows progress while the page keeps drawing frames) and ends
+// stepped path (the status line shows progress while the page keeps its frames going) and ends
 // in a plan; links beyond what the page plans are refused, saying why. The longest main-thread
 // task once the first frame is drawn is measured with PerformanceObserver's `longtask` entries
-// (tasks over 50 ms) and printed, with the start-up's (the page's first layout, the GPU's
-// pipelines, the first frame: the same whatever the link) beside it. The plan and the check go
-// on in pieces of a few milliseconds (src/model/job.rs), 8 ms of them a frame, but on a loaded
-// machine with an emulated GPU the browser's own drawing of a frame takes over 100 ms, so issue
-// 13's bound is asserted only when asked for: `REACH_LONGTASK_MS=100 node --test
-// links.test.mjs`.
+// (tasks over 50 ms), printed, with the start-up's (the page's first layout, the GPU's
+// pipelines, the first frame: the same whatever the link) beside it, and held to issue 13's
+// bound of 100 ms (REACH_LONGTASK_MS sets another). The plan and the check go on in pieces of a
+// few milliseconds (src/model/job.rs), 8 ms of them a frame, and a frame that only shows their
+// progress does not redraw the picture. What is left of a drawn frame where Chromium composites
+// in software (headless, SwiftShader) is mostly its read-back of the canvas, which waits for
+// the GPU process to draw it: on a loaded machine that alone can pass 100 ms. Firefox reports
+// no long tasks, so there the bound is not measured.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -15,6 +17,8 @@ import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support
 const VIEWPORT = { width: 1280, height: 800 };
 const LAYERS = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 const shared = shareBrowser();
+/** Issue 13's bound on a main-thread task (ms). */
+const LONGTASK_MS = Number(process.env.REACH_LONGTASK_MS ?? 100);
 
 /**
  * Records every long task's start and duration in window.longTasks, from the page's start, and
@@ -78,15 +82,13 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
         const first = window.longTasks.filter(([start]) => start < drawn);
         return { startUp: Math.max(0, ...first.map(([, d]) => d)), tasks: window.longTasks.filter(([start]) => start >= drawn) };
       });
-      const limit = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
       if (measured === undefined) {
-        console.log(`${name}: this browser reports no long tasks; ${state.summary}`);
-        assert.equal(limit, Infinity, 'REACH_LONGTASK_MS needs a browser that reports long tasks');
+        console.log(`${name}: this browser reports no long tasks, so the bound is not measured; ${state.summary}`);
       } else {
         const { startUp, tasks } = measured;
         const longest = Math.max(0, ...tasks.map(([, d]) => d));
         console.log(`${name}: longest task ${longest.toFixed(0)} ms (${tasks.length} over 50 ms) after the start-up's ${startUp.toFixed(0)} ms; ${state.summary}`);
-        assert.ok(longest < limit, `the longest task took ${longest} ms`);
+        assert.ok(longest < LONGTASK_MS, `the longest task took ${longest} ms`);
       }
       await page.close();
     });
