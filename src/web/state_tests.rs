@@ -400,6 +400,51 @@ fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_onc
 }
 
 #[test]
+fn frames_of_a_heavy_search_show_its_progress_and_only_its_plan_is_drawn() {
+    let text = include_str!("../../scenarios/insoluble-after-search.json");
+    let mut state = sized("", racing);
+    state.update(Msg::Scrub(1.0));
+    state.update(Msg::Import(Some(text.into())));
+    assert_eq!(
+        state.take_change(),
+        Change::All,
+        "a message may change anything"
+    );
+    let mut frames = 0;
+    while state.progress().is_some() {
+        frames += 1;
+        state.update(Msg::Tick {
+            now: 16.0 * f64::from(frames),
+        });
+        let change = state.take_change();
+        if state.progress().is_some() {
+            assert_eq!(change, Change::Progress, "frame {frames}");
+        } else {
+            assert_eq!(change, Change::All, "the plan is drawn");
+        }
+    }
+    assert!(frames > 3, "{frames} frames");
+    while state.check_progress().is_some() {
+        state.update(Msg::Tick { now: 0.0 });
+        let expected = match state.check_progress() {
+            Some(_) => Change::Progress,
+            None => Change::All,
+        };
+        assert_eq!(
+            state.take_change(),
+            expected,
+            "the check's verdict is drawn"
+        );
+    }
+    state.update(Msg::Tick { now: 0.0 });
+    assert_eq!(
+        state.take_change(),
+        Change::Nothing,
+        "a still page shows nothing new"
+    );
+}
+
+#[test]
 fn a_change_while_a_search_is_under_way_drops_the_stale_one() {
     let text = include_str!("../../scenarios/insoluble-after-search.json");
     let mut state = sized("", racing);
