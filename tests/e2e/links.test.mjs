@@ -1,16 +1,15 @@
-// The largest links the page accepts open without freezing it: each is planned through the
-// stepped path (the status line shows progress while the page keeps its frames going) and ends
-// in a plan; links beyond what the page plans are refused, saying why. The longest main-thread
-// task once the first frame is drawn is measured with PerformanceObserver's `longtask` entries
-// (tasks over 50 ms), printed, with the start-up's (the page's first layout, the GPU's
-// pipelines, the first frame: the same whatever the link) beside it, and held to issue 13's
-// bound when asked for: `REACH_LONGTASK_MS=100 node --test links.test.mjs`. The plan and the check go on in pieces of a
+// The largest links the page accepts open without freezing it: each is planned through the stepped
+// path (the status line shows progress while the page keeps its frames going) and ends in a plan;
+// links beyond what the page plans are refused, saying why. The longest main-thread task once the
+// first frame is drawn is measured with PerformanceObserver's `longtask` entries (tasks over 50
+// ms), printed, with the start-up's (the page's first layout, the GPU's pipelines, the first frame:
+// the same whatever the link) beside it, and held to issue 13's bound when asked for:
+// `REACH_LONGTASK_MS=100 node --test links.test.mjs`. The plan and the check go on in pieces of a
 // few milliseconds (src/model/job.rs), 8 ms of them a frame, and a frame that only shows their
-// progress does not redraw the picture. What is left of a drawn frame where Chromium composites
-// in software (headless, SwiftShader) is mostly its read-back of the canvas, which waits for
-// the GPU process to draw it: on the 2-core CI machine that alone passes 100 ms, so the bound
-// is not asserted by default. Firefox reports
-// no long tasks, so there the bound is not measured.
+// progress does not redraw the picture. What is left of a drawn frame where Chromium composites in
+// software (headless, SwiftShader) is mostly its read-back of the canvas, which waits for the GPU
+// process to draw it: on the 2-core CI machine that alone passes 100 ms, so the bound is not
+// asserted by default. Firefox reports no long tasks, so there the bound is not measured.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
