@@ -132,7 +132,6 @@ fn every_reached_movement_of_the_sweep_misses_the_obstacle_when_checked_ten_time
 /// The check's closest collision-free posture is the closest: no posture the model adopted
 /// where the check confirms that none comes within A is closer to the target.
 #[test]
-#[ignore = "fails: instance generation's restarts find collision-free postures closer than the check's closest (first in this sweep: 4.989 against 4.992 cm at (66.6, 1.1)); the check's local refinement misses them, restarting it with turned directions did not help"]
 fn no_posture_the_model_adopted_beats_the_checks_closest() {
     for (task, outcome, check) in sweep() {
         if let Verdict::Confirmed {

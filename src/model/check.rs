@@ -25,6 +25,8 @@ use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
 
 use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 use super::body::{ContactPoint, JOINT_COUNT};
 use super::math;
@@ -54,6 +56,10 @@ const REFINE_FIRST: f64 = 1.0;
 const REFINE_LAST: f64 = 1e-6;
 /// The most moves one pattern search makes.
 const REFINE_MOVES: usize = 4000;
+/// Random directions the pattern search tries at a step where the cube's 26 give nothing.
+const RANDOM_DIRECTIONS: usize = 100;
+/// The seed of the pattern search's random directions.
+const RANDOM_SEED: u64 = 20;
 /// How many seeds of each class the pattern search refines.
 const SEEDS: usize = 4;
 /// The most grid postures of a layer tried for a seed, closest first.
@@ -614,29 +620,44 @@ impl Setting {
     }
 
     /// Pattern search from a seed ([`Refining::new`]), one sweep: steps along the 26
-    /// directions of the joint-space cube, taking any that brings the contact point closer
-    /// while staying within the ranges, collision-free and in the seed's class, halving the
-    /// step when none does.
+    /// directions of the joint-space cube, then along [`RANDOM_DIRECTIONS`] random ones, taking
+    /// any that brings the contact point closer while staying within the ranges, collision-free
+    /// and in the seed's class, halving the step when none does. The random directions let it
+    /// slide along an obstacle's edge or a joint's limit where the descent lies between the
+    /// cube's directions.
     fn sweep(&self, r: &mut Refining) {
         if r.over() {
             return;
         }
-        let limits = self.body.limits();
         let mut improved = false;
         for d in cube_directions() {
-            let p = Posture(std::array::from_fn(|j| {
-                (r.best.posture.0[j] + r.step * d[j]).clamp(limits[j][0], limits[j][1])
-            }));
-            let c = self.closest(p);
-            if c.error < r.best.error && !self.collides(&p) && self.class(&p) == r.class {
-                r.best = c;
-                improved = true;
-                r.moves += 1;
+            improved |= self.try_step(r, d);
+        }
+        if !improved {
+            for _ in 0..RANDOM_DIRECTIONS {
+                let d = std::array::from_fn(|_| r.rng.random_range(-1.0..=1.0));
+                improved |= self.try_step(r, d);
             }
         }
         if !improved {
             r.step /= 2.0;
         }
+    }
+
+    /// Takes the step `d` × the search's step from its best posture if that is better and
+    /// allowed; whether it did.
+    fn try_step(&self, r: &mut Refining, d: [f64; JOINT_COUNT]) -> bool {
+        let limits = self.body.limits();
+        let p = Posture(std::array::from_fn(|j| {
+            (r.best.posture.0[j] + r.step * d[j]).clamp(limits[j][0], limits[j][1])
+        }));
+        let c = self.closest(p);
+        if c.error < r.best.error && !self.collides(&p) && self.class(&p) == r.class {
+            r.best = c;
+            r.moves += 1;
+            return true;
+        }
+        false
     }
 }
 
@@ -647,6 +668,9 @@ struct Refining {
     best: Closest,
     step: f64,
     moves: usize,
+    /// The random directions' source, seeded alike for every search (the check is
+    /// deterministic).
+    rng: ChaCha8Rng,
 }
 
 impl Refining {
@@ -661,6 +685,7 @@ impl Refining {
                 REFINE_FIRST
             },
             moves: 0,
+            rng: ChaCha8Rng::seed_from_u64(RANDOM_SEED),
         }
     }
 
