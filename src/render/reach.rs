@@ -64,6 +64,10 @@ pub mod palette {
     /// The joint-angle plot's hip, shoulder and elbow lines (and the speed line: the shoulder's),
     /// dark enough to be the legend's text colours too (4.5:1).
     pub const JOINT_LINES: [Color; 3] = [super::LIMB, Color::hex(0xa84500), Color::hex(0x007050)];
+    /// The plots' lines of a figure's panels side by side, left to right: blue, vermillion
+    /// and bluish green (as above), apart under every colour blindness, and drawn solid,
+    /// dashed and dotted.
+    pub const PANEL_LINES: [Color; 3] = [PATH, JOINT_LINES[1], JOINT_LINES[2]];
 
     /// The colours the page's style sheet (`web/style.css`) takes as custom properties, so
     /// that the page, the plots and the scene share one palette.

@@ -13,7 +13,8 @@ use crate::model::avoidance::Avoidance;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
-use crate::render::layer::{LAYERS, Mark};
+use crate::render::layer::{LAYERS, Layer, Mark};
+use crate::render::scene::SCENERY;
 use crate::render::reach::{Layers, palette};
 use crate::render::{Color, View};
 
@@ -281,33 +282,90 @@ pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64)
     ]
 }
 
-/// One row of the legend: a layer drawn, its swatches (mark and colour) and what it shows.
+/// One row of the legend: something drawn, its swatches (mark and colour) and what it shows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LegendEntry {
+    /// What the row names, for the page and its tests: the layer's name for a layer's row.
     pub name: &'static str,
+    /// The layer that draws it, if one does (the seat is always drawn).
+    pub layer: Option<&'static str>,
     pub label: &'static str,
     pub swatches: Vec<(Mark, Color)>,
 }
 
-/// The legend for the layers `drawn`, in the layer table's order: each with the mark and
-/// colour it draws with (the joint angles in the joints' colours, the classes in theirs).
-pub fn legend(drawn: Layers) -> Vec<LegendEntry> {
-    LAYERS
-        .iter()
-        .filter(|l| (l.get)(&drawn))
-        .map(|l| LegendEntry {
-            name: l.name,
-            label: l.label,
-            swatches: match l.mark {
-                Mark::Arcs => palette::JOINT_LINES.map(|c| (Mark::Arcs, c)).to_vec(),
-                Mark::Classes => vec![
-                    (Mark::Dots, palette::ABOVE),
-                    (Mark::Diamond, palette::BELOW),
-                ],
-                mark => vec![(mark, l.colour)],
-            },
-        })
-        .collect()
+/// The legend of what `panels` draw with the layers `drawn` and the `labels` over them, in
+/// the layer table's order, each row with the marks and colours it is drawn in: the ghosts
+/// layer's start, via and target postures each in its own colour (the via postures only where
+/// a panel goes through a via point), the obstacles' handles after the obstacles, the
+/// underlines of "above" and "below" after the construction that writes them, and the seat
+/// (thigh and shank), which every panel draws, after the figure.
+pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<LegendEntry> {
+    let via = panels.iter().any(|p| {
+        p.outcome
+            .avoidance
+            .as_ref()
+            .is_some_and(|a| !a.via_steps.is_empty())
+    });
+    let target = panels.iter().any(|p| p.outcome.plan.is_some());
+    let sides = labels.iter().any(|l| l.kind == LabelKind::Above);
+    let mut entries = Vec::new();
+    for layer in &LAYERS {
+        let on = (layer.get)(&drawn);
+        let part = |name, label, swatches| LegendEntry {
+            name,
+            layer: Some(layer.name),
+            label,
+            swatches,
+        };
+        match layer.name {
+            "ghosts" if on => {
+                let ghost = |colour| vec![(Mark::Ghost, colour)];
+                entries.push(part("start", "start posture", ghost(palette::START)));
+                if via {
+                    entries.push(part("via", "via posture", ghost(palette::VIA)));
+                }
+                if target {
+                    entries.push(part("goal", "target posture", ghost(palette::GOAL)));
+                }
+            }
+            _ if on => entries.push(part(layer.name, layer.label, swatches(layer))),
+            _ => {}
+        }
+        match layer.name {
+            "obstacles" if on => entries.push(part(
+                "handles",
+                "handles: drag to resize or turn an obstacle",
+                vec![(Mark::Dots, palette::OBSTACLE_EDGE)],
+            )),
+            "construction" if on && sides => entries.push(part(
+                "sides",
+                "above / below (underlined): the JTO line's two sides",
+                vec![(Mark::Line, palette::ABOVE), (Mark::Dashed, palette::BELOW)],
+            )),
+            "figure" if !panels.is_empty() => entries.push(LegendEntry {
+                name: "seat",
+                layer: None,
+                label: "seated legs: thigh and shank (fixed)",
+                swatches: vec![(Mark::Figure, SCENERY)],
+            }),
+            _ => {}
+        }
+    }
+    entries
+}
+
+/// A layer's swatches: its mark in its colour; the joint angles in the joints' colours, the
+/// classes in theirs, and the construction's grey JTO line beside its gold via points.
+fn swatches(layer: &Layer) -> Vec<(Mark, Color)> {
+    match layer.mark {
+        Mark::Arcs => palette::JOINT_LINES.map(|c| (Mark::Arcs, c)).to_vec(),
+        Mark::Classes => vec![
+            (Mark::Dots, palette::ABOVE),
+            (Mark::Diamond, palette::BELOW),
+        ],
+        Mark::Diamond => vec![(Mark::Line, palette::JTO), (Mark::Diamond, layer.colour)],
+        mark => vec![(mark, layer.colour)],
+    }
 }
 
 #[cfg(test)]
@@ -391,7 +449,7 @@ mod tests {
             angles: true,
             ..Layers::NONE
         };
-        let legend = legend(drawn);
+        let legend = legend(drawn, &[], &[]);
         let names: Vec<&str> = legend.iter().map(|e| e.name).collect();
         assert_eq!(names, ["path", "angles", "classes"]);
         assert_eq!(legend[0].swatches, [(Mark::Line, palette::PATH)]);
@@ -403,7 +461,61 @@ mod tests {
                 (Mark::Diamond, palette::BELOW)
             ]
         );
-        assert!(super::legend(Layers::NONE).is_empty());
+        assert!(super::legend(Layers::NONE, &[], &[]).is_empty());
+    }
+
+    /// Every drawn thing has its row: each ghost posture in its own colour, the obstacle's
+    /// handles, the underlines of "above" and "below", and the seat drawn in every panel.
+    #[test]
+    fn the_legend_names_each_posture_the_handles_the_sides_and_the_seat() {
+        let json = include_str!("../../scenarios/figures/fig13-delay-60.json");
+        let (task, outcome) = planned(json);
+        let view = View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 8.0);
+        let panel = PanelShown {
+            title: "A",
+            task: &task,
+            outcome: &outcome,
+            view,
+            rect: [0, 28, 800, 600],
+        };
+        let drawn = Layers {
+            obstacles: true,
+            construction: true,
+            ghosts: true,
+            figure: true,
+            ..Layers::NONE
+        };
+        let labels = panel_labels(&panel, drawn, 0.0, 1.0);
+        let panels = [panel];
+        let legend = legend(drawn, &panels, &labels);
+        let row = |name: &str| legend.iter().find(|e| e.name == name).expect(name);
+        let names: Vec<&str> = legend.iter().map(|e| e.name).collect();
+        assert_eq!(
+            names,
+            ["obstacles", "handles", "construction", "sides", "start", "via", "goal", "figure", "seat"]
+        );
+        for (name, colour) in [
+            ("start", palette::START),
+            ("via", palette::VIA),
+            ("goal", palette::GOAL),
+        ] {
+            assert_eq!(row(name).swatches, [(Mark::Ghost, colour)], "{name}");
+            assert_eq!(row(name).layer, Some("ghosts"));
+        }
+        assert_eq!(row("handles").swatches, [(Mark::Dots, palette::OBSTACLE_EDGE)]);
+        assert_eq!(
+            row("sides").swatches,
+            [(Mark::Line, palette::ABOVE), (Mark::Dashed, palette::BELOW)]
+        );
+        assert_eq!(row("seat").layer, None);
+        assert_eq!(row("seat").swatches, [(Mark::Figure, SCENERY)]);
+
+        let without_sides: Vec<Label> = labels
+            .into_iter()
+            .filter(|l| l.kind != LabelKind::Above)
+            .collect();
+        let legend = super::legend(drawn, &panels, &without_sides);
+        assert!(legend.iter().all(|e| e.name != "sides"), "no words, no row");
     }
 
     #[test]

@@ -36,6 +36,28 @@ impl Run {
             Run::Practice => &PRACTICE_FIELDS,
         }
     }
+
+    /// The run's inputs as the panel first shows them.
+    pub fn first_values(self) -> [f64; 3] {
+        self.fields().each_ref().map(|f| f64::from(f.value))
+    }
+
+    /// The run that figure `figure` of the thesis shows, if one does.
+    pub fn of_figure(figure: u32) -> Option<Self> {
+        match figure {
+            5 => Some(Run::Postures),
+            6 => Some(Run::Practice),
+            _ => None,
+        }
+    }
+
+    /// What the status line calls the run.
+    pub fn name(self) -> &'static str {
+        match self {
+            Run::Postures => "Fig. 5 run",
+            Run::Practice => "Fig. 6 practice",
+        }
+    }
 }
 
 const POSTURES_FIELDS: [Field; 3] = [
@@ -128,6 +150,14 @@ impl LearningJob {
             .map(|r| LearningJob::Practice(Box::new(r))),
         }
         .map_err(|e| e.to_string())
+    }
+
+    /// Which run it is.
+    pub fn run(&self) -> Run {
+        match self {
+            LearningJob::Postures(_) => Run::Postures,
+            LearningJob::Practice(_) => Run::Practice,
+        }
     }
 
     fn job(&mut self) -> &mut dyn Job {

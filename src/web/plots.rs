@@ -2,32 +2,48 @@
 //! time with its peaks marked (thesis Fig. 13B) and the joint angles over time as three small
 //! plots, one per joint with its own scale (the hip's few degrees would otherwise lie flat
 //! under the shoulder's sweep), each with named axes, their ranges and units, and a cursor at
-//! the time shown.
+//! the time shown. With a figure of several panels open, each plot has a line per panel
+//! ([`plot_lines`]), named in its caption, so that the panels' movements are compared.
+
+use std::cell::RefCell;
 
 use wasm_bindgen::{JsCast, JsValue};
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, Element, HtmlCanvasElement};
 
 use super::dom;
-use crate::model::movement::Trajectory;
+use super::figure::PanelShown;
+use super::plot_lines::{self, PlotLine, Style};
 use crate::render::Color;
 use crate::render::reach::palette;
 use crate::render::scene::{JOINT, SCENERY};
-
-const SPEED_COLOUR: Color = palette::JOINT_LINES[1];
-/// The hip's, shoulder's and elbow's lines: solid, dashed and dotted (in CSS pixels), so that
-/// they are told apart without their colours.
-const JOINT_DASHES: [&[f64]; 3] = [&[], &[7.0, 4.0], &[2.0, 3.0]];
 
 /// A plot canvas and its context.
 pub struct Plot {
     canvas: HtmlCanvasElement,
     context: CanvasRenderingContext2d,
+    /// The plot's caption, what it says alone, and the key it shows now.
+    caption: Option<Caption>,
+}
+
+/// A plot's caption: its own words alone, those words and the key to the panels' lines when
+/// the plot compares panels.
+struct Caption {
+    element: Element,
+    own: String,
+    /// What the caption and the canvas's `data-lines` say now (written only when it changes).
+    shown: RefCell<(String, String)>,
 }
 
 impl Plot {
-    /// The plot in the canvas with `id`.
+    /// The plot in the canvas with `id`, captioned by the element after it.
     pub fn find(id: &str) -> Result<Self, String> {
-        Self::on(dom::by_id(id)?)
+        let mut plot = Self::on(dom::by_id(id)?)?;
+        plot.caption = plot.canvas.next_element_sibling().map(|element| Caption {
+            own: element.inner_html(),
+            element,
+            shown: RefCell::default(),
+        });
+        Ok(plot)
     }
 
     /// A plot in `canvas`.
@@ -38,7 +54,11 @@ impl Plot {
             .flatten()
             .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
             .ok_or("the browser gave no 2-D context for the plots")?;
-        Ok(Self { canvas, context })
+        Ok(Self {
+            canvas,
+            context,
+            caption: None,
+        })
     }
 
     /// The canvas's 2-D context.
@@ -61,64 +81,129 @@ impl Plot {
         (w, h)
     }
 
-    /// The hand's speed over time, its peaks circled, and a cursor at `time_ms`.
-    pub fn speed(&self, trajectory: &Trajectory, time_ms: f64) {
+    /// The hand's speed over time in each of `panels`, its peaks circled, and a cursor at
+    /// `time_ms`.
+    pub fn speed(&self, panels: &[PanelShown], time_ms: f64) {
         let (w, h) = self.begin();
-        let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
-        let speed = trajectory.contact_speed();
-        let top = speed.iter().copied().fold(0.0, f64::max).max(1.0);
-        let frame = Frame::new([0.0, w], [14.0, h - 16.0], duration(&times), [0.0, top]);
-        frame.value_axis(&self.context, "hand speed (cm/s)", SPEED_COLOUR);
+        let lines = plot_lines::lines(panels, plot_lines::SPEED);
+        let speeds: Vec<Vec<f64>> = lines.iter().map(|l| l.trajectory.contact_speed()).collect();
+        let top = speeds.iter().flatten().copied().fold(0.0, f64::max).max(1.0);
+        let frame = Frame::new([0.0, w], [14.0, h - 16.0], duration(&lines), [0.0, top]);
+        frame.value_axis(&self.context, "hand speed (cm/s)", axis_colour(&lines));
         frame.time_axis(&self.context);
-        frame.line(&self.context, &times, &speed, SPEED_COLOUR, &[]);
-        self.context.set_stroke_style_str(&SPEED_COLOUR.css());
-        for i in trajectory.speed_peaks() {
-            let (x, y) = frame.at(times[i], speed[i]);
-            self.context.begin_path();
-            let _ = self.context.arc(x, y, 4.0, 0.0, std::f64::consts::TAU);
-            self.context.stroke();
+        for (line, speed) in lines.iter().zip(&speeds) {
+            let times = times(line);
+            frame.line(&self.context, &times, speed, line.style);
+            self.context.set_stroke_style_str(&line.style.colour.css());
+            for i in line.trajectory.speed_peaks() {
+                let (x, y) = frame.at(times[i], speed[i]);
+                self.context.begin_path();
+                let _ = self.context.arc(x, y, 4.0, 0.0, std::f64::consts::TAU);
+                self.context.stroke();
+            }
         }
         frame.cursor(&self.context, time_ms);
+        self.key(&lines, "Hand speed (cm/s) over time, peaks marked, a line per panel");
     }
 
-    /// The hip, shoulder and elbow angles over time, one small plot each with its own scale,
-    /// stacked with the time axis under the last, and a cursor at `time_ms`.
-    pub fn angles(&self, trajectory: &Trajectory, time_ms: f64) {
+    /// The hip, shoulder and elbow angles over time in each of `panels`, one small plot per
+    /// joint with its own scale, stacked with the time axis under the last, and a cursor at
+    /// `time_ms`.
+    pub fn angles(&self, panels: &[PanelShown], time_ms: f64) {
         let (w, h) = self.begin();
-        let times: Vec<f64> = trajectory.samples.iter().map(|s| s.t_ms).collect();
         let band = (h - 16.0) / 3.0;
-        for (j, colour) in palette::JOINT_LINES.into_iter().enumerate() {
-            let values: Vec<f64> = trajectory.samples.iter().map(|s| s.posture.0[j]).collect();
+        for (j, name) in JOINT_NAMES.into_iter().enumerate() {
+            let lines = plot_lines::lines(panels, plot_lines::joint(j));
+            let values: Vec<Vec<f64>> = lines
+                .iter()
+                .map(|l| l.trajectory.samples.iter().map(|s| s.posture.0[j]).collect())
+                .collect();
             let top = band * j as f64 + 12.0;
             let frame = Frame::new(
                 [0.0, w],
                 [top, top + band - 14.0],
-                duration(&times),
-                range(&values),
+                duration(&lines),
+                range(values.iter().flatten().copied()),
             );
-            frame.value_axis(&self.context, JOINT_NAMES[j], colour);
-            frame.line(&self.context, &times, &values, colour, JOINT_DASHES[j]);
+            frame.value_axis(&self.context, name, axis_colour(&lines));
+            for (line, values) in lines.iter().zip(&values) {
+                frame.line(&self.context, &times(line), values, line.style);
+            }
             frame.cursor(&self.context, time_ms);
             if j == 2 {
                 frame.time_axis(&self.context);
             }
         }
+        let lines = plot_lines::lines(panels, plot_lines::joint(0));
+        self.key(&lines, "Joint angles (°) over time, each on its own scale, a line per panel");
     }
+
+    /// With several `lines`, says in the caption which line is which panel's (after `words`),
+    /// else gives the caption's own words; and tells tests the lines drawn (`data-lines`).
+    fn key(&self, lines: &[PlotLine], words: &str) {
+        let Some(caption) = &self.caption else {
+            return;
+        };
+        let html = if lines.len() > 1 {
+            let items: String = lines.iter().map(key_item).collect();
+            format!("{words}: {items}")
+        } else {
+            caption.own.clone()
+        };
+        let described = plot_lines::lines_json(lines);
+        let mut shown = caption.shown.borrow_mut();
+        if shown.0 != html {
+            caption.element.set_inner_html(&html);
+            shown.0 = html;
+        }
+        if shown.1 != described {
+            let _ = self.canvas.set_attribute("data-lines", &described);
+            shown.1 = described;
+        }
+    }
+}
+
+/// A line's swatch and its panel's title, for a plot's caption.
+fn key_item(line: &PlotLine) -> String {
+    format!(
+        "<span class=\"plot-key\"><span class=\"mark mark-{}\" style=\"--mark:{}\"></span>{}</span>",
+        line.style.mark.name(),
+        line.style.colour.css(),
+        line.name.replace('&', "&amp;").replace('<', "&lt;")
+    )
+}
+
+/// The value axis's name in the line's colour when there is one line, else in ink (the
+/// lines' colours are the panels').
+fn axis_colour(lines: &[PlotLine]) -> Color {
+    match lines {
+        [line] => line.style.colour,
+        _ => JOINT,
+    }
+}
+
+/// A line's sample times.
+fn times(line: &PlotLine) -> Vec<f64> {
+    line.trajectory.samples.iter().map(|s| s.t_ms).collect()
 }
 
 /// The names of the joint-angle plots, with their unit.
 const JOINT_NAMES: [&str; 3] = ["θ1 hip (°)", "θ2 shoulder (°)", "θ3 elbow (°)"];
 
-/// The plots' time span: the movement's duration, at least 1 ms.
-fn duration(times: &[f64]) -> f64 {
-    times.last().copied().unwrap_or(0.0).max(1.0)
+/// The plots' time span: the longest of the lines' movements, at least 1 ms.
+fn duration(lines: &[PlotLine]) -> f64 {
+    lines
+        .iter()
+        .map(|l| l.trajectory.samples.last().map_or(0.0, |s| s.t_ms))
+        .fold(1.0, f64::max)
 }
 
 /// The range a joint's plot shows: its values' range, widened to at least 10° about their
 /// middle so that a joint that hardly moves is not blown up to fill its plot.
-fn range(values: &[f64]) -> [f64; 2] {
-    let low = values.iter().copied().fold(f64::INFINITY, f64::min);
-    let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+fn range(values: impl Iterator<Item = f64>) -> [f64; 2] {
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), v| {
+        (low.min(v), high.max(v))
+    });
     if !(low.is_finite() && high.is_finite()) {
         return [0.0, 1.0];
     }
@@ -205,14 +290,7 @@ impl Frame {
 
     /// The line through the values, one point per pixel column at most, handed to the canvas
     /// as one SVG path rather than a call per point.
-    fn line(
-        &self,
-        c: &CanvasRenderingContext2d,
-        times: &[f64],
-        values: &[f64],
-        colour: Color,
-        dashes: &[f64],
-    ) {
+    fn line(&self, c: &CanvasRenderingContext2d, times: &[f64], values: &[f64], style: Style) {
         let mut d = String::with_capacity(16 * times.len().min(2048));
         let mut last_x = f64::NEG_INFINITY;
         for (i, (&t, &v)) in times.iter().zip(values).enumerate() {
@@ -223,9 +301,9 @@ impl Frame {
             }
         }
         if let Ok(path) = web_sys::Path2d::new_with_path_string(&d) {
-            c.set_stroke_style_str(&colour.css());
+            c.set_stroke_style_str(&style.colour.css());
             c.set_line_width(2.0);
-            let pattern: js_sys::Array = dashes.iter().map(|&d| JsValue::from(d)).collect();
+            let pattern: js_sys::Array = style.dash.iter().map(|&d| JsValue::from(d)).collect();
             let _ = c.set_line_dash(&pattern);
             c.stroke_with_path(&path);
             let _ = c.set_line_dash(&js_sys::Array::new());

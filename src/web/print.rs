@@ -149,7 +149,7 @@ mod tests {
 
     #[test]
     fn the_legend_flows_into_rows_within_the_width() {
-        let entries = crate::web::figure::legend(crate::render::reach::Layers::FIRST);
+        let entries = crate::web::figure::legend(crate::render::reach::Layers::FIRST, &[], &[]);
         assert!(entries.len() >= 3);
         let items: Vec<(&LegendEntry, f64)> = entries.iter().map(|e| (e, 300.0)).collect();
         let one_each = legend_rows(&items, 1.0);

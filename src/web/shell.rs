@@ -337,15 +337,16 @@ impl Page {
             return;
         }
         let view = state.view();
+        let labels = state.labels();
         if let Some(drawing) = &mut self.drawing {
             let drawn = drawing.draw(state, &view, &self.status);
-            self.show_legend(figure::legend(drawn));
+            self.show_legend(figure::legend(drawn, &state.panels_shown(), &labels));
         }
-        self.show_labels(state);
+        self.show_labels(labels);
         if let Some((speed, angles)) = &self.plots {
-            let time = state.playback().time_ms;
-            speed.speed(&state.outcome().trajectory, time);
-            angles.angles(&state.outcome().trajectory, time);
+            let (panels, time) = (state.panels_shown(), state.playback().time_ms);
+            speed.speed(&panels, time);
+            angles.angles(&panels, time);
         }
         self.frames += 1;
         self.publish(state, &view);
@@ -416,8 +417,7 @@ impl Drawing {
 
 impl Page {
     /// Places the labels over the canvas as HTML text (rebuilt only when they change).
-    fn show_labels(&mut self, state: &State) {
-        let labels = state.labels();
+    fn show_labels(&mut self, labels: Vec<Label>) {
         if labels == self.labels_shown {
             return;
         }
@@ -457,8 +457,11 @@ impl Page {
                         )
                     })
                     .collect();
+                let layer = entry
+                    .layer
+                    .map_or(String::new(), |l| format!(" data-layer=\"{l}\""));
                 format!(
-                    "<li data-layer=\"{}\">{swatches}<span>{}</span></li>",
+                    "<li data-item=\"{}\"{layer}>{swatches}<span>{}</span></li>",
                     entry.name,
                     escape(entry.label)
                 )

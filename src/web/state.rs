@@ -271,12 +271,13 @@ pub struct State {
     /// The configuration-space panel's hip angle, and whether it follows the movement instead.
     space_hip: f64,
     space_follows: bool,
-    /// Bumped by every scenario change and learning start or cancel: stepped work begun for an
-    /// older version is dropped.
+    /// Bumped by every scenario change: a plan or check begun for an older version is dropped.
+    /// (A learning run takes the target when it starts and needs nothing more of the scenario,
+    /// so it goes on, and is shown, whatever changes.)
     version: u64,
     /// The plan under way and the scenario it is for.
     plan: Option<Running<(PlanJob, Scenario)>>,
-    learning: Option<Running<LearningJob>>,
+    learning: Option<LearningJob>,
     /// The ground-truth check under way on the task shown, and the last one's result with its
     /// verdict on the outcome (docs/model.md §7).
     check: Option<Running<CheckRun>>,
@@ -509,13 +510,10 @@ impl State {
                     None => "reach-figure.png".to_owned(),
                 },
             }),
-            Msg::RunLearning { run, values } => self.start_learning(run, values),
-            Msg::CancelLearning => {
-                if self.learning.take().is_some() {
-                    self.version += 1;
-                    self.learning_shown.state = "cancelled".into();
-                }
+            Msg::RunLearning { run, values } => {
+                self.start_learning(run, values, DVec2::from_array(self.scenario.target));
             }
+            Msg::CancelLearning => self.cancel_learning(),
             Msg::RunCheck => self.start_check(),
             Msg::Failed(problem) => self.notice = Some(problem),
         }
@@ -665,6 +663,7 @@ impl State {
         };
         let scenario =
             Scenario::from_json(live.scenario).expect("the presets' scenarios are tested");
+        self.start_figure_run(preset, DVec2::from_array(scenario.target));
         self.figure_panels = preset
             .panels
             .iter()
@@ -679,6 +678,17 @@ impl State {
         self.url_due = true;
         self.change_to(scenario);
         self.play_from_start();
+    }
+
+    /// Opening a figure ends the learning run under way (a run belongs to its figure) and
+    /// begins the figure's own, if it has one (Fig. 5's and Fig. 6's, with their fields' first
+    /// values, Fig. 6 at the figure's `target`), stepped between frames like any run, so that
+    /// its charts fill as the figure opens; the run button runs it again.
+    fn start_figure_run(&mut self, preset: &Preset, target: DVec2) {
+        self.cancel_learning();
+        if let Some(run) = Run::of_figure(preset.figure) {
+            self.start_learning(run, run.first_values(), target);
+        }
     }
 
     fn remove_obstacle(&mut self, index: usize) {
@@ -916,29 +926,30 @@ impl State {
         effects
     }
 
-    fn start_learning(&mut self, run: Run, values: [f64; 3]) {
-        match LearningJob::new(run, values, DVec2::from_array(self.scenario.target)) {
+    /// Starts learning run `run` with its fields' `values`; Fig. 6 practises at `target`.
+    fn start_learning(&mut self, run: Run, values: [f64; 3], target: DVec2) {
+        match LearningJob::new(run, values, target) {
             Ok(mut job) => {
-                self.version += 1;
                 self.learning_shown = job.shown(false);
-                self.learning = Some(Running {
-                    job,
-                    version: self.version,
-                });
+                self.learning = Some(job);
             }
             Err(problem) => self.learning_shown.state = format!("not started: {problem}"),
         }
     }
 
+    fn cancel_learning(&mut self) {
+        if self.learning.take().is_some() {
+            self.learning_shown.state = "cancelled".into();
+        }
+    }
+
     /// Carries the learning run on for a frame's budget.
     fn work_on_learning(&mut self) {
-        let Some(running) = self.learning.as_mut() else {
+        let Some(job) = self.learning.as_mut() else {
             return;
         };
-        let done = run_for_budget(&mut running.job, self.clock);
-        if running.version == self.version {
-            self.learning_shown = running.job.shown(done);
-        }
+        let done = run_for_budget(job, self.clock);
+        self.learning_shown = job.shown(done);
         if done {
             self.learning = None;
         }
@@ -1299,6 +1310,13 @@ impl State {
             )),
         }
         parts.extend(self.check_text());
+        parts.extend(self.learning.as_ref().map(|job| {
+            format!(
+                "{}: {}",
+                job.run().name(),
+                self.learning_shown.state
+            )
+        }));
         if let Some(plan) = &outcome.plan {
             let cycles = plan.cycles();
             parts.push(plan.summary().text());

@@ -825,3 +825,78 @@ fn figures_open_with_their_annotations_and_the_angles_are_a_layer() {
         "θ1, θ2, θ3 in each panel, on demand"
     );
 }
+
+/// The plots compare a figure's panels: a line per panel, each its panel's movement in a style
+/// of its own and named by its title — Fig. 13's one speed peak at a 10 % delay and two at
+/// 60 %, Fig. 16's three panels — and a lone panel's line in the plot's own style.
+#[test]
+fn the_plots_draw_a_line_per_panel_named_by_its_title() {
+    use crate::web::plot_lines::{self, SPEED};
+    let mut state = sized("", still);
+    open_preset(&mut state, 12, 0);
+    let panels = state.panels_shown();
+    let lines = plot_lines::lines(&panels, SPEED);
+    let names: Vec<&str> = lines.iter().map(|l| l.name).collect();
+    assert_eq!(names, ["A: delay 10 %", "B: delay 60 %"]);
+    let peaks: Vec<usize> = lines
+        .iter()
+        .map(|l| l.trajectory.speed_peaks().len())
+        .collect();
+    assert_eq!(peaks, [1, 2], "one speed peak at 10 %, two at 60 %");
+    assert!(std::ptr::eq(
+        lines[0].trajectory,
+        &state.outcome().trajectory
+    ));
+    assert_ne!(lines[0].style, lines[1].style);
+    let described: serde_json::Value =
+        serde_json::from_str(&plot_lines::lines_json(&lines)).unwrap();
+    assert_eq!(described[1]["name"], "B: delay 60 %");
+    assert_eq!(described[1]["speed_peaks"], 2);
+
+    open_preset(&mut state, 15, 1);
+    let panels = state.panels_shown();
+    let lines = plot_lines::lines(&panels, plot_lines::joint(0));
+    assert_eq!(lines.len(), 3, "no obstacle, small, large");
+    for (line, panel) in lines.iter().zip(&panels) {
+        assert!(std::ptr::eq(line.trajectory, &panel.outcome.trajectory));
+    }
+    assert!(std::ptr::eq(lines[1].trajectory, &state.outcome().trajectory));
+
+    open_preset(&mut state, 17, 0);
+    let panels = state.panels_shown();
+    let lines = plot_lines::lines(&panels, plot_lines::joint(2));
+    assert_eq!(lines.len(), 1);
+    assert_eq!(lines[0].style, plot_lines::joint(2), "alone, the plot's own");
+}
+
+/// Fig. 5 and Fig. 6 open with their run under way, stepped between frames with its progress
+/// in the status line, so that their charts fill without a click; the button runs it again,
+/// and another figure ends it.
+#[test]
+fn the_learning_figures_open_with_their_run_under_way() {
+    let mut state = sized("", racing);
+    open_preset(&mut state, 4, 0);
+    assert!(state.learning_running(), "Fig. 5 starts its run");
+    assert_eq!(state.learning().progress, (0, 4 * 100 * 3));
+    state.update(Msg::Tick { now: 16.0 });
+    let (done, _) = state.learning().progress;
+    assert!(done > 0, "stepped on the frames");
+    assert!(
+        state.status_line().0.contains(&format!("Fig. 5 run: {done} of 1200…")),
+        "{}",
+        state.status_line().0
+    );
+    assert!(matches!(state.learning().plot, learning::Plot::Postures(ref p) if !p.is_empty()));
+
+    open_preset(&mut state, 5, 0);
+    assert_eq!(state.learning().progress, (0, 600), "Fig. 6's practice");
+    state.update(Msg::RunLearning {
+        run: Run::Practice,
+        values: [20.0, 1.0, 1.0],
+    });
+    assert_eq!(state.learning().progress, (0, 20), "the button runs it again");
+
+    open_preset(&mut state, 6, 0);
+    assert!(!state.learning_running(), "another figure ends the run");
+    assert!(!state.status_line().0.contains("practice"));
+}

@@ -5,7 +5,7 @@
 // its caption band) and the page printed (the figure and its caption, no controls).
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown } from './support.mjs';
+import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown, sameColour } from './support.mjs';
 
 const shared = shareBrowser();
 
@@ -39,6 +39,41 @@ function speedPeaks(r) {
   return peaks;
 }
 
+/**
+ * The lines a plot drew (its canvas's data-lines: name, colour, dash, speed peaks, from
+ * src/web/plot_lines.rs), each with how many of its pixels are in that line's colour.
+ */
+async function plotLines(page, id) {
+  const lines = JSON.parse(await page.getAttribute(`#${id}`, 'data-lines'));
+  const image = decodePng(await page.locator(`#${id}`).screenshot());
+  for (const line of lines) {
+    const rgb = [1, 3, 5].map((i) => parseInt(line.colour.slice(i, i + 2), 16));
+    line.pixels = 0;
+    for (let y = 0; y < image.height; y++) for (let x = 0; x < image.width; x++) if (sameColour(image.pixel(x, y), rgb, 40)) line.pixels += 1;
+  }
+  return lines;
+}
+
+/**
+ * A learning figure opens with its run under way, without a click: the progress is in the
+ * status line, and when it is done its data and chart are there.
+ */
+async function runsOnOpening(page, rows) {
+  assert.ok(await page.isVisible('#learning'), 'the learning panel opens');
+  const { learning, summary } = await shown(page);
+  assert.ok(learning.running || /^done/.test(learning.state), `the run starts on opening: ${learning.state}`);
+  if (learning.running) assert.match(summary, / run: \d+ of \d+…| practice: \d+ of \d+…/, 'its progress in the status line');
+  await page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent), null, { timeout: 300_000 });
+  const data = (await page.textContent('#learning-data')).trim().split('\n');
+  assert.ok(data.length - 1 >= rows, `the chart's data: ${data.length - 1} rows`);
+  // Both charts draw their data in the hand path's blue (the first-cycle error, the hand
+  // locations now; src/web/learning_panel.rs), and nothing before there is data.
+  const chart = decodePng(await page.locator('#learning-plot').screenshot());
+  let blue = 0;
+  for (let y = 0; y < chart.height; y++) for (let x = 0; x < chart.width; x++) if (sameColour(chart.pixel(x, y), [0x00, 0x72, 0xb2], 40)) blue += 1;
+  assert.ok(blue > 30, `the chart shows the data: ${blue} pixels of it`);
+}
+
 /** Each figure's claim (docs/model.md §8), on its panels' results `r`, left to right. */
 const CLAIMS = {
   1: async (r) => {
@@ -60,8 +95,8 @@ const CLAIMS = {
     assert.deepEqual(names, ['A', 'B', 'C', 'A', 'B', 'C']);
   },
   4: async (r) => assert.equal(r[0].weights.length, 600, '600 stored postures'),
-  5: async (r, page) => assert.ok(await page.isVisible('#learning'), 'the learning panel opens'),
-  6: async (r, page) => assert.ok(await page.isVisible('#learning'), 'the learning panel opens'),
+  5: async (r, page) => runsOnOpening(page, 4),
+  6: async (r, page) => runsOnOpening(page, 2),
   7: async (r) => assert.ok(differs(r[0].target_posture, r[1].target_posture, 1), 'another target posture with the obstacle'),
   8: async (r, page) => assert.notEqual(await page.getAttribute('#scene', 'data-space'), 'null', 'the configuration space is shown'),
   9: async (r) => {
@@ -77,10 +112,17 @@ const CLAIMS = {
     assert.ok(r.every((p) => viaPoints(p) === 1));
     assert.ok(differs(r[0].avoidance.via_points[0].posture, r[1].avoidance.via_points[0].posture, 1), 'anticipation changes the via posture');
   },
-  13: async (r) => {
+  13: async (r, page) => {
     assert.deepEqual(r.map((p) => p.status), ['reached', 'reached']);
     assert.deepEqual(r.map((p) => p.avoidance.delay), [0.1, 0.6]);
     assert.deepEqual(r.map(speedPeaks), [1, 2], 'one speed peak at 10 %, two at 60 %');
+    const lines = await plotLines(page, 'speed-plot');
+    assert.deepEqual(lines.map((l) => [l.name, l.speed_peaks]), [['A: delay 10 %', 1], ['B: delay 60 %', 2]], 'the speed plot compares the panels');
+    assert.notEqual(lines[0].colour, lines[1].colour);
+    assert.notDeepEqual(lines[0].dash, lines[1].dash);
+    for (const line of lines) assert.ok(line.pixels > 100, `${line.name}'s line is drawn: ${line.pixels} pixels`);
+    const key = await page.textContent('#speed-plot + figcaption');
+    assert.ok(key.includes('A: delay 10 %') && key.includes('B: delay 60 %'), `the caption names the lines: ${key}`);
   },
   14: async (r) => {
     assert.ok(r[0].attempts[0].collision, 'the first delay collides');
@@ -91,11 +133,15 @@ const CLAIMS = {
     const clearances = new Set(r[0].attempts.map((a) => a.clearance));
     assert.ok(clearances.size >= 2, 'the via point moves out');
   },
-  16: async (r) => {
+  16: async (r, page) => {
     const [free, small, large] = r;
     assert.deepEqual([viaPoints(free), viaPoints(small), viaPoints(large)], [0, 1, 1], 'a via point with both obstacles');
     assert.ok(hipHighest(large) > START_HIP + 5, `the large one leans the torso back: θ1 up to ${hipHighest(large)}°`);
     assert.ok(hipHighest(small) < START_HIP + 5, 'the small one hardly moves the torso');
+    const lines = await plotLines(page, 'angle-plot');
+    assert.deepEqual(lines.map((l) => l.name), ['No obstacle', 'A: small obstacle', 'B: large obstacle'], 'θ1 with and without the obstacle');
+    assert.equal(new Set(lines.map((l) => l.colour)).size, 3);
+    for (const line of lines) assert.ok(line.pixels > 100, `${line.name}'s lines are drawn: ${line.pixels} pixels`);
   },
   17: async (r) => {
     assert.ok(r.every((p) => viaPoints(p) === 1));

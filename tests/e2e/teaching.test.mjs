@@ -76,11 +76,17 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     const { page, problems } = await open();
     await page.selectOption('#preset', '10');
     await page.waitForFunction(() => JSON.parse(window.reach.shown()).status === 'reached' && !JSON.parse(window.reach.shown()).pending);
-    const legend = await page.$$eval('#legend li', (rows) => rows.map((r) => r.dataset.layer));
-    // Fig. 11 draws its obstacles, the construction, the postures, the path, the target, the
-    // figure and the scale bar; its obstacles lie within reach, so no part-within-reach outline.
-    assert.deepEqual(legend, ['obstacles', 'construction', 'ghosts', 'path', 'target', 'figure', 'scale']);
-    for (const name of legend) assert.equal(await page.$eval(`#layer-${name}`, (e) => e.checked), true, `${name} is on`);
+    const legend = await page.$$eval('#legend li', (rows) => rows.map((r) => r.dataset.item));
+    // Fig. 11 draws its obstacles with their handles, the construction with "above" and
+    // "below" underlined, the start, via and target postures, the path, the target, the figure
+    // on its seat and the scale bar; its obstacles lie within reach, so no part-within-reach
+    // outline.
+    assert.deepEqual(legend, ['obstacles', 'handles', 'construction', 'sides', 'start', 'via', 'goal', 'path', 'target', 'figure', 'seat', 'scale']);
+    const layers = await page.$$eval('#legend li[data-layer]', (rows) => [...new Set(rows.map((r) => r.dataset.layer))]);
+    assert.deepEqual(layers, ['obstacles', 'construction', 'ghosts', 'path', 'target', 'figure', 'scale']);
+    for (const name of layers) assert.equal(await page.$eval(`#layer-${name}`, (e) => e.checked), true, `${name} is on`);
+    const ghosts = await page.$$eval('#legend li[data-layer="ghosts"] .mark', (ms) => ms.map((m) => getComputedStyle(m).getPropertyValue('--mark').trim()));
+    assert.equal(new Set(ghosts).size, 3, `the start, via and target postures each in its colour: ${ghosts}`);
     const swatches = await page.$$eval('#legend li[data-layer="path"] .mark', (ms) => ms.map((m) => getComputedStyle(m).getPropertyValue('--mark').trim()));
     assert.deepEqual(swatches, ['#0072b2'], 'the hand path in its colour');
 
