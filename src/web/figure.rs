@@ -14,8 +14,8 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::scene::SCENERY;
 use crate::render::reach::{Layers, palette};
+use crate::render::scene::SCENERY;
 use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
@@ -492,7 +492,17 @@ mod tests {
         let names: Vec<&str> = legend.iter().map(|e| e.name).collect();
         assert_eq!(
             names,
-            ["obstacles", "handles", "construction", "sides", "start", "via", "goal", "figure", "seat"]
+            [
+                "obstacles",
+                "handles",
+                "construction",
+                "sides",
+                "start",
+                "via",
+                "goal",
+                "figure",
+                "seat"
+            ]
         );
         for (name, colour) in [
             ("start", palette::START),
@@ -502,7 +512,10 @@ mod tests {
             assert_eq!(row(name).swatches, [(Mark::Ghost, colour)], "{name}");
             assert_eq!(row(name).layer, Some("ghosts"));
         }
-        assert_eq!(row("handles").swatches, [(Mark::Dots, palette::OBSTACLE_EDGE)]);
+        assert_eq!(
+            row("handles").swatches,
+            [(Mark::Dots, palette::OBSTACLE_EDGE)]
+        );
         assert_eq!(
             row("sides").swatches,
             [(Mark::Line, palette::ABOVE), (Mark::Dashed, palette::BELOW)]

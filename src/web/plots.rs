@@ -87,7 +87,12 @@ impl Plot {
         let (w, h) = self.begin();
         let lines = plot_lines::lines(panels, plot_lines::SPEED);
         let speeds: Vec<Vec<f64>> = lines.iter().map(|l| l.trajectory.contact_speed()).collect();
-        let top = speeds.iter().flatten().copied().fold(0.0, f64::max).max(1.0);
+        let top = speeds
+            .iter()
+            .flatten()
+            .copied()
+            .fold(0.0, f64::max)
+            .max(1.0);
         let frame = Frame::new([0.0, w], [14.0, h - 16.0], duration(&lines), [0.0, top]);
         frame.value_axis(&self.context, "hand speed (cm/s)", axis_colour(&lines));
         frame.time_axis(&self.context);
@@ -103,7 +108,10 @@ impl Plot {
             }
         }
         frame.cursor(&self.context, time_ms);
-        self.key(&lines, "Hand speed (cm/s) over time, peaks marked, a line per panel");
+        self.key(
+            &lines,
+            "Hand speed (cm/s) over time, peaks marked, a line per panel",
+        );
     }
 
     /// The hip, shoulder and elbow angles over time in each of `panels`, one small plot per
@@ -116,7 +124,13 @@ impl Plot {
             let lines = plot_lines::lines(panels, plot_lines::joint(j));
             let values: Vec<Vec<f64>> = lines
                 .iter()
-                .map(|l| l.trajectory.samples.iter().map(|s| s.posture.0[j]).collect())
+                .map(|l| {
+                    l.trajectory
+                        .samples
+                        .iter()
+                        .map(|s| s.posture.0[j])
+                        .collect()
+                })
                 .collect();
             let top = band * j as f64 + 12.0;
             let frame = Frame::new(
@@ -135,7 +149,10 @@ impl Plot {
             }
         }
         let lines = plot_lines::lines(panels, plot_lines::joint(0));
-        self.key(&lines, "Joint angles (°) over time, each on its own scale, a line per panel");
+        self.key(
+            &lines,
+            "Joint angles (°) over time, each on its own scale, a line per panel",
+        );
     }
 
     /// With several `lines`, says in the caption which line is which panel's (after `words`),

@@ -1310,13 +1310,11 @@ impl State {
             )),
         }
         parts.extend(self.check_text());
-        parts.extend(self.learning.as_ref().map(|job| {
-            format!(
-                "{}: {}",
-                job.run().name(),
-                self.learning_shown.state
-            )
-        }));
+        parts.extend(
+            self.learning
+                .as_ref()
+                .map(|job| format!("{}: {}", job.run().name(), self.learning_shown.state)),
+        );
         if let Some(plan) = &outcome.plan {
             let cycles = plan.cycles();
             parts.push(plan.summary().text());

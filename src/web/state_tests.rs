@@ -860,13 +860,20 @@ fn the_plots_draw_a_line_per_panel_named_by_its_title() {
     for (line, panel) in lines.iter().zip(&panels) {
         assert!(std::ptr::eq(line.trajectory, &panel.outcome.trajectory));
     }
-    assert!(std::ptr::eq(lines[1].trajectory, &state.outcome().trajectory));
+    assert!(std::ptr::eq(
+        lines[1].trajectory,
+        &state.outcome().trajectory
+    ));
 
     open_preset(&mut state, 17, 0);
     let panels = state.panels_shown();
     let lines = plot_lines::lines(&panels, plot_lines::joint(2));
     assert_eq!(lines.len(), 1);
-    assert_eq!(lines[0].style, plot_lines::joint(2), "alone, the plot's own");
+    assert_eq!(
+        lines[0].style,
+        plot_lines::joint(2),
+        "alone, the plot's own"
+    );
 }
 
 /// Fig. 5 and Fig. 6 open with their run under way, stepped between frames with its progress
@@ -878,11 +885,22 @@ fn the_learning_figures_open_with_their_run_under_way() {
     open_preset(&mut state, 4, 0);
     assert!(state.learning_running(), "Fig. 5 starts its run");
     assert_eq!(state.learning().progress, (0, 4 * 100 * 3));
-    state.update(Msg::Tick { now: 16.0 });
+    for now in 1..100 {
+        if state.progress().is_none() {
+            break;
+        }
+        state.update(Msg::Tick {
+            now: f64::from(now),
+        });
+    }
+    state.update(Msg::Tick { now: 100.0 });
     let (done, _) = state.learning().progress;
     assert!(done > 0, "stepped on the frames");
     assert!(
-        state.status_line().0.contains(&format!("Fig. 5 run: {done} of 1200…")),
+        state
+            .status_line()
+            .0
+            .contains(&format!("Fig. 5 run: {done} of 1200…")),
         "{}",
         state.status_line().0
     );
@@ -894,7 +912,11 @@ fn the_learning_figures_open_with_their_run_under_way() {
         run: Run::Practice,
         values: [20.0, 1.0, 1.0],
     });
-    assert_eq!(state.learning().progress, (0, 20), "the button runs it again");
+    assert_eq!(
+        state.learning().progress,
+        (0, 20),
+        "the button runs it again"
+    );
 
     open_preset(&mut state, 6, 0);
     assert!(!state.learning_running(), "another figure ends the run");
