@@ -5,7 +5,8 @@
 //! the time shown. With a figure of several panels open, each plot has a line per panel
 //! ([`plot_lines`]), named in its caption, so that the panels' movements are compared.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
 
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, Element, HtmlCanvasElement};
@@ -17,10 +18,16 @@ use crate::render::Color;
 use crate::render::reach::palette;
 use crate::render::scene::{JOINT, SCENERY};
 
+/// A canvas's displayed size in physical pixels, kept between draws: `None` until measured (and
+/// again once a resize clears it).
+pub type KeptSize = Rc<Cell<Option<(u32, u32)>>>;
+
 /// A plot canvas and its context.
 pub struct Plot {
     canvas: HtmlCanvasElement,
     context: CanvasRenderingContext2d,
+    /// The canvas's size, where it is kept between draws ([`Plot::keep_size`]).
+    kept: Option<KeptSize>,
     /// The plot's caption, what it says alone, and the key it shows now.
     caption: Option<Caption>,
 }
@@ -57,8 +64,34 @@ impl Plot {
         Ok(Self {
             canvas,
             context,
+            kept: None,
             caption: None,
         })
+    }
+
+    /// Keeps the canvas's size between draws, so that drawing reads no layout (a read after
+    /// the page changed forces the browser to lay it out at once, and again at the frame's
+    /// end); the size is measured again at the first draw after the returned cell is cleared,
+    /// which whoever watches the canvas's resizes does.
+    pub fn keep_size(&mut self) -> KeptSize {
+        Rc::clone(self.kept.get_or_insert_with(Rc::default))
+    }
+
+    /// The canvas's displayed size in physical pixels: the kept one, else measured.
+    fn size(&self) -> (u32, u32) {
+        let Some(kept) = &self.kept else {
+            return dom::physical_size(&self.canvas);
+        };
+        let size = kept
+            .get()
+            .unwrap_or_else(|| dom::physical_size(&self.canvas));
+        kept.set(Some(size));
+        size
+    }
+
+    /// The plot's canvas.
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
     }
 
     /// The canvas's 2-D context.
@@ -68,7 +101,7 @@ impl Plot {
 
     /// Sizes the canvas to its displayed size and clears it; returns its size in CSS pixels.
     pub fn begin(&self) -> (f64, f64) {
-        let (w, h) = dom::physical_size(&self.canvas);
+        let (w, h) = self.size();
         if self.canvas.width() != w || self.canvas.height() != h {
             self.canvas.set_width(w);
             self.canvas.set_height(h);

@@ -400,6 +400,51 @@ fn a_heavy_search_goes_on_between_frames_with_progress_and_gives_the_plan_at_onc
 }
 
 #[test]
+fn frames_of_a_heavy_search_show_its_progress_and_only_its_plan_is_drawn() {
+    let text = include_str!("../../scenarios/insoluble-after-search.json");
+    let mut state = sized("", racing);
+    state.update(Msg::Scrub(1.0));
+    state.update(Msg::Import(Some(text.into())));
+    assert_eq!(
+        state.take_change(),
+        Change::All,
+        "a message may change anything"
+    );
+    let mut frames = 0;
+    while state.progress().is_some() {
+        frames += 1;
+        state.update(Msg::Tick {
+            now: 16.0 * f64::from(frames),
+        });
+        let change = state.take_change();
+        if state.progress().is_some() {
+            assert_eq!(change, Change::Progress, "frame {frames}");
+        } else {
+            assert_eq!(change, Change::All, "the plan is drawn");
+        }
+    }
+    assert!(frames > 3, "{frames} frames");
+    while state.check_progress().is_some() {
+        state.update(Msg::Tick { now: 0.0 });
+        let expected = match state.check_progress() {
+            Some(_) => Change::Progress,
+            None => Change::All,
+        };
+        assert_eq!(
+            state.take_change(),
+            expected,
+            "the check's verdict is drawn"
+        );
+    }
+    state.update(Msg::Tick { now: 0.0 });
+    assert_eq!(
+        state.take_change(),
+        Change::Nothing,
+        "a still page shows nothing new"
+    );
+}
+
+#[test]
 fn a_change_while_a_search_is_under_way_drops_the_stale_one() {
     let text = include_str!("../../scenarios/insoluble-after-search.json");
     let mut state = sized("", racing);
@@ -730,7 +775,7 @@ fn the_handle_reports_every_panels_result() {
         .iter()
         .map(|p| p["avoidance"]["via_points"].as_array().map_or(0, Vec::len))
         .collect();
-    assert_eq!(via_points, [0, 1, 1], "Fig. 16: no obstacle, small, large");
+    assert_eq!(via_points, [0, 1, 2], "Fig. 16: no obstacle, small, large");
     let live: serde_json::Value = serde_json::from_str(&state.report_json()).unwrap();
     assert_eq!(
         panels[1], live,
@@ -921,4 +966,55 @@ fn the_learning_figures_open_with_their_run_under_way() {
     open_preset(&mut state, 6, 0);
     assert!(!state.learning_running(), "another figure ends the run");
     assert!(!state.status_line().0.contains("practice"));
+}
+
+/// Fig. 11 and 17 are framed on the obstacle: each panel shows the beams' tangent points, where
+/// they meet and the via point, over twice as large as the whole work-space would; an edit of
+/// the live panel leaves its view where it was, and another figure fits the work-space again.
+#[test]
+fn the_beams_figures_are_framed_on_the_obstacle() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 0, 0);
+    let whole = state.view().scale;
+    for index in [10, 16] {
+        open_preset(&mut state, index, 0);
+        for panel in state.panels_shown() {
+            assert!(panel.view.scale > 2.0 * whole, "Fig. {}", index + 1);
+            let via = &panel.outcome.avoidance.as_ref().unwrap().via_steps[0].via;
+            let construction = via.touching.unwrap().into_iter();
+            for point in construction.chain([via.point, via.intersection.unwrap()]) {
+                let px = panel.view.to_px(point);
+                let [_, _, w, h] = panel.rect.map(f64::from);
+                assert!(px.x > 0.0 && px.x < w && px.y > 0.0 && px.y < h, "{point}");
+            }
+        }
+        let framed = state.view();
+        state.update(Msg::SetTarget([60.0, 70.0]));
+        assert_eq!(
+            state.view(),
+            framed,
+            "Fig. {}: an edit keeps the view",
+            index + 1
+        );
+    }
+    open_preset(&mut state, 0, 0);
+    assert_eq!(state.view().scale, whole);
+}
+
+/// A figure plays until its longest movement is over, so that every panel ends in its target
+/// posture (Fig. 16's large obstacle takes longer than the reach without one).
+#[test]
+fn a_figure_plays_until_every_panel_has_ended_its_movement() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 15, 0);
+    state.update(Msg::Tick { now: 1.0 });
+    state.update(Msg::Tick { now: 100_000.0 });
+    let longest = state
+        .panels_shown()
+        .iter()
+        .map(|p| p.outcome.movement_time)
+        .fold(0.0, f64::max);
+    assert!(longest > state.outcome().movement_time);
+    assert_eq!(state.playback().time_ms, longest);
+    assert!(!state.playback().playing);
 }
