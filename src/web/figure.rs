@@ -372,18 +372,18 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
         match layer.name {
             "obstacles" if on => entries.push(part(
                 "handles",
-                "handles: drag to resize or turn an obstacle",
+                "handles: resize, turn",
                 vec![(Mark::Dots, palette::OBSTACLE_EDGE)],
             )),
             "construction" if on && sides => entries.push(part(
                 "sides",
-                "above / below (underlined): the JTO line's two sides",
+                "above / below: the JTO line's sides",
                 vec![(Mark::Line, palette::ABOVE), (Mark::Dashed, palette::BELOW)],
             )),
             "figure" if !panels.is_empty() => entries.push(LegendEntry {
                 name: "seat",
                 layer: None,
-                label: "seated legs: thigh and shank (fixed)",
+                label: "seat: thigh and shank",
                 swatches: vec![(Mark::Figure, SCENERY)],
             }),
             _ => {}
