@@ -370,15 +370,20 @@ mod tests {
         assert_eq!(via.method, ViaMethod::Beams);
     }
 
+    /// A table top from x = 20 to x = 520 cm, y = 21 … 25 cm: far beyond reach.
+    fn table_top() -> Obstacle {
+        Obstacle::Rect {
+            center: DVec2::new(270.0, 23.0),
+            size: DVec2::new(500.0, 4.0),
+            angle: 0.0,
+        }
+    }
+
     #[test]
     fn the_beams_of_a_table_beyond_reach_touch_its_near_part() {
         // A table top from x = 20 to x = 520, y = 21 … 25: from under it and from above it the
         // beams on the upper side touch its near edge, and the via point lies above that edge.
-        let table = Obstacle::Rect {
-            center: DVec2::new(270.0, 23.0),
-            size: DVec2::new(500.0, 4.0),
-            angle: 0.0,
-        };
+        let table = table_top();
         let line = JtoLine::new(&crate::model::Body::default(), &table, REACH);
         let hands = [DVec2::new(42.8, 3.0), DVec2::new(60.0, 27.0)];
         let via = via_point(&table, &line, Side::Above, hands, (5.0, REACH), false);
@@ -398,11 +403,7 @@ mod tests {
         // From a via posture's hand beside the near edge, the via point rises straight up from
         // the edge's top corner (20, 25), whatever side of it the hand is on; an obstacle
         // within reach keeps the beams.
-        let table = Obstacle::Rect {
-            center: DVec2::new(270.0, 23.0),
-            size: DVec2::new(500.0, 4.0),
-            angle: 0.0,
-        };
+        let table = table_top();
         let line = JtoLine::new(&crate::model::Body::default(), &table, REACH);
         for hand in [DVec2::new(9.5, 26.0), DVec2::new(12.0, 18.0)] {
             let hands = [hand, DVec2::new(60.0, 26.0)];

@@ -420,6 +420,17 @@ mod tests {
         assert_eq!(panel_rects(1, [640, 480], 0), vec![[0, 0, 640, 480]]);
     }
 
+    /// Panel "A" of `task` and `outcome` in `view`, 800 × 600 px under a 28 px title.
+    fn panel_a<'a>(task: &'a Task, outcome: &'a Outcome, view: View) -> PanelShown<'a> {
+        PanelShown {
+            title: "A",
+            task,
+            outcome,
+            view,
+            rect: [0, 28, 800, 600],
+        }
+    }
+
     fn planned(json: &str) -> (Task, Outcome) {
         let task = crate::model::Scenario::from_json(json)
             .unwrap()
@@ -439,13 +450,7 @@ mod tests {
             [800, 600],
             8.0,
         );
-        let panel = PanelShown {
-            title: "A",
-            task: &task,
-            outcome: &outcome,
-            view,
-            rect: [0, 28, 800, 600],
-        };
+        let panel = panel_a(&task, &outcome, view);
         let labels = panel_labels(&panel, Layers::ALL, 0.0, 1.0);
         let css = |world: DVec2| view.to_px(world) + DVec2::new(0.0, 28.0);
         let named = |text: &str| {
@@ -509,13 +514,7 @@ mod tests {
         let json = include_str!("../../scenarios/figures/fig13-delay-60.json");
         let (task, outcome) = planned(json);
         let view = View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 8.0);
-        let panel = PanelShown {
-            title: "A",
-            task: &task,
-            outcome: &outcome,
-            view,
-            rect: [0, 28, 800, 600],
-        };
+        let panel = panel_a(&task, &outcome, view);
         let drawn = Layers {
             obstacles: true,
             construction: true,
