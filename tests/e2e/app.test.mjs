@@ -79,7 +79,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     const weightsBefore = (await result(page)).target_posture;
     await setRange(page, 'w_d', 0.21);
     await page.waitForFunction(() => document.getElementById('w_d-value').textContent === '0.21 (wv 0.79)');
-    assert.equal((await urlScenario(page, (s) => s.params.w_d === 0.21)).params.w_d, 0.21);
+    assert.equal((await urlScenario(page, (s) => s.params?.w_d === 0.21)).params.w_d, 0.21);
     const plan = await result(page);
     assert.notDeepEqual(plan.target_posture, weightsBefore, 'the target posture changes with wd');
     const after = await page.locator('#scene').screenshot();
@@ -93,7 +93,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     await setRange(page, 'clearance', 7.5);
     await page.click('#add-rect');
     await waitForStill(page);
-    await urlScenario(page, (s) => s.obstacles.length === 2 && s.avoidance.clearance === 7.5);
+    await urlScenario(page, (s) => s.obstacles?.length === 2 && s.avoidance?.clearance === 7.5);
     const saved = page.url();
     const expected = await result(page);
     await page.close();
