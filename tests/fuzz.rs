@@ -14,11 +14,12 @@
 //! REACH_FUZZ_CASES=20000 cargo test --release --test fuzz
 //! ```
 //!
-//! or for a time rather than a count (each kind, in parallel, new random cases in batches
-//! until the minutes are up; `--nocapture` prints how many):
+//! or for a time rather than a count (each kind new random cases in batches until the minutes
+//! are up, `--nocapture` printing how many; four test threads, so that every kind runs for the
+//! whole time at once, rather than two after the other two):
 //!
 //! ```sh
-//! REACH_FUZZ_MINUTES=60 cargo test --release --test fuzz -- --nocapture
+//! REACH_FUZZ_MINUTES=60 cargo test --release --test fuzz -- --nocapture --test-threads=4
 //! ```
 #![cfg(not(target_arch = "wasm32"))]
 
