@@ -4,6 +4,7 @@
 //! the stored postures (colour: above or below the first obstacle; size: weight), the start,
 //! via and target postures and the movement's path through joint space.
 
+use super::frame::MapUniforms;
 use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
 use super::reach::palette;
 use super::scene::Scene;
@@ -13,7 +14,7 @@ use crate::model::obstacle::Obstacle;
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
-use bytemuck::{Pod, Zeroable};
+use bytemuck::Zeroable;
 use glam::DVec2;
 
 /// The most obstacles the map shows: as many as a scenario may have (the shader's array holds
@@ -23,19 +24,6 @@ pub use crate::model::obstacle::MAX_OBSTACLES;
 pub const BLOCKED: Color = Color::hex(0x9a7070);
 /// Colour of collision-free postures.
 pub const FREE: Color = Color::hex(0xf4f1ea);
-
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Uniforms {
-    rect: [f32; 4],
-    ranges: [f32; 4],
-    hip: [f32; 4],
-    lengths: [f32; 4],
-    count: [f32; 4],
-    free: [f32; 4],
-    blocked: [f32; 4],
-    obstacles: [[f32; 4]; 2 * MAX_OBSTACLES],
-}
 
 /// What the map shows: the body, its contact point (a tool counts as a segment), the hip
 /// angle of the slice, the obstacles and the limbs' thickness.
@@ -66,7 +54,7 @@ impl SpaceMap {
             device,
             "reach configuration space",
             wgpu::include_wgsl!("../../shaders/cspace.wgsl"),
-            bytemuck::bytes_of(&Uniforms::zeroed()),
+            bytemuck::bytes_of(&MapUniforms::zeroed()),
             &[],
             format,
             None,
@@ -77,6 +65,11 @@ impl SpaceMap {
             bind_group,
             srgb_target: format.is_srgb(),
         }
+    }
+
+    /// Whether this map's target format encodes sRGB ([`map_uniforms`] must be told).
+    pub fn srgb_target(&self) -> bool {
+        self.srgb_target
     }
 
     /// Draws the map of `slice` into the pixel rectangle `rect` ([x, y, width, height]) of
@@ -90,8 +83,19 @@ impl SpaceMap {
         rect: [u32; 4],
         slice: &Slice,
     ) {
-        let uniforms = self.uniforms(size, rect, slice);
-        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        let uniforms = map_uniforms(size, rect, slice, self.srgb_target);
+        self.draw_uniforms(device, queue, target, &uniforms);
+    }
+
+    /// Draws the map that `uniforms` describe (built by [`map_uniforms`]).
+    pub fn draw_uniforms(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        uniforms: &MapUniforms,
+    ) {
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(uniforms));
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("reach configuration space"),
         });
@@ -108,55 +112,60 @@ impl SpaceMap {
         }
         queue.submit([encoder.finish()]);
     }
+}
 
-    fn uniforms(&self, size: [u32; 2], rect: [u32; 4], slice: &Slice) -> Uniforms {
-        let [w, h] = size.map(|v| v as f32);
-        let [x, y, rw, rh] = rect.map(|v| v as f32);
-        let limits = slice.body.limits();
-        let segments = slice.body.segments();
-        let tool = match slice.contact {
-            ContactPoint::Tool { length } => length,
-            _ => 0.0,
+/// The map's uniforms: `slice` in the pixel rectangle `rect` of a target of `size` that is
+/// sRGB-encoded or plain.
+pub fn map_uniforms(
+    size: [u32; 2],
+    rect: [u32; 4],
+    slice: &Slice,
+    srgb_target: bool,
+) -> MapUniforms {
+    let [w, h] = size.map(|v| v as f32);
+    let [x, y, rw, rh] = rect.map(|v| v as f32);
+    let limits = slice.body.limits();
+    let segments = slice.body.segments();
+    let tool = match slice.contact {
+        ContactPoint::Tool { length } => length,
+        _ => 0.0,
+    };
+    let mut obstacles = [[0.0; 4]; 2 * MAX_OBSTACLES];
+    for (i, o) in slice.obstacles.iter().take(MAX_OBSTACLES).enumerate() {
+        let (first, second) = match *o {
+            Obstacle::Circle { center, radius } => ([0.0, center.x, center.y, radius], [0.0; 4]),
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => (
+                [1.0, center.x, center.y, size.x / 2.0],
+                [size.y / 2.0, angle.to_radians(), 0.0, 0.0],
+            ),
         };
-        let mut obstacles = [[0.0; 4]; 2 * MAX_OBSTACLES];
-        for (i, o) in slice.obstacles.iter().take(MAX_OBSTACLES).enumerate() {
-            let (first, second) = match *o {
-                Obstacle::Circle { center, radius } => {
-                    ([0.0, center.x, center.y, radius], [0.0; 4])
-                }
-                Obstacle::Rect {
-                    center,
-                    size,
-                    angle,
-                } => (
-                    [1.0, center.x, center.y, size.x / 2.0],
-                    [size.y / 2.0, angle.to_radians(), 0.0, 0.0],
-                ),
-            };
-            obstacles[2 * i] = first.map(|v| v as f32);
-            obstacles[2 * i + 1] = second.map(|v| v as f32);
-        }
-        let hip = slice.body.hip();
-        Uniforms {
-            rect: [
-                2.0 * x / w - 1.0,
-                1.0 - 2.0 * (y + rh) / h,
-                2.0 * (x + rw) / w - 1.0,
-                1.0 - 2.0 * y / h,
-            ],
-            ranges: [limits[1][0], limits[1][1], limits[2][0], limits[2][1]].map(|v| v as f32),
-            hip: [hip.x, hip.y, slice.hip_angle, slice.limb_thickness / 2.0].map(|v| v as f32),
-            lengths: [segments[0], segments[1], segments[2], tool].map(|v| v as f32),
-            count: [
-                slice.obstacles.len().min(MAX_OBSTACLES) as f32,
-                0.0,
-                0.0,
-                0.0,
-            ],
-            free: FREE.for_target(self.srgb_target),
-            blocked: BLOCKED.for_target(self.srgb_target),
-            obstacles,
-        }
+        obstacles[2 * i] = first.map(|v| v as f32);
+        obstacles[2 * i + 1] = second.map(|v| v as f32);
+    }
+    let hip = slice.body.hip();
+    MapUniforms {
+        rect: [
+            2.0 * x / w - 1.0,
+            1.0 - 2.0 * (y + rh) / h,
+            2.0 * (x + rw) / w - 1.0,
+            1.0 - 2.0 * y / h,
+        ],
+        ranges: [limits[1][0], limits[1][1], limits[2][0], limits[2][1]].map(|v| v as f32),
+        hip: [hip.x, hip.y, slice.hip_angle, slice.limb_thickness / 2.0].map(|v| v as f32),
+        lengths: [segments[0], segments[1], segments[2], tool].map(|v| v as f32),
+        count: [
+            slice.obstacles.len().min(MAX_OBSTACLES) as f32,
+            0.0,
+            0.0,
+            0.0,
+        ],
+        free: FREE.for_target(srgb_target),
+        blocked: BLOCKED.for_target(srgb_target),
+        obstacles,
     }
 }
 
@@ -244,6 +253,6 @@ mod tests {
             "shaders/cspace.wgsl's obstacle array"
         );
         // Seven vec4s, then two per obstacle, 16 bytes each, as WGSL lays the block out.
-        assert_eq!(size_of::<Uniforms>(), 16 * (7 + 2 * MAX_OBSTACLES));
+        assert_eq!(size_of::<MapUniforms>(), 16 * (7 + 2 * MAX_OBSTACLES));
     }
 }

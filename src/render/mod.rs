@@ -8,6 +8,7 @@ pub mod annotate;
 pub mod color;
 #[cfg(feature = "render")]
 pub mod cspace;
+pub mod frame;
 pub mod layer;
 #[cfg(feature = "render")]
 pub mod offscreen;

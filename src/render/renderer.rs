@@ -1,52 +1,13 @@
 //! The wgpu renderer: one pipeline that draws a [`Scene`]'s primitives as instanced quads
 //! (`shaders/capsule.wgsl`) into any texture view of the format it was built for.
 
+use super::frame::{Batch, Globals, Instance, Place};
 use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
-use super::scene::{Primitive, Shape};
 use super::{Scene, View};
-use bytemuck::{Pod, Zeroable};
-
-/// The shader's uniform block (`Globals` in `capsule.wgsl`).
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Globals {
-    transform: [f32; 4],
-    params: [f32; 4],
-}
-
-/// One primitive as the vertex shader reads it (`Primitive` in `capsule.wgsl`).
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Instance {
-    p0: [f32; 2],
-    p1: [f32; 2],
-    /// radius, angle, outline, kind (0 capsule, 1 rectangle)
-    shape: [f32; 4],
-    color: [f32; 4],
-}
+use bytemuck::Zeroable;
 
 const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
     wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4, 3 => Float32x4];
-
-impl Instance {
-    fn new(primitive: &Primitive, srgb_target: bool) -> Self {
-        let outline = primitive.outline as f32;
-        let (p0, p1, shape) = match primitive.shape {
-            Shape::Capsule { a, b, radius } => (a, b, [radius as f32, 0.0, outline, 0.0]),
-            Shape::Rect {
-                center,
-                half,
-                angle,
-            } => (center, half, [0.0, angle as f32, outline, 1.0]),
-        };
-        Self {
-            p0: p0.as_vec2().to_array(),
-            p1: p1.as_vec2().to_array(),
-            shape,
-            color: primitive.color.for_target(srgb_target),
-        }
-    }
-}
 
 /// Draws scenes into texture views of one format.
 pub struct Renderer {
@@ -89,6 +50,12 @@ impl Renderer {
         }
     }
 
+    /// Whether this renderer's target format encodes sRGB (a [`Batch`] for it must be built
+    /// so).
+    pub fn srgb_target(&self) -> bool {
+        self.srgb_target
+    }
+
     /// Draws `scene` as seen through `view` into `target`, clearing it to the background first.
     pub fn draw(
         &mut self,
@@ -98,7 +65,8 @@ impl Renderer {
         scene: &Scene,
         view: &View,
     ) {
-        self.pass(device, queue, target, scene, view, None);
+        let batch = Batch::new(scene, view, Place::Whole, self.srgb_target);
+        self.draw_batch(device, queue, target, &batch);
     }
 
     /// Draws `scene`'s primitives over what `target` holds, inside the pixel rectangle `clip`
@@ -112,7 +80,8 @@ impl Renderer {
         view: &View,
         clip: [u32; 4],
     ) {
-        self.pass(device, queue, target, scene, view, Some(Place::Clip(clip)));
+        let batch = Batch::new(scene, view, Place::Clip(clip), self.srgb_target);
+        self.draw_batch(device, queue, target, &batch);
     }
 
     /// Draws `scene` over what `target` holds into the viewport `rect` ([x, y, width,
@@ -127,63 +96,46 @@ impl Renderer {
         view: &View,
         rect: [u32; 4],
     ) {
-        self.pass(
-            device,
-            queue,
-            target,
-            scene,
-            view,
-            Some(Place::Viewport(rect)),
-        );
+        let batch = Batch::new(scene, view, Place::Viewport(rect), self.srgb_target);
+        self.draw_batch(device, queue, target, &batch);
     }
 
-    fn pass(
+    /// Draws one pass of a frame (built for this renderer's format, see [`Self::srgb_target`]).
+    pub fn draw_batch(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         target: &wgpu::TextureView,
-        scene: &Scene,
-        view: &View,
-        place: Option<Place>,
+        batch: &Batch,
     ) {
-        let instances: Vec<Instance> = scene
-            .primitives
-            .iter()
-            .map(|p| Instance::new(p, self.srgb_target))
-            .collect();
+        let instances = &batch.instances;
         if instances.len() > self.capacity {
             self.capacity = instances.len().next_power_of_two();
             self.instances = instance_buffer(device, self.capacity);
         }
-        let globals = Globals {
-            transform: view.clip_transform(),
-            params: [view.scale as f32, 0.0, 0.0, 0.0],
-        };
-        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
-        queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&instances));
-
-        let [r, g, b, a] = scene.background.for_target(self.srgb_target);
-        let load = match place {
-            Some(_) => wgpu::LoadOp::Load,
-            None => wgpu::LoadOp::Clear(wgpu::Color {
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&batch.globals));
+        queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(instances));
+        let load = match batch.clear {
+            Some([r, g, b, a]) => wgpu::LoadOp::Clear(wgpu::Color {
                 r: f64::from(r),
                 g: f64::from(g),
                 b: f64::from(b),
                 a: f64::from(a),
             }),
+            None => wgpu::LoadOp::Load,
         };
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("reach frame"),
         });
         {
             let mut pass = begin_pass(&mut encoder, "reach scene", target, load);
-            match place {
-                Some(Place::Clip([x, y, w, h])) => pass.set_scissor_rect(x, y, w, h),
-                Some(Place::Viewport([x, y, w, h])) => {
+            match batch.place {
+                Place::Clip([x, y, w, h]) => pass.set_scissor_rect(x, y, w, h),
+                Place::Viewport([x, y, w, h]) => {
                     pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
                     pass.set_scissor_rect(x, y, w, h);
                 }
-                None => {}
+                Place::Whole => {}
             }
             if !instances.is_empty() {
                 pass.set_pipeline(&self.pipeline);
@@ -194,14 +146,6 @@ impl Renderer {
         }
         queue.submit([encoder.finish()]);
     }
-}
-
-/// Where a pass draws over the target: clipped to a rectangle of the whole target's view, or
-/// into a viewport with a view of its own.
-#[derive(Clone, Copy)]
-enum Place {
-    Clip([u32; 4]),
-    Viewport([u32; 4]),
 }
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {

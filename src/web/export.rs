@@ -4,7 +4,7 @@
 //! caption) — one PNG that carries all the figure says (sizes in [`print`]).
 
 use wasm_bindgen::JsCast;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageBitmap};
 
 use super::dom;
 use super::figure::{Label, LabelKind, LegendEntry};
@@ -17,10 +17,23 @@ const INK: &str = "#14213d";
 const LABEL_BACKING: &str = "rgba(248, 246, 241, 0.8)";
 const FONT: &str = "system-ui, sans-serif";
 
-/// `figure` (the canvas just drawn at print size) with `labels` (placed in CSS pixels, `scale`
+/// `drawing` (the canvas as the drawing worker drew it) as a PNG data URL.
+pub fn png(drawing: &ImageBitmap) -> Result<String, String> {
+    let sheet: HtmlCanvasElement = dom::typed("canvas", &[], None);
+    sheet.set_width(drawing.width());
+    sheet.set_height(drawing.height());
+    context(&sheet)?
+        .draw_image_with_image_bitmap(drawing, 0.0, 0.0)
+        .map_err(|_| "the browser could not copy the picture")?;
+    sheet
+        .to_data_url_with_type("image/png")
+        .map_err(|_| "the browser refused to save the picture".to_owned())
+}
+
+/// `figure` (the canvas as drawn at print size) with `labels` (placed in CSS pixels, `scale`
 /// print pixels each), the `legend` and the caption band under it, as a PNG data URL.
 pub fn compose(
-    figure: &HtmlCanvasElement,
+    figure: &ImageBitmap,
     labels: &[Label],
     legend: &[LegendEntry],
     scale: f64,
@@ -46,7 +59,7 @@ pub fn compose(
     sheet.set_height((top + print::band_height(lines.len())).ceil() as u32);
     c.set_fill_style_str(PAPER);
     c.fill_rect(0.0, 0.0, width, f64::from(sheet.height()));
-    c.draw_image_with_html_canvas_element(figure, 0.0, 0.0)
+    c.draw_image_with_image_bitmap(figure, 0.0, 0.0)
         .map_err(|_| "the browser could not copy the figure for print")?;
     for label in labels {
         draw_label(&c, label, scale);

@@ -1,8 +1,11 @@
-//! Connecting a canvas to the GPU: WebGPU when the browser gives an adapter and a device, else
-//! WebGL2, chosen at run time. A canvas that once gave out one kind of context cannot give the
-//! other, so each try after the first gets a fresh copy of the canvas in its place.
+//! Connecting the page's canvas to the GPU, in the drawing worker ([`super::paint_worker`]):
+//! WebGPU when the browser gives an adapter and a device, else WebGL2, chosen at run time. The
+//! canvas comes as an `OffscreenCanvas` (its control transferred from the page's canvas). A
+//! canvas that once gave out one kind of context cannot give the other, so when a try fails
+//! after taking the canvas's context, the worker asks the page for a fresh canvas to try the
+//! next backend on ([`Failure::retry`]).
 
-use web_sys::HtmlCanvasElement;
+use web_sys::OffscreenCanvas;
 
 /// Which backends the page may try, from the `backend` query parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,6 +31,15 @@ impl Preference {
         }
     }
 
+    /// The preference's name, as `parse` reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::WebGpu => "webgpu",
+            Self::WebGl2 => "webgl2",
+        }
+    }
+
     fn tries(self) -> &'static [wgpu::Backends] {
         match self {
             Self::Auto => &[wgpu::Backends::BROWSER_WEBGPU, wgpu::Backends::GL],
@@ -39,7 +51,7 @@ impl Preference {
 
 /// A canvas connected to a device.
 pub struct Gpu {
-    pub canvas: HtmlCanvasElement,
+    pub canvas: OffscreenCanvas,
     pub surface: wgpu::Surface<'static>,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
@@ -48,29 +60,40 @@ pub struct Gpu {
     pub backend: &'static str,
 }
 
+/// Why no backend of a preference could draw: what each one answered, and the preference
+/// left to try on a fresh canvas when a try took this canvas's context and failed after.
+pub struct Failure {
+    pub problem: String,
+    pub retry: Option<Preference>,
+}
+
 impl Gpu {
-    /// Connects `canvas` to the first backend of `preference` that works; the error says what
-    /// each one answered.
-    pub async fn connect(
-        canvas: HtmlCanvasElement,
-        preference: Preference,
-    ) -> Result<Self, String> {
-        let mut canvas = canvas;
+    /// Connects `canvas` to the first backend of `preference` that works.
+    pub async fn connect(canvas: OffscreenCanvas, preference: Preference) -> Result<Self, Failure> {
         let mut failures = Vec::new();
         for (i, &backends) in preference.tries().iter().enumerate() {
-            if i > 0 {
-                canvas = fresh_copy(&canvas)?;
-            }
             match try_backend(canvas.clone(), backends).await {
                 Ok(gpu) => return Ok(gpu),
-                Err(e) => failures.push(format!("{}: {e}", backend_name(backends))),
+                Err((problem, took_context)) => {
+                    failures.push(format!("{}: {problem}", backend_name(backends)));
+                    let rest = &preference.tries()[i + 1..];
+                    if took_context && rest == [wgpu::Backends::GL] {
+                        return Err(Failure {
+                            problem: failures.join("; "),
+                            retry: Some(Preference::WebGl2),
+                        });
+                    }
+                }
             }
         }
-        Err(format!(
-            "this browser could draw with neither WebGPU nor WebGL2 ({}). Try a current \
-             Chrome, Edge, Firefox or Safari with hardware acceleration turned on.",
-            failures.join("; ")
-        ))
+        Err(Failure {
+            problem: format!(
+                "this browser could draw with neither WebGPU nor WebGL2 ({}). Try a current \
+                 Chrome, Edge, Firefox or Safari with hardware acceleration turned on.",
+                failures.join("; ")
+            ),
+            retry: None,
+        })
     }
 
     /// Fits the drawing buffer to `width` × `height` physical pixels.
@@ -92,17 +115,28 @@ fn backend_name(backends: wgpu::Backends) -> &'static str {
     }
 }
 
-async fn try_backend(canvas: HtmlCanvasElement, backends: wgpu::Backends) -> Result<Gpu, String> {
+/// Tries one backend on `canvas`; a failure says what went wrong and whether the canvas's
+/// context was taken by then.
+async fn try_backend(
+    canvas: OffscreenCanvas,
+    backends: wgpu::Backends,
+) -> Result<Gpu, (String, bool)> {
     if backends == wgpu::Backends::BROWSER_WEBGPU
         && !wgpu::util::is_browser_webgpu_supported().await
     {
-        return Err("this browser offers no WebGPU adapter".into());
+        return Err(("this browser offers no WebGPU adapter".into(), false));
     }
+    connect_backend(canvas, backends)
+        .await
+        .map_err(|problem| (problem, true))
+}
+
+async fn connect_backend(canvas: OffscreenCanvas, backends: wgpu::Backends) -> Result<Gpu, String> {
     let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
     descriptor.backends = backends;
     let instance = wgpu::Instance::new(descriptor);
     let surface = instance
-        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+        .create_surface(wgpu::SurfaceTarget::OffscreenCanvas(canvas.clone()))
         .map_err(|e| format!("no surface ({e})"))?;
     let adapter = instance
         .request_adapter(&wgpu::RequestAdapterOptions {
@@ -140,18 +174,4 @@ async fn try_backend(canvas: HtmlCanvasElement, backends: wgpu::Backends) -> Res
         config,
         backend: backend_name(backends),
     })
-}
-
-/// Puts a new canvas with the same attributes in place of `canvas` and returns it.
-fn fresh_copy(canvas: &HtmlCanvasElement) -> Result<HtmlCanvasElement, String> {
-    use wasm_bindgen::JsCast;
-    let copy = canvas
-        .clone_node()
-        .map_err(|_| "the canvas could not be copied")?
-        .dyn_into::<HtmlCanvasElement>()
-        .map_err(|_| "the canvas copy is not a canvas")?;
-    canvas
-        .replace_with_with_node_1(&copy)
-        .map_err(|_| "the canvas could not be replaced")?;
-    Ok(copy)
 }

@@ -34,12 +34,20 @@ mod input;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod learning_panel;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
+mod paint_worker;
+#[cfg(all(target_arch = "wasm32", feature = "render"))]
+mod painter;
+#[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod panic;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod plots;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 mod shell;
+#[cfg(all(target_arch = "wasm32", feature = "render"))]
+mod wire;
 
+#[cfg(all(target_arch = "wasm32", feature = "render"))]
+pub use paint_worker::paint;
 #[cfg(all(target_arch = "wasm32", feature = "render"))]
 pub use shell::{Reach, start};
 

@@ -10,30 +10,40 @@ use std::rc::Rc;
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{Element, HtmlCanvasElement, HtmlElement};
+use web_sys::{Element, HtmlCanvasElement, HtmlElement, ImageBitmap};
 
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
 use super::figure::{self, Label, LegendEntry};
-use super::gpu::{Gpu, Preference};
+use super::gpu::Preference;
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
+use super::painter::{Painter, Reply};
 use super::plots::{KeptSize, Plot};
 use super::presets::Panel;
+use super::print::PrintCaption;
 use super::state::{Change, Effect, Msg, State, status_code};
 use super::{export, input, panic, print};
-use crate::render::cspace::{self, Slice, SpaceMap};
+use crate::render::cspace::{self, Slice};
+use crate::render::frame::{Batch, Frame, Pass, Place};
 use crate::render::layer;
 use crate::render::reach::{self as reach_scene, Layers};
 use crate::render::scene::BACKGROUND;
-use crate::render::{Renderer, Scene, View};
+use crate::render::{Scene, View};
 
-/// The GPU and what draws with it.
-struct Drawing {
-    gpu: Gpu,
-    renderer: Renderer,
-    space_map: SpaceMap,
+/// A picture asked of the drawing worker, to be saved when it comes back.
+enum Export {
+    /// The canvas as it is, as `reach.png`.
+    Png,
+    /// The figure for print as `name`, with what it is composed with ([`export::compose`]).
+    Figure {
+        name: String,
+        labels: Vec<Label>,
+        legend: Vec<LegendEntry>,
+        scale: f64,
+        caption: PrintCaption,
+    },
 }
 
 /// What the page draws with and shows the state in. Without a GPU (`drawing` is `None`) the
@@ -42,7 +52,10 @@ struct Drawing {
 struct Page {
     status: HtmlElement,
     canvas: HtmlCanvasElement,
-    drawing: Option<Drawing>,
+    /// The drawing worker, which owns the GPU and the canvas.
+    drawing: Option<Painter>,
+    /// The pictures asked of the drawing worker and not yet saved, by frame number.
+    exports: Vec<(u32, Export)>,
     /// The drawing's text alternative ([`describe`]).
     description: Option<Element>,
     plots: Option<(Plot, Plot)>,
@@ -150,12 +163,8 @@ async fn launch(
     status: HtmlElement,
 ) -> Result<Rc<Shell>, String> {
     let preference = Preference::parse(&query_parameter("backend").unwrap_or_default())?;
-    let drawing = match Gpu::connect(canvas, preference).await {
-        Ok(gpu) => Some(Drawing {
-            renderer: Renderer::new(&gpu.device, gpu.config.format),
-            space_map: SpaceMap::new(&gpu.device, gpu.config.format),
-            gpu,
-        }),
+    let drawing = match Painter::connect(&canvas, preference).await {
+        Ok(painter) => Some(painter),
         Err(problem) => {
             explain_missing_figure(&problem);
             None
@@ -163,7 +172,7 @@ async fn launch(
     };
     // Trying a backend may have put a fresh canvas in the page: use the one there now.
     let canvas: HtmlCanvasElement = dom::by_id(canvas_id)?;
-    let backend = drawing.as_ref().map_or(NO_GPU, |d| d.gpu.backend);
+    let backend = drawing.as_ref().map_or(NO_GPU, |d| d.backend);
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
@@ -179,6 +188,7 @@ async fn launch(
         description: dom::by_id("scene-description").ok(),
         canvas: canvas.clone(),
         drawing,
+        exports: Vec::new(),
         labels: label_layer(&canvas)?,
         labels_shown: Vec::new(),
         legend: legend_strip(&canvas)?,
@@ -194,6 +204,14 @@ async fn launch(
     });
     let pumped = Rc::clone(&shell);
     inbox.wake_with(Box::new(move || pumped.pump()));
+    if let Some(painter) = &shell.page.borrow().drawing {
+        let weak = Rc::downgrade(&shell);
+        painter.listen(move |message| {
+            if let Some(shell) = weak.upgrade() {
+                shell.hear_painter(message);
+            }
+        });
+    }
     let keys = Rc::clone(&shell);
     let uses_key = move |key: &str| keys.state.try_borrow().is_ok_and(|s| s.uses_key(key));
     input::attach(&canvas, &inbox, Rc::new(uses_key));
@@ -243,14 +261,8 @@ impl Shell {
                 mime,
                 contents,
             } => dom::download(name, mime, &contents).err(),
-            Effect::SavePng => {
-                let saved = self.snapshot();
-                saved.map(|url| dom::download_url("reach.png", &url)).err()
-            }
-            Effect::SaveFigure { name } => {
-                let saved = self.figure_for_print();
-                saved.map(|url| dom::download_url(&name, &url)).err()
-            }
+            Effect::SavePng => self.snapshot().err(),
+            Effect::SaveFigure { name } => self.figure_for_print(name).err(),
             Effect::WriteUrl(hash) => {
                 write_url(&hash);
                 None
@@ -270,23 +282,24 @@ impl Shell {
         }
     }
 
-    /// Draws now and returns the canvas as a PNG data URL (drawn and read in one task, so that
-    /// WebGL's drawing buffer is still there).
-    fn snapshot(&self) -> Result<String, String> {
+    /// Asks the drawing worker for the canvas as drawn now, to save as `reach.png` when it
+    /// comes back ([`Self::hear_painter`]).
+    fn snapshot(&self) -> Result<(), String> {
         let state = self.state.borrow();
         let mut page = self.page.borrow_mut();
-        if page.drawing.is_none() {
+        let Some(painter) = &mut page.drawing else {
             return Err(format!("there is no picture to save: {NO_FIGURE}"));
-        }
-        page.draw(&state);
-        page.canvas
-            .to_data_url_with_type("image/png")
-            .map_err(|_| "the browser refused to save the canvas".to_owned())
+        };
+        let (frame, _) = frame(&state, &state.view(), painter.srgb_target);
+        let id = painter.paint_for_image(&frame);
+        page.exports.push((id, Export::Png));
+        Ok(())
     }
 
-    /// Draws the figure at print size ([`print::print_size`]) and returns it with its labels and
-    /// caption band as a PNG data URL; then the page is sized back and redrawn as it was.
-    fn figure_for_print(&self) -> Result<String, String> {
+    /// Asks the drawing worker for the figure drawn at print size ([`print::print_size`]), to
+    /// compose with its labels and caption band and save as `name` when it comes back; the
+    /// page is sized back and drawn as it was right after.
+    fn figure_for_print(&self, name: String) -> Result<(), String> {
         let (size, pixel_ratio) = {
             let state = self.state.borrow();
             (state.size(), state.pixel_ratio())
@@ -297,23 +310,62 @@ impl Shell {
             pixel_ratio: scale,
         };
         self.state.borrow_mut().update(print_resize);
-        let composed = {
+        let asked = {
             let state = self.state.borrow();
             let mut page = self.page.borrow_mut();
-            if page.drawing.is_none() {
-                Err(format!("there is no figure to save: {NO_FIGURE}"))
-            } else {
-                page.fit(print_size);
-                page.draw(&state);
-                let legend = page.legend_shown.clone();
-                let caption = print::caption(&state);
-                export::compose(&page.canvas, &state.labels(), &legend, scale, &caption)
+            match &mut page.drawing {
+                None => Err(format!("there is no figure to save: {NO_FIGURE}")),
+                Some(painter) => {
+                    let (frame, drawn) = frame(&state, &state.view(), painter.srgb_target);
+                    let id = painter.paint_for_image(&frame);
+                    let labels = state.labels();
+                    let legend = figure::legend(drawn, &state.panels_shown(), &labels);
+                    let caption = print::caption(&state);
+                    let export = Export::Figure {
+                        name,
+                        labels,
+                        legend,
+                        scale,
+                        caption,
+                    };
+                    page.exports.push((id, export));
+                    Ok(())
+                }
             }
         };
         self.state
             .borrow_mut()
             .update(Msg::Resize { size, pixel_ratio });
-        composed
+        asked
+    }
+
+    /// What the drawing worker said: a frame drawn, a picture to save, a problem or a panic.
+    fn hear_painter(&self, message: &JsValue) {
+        let mut page = self.page.borrow_mut();
+        let Some(painter) = &mut page.drawing else {
+            return;
+        };
+        match painter.read(message) {
+            Reply::Drawn => page.publish_painted(),
+            Reply::Image { id, bitmap } => {
+                let Some(at) = page.exports.iter().position(|(i, _)| *i == id) else {
+                    return;
+                };
+                let (_, export) = page.exports.remove(at);
+                drop(page);
+                if let Err(problem) = bitmap.and_then(|b| save(&b, export)) {
+                    self.inbox.send(Msg::Failed(problem));
+                }
+            }
+            Reply::Problem(problem) => show(&page.status, &problem, true),
+            Reply::Panic(message) => show(
+                &page.status,
+                &format!(
+                    "Reach stopped drawing because of an internal error: {message}. Reload the page."
+                ),
+                true,
+            ),
+        }
     }
 
     /// Shows the state in the controls and draws it, if anything changed; while only the
@@ -329,7 +381,6 @@ impl Shell {
         page.learning
             .sync(state.panel() == Panel::Learning, state.learning());
         if change == Change::All {
-            page.fit(state.size());
             page.draw(&state);
         } else {
             page.frames += 1;
@@ -339,17 +390,6 @@ impl Shell {
 }
 
 impl Page {
-    /// Sizes the drawing buffer to `size` physical pixels, if it is not that size.
-    fn fit(&mut self, [width, height]: [u32; 2]) {
-        let Some(drawing) = &mut self.drawing else {
-            return;
-        };
-        let config = &drawing.gpu.config;
-        if (config.width, config.height) != (width, height) {
-            drawing.gpu.resize(width, height);
-        }
-    }
-
     /// Draws the scene (with a GPU), the plots, and tells the page what is shown.
     fn draw(&mut self, state: &State) {
         if panic::happened() {
@@ -357,8 +397,9 @@ impl Page {
         }
         let view = state.view();
         let labels = state.labels();
-        if let Some(drawing) = &mut self.drawing {
-            let drawn = drawing.draw(state, &view, &self.status);
+        if let Some(painter) = &mut self.drawing {
+            let (frame, drawn) = frame(state, &view, painter.srgb_target);
+            painter.paint(&frame);
             self.show_legend(figure::legend(drawn, &state.panels_shown(), &labels));
         }
         self.show_labels(labels);
@@ -372,66 +413,74 @@ impl Page {
     }
 }
 
-impl Drawing {
-    /// Draws every panel and the configuration-space panel; returns the layers that drew
-    /// something, for the legend.
-    fn draw(&mut self, state: &State, view: &View, status: &HtmlElement) -> Layers {
-        let frame = match self.gpu.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
-            other => {
-                let problem = format!("the canvas gave no frame to draw into ({other:?})");
-                show(status, &problem, true);
-                return Layers::NONE;
-            }
-        };
-        let target = frame
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
-        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
-        self.renderer
-            .draw(device, queue, &target, &Scene::new(BACKGROUND), view);
-        let mut drawn = Layers::NONE;
-        for panel in state.panels_shown() {
-            let (scene, in_panel) = reach_scene::drawn_scene(&state.panel_input(&panel));
-            drawn = layer::union(drawn, in_panel);
-            self.renderer
-                .draw_in(device, queue, &target, &scene, &panel.view, panel.rect);
-        }
-        if state.panel() == Panel::ConfigurationSpace {
-            self.draw_space(state, &target);
-        }
-        self.gpu.queue.present(frame);
-        drawn
+/// The drawing of the state as one frame for the drawing worker: every panel and the
+/// configuration-space panel, built for a target that is sRGB-encoded or plain; with the
+/// layers that drew something, for the legend.
+fn frame(state: &State, view: &View, srgb_target: bool) -> (Frame, Layers) {
+    let size = state.size();
+    let mut passes = vec![Pass::Primitives(Batch::new(
+        &Scene::new(BACKGROUND),
+        view,
+        Place::Whole,
+        srgb_target,
+    ))];
+    let mut drawn = Layers::NONE;
+    for panel in state.panels_shown() {
+        let (scene, in_panel) = reach_scene::drawn_scene(&state.panel_input(&panel));
+        drawn = layer::union(drawn, in_panel);
+        let place = Place::Viewport(panel.rect);
+        passes.push(Pass::Primitives(Batch::new(
+            &scene,
+            &panel.view,
+            place,
+            srgb_target,
+        )));
     }
+    if state.panel() == Panel::ConfigurationSpace {
+        passes.extend(space_passes(state, size, srgb_target));
+    }
+    (Frame { size, passes }, drawn)
+}
 
-    /// The configuration-space map and its overlay, in the panel's square (Fig. 8).
-    fn draw_space(&mut self, state: &State, target: &wgpu::TextureView) {
-        let size = [self.gpu.config.width, self.gpu.config.height];
-        let rect = state.space_rect();
-        let task = state.task();
-        let slice = Slice {
-            body: &task.body,
-            contact: task.contact,
-            hip_angle: state.space_hip_angle(),
-            obstacles: &task.obstacles,
-            limb_thickness: task.avoidance.limb_thickness,
-        };
-        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
-        self.space_map
-            .draw(device, queue, target, size, rect, &slice);
-        let (view, stretch) = cspace::angle_view(&task.body, size, rect);
-        let outcome = state.outcome();
-        let overlay = cspace::overlay(
-            task,
-            outcome,
-            outcome.weights.as_deref(),
-            stretch,
-            1.0 / view.scale,
-        );
-        self.renderer
-            .draw_over(device, queue, target, &overlay, &view, rect);
+/// The configuration-space map and its overlay, in the panel's square (Fig. 8).
+fn space_passes(state: &State, size: [u32; 2], srgb_target: bool) -> [Pass; 2] {
+    let rect = state.space_rect();
+    let task = state.task();
+    let slice = Slice {
+        body: &task.body,
+        contact: task.contact,
+        hip_angle: state.space_hip_angle(),
+        obstacles: &task.obstacles,
+        limb_thickness: task.avoidance.limb_thickness,
+    };
+    let map = cspace::map_uniforms(size, rect, &slice, srgb_target);
+    let (view, stretch) = cspace::angle_view(&task.body, size, rect);
+    let outcome = state.outcome();
+    let weights = outcome.weights.as_deref();
+    let overlay = cspace::overlay(task, outcome, weights, stretch, 1.0 / view.scale);
+    let batch = Batch::new(&overlay, &view, Place::Clip(rect), srgb_target);
+    [Pass::SpaceMap(Box::new(map)), Pass::Primitives(batch)]
+}
+
+/// Saves a picture the drawing worker sent back, as `export` asked.
+fn save(bitmap: &ImageBitmap, export: Export) -> Result<(), String> {
+    match export {
+        Export::Png => {
+            let url = export::png(bitmap)?;
+            dom::download_url("reach.png", &url);
+        }
+        Export::Figure {
+            name,
+            labels,
+            legend,
+            scale,
+            caption,
+        } => {
+            let url = export::compose(bitmap, &labels, &legend, scale, &caption)?;
+            dom::download_url(&name, &url);
+        }
     }
+    Ok(())
 }
 
 impl Page {
@@ -504,8 +553,9 @@ impl Page {
             dom::set_text(description, &describe(state));
         }
         let canvas = &self.canvas;
-        let backend = self.drawing.as_ref().map_or("none", |d| d.gpu.backend);
+        let backend = self.drawing.as_ref().map_or("none", |d| d.backend);
         let _ = canvas.set_attribute("data-backend", backend);
+        self.publish_painted();
         let live = state.panel_rects()[state.preset().map_or(0, |(_, k)| k)];
         let _ = canvas.set_attribute("data-frames", &self.frames.to_string());
         let _ = canvas.set_attribute("data-status", status_code(&state.outcome().status));
@@ -530,6 +580,17 @@ impl Page {
             "null".to_owned()
         };
         let _ = canvas.set_attribute("data-space", &space);
+    }
+}
+
+impl Page {
+    /// Tells tests whether the canvas shows the newest frame (`data-painted`): false while
+    /// the drawing worker has one to draw.
+    fn publish_painted(&self) {
+        let painted = self.drawing.as_ref().is_none_or(|d| d.idle());
+        let _ = self
+            .canvas
+            .set_attribute("data-painted", if painted { "true" } else { "false" });
     }
 }
 

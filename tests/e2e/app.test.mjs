@@ -5,7 +5,7 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   shareBrowser, openPage, waitForFrames, waitForStill, hashFor, result,
-  checkCanvas, decodePng, COLOURS, sameColour, offeredFile, fillField,
+  checkCanvas, decodePng, COLOURS, sameColour, offeredFile, fillField, canvasShot,
 } from './support.mjs';
 
 const VIEWPORT = { width: 1280, height: 800 };
@@ -75,14 +75,14 @@ describe('the interactive page', { timeout: 180_000 }, () => {
 
   test('moving a slider updates the scene, the read-out and the URL', async () => {
     const { page } = await open(hashFor({}, ALL));
-    const before = await page.locator('#scene').screenshot();
+    const before = await canvasShot(page);
     const weightsBefore = (await result(page)).target_posture;
     await setRange(page, 'w_d', 0.21);
     await page.waitForFunction(() => document.getElementById('w_d-value').textContent === '0.21 (wv 0.79)');
     assert.equal((await urlScenario(page, (s) => s.params?.w_d === 0.21)).params.w_d, 0.21);
     const plan = await result(page);
     assert.notDeepEqual(plan.target_posture, weightsBefore, 'the target posture changes with wd');
-    const after = await page.locator('#scene').screenshot();
+    const after = await canvasShot(page);
     assert.notDeepEqual(decodePng(after).pixel(10, 10), undefined);
     assert.ok(!before.equals(after), 'the scene is redrawn');
   });
@@ -164,7 +164,7 @@ describe('the interactive page', { timeout: 180_000 }, () => {
     // the hand path; checkCanvas checks what it covers against the expected colour.
     const counts = await checkCanvas(page, plan.target_posture, below);
     assert.ok(counts.background > 1000);
-    const image = decodePng(await page.locator('#scene').screenshot());
+    const image = decodePng(await canvasShot(page));
     const toPx = ([x, y]) => [Math.floor(view.originX + x * view.scale), Math.floor(view.originY - y * view.scale)];
     const [cx, cy] = toPx([ox, oy - r / 2]);
     assert.ok(sameColour(image.pixel(cx, cy), OBSTACLE) || sameColour(image.pixel(cx, cy), PATH) || sameColour(image.pixel(cx, cy), COLOURS.limb), 'inside the obstacle');

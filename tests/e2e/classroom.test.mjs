@@ -8,7 +8,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng, readmeScreenshot, fillField } from './support.mjs';
+import { shareBrowser, openPage, waitForFrames, waitForStill, hashFor, decodePng, readmeScreenshot, fillField, canvasShot } from './support.mjs';
 
 const require = createRequire(import.meta.url);
 const shared = shareBrowser();
@@ -193,7 +193,7 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
   test('under simulated deuteranopia and protanopia the hand path, the straight move and the target stay apart', async () => {
     const { page } = await open({ width: 1000, height: 700 }, hashFor(AROUND, ['straight', 'path', 'target']));
     await waitForStill(page);
-    const image = decodePng(await page.locator('#scene').screenshot());
+    const image = decodePng(await canvasShot(page));
     const LAYERS = { path: [0x00, 0x72, 0xb2], straight: [0xa8, 0x50, 0x7f], target: [0xd5, 0x5e, 0x00] };
     const found = Object.fromEntries(Object.keys(LAYERS).map((k) => [k, []]));
     for (let y = 0; y < image.height; y += 1) {

@@ -6,7 +6,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown, sameColour } from './support.mjs';
+import { shareBrowser, openPage, waitForFrames, waitForStill, decodePng, shown, sameColour, canvasShot } from './support.mjs';
 
 const shared = shareBrowser();
 
@@ -97,7 +97,7 @@ function speedPeaks(r) {
  */
 async function plotLines(page, id) {
   const lines = JSON.parse(await page.getAttribute(`#${id}`, 'data-lines'));
-  const image = decodePng(await page.locator(`#${id}`).screenshot());
+  const image = decodePng(await canvasShot(page, `#${id}`));
   for (const line of lines) {
     const rgb = [1, 3, 5].map((i) => parseInt(line.colour.slice(i, i + 2), 16));
     line.pixels = 0;
@@ -219,11 +219,11 @@ const CLAIMS = {
       return check.verdict !== null && !check.running;
     }, null, { timeout: 60_000 });
     assert.match((await shown(page)).check.verdict, /^confirmed/, 'the check confirms it');
-    const withTruth = decodePng(await page.locator('#scene').screenshot());
+    const withTruth = decodePng(await canvasShot(page));
     const frames = Number(await page.getAttribute('#scene', 'data-frames'));
     await page.uncheck('#layer-truth');
     await waitForFrames(page, frames + 1);
-    const without = decodePng(await page.locator('#scene').screenshot());
+    const without = decodePng(await canvasShot(page));
     await page.check('#layer-truth');
     assert.ok(pixelsDiffering(withTruth, without) > 100, 'the extreme postures A and B are drawn');
   },
@@ -267,7 +267,7 @@ describe('the twenty figures', { timeout: 600_000 }, () => {
       const results = await openFigure(page, n);
       assert.equal(results.length, (await page.locator('#labels .label-title').count()) || 1, `Fig. ${n}: a result per panel`);
       await CLAIMS[n](results, page);
-      pictures.push(decodePng(await page.locator('.canvas-wrap').screenshot()));
+      pictures.push(decodePng(await canvasShot(page, '.canvas-wrap')));
     }
     for (let i = 0; i < pictures.length; i++) {
       for (let j = i + 1; j < pictures.length; j++) {

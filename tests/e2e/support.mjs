@@ -59,8 +59,9 @@ export const BROWSER = process.env.BROWSER === 'firefox' ? 'firefox' : 'chromium
 const CHROMIUM_FLAGS = {
   // WebGPU on a SwiftShader Vulkan adapter that draws.
   webgpu: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
-  // Neither WebGL nor WebGPU.
-  noGpu: ['--disable-webgl', '--disable-3d-apis'],
+  // Neither WebGL nor WebGPU: with only the first two flags, Chromium still gives a worker's
+  // OffscreenCanvas WebGL2 (where the page draws), so the GPU and its software fallback go too.
+  noGpu: ['--disable-webgl', '--disable-3d-apis', '--disable-gpu', '--disable-software-rasterizer'],
 };
 
 /** Whether the browser under test can be launched with `capability` (a CHROMIUM_FLAGS key):
@@ -162,6 +163,7 @@ export function shareBrowser(capabilities = []) {
  * another browser the screenshot is taken, and must succeed, but is not saved.
  */
 export async function readmeScreenshot(page, name) {
+  await painted(page);
   return page.screenshot(BROWSER === 'chromium' ? { path: join(REPO, 'docs', name) } : {});
 }
 
@@ -228,6 +230,23 @@ export async function waitForFrames(page, atLeast = 1) {
     atLeast,
     { timeout: 30_000 },
   );
+  await painted(page);
+}
+
+/**
+ * Waits until the canvas shows the newest frame: the page draws in a worker
+ * (src/web/painter.rs), which says when it has drawn each frame (`data-painted`), and the
+ * browser shows a drawn frame at its next display frame or two.
+ */
+export async function painted(page) {
+  await page.waitForFunction(() => document.getElementById('scene')?.dataset.painted !== 'false', null, { timeout: 60_000 });
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
+/** A screenshot of the element `selector` (the canvas by default) once it shows the newest frame. */
+export async function canvasShot(page, selector = '#scene') {
+  await painted(page);
+  return page.locator(selector).screenshot();
 }
 
 /** Decodes a PNG buffer into { width, height, pixel(x, y) -> [r, g, b, a] }. */
@@ -369,7 +388,7 @@ export function checkFigure(image, view, posture = [90, 180, 90], extra = []) {
 /** Screenshots the canvas and checks the figure in it; returns what checkFigure counted. */
 export async function checkCanvas(page, posture, extra = []) {
   const view = JSON.parse(await page.getAttribute('#scene', 'data-view'));
-  const image = decodePng(await page.locator('#scene').screenshot());
+  const image = decodePng(await canvasShot(page));
   return checkFigure(image, view, posture, extra);
 }
 
