@@ -44,10 +44,11 @@ pub fn run(job: &mut dyn Job, mut out_of_time: impl FnMut() -> bool) -> bool {
 
 /// The work a plan's step does at most, in posture costs (docs/model.md §9: one stored
 /// posture's cost in one blend, one generated posture, one posture or sample checked against
-/// one obstacle): a millisecond or two natively, a few in the page, so that a frame's budget
-/// is spent in pieces no longer than that. A single blend is never split: with the most
-/// stored postures the page plans, one blend is one step.
-pub const STEP_WORK: usize = 20_000;
+/// one obstacle): under a millisecond natively, a few in the page (where wasm and a busy
+/// machine make it several times slower), so that a frame's budget is overrun by no more than
+/// that. A single blend is never split: with the most stored postures the page plans, one
+/// blend is one step.
+pub const STEP_WORK: usize = 5_000;
 
 /// The work a step may still do, and how far the whole has come, shared between a stepped
 /// `async fn` (which [`Work::spend`]s) and whoever steps it.

@@ -6,6 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::body::Rotations;
+use super::job::Job;
 use super::{Body, InputError, Posture};
 
 /// Default number of stored postures m.
@@ -103,6 +104,58 @@ impl KnowledgeBase {
     }
 }
 
+/// Stored postures a [`KnowledgeRun`] step draws: a few milliseconds in the page.
+pub const BUILD_STEP: usize = 2_000;
+
+/// A random knowledge base built a step at a time ([`Job`]), so that the page builds a large
+/// one between frames: the same postures, in the same order, as [`KnowledgeBase::random`].
+#[derive(Clone, Debug)]
+pub struct KnowledgeRun {
+    body: Body,
+    count: usize,
+    source: PostureSource,
+    postures: Vec<Posture>,
+    rotations: Vec<Rotations>,
+}
+
+impl KnowledgeRun {
+    /// The build of `count` postures drawn from `source` (1 ≤ count ≤ [`MAX_COUNT`]).
+    pub fn new(body: &Body, count: usize, source: PostureSource) -> Result<Self, InputError> {
+        check_count(count, "knowledge.count")?;
+        Ok(Self {
+            body: body.clone(),
+            count,
+            source,
+            postures: reserve(count)?,
+            rotations: reserve(count)?,
+        })
+    }
+
+    /// The knowledge base, once the run is over (else the postures drawn so far).
+    pub fn finish(self) -> KnowledgeBase {
+        KnowledgeBase {
+            postures: self.postures,
+            rotations: self.rotations,
+        }
+    }
+}
+
+impl Job for KnowledgeRun {
+    fn step(&mut self) -> bool {
+        let n = BUILD_STEP.min(self.count - self.postures.len());
+        for _ in 0..n {
+            let posture = self.source.draw(&self.body);
+            self.postures.push(posture);
+            self.rotations.push(posture.rotations());
+        }
+        self.postures.len() == self.count
+    }
+
+    fn progress(&self) -> (usize, usize) {
+        (self.postures.len(), self.count)
+    }
+}
+
 fn check_count(count: usize, field: &str) -> Result<(), InputError> {
     if (1..=MAX_COUNT).contains(&count) {
         Ok(())
@@ -160,6 +213,21 @@ mod tests {
                 "joint {j}: mean {mean}"
             );
         }
+    }
+
+    #[test]
+    fn a_knowledge_base_built_in_steps_is_the_one_built_at_once() {
+        let body = Body::default();
+        let count = 2 * BUILD_STEP + 17;
+        let at_once = KnowledgeBase::random(&body, count, &mut PostureSource::new(3)).unwrap();
+        let mut run = KnowledgeRun::new(&body, count, PostureSource::new(3)).unwrap();
+        let mut steps = 1;
+        while !run.step() {
+            steps += 1;
+        }
+        assert_eq!(steps, 3);
+        assert_eq!(run.progress(), (count, count));
+        assert_eq!(run.finish(), at_once);
     }
 
     #[test]

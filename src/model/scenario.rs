@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use super::avoidance::AvoidanceParams;
 use super::body::{ContactPoint, DEFAULT_LIMITS, DEFAULT_SEGMENTS, DEFAULT_START, JOINT_COUNT};
 use super::cost::{CostParams, DEFAULT_EXPENSE, DEFAULT_W_D};
-use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, PostureSource};
+use super::knowledge::{DEFAULT_COUNT, DEFAULT_SEED, KnowledgeRun, PostureSource};
 use super::obstacle::Obstacle;
 use super::planning::{
     Correction, DEFAULT_ACCEPTABLE_DISTANCE, DEFAULT_BETA, DEFAULT_MAX_CYCLES,
@@ -253,7 +253,7 @@ impl Scenario {
     pub fn to_task_cached(&self, cache: &mut KnowledgeCache) -> Result<Task, InputError> {
         let body = Body::new(self.body.segments, self.body.limits, self.body.hip)?;
         let contact = self.contact.to_contact()?;
-        let key = (self.knowledge.clone(), self.body.limits);
+        let key = knowledge_key(self);
         let knowledge = match &cache.stored {
             Some((stored_key, knowledge)) if *stored_key == key => Arc::clone(knowledge),
             _ => {
@@ -401,6 +401,41 @@ type KnowledgeKey = (KnowledgeSpec, [[f64; 2]; JOINT_COUNT]);
 #[derive(Clone, Debug, Default)]
 pub struct KnowledgeCache {
     stored: Option<(KnowledgeKey, Arc<KnowledgeBase>)>,
+}
+
+impl KnowledgeCache {
+    /// The build, a step at a time, of `scenario`'s knowledge base when it is a random one of
+    /// more than `over` postures that is not the one kept; `None` when [`Scenario::to_task_cached`]
+    /// may build it at once. Errors are those the scenario's body and count would give there.
+    pub fn stepped_build(
+        &self,
+        scenario: &Scenario,
+        over: usize,
+    ) -> Result<Option<KnowledgeRun>, InputError> {
+        let spec = &scenario.knowledge;
+        let count = spec.count.unwrap_or(DEFAULT_COUNT);
+        let kept = matches!(&self.stored, Some((key, _)) if *key == knowledge_key(scenario));
+        if spec.postures.is_some() || count <= over || kept {
+            return Ok(None);
+        }
+        let body = Body::new(
+            scenario.body.segments,
+            scenario.body.limits,
+            scenario.body.hip,
+        )?;
+        let source = PostureSource::new(spec.seed.unwrap_or(DEFAULT_SEED));
+        KnowledgeRun::new(&body, count, source).map(Some)
+    }
+
+    /// Keeps `knowledge`, built (by [`Self::stepped_build`]'s run) for `scenario`.
+    pub fn keep(&mut self, scenario: &Scenario, knowledge: KnowledgeBase) {
+        self.stored = Some((knowledge_key(scenario), Arc::new(knowledge)));
+    }
+}
+
+/// What a knowledge base is kept under: its description and the joint ranges it is drawn in.
+fn knowledge_key(scenario: &Scenario) -> KnowledgeKey {
+    (scenario.knowledge.clone(), scenario.body.limits)
 }
 
 impl ContactSpec {

@@ -326,8 +326,9 @@ impl Controls {
                     [_] => Vec::new(),
                     panels => panels.iter().map(|p| p.title.as_str()).collect(),
                 });
-        let shown: Vec<String> = (0..t.variants.child_element_count())
-            .filter_map(|k| t.variants.query_selector_all("button").ok()?.item(k))
+        let buttons = t.variants.children();
+        let shown: Vec<String> = (0..buttons.length())
+            .filter_map(|k| buttons.item(k))
             .map(|e| e.text_content().unwrap_or_default())
             .collect();
         if shown != labels {
@@ -338,17 +339,15 @@ impl Controls {
             }
         }
         let variant = app.preset().map_or(0, |(_, v)| v);
-        let buttons = t.variants.query_selector_all("button").ok();
-        for k in 0..buttons.as_ref().map_or(0, |b| b.length()) {
-            if let Some(b) = buttons.as_ref().and_then(|b| b.item(k)) {
+        let buttons = t.variants.children();
+        for k in 0..buttons.length() {
+            if let Some(b) = buttons.item(k) {
                 let pressed = if k as usize == variant {
                     "true"
                 } else {
                     "false"
                 };
-                let _ = b
-                    .unchecked_into::<Element>()
-                    .set_attribute("aria-pressed", pressed);
+                dom::set_attribute(&b, "aria-pressed", pressed);
             }
         }
         let hip = app.space_hip_angle();
@@ -356,14 +355,12 @@ impl Controls {
         dom::set_text(&t.hip.output, &format!("{hip:.0}°"));
         dom::set_checked(&t.follow, app.space_follows());
         for (panel, b) in &t.panels {
-            let _ = b.set_attribute(
-                "aria-pressed",
-                if app.panel() == *panel {
-                    "true"
-                } else {
-                    "false"
-                },
-            );
+            let pressed = if app.panel() == *panel {
+                "true"
+            } else {
+                "false"
+            };
+            dom::set_attribute(b, "aria-pressed", pressed);
         }
     }
 
@@ -594,19 +591,17 @@ fn select(parent: &Element, id: &str, label: &str, options: &[(&str, &str)]) -> 
     select
 }
 
+/// Gives `select` these options (value, text), unless it has them: what it was given last is
+/// kept in its `data-options`, so that an unchanged list costs one attribute read a frame.
 fn replace_options(select: &HtmlSelectElement, options: &[(String, String)]) {
-    let current: Vec<(String, String)> = (0..select.length())
-        .filter_map(|i| select.item(i))
-        .map(|o| {
-            (
-                o.get_attribute("value").unwrap_or_default(),
-                o.text_content().unwrap_or_default(),
-            )
-        })
+    let key: String = options
+        .iter()
+        .map(|(value, text)| format!("{value}\u{1f}{text}\u{1e}"))
         .collect();
-    if current == options {
+    if select.get_attribute("data-options").as_deref() == Some(key.as_str()) {
         return;
     }
+    let _ = select.set_attribute("data-options", &key);
     select.set_inner_html("");
     for (value, text) in options {
         append(select, &element("option", &[("value", value)], Some(text)));

@@ -112,6 +112,14 @@ pub fn set_text(element: &Element, text: &str) {
     }
 }
 
+/// Sets an element's attribute, only if it differs (a write costs the browser a style check
+/// even when the value is the same).
+pub fn set_attribute(element: &Element, name: &str, value: &str) {
+    if element.get_attribute(name).as_deref() != Some(value) {
+        let _ = element.set_attribute(name, value);
+    }
+}
+
 /// Selects `value` in a select, only if it is not selected already.
 pub fn set_choice(select: &web_sys::HtmlSelectElement, value: &str) {
     if select.value() != value {

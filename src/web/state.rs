@@ -20,7 +20,7 @@ use super::presets::{Frame, Panel, Preset, presets};
 use crate::model::avoidance::{Criterion, Stage};
 use crate::model::check::{Check, CheckRun, Verdict};
 use crate::model::job::{self, Job, PlanJob};
-use crate::model::knowledge::DEFAULT_COUNT;
+use crate::model::knowledge::{DEFAULT_COUNT, KnowledgeRun};
 use crate::model::planning::Refine;
 use crate::model::report::PlanReport;
 use crate::model::scenario::{ContactSpec, KnowledgeCache, ObstacleSpec};
@@ -51,6 +51,9 @@ pub const PAGE_MAX_POSTURES: usize = 100_000;
 /// Up to this many stored postures × obstacles a plan is begun and stepped within the message
 /// that asks for it, so that a drag is answered at once; heavier ones wait for the next frame.
 const LIGHT_POSTURE_OBSTACLES: usize = 20_000;
+/// Up to this many stored postures a new random knowledge base is drawn within the message;
+/// a larger one is drawn between frames, a step at a time, before its plan begins.
+const LIGHT_KNOWLEDGE: usize = 5_000;
 /// Among obstacles, the most stored postures × obstacles the page plans, so that the search
 /// (its collision tests of every stored posture, stepped) ends within seconds.
 pub const PAGE_MAX_POSTURE_OBSTACLES: usize = 200_000;
@@ -285,6 +288,8 @@ pub struct State {
     version: u64,
     /// The plan under way and the scenario it is for.
     plan: Option<Running<(PlanJob, Scenario)>>,
+    /// The knowledge base being drawn, between frames, for the scenario to plan next.
+    building: Option<Running<(KnowledgeRun, Scenario)>>,
     learning: Option<LearningJob>,
     /// The ground-truth check under way on the task shown, and the last one's result with its
     /// verdict on the outcome (docs/model.md §7).
@@ -363,6 +368,7 @@ impl State {
             space_follows: true,
             version: 0,
             plan: None,
+            building: None,
             learning: None,
             check: None,
             checked: None,
@@ -567,6 +573,15 @@ impl State {
     /// over within a frame's budget, else between frames (the scenario shown stays until then).
     fn replace(&mut self, next: Scenario) -> Result<(), InputError> {
         check_page_limits(&next)?;
+        if let Some(run) = self.cache.stepped_build(&next, LIGHT_KNOWLEDGE)? {
+            self.version += 1;
+            self.plan = None;
+            self.building = Some(Running {
+                job: (run, next),
+                version: self.version,
+            });
+            return Ok(());
+        }
         let task = next.to_task_cached(&mut self.cache)?;
         let light = posture_count(&next).1 * next.obstacles.len().max(1) <= LIGHT_POSTURE_OBSTACLES;
         let job = PlanJob::begin(task, true)?;
@@ -576,17 +591,53 @@ impl State {
             version: self.version,
         });
         if light {
-            self.work_on_plan();
+            self.work_on_plan(self.frame_end());
         }
         Ok(())
     }
 
-    /// Carries the plan under way on for a frame's budget; commits it when it is over.
-    fn work_on_plan(&mut self) {
+    /// Carries the knowledge base being drawn on until `until` (at least a step); once it is
+    /// drawn, keeps it and plans the scenario it is for.
+    fn work_on_building(&mut self, until: f64) {
+        let Some(running) = self.building.as_mut() else {
+            return;
+        };
+        if !run_until(&mut running.job.0, self.clock, until) {
+            return;
+        }
+        let Some(Running {
+            job: (run, next),
+            version,
+        }) = self.building.take()
+        else {
+            return;
+        };
+        if version != self.version {
+            return;
+        }
+        self.cache.keep(&next, run.finish());
+        let linked = self.in_link.as_ref() == Some(&next);
+        if let Err(e) = self.replace(next) {
+            if linked {
+                self.refuse_link(&format!("was refused ({e})"));
+            } else {
+                self.refuse(&e.to_string());
+            }
+        }
+    }
+
+    /// When a frame's budget for stepped work, begun now, ends (on the state's clock).
+    fn frame_end(&self) -> f64 {
+        (self.clock)() + FRAME_BUDGET_MS
+    }
+
+    /// Carries the plan under way on until `until` (at least a step); commits it when it is
+    /// over.
+    fn work_on_plan(&mut self, until: f64) {
         let Some(running) = self.plan.as_mut() else {
             return;
         };
-        if !run_for_budget(&mut running.job.0, self.clock) {
+        if !run_until(&mut running.job.0, self.clock, until) {
             return;
         }
         let Some(Running { job, version }) = self.plan.take() else {
@@ -630,7 +681,7 @@ impl State {
 
     /// Carries the check on for a frame's budget; keeps its result and verdict when it is over,
     /// unless the scenario changed since it began.
-    fn work_on_check(&mut self) {
+    fn work_on_check(&mut self, until: f64) {
         let Some(running) = self.check.as_mut() else {
             return;
         };
@@ -638,7 +689,7 @@ impl State {
             self.check = None;
             return;
         }
-        if !run_for_budget(&mut running.job, self.clock) {
+        if !run_until(&mut running.job, self.clock, until) {
             return;
         }
         if let Some(Running { job, .. }) = self.check.take() {
@@ -946,16 +997,22 @@ impl State {
             self.plan_link(scenario);
             self.note(Change::All);
         }
+        // The plan, the learning run and the check share one frame's budget.
+        let until = self.frame_end();
+        if self.building.is_some() {
+            self.work_on_building(until);
+            self.note_work(self.building.is_none() && self.plan.is_none());
+        }
         if self.plan.is_some() {
-            self.work_on_plan();
+            self.work_on_plan(until);
             self.note_work(self.plan.is_none());
         }
         if self.learning.is_some() {
-            self.work_on_learning();
+            self.work_on_learning(until);
             self.note_work(self.learning.is_none());
         }
         if self.check.is_some() {
-            self.work_on_check();
+            self.work_on_check(until);
             self.note_work(self.check.is_none());
         }
         if self.url_due && now - self.url_written >= URL_INTERVAL_MS {
@@ -1009,12 +1066,12 @@ impl State {
         }
     }
 
-    /// Carries the learning run on for a frame's budget.
-    fn work_on_learning(&mut self) {
+    /// Carries the learning run on until `until` (at least a step).
+    fn work_on_learning(&mut self, until: f64) {
         let Some(job) = self.learning.as_mut() else {
             return;
         };
-        let done = run_for_budget(job, self.clock);
+        let done = run_until(job, self.clock, until);
         self.learning_shown = job.shown(done);
         if done {
             self.learning = None;
@@ -1139,9 +1196,13 @@ impl State {
         self.learning.is_some()
     }
 
-    /// How far the plan under way has come, if one is.
+    /// How far the plan under way has come, if one is ((0, 0) while its knowledge base is drawn).
     pub fn progress(&self) -> Option<(usize, usize)> {
-        self.plan.as_ref().map(|r| r.job.0.progress())
+        let building = || self.building.as_ref().map(|_| (0, 0));
+        self.plan
+            .as_ref()
+            .map(|r| r.job.0.progress())
+            .or_else(building)
     }
 
     /// How far the check under way has come, if one is.
@@ -1349,6 +1410,15 @@ impl State {
     /// The status line and whether it is an error: the plan under way, else the notice, else
     /// the outcome's summary.
     pub fn status_line(&self) -> (String, bool) {
+        if let Some(running) = &self.building {
+            let (drawn, count) = running.job.0.progress();
+            let line = format!(
+                "{} · drawing the {count} stored postures… {} %",
+                self.backend,
+                100 * drawn / count.max(1)
+            );
+            return (line, false);
+        }
         match (&self.notice, self.progress()) {
             (_, Some((_, 0))) => (
                 format!("{} · planning the target posture…", self.backend),
@@ -1503,10 +1573,9 @@ impl State {
     }
 }
 
-/// Steps `job` for one frame's budget of `clock`; whether it is over.
-fn run_for_budget(job: &mut dyn Job, clock: fn() -> f64) -> bool {
-    let begun = clock();
-    job::run(job, || clock() - begun >= FRAME_BUDGET_MS)
+/// Steps `job` until `clock` reaches `until` (at least one step); whether it is over.
+fn run_until(job: &mut dyn Job, clock: fn() -> f64, until: f64) -> bool {
+    job::run(job, || clock() >= until)
 }
 
 /// The layers figure `preset` opens with: its own (the joint angles among them where the

@@ -352,6 +352,9 @@ fn the_check_runs_on_demand_and_a_scenario_change_drops_it() {
         "the stale check is dropped"
     );
     let mut state = sized(&hash(AROUND), racing);
+    while state.progress().is_some() {
+        state.update(Msg::Tick { now: 0.0 });
+    }
     state.update(Msg::RunCheck);
     for now in 0..10_000 {
         if state.check_progress().is_none() {
@@ -1017,4 +1020,27 @@ fn a_figure_plays_until_every_panel_has_ended_its_movement() {
     assert!(longest > state.outcome().movement_time);
     assert_eq!(state.playback().time_ms, longest);
     assert!(!state.playback().playing);
+}
+
+#[test]
+fn a_large_knowledge_base_is_drawn_between_frames_and_then_planned_as_at_once() {
+    use crate::model::knowledge::BUILD_STEP;
+    let scenario = r#"{"knowledge": {"count": 25000, "seed": 4}}"#;
+    let mut state = sized(&hash(scenario), racing);
+    let mut lines = Vec::new();
+    while state.progress().is_some() {
+        lines.push(state.status_line().0);
+        state.update(Msg::Tick { now: 0.0 });
+    }
+    let drawing = lines
+        .iter()
+        .filter(|l| l.contains("drawing the 25000 stored postures"))
+        .count();
+    assert!(
+        drawing >= 25_000 / BUILD_STEP - 1,
+        "the postures were drawn over {drawing} frames: {lines:?}"
+    );
+    let task = Scenario::from_json(scenario).unwrap().to_task().unwrap();
+    assert!(state.outcome() == &task.plan(true).unwrap());
+    assert_eq!(state.task().knowledge.len(), 25_000);
 }
