@@ -1,7 +1,11 @@
 //! The page's side of the drawing worker ([`super::paint_worker`], started from
 //! `web/paint.js`): the page's canvas is handed to the worker, and each drawing is sent to it as
 //! a [`Frame`]'s bytes. While the worker draws one frame, only the newest of those made
-//! meanwhile is kept, so a slow GPU shows fewer frames instead of falling behind.
+//! meanwhile is kept, so a slow GPU shows fewer frames instead of falling behind; and after each
+//! frame the page waits twice as long as it took to draw before sending the next, so that where
+//! the GPU is the CPU (software rendering) drawing takes at most about a third of the machine and
+//! the page's own thread keeps the rest. With a GPU a frame takes a millisecond or two, and the
+//! wait is lost in the display's 16 ms.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -14,6 +18,9 @@ use crate::render::frame::Frame;
 /// The drawing worker's script, relative to the page (index.html and bench.html both sit
 /// beside web/).
 const WORKER_SCRIPT: &str = "web/paint.js";
+
+/// How long the worker rests after a frame, in times the frame took.
+const REST: f64 = 2.0;
 
 /// What the worker said.
 pub enum Reply {
@@ -39,9 +46,13 @@ pub struct Painter {
     pub srgb_target: bool,
     /// Frames sent and not yet drawn.
     in_flight: u32,
-    /// The newest frame made while another was being drawn, sent once it is done.
+    /// The newest frame made while another was being drawn (or the worker rests), sent once
+    /// it is done.
     waiting: Option<Vec<u8>>,
     next_id: u32,
+    /// When the last frame was sent, and until when the worker rests after drawing it (ms).
+    sent_at: f64,
+    rest_until: f64,
 }
 
 impl Painter {
@@ -65,6 +76,8 @@ impl Painter {
                         in_flight: 0,
                         waiting: None,
                         next_id: 0,
+                        sent_at: 0.0,
+                        rest_until: 0.0,
                     });
                 }
                 _ => {
@@ -98,13 +111,20 @@ impl Painter {
         self.in_flight == 0 && self.waiting.is_none()
     }
 
-    /// Has `frame` drawn: now if the worker is idle, else once it is (replacing any frame
-    /// already waiting).
+    /// Has `frame` drawn: now if the worker is idle and rested, else once it is (replacing
+    /// any frame already waiting; [`Self::flush`] sends it).
     pub fn paint(&mut self, frame: &Frame) {
-        let bytes = frame.to_bytes();
-        if self.in_flight > 0 {
-            self.waiting = Some(bytes);
-        } else {
+        self.waiting = Some(frame.to_bytes());
+        self.flush();
+    }
+
+    /// Sends the frame waiting, if the worker is idle and rested (the shell asks every
+    /// animation frame).
+    pub fn flush(&mut self) {
+        if self.in_flight == 0
+            && now() >= self.rest_until
+            && let Some(bytes) = self.waiting.take()
+        {
             self.post(&bytes, false);
         }
     }
@@ -124,11 +144,8 @@ impl Painter {
         match text("kind").as_str() {
             "drawn" => {
                 self.in_flight = self.in_flight.saturating_sub(1);
-                if self.in_flight == 0
-                    && let Some(waiting) = self.waiting.take()
-                {
-                    self.post(&waiting, false);
-                }
+                let drawn_at = now();
+                self.rest_until = drawn_at + REST * (drawn_at - self.sent_at);
                 Reply::Drawn
             }
             "image" => Reply::Image {
@@ -159,9 +176,17 @@ impl Painter {
             .is_ok()
         {
             self.in_flight += 1;
+            self.sent_at = now();
         }
         id
     }
+}
+
+/// Milliseconds since the page opened.
+fn now() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
 }
 
 fn start_worker() -> Result<Worker, String> {

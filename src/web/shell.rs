@@ -246,6 +246,7 @@ impl Shell {
             }
         }
         self.show();
+        self.flush_painter();
         self.pumping.set(false);
         if let Some(id) = self.focus_after_show.take()
             && let Ok(element) = dom::by_id::<HtmlElement>(id)
@@ -337,6 +338,14 @@ impl Shell {
             .borrow_mut()
             .update(Msg::Resize { size, pixel_ratio });
         asked
+    }
+
+    /// Sends the drawing worker the frame waiting for it, once it is free to draw it.
+    fn flush_painter(&self) {
+        let mut page = self.page.borrow_mut();
+        if let Some(painter) = &mut page.drawing {
+            painter.flush();
+        }
     }
 
     /// What the drawing worker said: a frame drawn, a picture to save, a problem or a panic.
@@ -664,15 +673,24 @@ fn show(status: &HtmlElement, message: &str, error: bool) {
     let _ = status.class_list().toggle_with_force("error", error);
 }
 
+/// Rewrites the address's hash, in a task of its own: a rewrite can cost the browser tens of
+/// milliseconds, which would otherwise add to a frame's.
 fn write_url(hash: &str) {
     let Some(window) = web_sys::window() else {
         return;
     };
-    if let Ok(history) = window.history() {
-        let search = window.location().search().unwrap_or_default();
-        let _ =
-            history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("{search}{hash}")));
-    }
+    let hash = hash.to_owned();
+    let rewrite = Closure::once_into_js(move || {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        if let Ok(history) = window.history() {
+            let search = window.location().search().unwrap_or_default();
+            let url = format!("{search}{hash}");
+            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&url));
+        }
+    });
+    let _ = window.set_timeout_with_callback(rewrite.unchecked_ref());
 }
 
 /// The canvas's displayed size in physical pixels, as a message.

@@ -294,6 +294,9 @@ pub struct State {
     /// The ground-truth check under way on the task shown, and the last one's result with its
     /// verdict on the outcome (docs/model.md §7).
     check: Option<Running<CheckRun>>,
+    /// Whether the check of an insoluble verdict just shown begins at the next frame (the
+    /// frame that shows a new plan does no other stepped work).
+    check_due: bool,
     checked: Option<(Check, Verdict)>,
     learning_shown: learning::Shown,
     /// An error to keep showing in the status line until the next successful change.
@@ -369,6 +372,7 @@ impl State {
             version: 0,
             plan: None,
             building: None,
+            check_due: false,
             learning: None,
             check: None,
             checked: None,
@@ -660,9 +664,7 @@ impl State {
         }
         self.checked = None;
         self.check = None;
-        if matches!(self.outcome.status, ReachStatus::Insoluble(_)) {
-            self.start_check();
-        }
+        self.check_due = matches!(self.outcome.status, ReachStatus::Insoluble(_));
     }
 
     /// Begins the ground-truth check of the task shown, to go on between frames.
@@ -997,21 +999,27 @@ impl State {
             self.plan_link(scenario);
             self.note(Change::All);
         }
-        // The plan, the learning run and the check share one frame's budget.
+        if std::mem::take(&mut self.check_due) && self.plan.is_none() && self.building.is_none() {
+            self.start_check();
+        }
+        // The plan, the learning run and the check share one frame's budget; a frame that
+        // shows a new plan (its whole page to update) does no more.
         let until = self.frame_end();
+        let mut committed = false;
         if self.building.is_some() {
             self.work_on_building(until);
             self.note_work(self.building.is_none() && self.plan.is_none());
         }
         if self.plan.is_some() {
             self.work_on_plan(until);
-            self.note_work(self.plan.is_none());
+            committed = self.plan.is_none();
+            self.note_work(committed);
         }
-        if self.learning.is_some() {
+        if self.learning.is_some() && !committed {
             self.work_on_learning(until);
             self.note_work(self.learning.is_none());
         }
-        if self.check.is_some() {
+        if self.check.is_some() && !committed {
             self.work_on_check(until);
             self.note_work(self.check.is_none());
         }
@@ -1207,7 +1215,8 @@ impl State {
 
     /// How far the check under way has come, if one is.
     pub fn check_progress(&self) -> Option<(usize, usize)> {
-        self.check.as_ref().map(|r| r.job.progress())
+        let due = || self.check_due.then_some((0, 1));
+        self.check.as_ref().map(|r| r.job.progress()).or_else(due)
     }
 
     /// The last check's result and its verdict on the outcome shown, once it is over.
@@ -1559,7 +1568,7 @@ impl State {
             "playing": self.playback.playing,
             "views": self.views_json(),
             "check": {
-                "running": self.check.is_some(),
+                "running": self.check.is_some() || self.check_due,
                 "progress": self.check_progress().map(|(d, t)| [d, t]),
                 "verdict": self.checked.as_ref().map(|(_, v)| v.code()),
             },
