@@ -18,8 +18,9 @@ use crate::render::Color;
 use crate::render::reach::palette;
 use crate::render::scene::{JOINT, SCENERY};
 
-/// A canvas's displayed size in physical pixels, kept between draws: `None` until measured (and
-/// again once a resize clears it).
+/// A canvas's displayed size in physical pixels, kept between draws: `None` until measured,
+/// then set from the page's resize observer's entries (`shell.rs`), so that a draw never forces
+/// the browser to lay the page out.
 pub type KeptSize = Rc<Cell<Option<(u32, u32)>>>;
 
 /// A plot canvas and its context.

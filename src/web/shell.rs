@@ -702,26 +702,46 @@ fn resize_msg(canvas: &HtmlCanvasElement) -> Msg {
     }
 }
 
-/// Sends the canvas's size whenever it or a plot's canvas changes size, for the life of the
-/// page; a plot's kept size is cleared then, to be measured at its next draw.
+/// Sends the canvas's size whenever it changes, and keeps each plot's size as the browser
+/// reports it, for the life of the page: read from the observer's entries, after the
+/// browser's own layout, so that no draw forces one.
 fn observe_resizes(
     canvas: &HtmlCanvasElement,
     plots: impl Iterator<Item = (HtmlCanvasElement, KeptSize)>,
     inbox: &Rc<Inbox>,
 ) -> Result<(), String> {
     let plots: Vec<_> = plots.collect();
-    let kept: Vec<_> = plots.iter().map(|(_, kept)| Rc::clone(kept)).collect();
+    let watched: Vec<HtmlCanvasElement> = plots.iter().map(|(plot, _)| plot.clone()).collect();
     let (i, c) = (Rc::clone(inbox), canvas.clone());
-    let on_resize = Closure::<dyn FnMut()>::new(move || {
-        for size in &kept {
-            size.set(None);
+    let sent = Cell::new(None);
+    let on_resize = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+        let mut plot_changed = false;
+        for entry in entries.iter() {
+            let entry: web_sys::ResizeObserverEntry = entry.unchecked_into();
+            let target = entry.target();
+            if let Some((_, kept)) = plots
+                .iter()
+                .find(|(plot, _)| plot.unchecked_ref::<Element>() == &target)
+            {
+                let rect = entry.content_rect();
+                let ratio = dom::pixel_ratio();
+                let px = |v: f64| (v * ratio).round().max(1.0) as u32;
+                let size = Some((px(rect.width()), px(rect.height())));
+                plot_changed |= kept.replace(size) != size;
+            }
         }
-        i.send(resize_msg(&c));
+        let msg = resize_msg(&c);
+        if let Msg::Resize { size, pixel_ratio } = &msg {
+            let now = Some((*size, pixel_ratio.to_bits()));
+            if sent.replace(now) != now || plot_changed {
+                i.send(msg);
+            }
+        }
     });
     let observer = web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref())
         .map_err(|_| "this browser has no ResizeObserver")?;
     observer.observe(canvas);
-    for (plot, _) in &plots {
+    for plot in &watched {
         observer.observe(plot);
     }
     on_resize.forget();
