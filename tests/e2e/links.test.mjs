@@ -3,13 +3,14 @@
 // links beyond what the page plans are refused, saying why. The longest main-thread task once the
 // first frame is drawn is measured with PerformanceObserver's `longtask` entries (tasks over 50
 // ms), printed, with the start-up's (the page's first layout, the GPU's pipelines, the first frame:
-// the same whatever the link) beside it, and held to issue 13's bound when asked for:
-// `REACH_LONGTASK_MS=100 node --test links.test.mjs`. The plan and the check go on in pieces of a
-// few milliseconds (src/model/job.rs), 8 ms of them a frame, and a frame that only shows their
-// progress does not redraw the picture. What is left of a drawn frame where Chromium composites in
-// software (headless, SwiftShader) is mostly its read-back of the canvas, which waits for the GPU
-// process to draw it: on the 2-core CI machine that alone passes 100 ms, so the bound is not
-// asserted by default. Firefox reports no long tasks, so there the bound is not measured.
+// the same whatever the link) beside it, and held to issue 13's bound of 100 ms
+// (`REACH_LONGTASK_MS` sets another, for a slower machine). What keeps it there
+// (docs/model.md §9): the plan, the check, a learning run and a large knowledge base go on in
+// pieces of a few milliseconds, sharing 8 ms a frame; a frame that only shows their progress does
+// not redraw the picture; and the picture is drawn in a worker (src/web/painter.rs), so that
+// where Chromium composites in software (headless, SwiftShader) its read-back of the canvas, which
+// alone passed 100 ms a frame on the 2-core CI machine, no longer falls on the page's thread.
+// Firefox reports no long tasks, so there the bound is not measured.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support.mjs';
@@ -17,8 +18,8 @@ import { shareBrowser, openPage, waitForFrames, hashFor, shown } from './support
 const VIEWPORT = { width: 1280, height: 800 };
 const LAYERS = ['knowledge', 'obstacles', 'construction', 'straight', 'ghosts', 'path', 'target', 'figure'];
 const shared = shareBrowser();
-/** Issue 13's bound on a main-thread task (ms), when REACH_LONGTASK_MS asks for one. */
-const LONGTASK_MS = Number(process.env.REACH_LONGTASK_MS ?? Infinity);
+/** Issue 13's bound on a main-thread task (ms), or REACH_LONGTASK_MS's. */
+const LONGTASK_MS = Number(process.env.REACH_LONGTASK_MS ?? 100);
 
 /**
  * Records every long task's start and duration in window.longTasks, from the page's start, and
