@@ -1550,7 +1550,7 @@ impl State {
     }
 
     /// What the page shows, as JSON for the handle that tests and the benchmark use:
-    /// `status` (the outcome's code), `pending` (a plan under way), `progress`, `notice`,
+    /// `status` (the outcome's code), `pending` (a plan, or its knowledge base, under way), `progress`, `notice`,
     /// `summary` (the status line), `time_ms`, `movement_ms`, `playing`, `views` (each panel's
     /// viewport and view), `check` (the ground-truth check: `running`, `progress`, `verdict`'s
     /// code), `learning`.
@@ -1558,7 +1558,7 @@ impl State {
         let (line, error) = self.status_line();
         serde_json::json!({
             "status": status_code(&self.outcome.status),
-            "pending": self.plan.is_some(),
+            "pending": self.plan.is_some() || self.building.is_some(),
             "progress": self.progress().map(|(d, t)| [d, t]),
             "notice": self.notice,
             "summary": line,

@@ -1029,6 +1029,11 @@ fn a_large_knowledge_base_is_drawn_between_frames_and_then_planned_as_at_once() 
     let mut state = sized(&hash(scenario), racing);
     let mut lines = Vec::new();
     while state.progress().is_some() {
+        let shown: serde_json::Value = serde_json::from_str(&state.shown_json()).unwrap();
+        assert_eq!(
+            shown["pending"], true,
+            "pending while the postures are drawn"
+        );
         lines.push(state.status_line().0);
         state.update(Msg::Tick { now: 0.0 });
     }
