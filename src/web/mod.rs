@@ -11,6 +11,7 @@ pub mod gesture;
 pub mod interaction;
 pub mod learning;
 pub mod link;
+pub mod pacing;
 pub mod plot_lines;
 pub mod presets;
 pub mod print;

@@ -1,26 +1,20 @@
 //! The page's side of the drawing worker ([`super::paint_worker`], started from
 //! `web/paint.js`): the page's canvas is handed to the worker, and each drawing is sent to it as
-//! a [`Frame`]'s bytes. While the worker draws one frame, only the newest of those made
-//! meanwhile is kept, so a slow GPU shows fewer frames instead of falling behind; and after each
-//! frame the page waits twice as long as it took to draw before sending the next, so that where
-//! the GPU is the CPU (software rendering) drawing takes at most about a third of the machine and
-//! the page's own thread keeps the rest. With a GPU a frame takes a millisecond or two, and the
-//! wait is lost in the display's 16 ms.
+//! a [`Frame`]'s bytes, paced by [`Pacing`]: while the worker draws one frame only the newest
+//! made meanwhile is kept, and after each it rests twice as long as the frame took.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, ImageBitmap, MessageEvent, Worker, WorkerOptions, WorkerType};
 
 use super::gpu::Preference;
+use super::pacing::Pacing;
 use super::wire::{field, object};
 use crate::render::frame::Frame;
 
 /// The drawing worker's script, relative to the page (index.html and bench.html both sit
 /// beside web/).
 const WORKER_SCRIPT: &str = "web/paint.js";
-
-/// How long the worker rests after a frame, in times the frame took.
-const REST: f64 = 2.0;
 
 /// What the worker said.
 pub enum Reply {
@@ -44,15 +38,9 @@ pub struct Painter {
     pub backend: &'static str,
     /// Whether the canvas's format encodes sRGB (frames must be built for it).
     pub srgb_target: bool,
-    /// Frames sent and not yet drawn.
-    in_flight: u32,
-    /// The newest frame made while another was being drawn (or the worker rests), sent once
-    /// it is done.
-    waiting: Option<Vec<u8>>,
+    /// The frames (their bytes) on their way to the worker.
+    pacing: Pacing<Vec<u8>>,
     next_id: u32,
-    /// When the last frame was sent, and until when the worker rests after drawing it (ms).
-    sent_at: f64,
-    rest_until: f64,
 }
 
 impl Painter {
@@ -73,11 +61,8 @@ impl Painter {
                         worker,
                         backend: backend_name(&field(&answer, "backend")),
                         srgb_target: field(&answer, "srgb").is_truthy(),
-                        in_flight: 0,
-                        waiting: None,
+                        pacing: Pacing::default(),
                         next_id: 0,
-                        sent_at: 0.0,
-                        rest_until: 0.0,
                     });
                 }
                 _ => {
@@ -108,23 +93,20 @@ impl Painter {
 
     /// Whether every frame sent has been drawn (the canvas shows the newest).
     pub fn idle(&self) -> bool {
-        self.in_flight == 0 && self.waiting.is_none()
+        self.pacing.idle()
     }
 
     /// Has `frame` drawn: now if the worker is idle and rested, else once it is (replacing
     /// any frame already waiting; [`Self::flush`] sends it).
     pub fn paint(&mut self, frame: &Frame) {
-        self.waiting = Some(frame.to_bytes());
+        self.pacing.hold(frame.to_bytes());
         self.flush();
     }
 
     /// Sends the frame waiting, if the worker is idle and rested (the shell asks every
     /// animation frame).
     pub fn flush(&mut self) {
-        if self.in_flight == 0
-            && now() >= self.rest_until
-            && let Some(bytes) = self.waiting.take()
-        {
+        if let Some(bytes) = self.pacing.due(now()) {
             self.post(&bytes, false);
         }
     }
@@ -132,20 +114,18 @@ impl Painter {
     /// Has `frame` drawn and sent back as an image ([`Reply::Image`] with the number returned);
     /// never dropped for a newer frame.
     pub fn paint_for_image(&mut self, frame: &Frame) -> u32 {
-        if let Some(waiting) = self.waiting.take() {
+        if let Some(waiting) = self.pacing.take() {
             self.post(&waiting, false);
         }
         self.post(&frame.to_bytes(), true)
     }
 
-    /// Reads what the worker said in `message`, sending the waiting frame once one is drawn.
+    /// Reads what the worker said in `message` (a frame drawn begins the worker's rest).
     pub fn read(&mut self, message: &JsValue) -> Reply {
         let text = |name| field(message, name).as_string().unwrap_or_default();
         match text("kind").as_str() {
             "drawn" => {
-                self.in_flight = self.in_flight.saturating_sub(1);
-                let drawn_at = now();
-                self.rest_until = drawn_at + REST * (drawn_at - self.sent_at);
+                self.pacing.drawn(now());
                 Reply::Drawn
             }
             "image" => Reply::Image {
@@ -175,8 +155,7 @@ impl Painter {
             .post_message_with_transfer(&message, &transfer)
             .is_ok()
         {
-            self.in_flight += 1;
-            self.sent_at = now();
+            self.pacing.sent(now());
         }
         id
     }
