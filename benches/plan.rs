@@ -21,7 +21,7 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use glam::DVec2;
 use reach::model::avoidance::AvoidanceParams;
 use reach::model::body::DEFAULT_START;
-use reach::model::bounds::{LIMBS, MAX_POSTURE_COSTS, SearchSize};
+use reach::model::bounds;
 use reach::model::cost::CostParams;
 use reach::model::knowledge::MAX_COUNT;
 use reach::model::knowledge::PostureSource;
@@ -93,10 +93,8 @@ fn refined(c: &mut Criterion) {
 /// The most stored postures the work bounds accept around `obstacles` obstacles at the default
 /// search (docs/model.md §9), within the knowledge base's own limit.
 fn most_postures(obstacles: usize) -> usize {
-    let size = SearchSize::new(obstacles, &AvoidanceParams::default());
-    let cycles = f64::from(Correction::default().max_cycles);
-    let per_posture = cycles * size.postures as f64 + (LIMBS * obstacles) as f64;
-    ((MAX_POSTURE_COSTS / per_posture).floor() as usize).min(MAX_COUNT)
+    let cycles = Correction::default().max_cycles;
+    bounds::most_postures(cycles, obstacles, &AvoidanceParams::default()).min(MAX_COUNT)
 }
 
 fn worst(c: &mut Criterion) {

@@ -69,6 +69,19 @@ impl SearchSize {
     }
 }
 
+/// The posture costs one stored posture adds to a plan of `max_cycles` correction cycles among
+/// `obstacles` obstacles searched with `avoidance`: its cost in every cycle of every target and
+/// via posture the search may plan, and each limb checked against each obstacle.
+pub fn costs_per_posture(max_cycles: u32, obstacles: usize, avoidance: &AvoidanceParams) -> f64 {
+    let size = SearchSize::new(obstacles, avoidance);
+    f64::from(max_cycles) * size.postures as f64 + (LIMBS * obstacles) as f64
+}
+
+/// The most stored postures such a plan may have within [`MAX_POSTURE_COSTS`].
+pub fn most_postures(max_cycles: u32, obstacles: usize, avoidance: &AvoidanceParams) -> usize {
+    (MAX_POSTURE_COSTS / costs_per_posture(max_cycles, obstacles, avoidance)).floor() as usize
+}
+
 /// Checks that a task of `postures` stored postures, `max_cycles` correction cycles and
 /// `obstacles` obstacles searched with `avoidance` stays within the bounds.
 pub fn check(
@@ -78,10 +91,9 @@ pub fn check(
     avoidance: &AvoidanceParams,
 ) -> Result<(), InputError> {
     let size = SearchSize::new(obstacles, avoidance);
-    let limbs = LIMBS * obstacles;
-    let per_posture = f64::from(max_cycles) * size.postures as f64 + limbs as f64;
+    let per_posture = costs_per_posture(max_cycles, obstacles, avoidance);
     if postures as f64 * per_posture > MAX_POSTURE_COSTS {
-        let most = (MAX_POSTURE_COSTS / per_posture).floor();
+        let most = most_postures(max_cycles, obstacles, avoidance);
         return Err(InputError::new(
             "knowledge.count",
             format!(
