@@ -87,6 +87,40 @@ const FRAME_MARGIN_CM: f64 = 3.0;
 /// construction (the beams' tangent points, where the beams meet and the via point), with
 /// [`FRAME_MARGIN_CM`] around them.
 pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
+    bounds(&obstacle_points(task, outcome))
+}
+
+/// The world box (cm) that a figure's panel shows unless it is framed on its obstacle: all it
+/// draws, that is the seat, the figure at every sample of its movement, the target, the
+/// obstacles, the via postures and each via point's construction, the straight move where it
+/// is drawn and the stored hand locations where they are drawn, with [`FRAME_MARGIN_CM`]
+/// around them. Framed so, the figure fills its panel; the whole work-space left most of a
+/// panel empty, above and behind the seated figure.
+pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2, DVec2) {
+    let body = &task.body;
+    let mut points = obstacle_points(task, outcome);
+    points.extend(body.scenery());
+    for sample in &outcome.trajectory.samples {
+        points.extend(sample.joints.0);
+    }
+    for step in outcome.avoidance.iter().flat_map(|a| &a.via_steps) {
+        points.extend(body.joints(&step.posture).0);
+    }
+    if layers.straight
+        && let Some((straight, _)) = outcome.avoidance.as_ref().and_then(|a| a.straight.as_ref())
+    {
+        points.extend(straight.samples.iter().flat_map(|s| s.joints.0));
+    }
+    if layers.knowledge {
+        let stored = task.knowledge.postures().iter();
+        points.extend(stored.map(|p| body.contact(p, &task.contact)));
+    }
+    bounds(&points)
+}
+
+/// What a panel framed on its obstacle must show: the hand path, the target, the obstacles'
+/// bounding circles' boxes and each via point's construction.
+fn obstacle_points(task: &Task, outcome: &Outcome) -> Vec<DVec2> {
     let mut points: Vec<DVec2> = outcome
         .trajectory
         .samples
@@ -104,6 +138,11 @@ pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
         points.extend(via.intersection);
         points.extend(via.touching.into_iter().flatten());
     }
+    points
+}
+
+/// The box around `points`, with [`FRAME_MARGIN_CM`] on every side.
+fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
     let min = points.iter().fold(DVec2::INFINITY, |m, p| m.min(*p));
     let max = points.iter().fold(DVec2::NEG_INFINITY, |m, p| m.max(*p));
     let margin = DVec2::splat(FRAME_MARGIN_CM);

@@ -30,8 +30,12 @@ pub enum Panel {
 /// What a figure's panels are framed on.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 pub enum Frame {
-    /// The whole work-space.
+    /// What the figure's panels draw, the same box for all of them, so that they compare at
+    /// one scale ([`content_frame`](super::figure::content_frame)).
     #[default]
+    #[serde(rename = "content")]
+    Content,
+    /// The whole work-space.
     #[serde(rename = "work-space")]
     WorkSpace,
     /// The obstacle, the hand path and the via-point construction, with a margin

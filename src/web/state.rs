@@ -751,6 +751,7 @@ impl State {
         self.frames = match preset.view {
             Frame::WorkSpace => Vec::new(),
             Frame::Obstacle => self.obstacle_frames(preset, variant),
+            Frame::Content => self.content_frames(preset, variant),
         };
         self.preset = Some((index, variant));
         self.layers = annotated(preset);
@@ -784,6 +785,20 @@ impl State {
                 figure::obstacle_frame(task, outcome)
             })
             .collect()
+    }
+
+    /// The frame of every panel of `preset`: one box around what all of them draw (the live
+    /// one `variant` planned here for it, the others as planned beside it), so that the panels
+    /// compare at one scale.
+    fn content_frames(&mut self, preset: &Preset, variant: usize) -> Vec<(DVec2, DVec2)> {
+        let live = plan_panel(preset.panels[variant].scenario, &mut self.cache);
+        let layers = annotated(preset);
+        let boxes = self.figure_panels.iter().map(|planned| {
+            let (task, outcome) = planned.as_ref().unwrap_or(&live);
+            figure::content_frame(task, outcome, &layers)
+        });
+        let union = boxes.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        union.map_or(Vec::new(), |frame| vec![frame; self.figure_panels.len()])
     }
 
     fn remove_obstacle(&mut self, index: usize) {

@@ -973,12 +973,13 @@ fn the_learning_figures_open_with_their_run_under_way() {
 
 /// Fig. 11 and 17 are framed on the obstacle: each panel shows the beams' tangent points, where
 /// they meet and the via point, over twice as large as the whole work-space would; an edit of
-/// the live panel leaves its view where it was, and another figure fits the work-space again.
+/// the live panel leaves its view where it was, and another figure is framed as before.
 #[test]
 fn the_beams_figures_are_framed_on_the_obstacle() {
     let mut state = sized("", still);
-    open_preset(&mut state, 0, 0);
     let whole = state.view().scale;
+    open_preset(&mut state, 0, 0);
+    let first = state.view().scale;
     for index in [10, 16] {
         open_preset(&mut state, index, 0);
         for panel in state.panels_shown() {
@@ -1001,7 +1002,38 @@ fn the_beams_figures_are_framed_on_the_obstacle() {
         );
     }
     open_preset(&mut state, 0, 0);
-    assert_eq!(state.view().scale, whole);
+    assert_eq!(state.view().scale, first);
+}
+
+/// Every other figure is framed on what its panels draw, one box for all of them: each of
+/// Fig. 16's three panels shows its whole movement, the seat and the target, at one scale,
+/// larger than the work-space fitted into the panel would give.
+#[test]
+fn figures_are_framed_on_what_their_panels_draw_at_one_scale() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 15, 0);
+    let panels = state.panels_shown();
+    let scale = panels[0].view.scale;
+    for panel in &panels {
+        let [_, _, w, h] = panel.rect;
+        let (min, max) = Scene::workspace(&panel.task.body);
+        let whole = View::fit(min, max, [w, h], MARGIN_CSS_PX);
+        assert_eq!(panel.view.scale, scale, "{}: one scale", panel.title);
+        assert!(
+            scale > 1.2 * whole.scale,
+            "{}: {scale} px/cm against the work-space's {}",
+            panel.title,
+            whole.scale
+        );
+        let inside = |p: DVec2| {
+            let px = panel.view.to_px(p);
+            (0.0..=f64::from(w)).contains(&px.x) && (0.0..=f64::from(h)).contains(&px.y)
+        };
+        let samples = &panel.outcome.trajectory.samples;
+        assert!(samples.iter().all(|s| s.joints.0.into_iter().all(inside)));
+        assert!(panel.task.body.scenery().into_iter().all(inside));
+        assert!(inside(panel.task.target), "{}: the target", panel.title);
+    }
 }
 
 /// A figure plays until its longest movement is over, so that every panel ends in its target
