@@ -15,7 +15,7 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement, ImageBitmap};
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
-use super::figure::{self, Label, LegendEntry};
+use super::figure::{self, Label, LabelKind, LegendEntry};
 use super::gpu::Preference;
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
@@ -511,6 +511,8 @@ impl Page {
             })
             .collect();
         self.labels.set_inner_html(&html);
+        let panels = labels.iter().filter(|l| l.kind == LabelKind::Title).count();
+        dom::set_attribute(&self.labels, "style", &format!("--panels: {}", panels.max(1)));
         self.labels_shown = labels;
     }
 
