@@ -97,7 +97,7 @@ async function checkLayout(page, name, viewport) {
 
 describe('the page in every classroom', { timeout: 300_000 }, () => {
   for (const [name, viewport] of Object.entries(VIEWPORTS)) {
-    test(`${name} (${viewport.width} × ${viewport.height}): nothing overlaps, every control is reachable and large enough, charts keep their size`, async () => {
+    test(`${name} (${viewport.width} × ${viewport.height}): nothing overlaps, every control is reachable and large enough, charts keep their size, panel titles stay apart`, async () => {
       const { page, problems } = await open(viewport);
       await checkLayout(page, name, viewport);
       await page.selectOption('#preset', '4');
@@ -108,6 +108,17 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
       for (const id of ['#speed-plot', '#angle-plot']) {
         const plot = await page.locator(id).boundingBox();
         assert.ok(plot.width >= 150 && plot.height >= 100, `${name}: ${id} is ${plot.width} × ${plot.height}`);
+      }
+      await page.selectOption('#preset', '15');
+      await page.waitForFunction(() => document.querySelectorAll('.label-title').length === 3);
+      const titles = await page.$$eval('.label-title', (spans) => spans.map((s) => {
+        const r = s.getBoundingClientRect();
+        const c = document.getElementById('scene').getBoundingClientRect();
+        return { text: s.textContent, left: r.left - c.left, right: r.right - c.left, top: r.top - c.top, width: c.width };
+      }));
+      for (const [i, t] of titles.entries()) {
+        assert.ok(t.left >= -1 && t.right <= t.width + 1 && t.top >= -1, `${name}: Fig. 16's title "${t.text}" stays on the drawing: ${JSON.stringify(t)}`);
+        if (i > 0) assert.ok(titles[i - 1].right <= t.left, `${name}: Fig. 16's titles "${titles[i - 1].text}" and "${t.text}" overlap`);
       }
       assert.deepEqual(problems, []);
       await page.close();
