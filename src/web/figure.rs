@@ -192,7 +192,8 @@ pub fn panel_labels(
         kind: LabelKind::Point,
     };
     if layers.target {
-        labels.push(point("T".to_owned(), beside(panel.task.target, 24.0)));
+        // Between the ring's upper and right ticks, just outside the ring (12 px).
+        labels.push(point("T".to_owned(), beside(panel.task.target, 14.0)));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let mut taken: Vec<[f64; 2]> = Vec::new();
@@ -496,9 +497,17 @@ mod tests {
             let label = labels.iter().find(|l| l.text == text).expect(text);
             DVec2::from(label.at)
         };
-        // The target's ring and ticks reach 20 px out; its label is clear of them.
+        // The target's ring is 12 px in radius (2.5 px wide), its ticks lie on the axes from 14
+        // to 20 px out: the label's box (a 14 px "T", about 12 × 18 px) sits between the upper
+        // and right ticks, clear of the ring, and close to it.
         let t = named("T") - css(task.target);
-        assert!(t.x > 24.0 && t.y < -24.0 && t.length() < 45.0, "{t}");
+        let corner = t + DVec2::new(-6.0, 9.0);
+        assert!(
+            corner.x > 1.25 && corner.y < -1.25,
+            "clear of the ticks: {t}"
+        );
+        assert!(corner.length() > 13.25, "clear of the ring: {t}");
+        assert!(t.length() < 30.0, "beside the ring: {t}");
         let (_, via) = via_points(outcome.avoidance.as_ref().unwrap(), true)
             .next()
             .unwrap();

@@ -512,7 +512,11 @@ impl Page {
             .collect();
         self.labels.set_inner_html(&html);
         let panels = labels.iter().filter(|l| l.kind == LabelKind::Title).count();
-        dom::set_attribute(&self.labels, "style", &format!("--panels: {}", panels.max(1)));
+        dom::set_attribute(
+            &self.labels,
+            "style",
+            &format!("--panels: {}", panels.max(1)),
+        );
         self.labels_shown = labels;
     }
 
