@@ -108,8 +108,13 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     const [tx, ty] = plan.target;
     const t = await page.locator('#labels .label-point', { hasText: /^T$/ }).first().boundingBox();
     const tAt = [canvas.x + view.originX + tx * view.scale, canvas.y + view.originY - ty * view.scale];
-    // The ring's ticks reach 20 px out from the target (src/render/reach.rs).
-    assert.ok(t.x > tAt[0] + 20 && t.y + t.height < tAt[1], 'T is clear of the target ring and its ticks');
+    // The ring is 12 px in radius and 2.5 px wide; its ticks lie on the axes from 14 to 20 px out
+    // (src/render/reach.rs). T sits between the upper and right ticks, clear of the ring, close.
+    const [left, bottom] = [t.x - tAt[0], t.y + t.height - tAt[1]];
+    assert.ok(left > 1.25 && bottom < -1.25, `T is clear of the ticks: ${left.toFixed(1)}, ${bottom.toFixed(1)} px`);
+    assert.ok(Math.hypot(left, bottom) > 13.25, 'T is clear of the ring');
+    const tCentre = [t.x + t.width / 2 - tAt[0], t.y + t.height / 2 - tAt[1]];
+    assert.ok(Math.hypot(...tCentre) < 32, `T is beside its ring: ${tCentre.map((v) => v.toFixed(1))}`);
     assert.deepEqual(problems, []);
   });
 
