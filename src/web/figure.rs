@@ -68,15 +68,27 @@ pub struct Label {
     pub kind: LabelKind,
 }
 
-/// The viewports of `count` panels side by side in a canvas of `size` physical pixels, below a
-/// title band of `title_px`: (x, y, width, height) each.
+/// The viewports of `count` panels in a canvas of `size` physical pixels, each below a title
+/// band of `title_px`: (x, y, width, height) each. The panels sit side by side, or, where that
+/// gives panels nearer a square (a phone held upright), one under another, each with its own
+/// title band, so that no title overlaps its neighbour's and no panel is a sliver.
 pub fn panel_rects(count: usize, size: [u32; 2], title_px: u32) -> Vec<[u32; 4]> {
     let count = count.max(1) as u32;
-    let width = (size[0] / count).max(1);
-    let height = size[1].saturating_sub(title_px).max(1);
-    (0..count)
-        .map(|i| [i * width, title_px.min(size[1] - 1), width, height])
-        .collect()
+    let [width, height] = size;
+    let title = title_px.min(height.saturating_sub(1));
+    let side = [(width / count).max(1), height.saturating_sub(title).max(1)];
+    let row = height / count;
+    let stacked = [width.max(1), row.saturating_sub(title).max(1)];
+    let squareness = |[w, h]: [u32; 2]| f64::from(w.min(h)) / f64::from(w.max(h));
+    if count > 1 && squareness(stacked) > squareness(side) {
+        (0..count)
+            .map(|i| [0, i * row + title, stacked[0], stacked[1]])
+            .collect()
+    } else {
+        (0..count)
+            .map(|i| [i * side[0], title, side[0], side[1]])
+            .collect()
+    }
 }
 
 /// The margin (cm) around what a panel framed on its obstacle shows.
@@ -458,6 +470,20 @@ mod tests {
             vec![[0, 56, 400, 744], [400, 56, 400, 744], [800, 56, 400, 744]]
         );
         assert_eq!(panel_rects(1, [640, 480], 0), vec![[0, 0, 640, 480]]);
+    }
+
+    #[test]
+    fn on_an_upright_canvas_panels_stack_each_under_its_own_title() {
+        let rects = panel_rects(3, [390, 660], 28);
+        assert_eq!(
+            rects,
+            vec![[0, 28, 390, 192], [0, 248, 390, 192], [0, 468, 390, 192]]
+        );
+        assert_eq!(
+            panel_rects(2, [390, 500], 28),
+            vec![[0, 28, 390, 222], [0, 278, 390, 222]]
+        );
+        assert_eq!(panel_rects(1, [390, 660], 28), vec![[0, 28, 390, 632]]);
     }
 
     /// Panel "A" of `task` and `outcome` in `view`, 800 × 600 px under a 28 px title.
