@@ -32,9 +32,12 @@ use crate::render::{Scene, View};
 /// Free room around the work-space, in CSS pixels.
 const MARGIN_CSS_PX: f64 = 12.0;
 
-/// Free room around a panel framed on its obstacle, in CSS pixels: the labels beside the
-/// target and the via points, 30 pixels up and to the right of them, stay in the panel.
+/// Free room around a framed panel's content, in CSS pixels: the labels beside the target and
+/// the via points, up to 30 pixels up and to the right of them, stay in the panel. A small
+/// panel (a phone's) gives up to an eighth of its smaller side and no less than
+/// [`FRAMED_MIN_MARGIN_CSS_PX`], so that the margin does not take most of it.
 const FRAMED_MARGIN_CSS_PX: f64 = 40.0;
+const FRAMED_MIN_MARGIN_CSS_PX: f64 = 24.0;
 
 /// Time a frame, or a message, may spend on stepped work (ms): with the drawing, a frame stays
 /// a small part of the 100 ms a task may take even when a busy machine runs it several times
@@ -1261,8 +1264,12 @@ impl State {
     /// configuration-space panel is open, beside or below its inset (whichever shows it
     /// larger), so that the inset covers none of it.
     fn fit_view(&self, size: [u32; 2], k: usize) -> View {
+        let smaller_css = f64::from(size[0].min(size[1])) / self.pixel_ratio;
         let ((min, max), margin) = match self.frames.get(k) {
-            Some(&frame) => (frame, FRAMED_MARGIN_CSS_PX),
+            Some(&frame) => {
+                let room = (smaller_css / 8.0).max(FRAMED_MIN_MARGIN_CSS_PX);
+                (frame, FRAMED_MARGIN_CSS_PX.min(room))
+            }
             None => (Scene::workspace(&self.task.body), MARGIN_CSS_PX),
         };
         let margin = margin * self.pixel_ratio;

@@ -114,11 +114,14 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
       const titles = await page.$$eval('.label-title', (spans) => spans.map((s) => {
         const r = s.getBoundingClientRect();
         const c = document.getElementById('scene').getBoundingClientRect();
-        return { text: s.textContent, left: r.left - c.left, right: r.right - c.left, top: r.top - c.top, width: c.width };
+        return { text: s.textContent, left: r.left - c.left, right: r.right - c.left, top: r.top - c.top, bottom: r.bottom - c.top, width: c.width };
       }));
       for (const [i, t] of titles.entries()) {
         assert.ok(t.left >= -1 && t.right <= t.width + 1 && t.top >= -1, `${name}: Fig. 16's title "${t.text}" stays on the drawing: ${JSON.stringify(t)}`);
-        if (i > 0) assert.ok(titles[i - 1].right <= t.left, `${name}: Fig. 16's titles "${titles[i - 1].text}" and "${t.text}" overlap`);
+        for (const u of titles.slice(0, i)) {
+          const apart = u.right <= t.left || t.right <= u.left || u.bottom <= t.top || t.bottom <= u.top;
+          assert.ok(apart, `${name}: Fig. 16's titles "${u.text}" and "${t.text}" overlap`);
+        }
       }
       assert.deepEqual(problems, []);
       await page.close();
