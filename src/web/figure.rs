@@ -210,7 +210,7 @@ pub fn panel_labels(
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let mut taken: Vec<[f64; 2]> = Vec::new();
         for (i, p) in via_points(avoidance, layers.attempts) {
-            let at = clear_of(beside(p, 5.0), &mut taken);
+            let at = clear_of(beside(p, 5.0), &mut taken, 22.0);
             labels.push(point(format!("V{i}"), at));
         }
         labels.extend(side_labels(avoidance, px, &css));
@@ -243,13 +243,14 @@ pub fn panel_labels(
     labels
 }
 
-/// `at`, moved down a line at a time until it is clear of every label in `taken`, which it
-/// joins: via points a clearance step apart would otherwise have their names on top of
-/// each other (Fig. 15).
-fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>) -> [f64; 2] {
+/// `at`, moved down a line at a time until it is clear of every label in `taken` (labels
+/// `width` CSS pixels wide), which it joins: via points a clearance step apart, or stored
+/// postures whose hands lie close, would otherwise have their names on top of each other
+/// (Fig. 15, Fig. 3).
+fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2] {
     while taken
         .iter()
-        .any(|t| (t[0] - at[0]).abs() < 22.0 && (t[1] - at[1]).abs() < 14.0)
+        .any(|t| (t[0] - at[0]).abs() < width && (t[1] - at[1]).abs() < 14.0)
     {
         at[1] += 15.0;
     }
@@ -307,18 +308,25 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
     if postures.len() > NAMED {
         return Vec::new();
     }
-    postures
+    let mut named: Vec<(usize, f64, [f64; 2])> = postures
         .iter()
         .zip(weights)
         .enumerate()
-        .map(|(i, (p, w))| {
-            let hand = panel.task.body.contact(p, &panel.task.contact);
-            let [x, y] = css(hand);
-            Label {
-                text: format!("{} (weight {w:.2})", char::from(b'A' + i as u8)),
-                at: [x + 8.0, y],
-                kind: LabelKind::Posture,
-            }
+        .map(|(i, (p, &w))| {
+            let [x, y] = css(panel.task.body.contact(p, &panel.task.contact));
+            (i, w, [x + 8.0, y])
+        })
+        .collect();
+    // Top to bottom, each moved down clear of those above it ("B (weight 0.88)" is about 110
+    // pixels wide).
+    named.sort_by(|a, b| a.2[1].total_cmp(&b.2[1]));
+    let mut taken = Vec::new();
+    named
+        .into_iter()
+        .map(|(i, w, at)| Label {
+            text: format!("{} (weight {w:.2})", char::from(b'A' + i as u8)),
+            at: clear_of(at, &mut taken, 115.0),
+            kind: LabelKind::Posture,
         })
         .collect()
 }

@@ -1081,3 +1081,27 @@ fn a_large_knowledge_base_is_drawn_between_frames_and_then_planned_as_at_once() 
     assert!(state.outcome() == &task.plan(true).unwrap());
     assert_eq!(state.task().knowledge.len(), 25_000);
 }
+
+/// Fig. 3's stored postures A, B and C are named with their weights, each name clear of the
+/// others though two of the hands lie 4 cm apart.
+#[test]
+fn the_named_postures_labels_do_not_cover_each_other() {
+    let mut state = sized("", still);
+    for variant in 0..2 {
+        open_preset(&mut state, 2, variant);
+        for panel in state.panels_shown() {
+            let labels: Vec<Label> = figure::panel_labels(&panel, state.layers(), 0.0, 1.0)
+                .into_iter()
+                .filter(|l| l.kind == LabelKind::Posture)
+                .collect();
+            assert_eq!(labels.len(), 3, "{}", panel.title);
+            for (i, a) in labels.iter().enumerate() {
+                for b in &labels[..i] {
+                    let apart =
+                        (a.at[0] - b.at[0]).abs() >= 115.0 || (a.at[1] - b.at[1]).abs() >= 14.0;
+                    assert!(apart, "{}: {} and {} overlap", panel.title, a.text, b.text);
+                }
+            }
+        }
+    }
+}
