@@ -283,7 +283,10 @@ fn side_labels(avoidance: &Avoidance, px: f64, css: &dyn Fn(DVec2) -> [f64; 2]) 
 /// The via points drawn, numbered from 1: with the tried movements shown, every via point in
 /// the order it was tried, each clearance tried for an obstacle giving the next (Fig. 15's V1,
 /// V2, V3); else only those of the final movement, in its order.
-fn via_points(avoidance: &Avoidance, tried: bool) -> impl Iterator<Item = (usize, DVec2)> + '_ {
+pub(crate) fn via_points(
+    avoidance: &Avoidance,
+    tried: bool,
+) -> impl Iterator<Item = (usize, DVec2)> + '_ {
     let attempts = avoidance.attempts.iter().filter(move |_| tried);
     let points = attempts
         .map(|a| a.via.point)

@@ -777,7 +777,7 @@ impl State {
         }
     }
 
-    /// The obstacle frame of each panel of `preset` (Fig. 11, 17), the live one `variant`
+    /// The obstacle frame of each panel of `preset` (Fig. 11, 15, 17), the live one `variant`
     /// planned here for it, the others as planned beside it.
     fn obstacle_frames(&mut self, preset: &Preset, variant: usize) -> Vec<(DVec2, DVec2)> {
         let live = plan_panel(preset.panels[variant].scenario, &mut self.cache);

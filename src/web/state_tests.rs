@@ -1105,3 +1105,25 @@ fn the_named_postures_labels_do_not_cover_each_other() {
         }
     }
 }
+
+/// Fig. 15 is framed on its obstacle too: every via point tried, a clearance step apart, lies
+/// inside its panel, at over one and a half times the scale of the work-space fitted there.
+#[test]
+fn the_via_points_figure_is_framed_on_its_obstacle() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 14, 0);
+    let panel = &state.panels_shown()[0];
+    let [_, _, w, h] = panel.rect;
+    let (min, max) = Scene::workspace(&panel.task.body);
+    let whole = View::fit(min, max, [w, h], MARGIN_CSS_PX);
+    assert!(panel.view.scale > 1.5 * whole.scale, "{}", panel.view.scale);
+    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+    let tried: Vec<DVec2> = figure::via_points(avoidance, true)
+        .map(|(_, p)| p)
+        .collect();
+    assert!(tried.len() >= 6, "{} via points", tried.len());
+    for point in tried {
+        let px = panel.view.to_px(point);
+        assert!(px.x > 0.0 && px.x < f64::from(w) && px.y > 0.0 && px.y < f64::from(h));
+    }
+}
