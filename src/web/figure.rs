@@ -10,6 +10,7 @@
 use glam::DVec2;
 
 use crate::model::avoidance::Avoidance;
+use crate::model::check::Check;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
@@ -241,6 +242,31 @@ pub fn panel_labels(
         l.kind == LabelKind::Title || inside
     });
     labels
+}
+
+/// Fig. 20's postures A and B, the check's closest collision-free postures above and below
+/// the obstacle, named beside their elbows (where the two differ most), when the check found
+/// no path and the ground-truth layer draws them.
+pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<Label> {
+    let Some(extremes) = check.extremes.filter(|_| check.path.is_none()) else {
+        return Vec::new();
+    };
+    let [x, y, _, _] = panel.rect.map(f64::from);
+    [("A", extremes.above), ("B", extremes.below)]
+        .into_iter()
+        .filter_map(|(name, closest)| {
+            let elbow = panel.task.body.joints(&closest?.posture).0[2];
+            let px = panel.view.to_px(elbow);
+            Some(Label {
+                text: name.to_owned(),
+                at: [
+                    (x + px.x) / pixel_ratio + 12.0,
+                    (y + px.y) / pixel_ratio - 12.0,
+                ],
+                kind: LabelKind::Point,
+            })
+        })
+        .collect()
 }
 
 /// `at`, moved down a line at a time until it is clear of every label in `taken` (labels

@@ -1382,6 +1382,13 @@ impl State {
             })
             .filter(|l| !(l.kind == LabelKind::Title && l.text.is_empty()))
             .collect();
+        if let (true, Some((check, _))) = (self.layers.truth, &self.checked) {
+            let panels = self.panels_shown();
+            let live = panels.iter().find(|p| std::ptr::eq(p.task, &self.task));
+            if let Some(panel) = live {
+                labels.extend(figure::truth_labels(panel, check, self.pixel_ratio));
+            }
+        }
         if self.panel == Panel::ConfigurationSpace {
             let (rect, hip) = (self.space_rect(), self.space_hip_angle());
             labels.extend(figure::space_axes(

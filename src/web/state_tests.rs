@@ -1127,3 +1127,36 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
         assert!(px.x > 0.0 && px.x < f64::from(w) && px.y > 0.0 && px.y < f64::from(h));
     }
 }
+
+/// Once Fig. 20's check is over, its postures A and B are named beside their elbows.
+#[test]
+fn fig_20_names_the_checks_postures_a_and_b() {
+    let mut state = sized("", racing);
+    open_preset(&mut state, 19, 0);
+    for now in 0..20_000 {
+        if state.progress().is_none() && state.check_progress().is_none() {
+            break;
+        }
+        state.update(Msg::Tick {
+            now: f64::from(now) * 16.0,
+        });
+    }
+    let (check, _) = state.checked().expect("the check is over");
+    let extremes = check.extremes.expect("postures A and B");
+    let panel = &state.panels_shown()[0];
+    for (name, closest) in [("A", extremes.above), ("B", extremes.below)] {
+        let elbow = panel.task.body.joints(&closest.unwrap().posture).0[2];
+        let px = panel.view.to_px(elbow)
+            + DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let label = state
+            .labels()
+            .into_iter()
+            .find(|l| l.text == name && l.kind == LabelKind::Point)
+            .unwrap_or_else(|| panic!("{name} is named"));
+        let off = DVec2::from(label.at) - px;
+        assert!(
+            off.x > 0.0 && off.y < 0.0 && off.length() < 25.0,
+            "{name}: {off}"
+        );
+    }
+}
