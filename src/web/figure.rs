@@ -350,11 +350,16 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
     // pixels wide).
     named.sort_by(|a, b| a.2[1].total_cmp(&b.2[1]));
     let mut taken = Vec::new();
+    for (_, _, at) in &mut named {
+        *at = clear_of(*at, &mut taken, 115.0);
+    }
+    // Listed A, B, C, as a screen reader reads them.
+    named.sort_by_key(|&(i, _, _)| i);
     named
         .into_iter()
         .map(|(i, w, at)| Label {
             text: format!("{} (weight {w:.2})", char::from(b'A' + i as u8)),
-            at: clear_of(at, &mut taken, 115.0),
+            at,
             kind: LabelKind::Posture,
         })
         .collect()
