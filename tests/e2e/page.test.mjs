@@ -82,13 +82,12 @@ describe('the page', { timeout: 300_000 }, () => {
       const { page } = await openPage(browser, `${server.url}?backend=webgl2${FIGURE_ONLY}`, { viewport: VIEWPORT, deviceScaleFactor: 2 });
       await waitForFrames(page);
       await waitForStill(page);
-      const size = await page.evaluate(() => {
+      // The drawing worker sizes the buffer when it draws the frame made for the new size.
+      await page.waitForFunction(() => {
         const c = document.getElementById('scene');
         const r = c.getBoundingClientRect();
-        return { width: c.width, height: c.height, css: [r.width, r.height] };
-      });
-      assert.equal(size.width, Math.round(size.css[0] * 2));
-      assert.equal(size.height, Math.round(size.css[1] * 2));
+        return c.width === Math.round(r.width * 2) && c.height === Math.round(r.height * 2);
+      }, null, { timeout: 20_000 });
       await checkCanvas(page, (await result(page)).target_posture);
     });
   });
