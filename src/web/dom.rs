@@ -112,6 +112,14 @@ pub fn set_text(element: &Element, text: &str) {
     }
 }
 
+/// Milliseconds since the page opened: the stepped work's budget and the drawing worker's
+/// pacing run on it.
+pub fn now() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
 /// Sets an element's attribute, only if it differs (a write costs the browser a style check
 /// even when the value is the same).
 pub fn set_attribute(element: &Element, name: &str, value: &str) {

@@ -7,6 +7,7 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, ImageBitmap, MessageEvent, Worker, WorkerOptions, WorkerType};
 
+use super::dom;
 use super::gpu::Preference;
 use super::pacing::Pacing;
 use super::wire::{field, object};
@@ -106,7 +107,7 @@ impl Painter {
     /// Sends the frame waiting, if the worker is idle and rested (the shell asks every
     /// animation frame).
     pub fn flush(&mut self) {
-        if let Some(bytes) = self.pacing.due(now()) {
+        if let Some(bytes) = self.pacing.due(dom::now()) {
             self.post(&bytes, false);
         }
     }
@@ -125,7 +126,7 @@ impl Painter {
         let text = |name| field(message, name).as_string().unwrap_or_default();
         match text("kind").as_str() {
             "drawn" => {
-                self.pacing.drawn(now());
+                self.pacing.drawn(dom::now());
                 Reply::Drawn
             }
             "image" => Reply::Image {
@@ -155,17 +156,10 @@ impl Painter {
             .post_message_with_transfer(&message, &transfer)
             .is_ok()
         {
-            self.pacing.sent(now());
+            self.pacing.sent(dom::now());
         }
         id
     }
-}
-
-/// Milliseconds since the page opened.
-fn now() -> f64 {
-    web_sys::window()
-        .and_then(|w| w.performance())
-        .map_or(0.0, |p| p.now())
 }
 
 fn start_worker() -> Result<Worker, String> {

@@ -148,13 +148,6 @@ impl Reach {
     }
 }
 
-/// Milliseconds since the page opened, for the stepped work's budget.
-fn now() -> f64 {
-    web_sys::window()
-        .and_then(|w| w.performance())
-        .map_or(0.0, |p| p.now())
-}
-
 /// Connects to the GPU, opens the state at the link, builds the controls and starts the
 /// listeners and the frame loop.
 async fn launch(
@@ -176,7 +169,7 @@ async fn launch(
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
-    let state = State::open(&hash, backend, now);
+    let state = State::open(&hash, backend, dom::now);
     let inbox = Rc::new(Inbox::default());
     let page = Page {
         status,
