@@ -9,11 +9,14 @@
 //! - "no path": a post the torso cannot lean past (as in `tests/check.rs`): a posture within A
 //!   exists, and the search visits every grid posture it can reach before saying no path does.
 //!
-//! The page runs the check as a [`CheckRun`] between frames: "page pieces" measures the pieces
-//! one frame holds for Fig. 20, the begin (the analytic sweep) and a grid layer's step, each of
-//! which must fit well within a frame.
+//! The page runs the check as a [`CheckRun`] between frames: "page pieces" measures its begin
+//! and its longest step (the median over runs of each run's longest) for Fig. 20, for the
+//! page's heaviest links (thirty-two obstacles; every via point tried), each of which must fit
+//! well within a frame's 8 ms budget in the page's wasm, several times slower than native code:
+//! goal, about 2 ms natively.
 
-use criterion::BatchSize;
+use std::time::{Duration, Instant};
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use reach::model::check::{self, CheckRun};
 use reach::model::{Scenario, Task};
@@ -46,20 +49,50 @@ fn checks(c: &mut Criterion) {
     group.finish();
 }
 
+/// Thirty-two small squares in eight columns and four rows, as the page's heaviest link with
+/// obstacles has them (`tests/e2e/links.test.mjs`).
+fn thirty_two_obstacles() -> String {
+    let squares: Vec<String> = (0..32)
+        .map(|i| {
+            let (x, y) = (-100 + 7 * (i % 8), 110 - 6 * (i / 8));
+            format!(r#"{{"rect": {{"center": [{x}, {y}], "size": [3, 3], "angle": 0}}}}"#)
+        })
+        .collect();
+    format!(r#"{{"obstacles": [{}]}}"#, squares.join(","))
+}
+
 fn page_pieces(c: &mut Criterion) {
-    let mut group = c.benchmark_group("check, page pieces (Fig. 20)");
-    let task = task(&file("scenarios/figures/fig20-insoluble.json"));
-    group.bench_function("begin (the analytic sweep)", |b| {
-        b.iter(|| CheckRun::begin(&task).unwrap())
-    });
-    group.bench_function("one step (a grid layer)", |b| {
-        b.iter_batched(
-            || CheckRun::begin(&task).unwrap(),
-            |mut run| run.step(),
-            BatchSize::LargeInput,
-        )
-    });
+    let mut group = c.benchmark_group("check, page pieces");
+    let heaviest = r#"{"target": [100.2, 27.7], "obstacles": [{"rect": {"center": [21.8, 55.7], "size": [25.4, 23.7], "angle": 6}}]}"#;
+    for (name, json) in [
+        ("Fig. 20", file("scenarios/figures/fig20-insoluble.json")),
+        ("32 obstacles", thirty_two_obstacles()),
+        ("the heaviest link's search", heaviest.to_owned()),
+    ] {
+        let task = task(&json);
+        group.bench_function(format!("{name}: begin"), |b| {
+            b.iter(|| CheckRun::begin(&task).unwrap())
+        });
+        // The time measured is the run's longest step, once per run.
+        group.bench_function(format!("{name}: the longest step"), |b| {
+            b.iter_custom(|runs| (0..runs).map(|_| longest_step(&task)).sum())
+        });
+    }
     group.finish();
+}
+
+/// The longest step of a check of `task`.
+fn longest_step(task: &Task) -> Duration {
+    let mut run = CheckRun::begin(task).unwrap();
+    let mut longest = Duration::ZERO;
+    loop {
+        let started = Instant::now();
+        let over = run.step();
+        longest = longest.max(started.elapsed());
+        if over {
+            return longest;
+        }
+    }
 }
 
 criterion_group!(benches, checks, page_pieces);

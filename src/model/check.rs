@@ -64,13 +64,17 @@ const RANDOM_SEED: u64 = 20;
 const SEEDS: usize = 4;
 /// The most grid postures of a layer tried for a seed, closest first.
 const LAYER_TRIES: usize = 1000;
-/// Grid postures expanded per step of the search: a few milliseconds' work (each expansion
-/// checks its edges against the obstacles).
-const SEARCH_CHUNK: usize = 2_000;
-/// The most grid postures whose spatial error one step measures.
-const LAYER_CHUNK: usize = 50_000;
-/// The most sweeps of the pattern search one step makes (26 postures each).
-const REFINE_SWEEPS: usize = 200;
+/// The pieces of a step, each about a millisecond's work natively at most, so that a step in
+/// the page (wasm, on a busy machine, several times slower) stays within a frame's budget:
+/// hip angles of the analytic sweep per step;
+const SWEEP_CHUNK: usize = 250;
+/// grid postures expanded per step of the search (each expansion checks its edges against
+/// the obstacles);
+const SEARCH_CHUNK: usize = 500;
+/// the most grid postures whose spatial error one step measures;
+const LAYER_CHUNK: usize = 12_500;
+/// the most sweeps of the pattern search one step makes (26 postures each).
+const REFINE_SWEEPS: usize = 50;
 
 /// A posture, where it puts the contact point, and how far that is from the target (cm).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -706,8 +710,18 @@ fn cube_directions() -> impl Iterator<Item = [f64; JOINT_COUNT]> {
     })
 }
 
+/// The analytic family swept so far: each hip angle's collision-free candidates, closest
+/// first, and the closest candidate of all, obstacles ignored.
+#[derive(Default)]
+struct Swept {
+    free: Vec<Vec<Closest>>,
+    best: Option<Closest>,
+}
+
 /// Where a run is.
 enum Phase {
+    /// Sweeping the analytic family, [`SWEEP_CHUNK`] hip angles a step.
+    Sweep(Swept),
     /// Seeding the refinement with each hip layer's best collision-free grid postures, one
     /// layer at a time (only when no collision-free candidate of the sweep meets the target
     /// exactly).
@@ -720,14 +734,18 @@ enum Phase {
     Done,
 }
 
-/// A check carried out a piece at a time: [`CheckRun::begin`] validates the task and sweeps the
-/// analytic family; each [`CheckRun::step`] fills one hip layer of the grid, refines the
-/// closest postures, or expands part of the search; [`CheckRun::finish`] gives the [`Check`].
+/// A check carried out a piece at a time: [`CheckRun::begin`] validates the task; each
+/// [`CheckRun::step`] sweeps part of the analytic family, measures part of a hip layer of the
+/// grid, refines the closest postures for a while, or expands part of the search;
+/// [`CheckRun::finish`] gives the [`Check`].
 pub struct CheckRun {
     setting: Setting,
     grid: Grid,
     phase: Phase,
-    /// How many grid layers the run fills before refining (0 or all).
+    /// The hip angles of the analytic sweep.
+    hips: Vec<f64>,
+    /// How many grid layers the run fills before refining (0 or all; set once the family is
+    /// swept).
     layers: usize,
     /// Each grid posture's gap to the obstacles (cm; ≤ 0 collides); NaN until needed.
     gaps: Vec<f64>,
@@ -757,13 +775,13 @@ const FROM_START: usize = usize::MAX - 1;
 const AIMS: usize = 32;
 
 impl CheckRun {
-    /// Validates `task` (as [`Task::plan`] does, the start posture collision-free included) and
-    /// sweeps the analytic family.
+    /// Validates `task` (as [`Task::plan`] does, the start posture collision-free included);
+    /// the analytic family is swept by the first steps.
     pub fn begin(task: &Task) -> Result<Self, InputError> {
         task.validate()?;
         task.scene().check_start()?;
         let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
-        let mut setting = Setting {
+        let setting = Setting {
             lever: Lever::of(&task.body, &task.contact),
             lever_arms: task.body.lever_arms(&task.contact),
             body: task.body.clone(),
@@ -775,50 +793,18 @@ impl CheckRun {
             obstacles: task.obstacles.clone(),
             jto: None,
         };
-        let sweep: Vec<Vec<Closest>> = setting
-            .hip_angles()
-            .into_iter()
-            .map(|hip| setting.evaluated(hip))
-            .collect();
-        setting.jto = setting.reference_jto(sweep.iter().flatten());
-        let mut seeds = vec![setting.closest(setting.start)];
-        let mut goal_postures = Vec::new();
-        for candidates in &sweep {
-            let mut free: Vec<&Closest> = candidates
-                .iter()
-                .filter(|c| !setting.collides(&c.posture))
-                .collect();
-            free.sort_by(|a, b| a.error.total_cmp(&b.error));
-            goal_postures.extend(
-                free.first()
-                    .filter(|c| setting.within_a(c.error))
-                    .map(|c| c.posture),
-            );
-            let mut best: [Option<Closest>; 2] = [None, None];
-            for c in free {
-                best[setting.class(&c.posture)].get_or_insert(*c);
-                if best.iter().all(Option::is_some) {
-                    break;
-                }
-            }
-            seeds.extend(best.into_iter().flatten());
-        }
         let grid = Grid::new(setting.body.limits());
-        let inexact = !seeds.iter().any(|c| c.error <= TOLERANCE);
-        let layers = if inexact { grid.counts[0] } else { 0 };
+        let hips = setting.hip_angles();
         Ok(Self {
+            phase: Phase::Sweep(Swept::default()),
+            hips,
             setting,
             grid,
-            phase: if inexact {
-                Phase::Grid(0, Vec::new())
-            } else {
-                Phase::Refine(Vec::new())
-            },
-            layers,
+            layers: 0,
             gaps: vec![f64::NAN; grid.len()],
-            seeds,
+            seeds: Vec::new(),
             goals: HashMap::new(),
-            goal_postures,
+            goal_postures: Vec::new(),
             aims: Vec::new(),
             closest: None,
             extremes: None,
@@ -830,15 +816,83 @@ impl CheckRun {
         })
     }
 
-    /// How far the run has come: (steps done, steps in all), the search counted at its
-    /// longest.
+    /// Sweeps [`SWEEP_CHUNK`] more hip angles of the analytic family, keeping each one's
+    /// collision-free candidates in order of spatial error, and the family's best candidate
+    /// (obstacles ignored); once all are swept, [`CheckRun::seed`].
+    fn sweep_some(&mut self) {
+        let Phase::Sweep(swept) = &mut self.phase else {
+            return;
+        };
+        let from = swept.free.len();
+        let to = (from + SWEEP_CHUNK).min(self.hips.len());
+        for &hip in &self.hips[from..to] {
+            let candidates = self.setting.evaluated(hip);
+            for c in &candidates {
+                if swept
+                    .best
+                    .is_none_or(|b| c.error.total_cmp(&b.error).is_lt())
+                {
+                    swept.best = Some(*c);
+                }
+            }
+            let mut free: Vec<Closest> = candidates
+                .into_iter()
+                .filter(|c| !self.setting.collides(&c.posture))
+                .collect();
+            free.sort_by(|a, b| a.error.total_cmp(&b.error));
+            swept.free.push(free);
+        }
+        if swept.free.len() == self.hips.len() {
+            let swept = std::mem::take(swept);
+            self.seed(swept);
+        }
+    }
+
+    /// Once the family is swept: takes the JTO line of its best posture, seeds the refinement
+    /// with the start and each hip angle's best collision-free candidate of each class
+    /// (keeping those within A as goal postures), and goes on to the grid layers only when
+    /// none meets the target exactly.
+    fn seed(&mut self, swept: Swept) {
+        let setting = &mut self.setting;
+        setting.jto = setting.reference_jto(swept.best.iter());
+        self.seeds = vec![setting.closest(setting.start)];
+        for free in &swept.free {
+            self.goal_postures.extend(
+                free.first()
+                    .filter(|c| setting.within_a(c.error))
+                    .map(|c| c.posture),
+            );
+            let mut best: [Option<Closest>; 2] = [None, None];
+            for c in free {
+                best[setting.class(&c.posture)].get_or_insert(*c);
+                if best.iter().all(Option::is_some) {
+                    break;
+                }
+            }
+            self.seeds.extend(best.into_iter().flatten());
+        }
+        let inexact = !self.seeds.iter().any(|c| c.error <= TOLERANCE);
+        self.layers = if inexact { self.grid.counts[0] } else { 0 };
+        self.phase = if inexact {
+            Phase::Grid(0, Vec::new())
+        } else {
+            Phase::Refine(Vec::new())
+        };
+    }
+
+    /// How far the run has come: (steps done, steps in all), the grid layers and the search
+    /// counted at their longest (a run that fills no layer skips them), so that the total
+    /// never changes.
     pub fn progress(&self) -> (usize, usize) {
+        let sweep = self.hips.len().div_ceil(SWEEP_CHUNK);
+        let layers = self.grid.counts[0];
         let search = self.grid.len().div_ceil(SEARCH_CHUNK);
-        let total = self.layers + 1 + search;
-        let done = match self.phase {
-            Phase::Grid(i, _) => i,
-            Phase::Refine(_) => self.layers,
-            Phase::Search => self.layers + 1 + self.expanded / SEARCH_CHUNK,
+        let total = sweep + layers + 1 + search;
+        let done = match &self.phase {
+            Phase::Sweep(swept) => swept.free.len().div_ceil(SWEEP_CHUNK),
+            &Phase::Grid(i, _) => sweep + i,
+            Phase::Refine(_) => sweep + layers,
+            Phase::Search => sweep + layers + 1 + self.expanded / SEARCH_CHUNK,
             Phase::Done => total,
         };
         (done, total)
@@ -847,6 +901,7 @@ impl CheckRun {
     /// Does the next piece of work; returns whether the check is over.
     pub fn step(&mut self) -> bool {
         match &self.phase {
+            Phase::Sweep(_) => self.sweep_some(),
             &Phase::Grid(i, _) => {
                 let Some(order) = self.measure_layer() else {
                     return false;
@@ -903,18 +958,22 @@ impl CheckRun {
         self.gaps[node]
     }
 
-    /// The spatial errors of [`LAYER_CHUNK`] more postures of the grid layer under way; all
-    /// of the layer's, in order, once they are measured.
+    /// The spatial errors of [`LAYER_CHUNK`] more postures of the grid layer under way; once
+    /// a step has measured the last of them, all of the layer's, in order, at the next (which
+    /// fills the layer).
     fn measure_layer(&mut self) -> Option<Vec<(f64, usize)>> {
         let grid = self.grid;
         let Phase::Grid(i, order) = &mut self.phase else {
             return None;
         };
         let layer = grid.counts[1] * grid.counts[2];
+        if order.len() == layer {
+            return Some(std::mem::take(order));
+        }
         let from = *i * layer + order.len();
         let to = (from + LAYER_CHUNK).min((*i + 1) * layer);
         order.extend((from..to).map(|n| (self.setting.closest(grid.posture(n)).error, n)));
-        (order.len() == layer).then(|| std::mem::take(order))
+        None
     }
 
     /// Seeds from a grid layer (one hip angle) whose postures' spatial errors are `order`:

@@ -12,6 +12,7 @@ pub mod interaction;
 pub mod learning;
 pub mod link;
 pub mod pacing;
+pub mod parts;
 pub mod plot_lines;
 pub mod presets;
 pub mod print;

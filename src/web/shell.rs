@@ -20,10 +20,11 @@ use super::gpu::Preference;
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;
 use super::painter::{Painter, Reply};
+use super::parts::{Due, Part};
 use super::plots::{KeptSize, Plot};
 use super::presets::Panel;
 use super::print::PrintCaption;
-use super::state::{Change, Effect, Msg, State, status_code};
+use super::state::{Effect, Msg, State, status_code};
 use super::{export, input, panic, print};
 use crate::render::cspace::{self, Slice};
 use crate::render::frame::{Batch, Frame, Pass, Place};
@@ -67,6 +68,10 @@ struct Page {
     /// The legend under the canvas, and the rows it shows.
     legend: Element,
     legend_shown: Vec<LegendEntry>,
+    /// The layers the picture shown drew something in, for the legend.
+    drawn: Layers,
+    /// The parts of the page that still show an older state ([`Due`]).
+    due: Due,
     /// Frames shown: drawn, or (while work goes on) with only its progress updated.
     frames: u32,
 }
@@ -186,6 +191,8 @@ async fn launch(
         labels_shown: Vec::new(),
         legend: legend_strip(&canvas)?,
         legend_shown: Vec::new(),
+        drawn: Layers::NONE,
+        due: Due::default(),
         frames: 0,
     };
     let shell = Rc::new(Shell {
@@ -241,6 +248,9 @@ impl Shell {
         self.show();
         self.flush_painter();
         self.pumping.set(false);
+        if self.page.borrow().due.contains(Part::Controls) {
+            return;
+        }
         if let Some(id) = self.focus_after_show.take()
             && let Ok(element) = dom::by_id::<HtmlElement>(id)
         {
@@ -370,21 +380,24 @@ impl Shell {
         }
     }
 
-    /// Shows the state in the controls and draws it, if anything changed; while only the
-    /// progress of work under way changed, the picture is left as it is drawn.
+    /// Brings the parts of the page that show an older state up to date, as many as this
+    /// frame has time for ([`Due::show`]), and the status line; once all are, counts the frame
+    /// and tells the page what is shown. While only the progress of work under way changed, the picture is left
+    /// as it is drawn.
     fn show(&self) {
         let change = self.state.borrow_mut().take_change();
-        if change == Change::Nothing {
-            return;
-        }
         let state = self.state.borrow();
         let mut page = self.page.borrow_mut();
-        page.controls.sync(&state);
-        page.learning
-            .sync(state.panel() == Panel::Learning, state.learning());
-        if change == Change::All {
-            page.draw(&state);
-        } else {
+        page.due.note(change);
+        if page.due.is_empty() {
+            return;
+        }
+        let mut due = page.due;
+        let done = due.show(dom::now, |part| page.show_part(part, &state));
+        page.due = due;
+        let (line, error) = state.status_line();
+        show(&page.status, &line, error);
+        if done {
             page.frames += 1;
             page.publish(&state, &state.view());
         }
@@ -392,26 +405,42 @@ impl Shell {
 }
 
 impl Page {
-    /// Draws the scene (with a GPU), the plots, and tells the page what is shown.
+    /// Shows `state` in `part` of the page.
+    fn show_part(&mut self, part: Part, state: &State) {
+        match part {
+            Part::Scene => self.draw(state),
+            Part::Labels => {
+                let labels = state.labels();
+                if self.drawing.is_some() {
+                    self.show_legend(figure::legend(self.drawn, &state.panels_shown(), &labels));
+                }
+                self.show_labels(labels);
+            }
+            Part::Plots => {
+                if let Some((speed, angles)) = &self.plots {
+                    let (panels, time) = (state.panels_shown(), state.playback().time_ms);
+                    speed.speed(&panels, time);
+                    angles.angles(&panels, time);
+                }
+            }
+            Part::Controls => {
+                self.controls.sync(state);
+                self.learning
+                    .sync(state.panel() == Panel::Learning, state.learning());
+            }
+        }
+    }
+
+    /// Builds the picture of `state` and sends it to the drawing worker (with a GPU).
     fn draw(&mut self, state: &State) {
         if panic::happened() {
             return;
         }
-        let view = state.view();
-        let labels = state.labels();
         if let Some(painter) = &mut self.drawing {
-            let (frame, drawn) = frame(state, &view, painter.srgb_target);
+            let (frame, drawn) = frame(state, &state.view(), painter.srgb_target);
             painter.paint(&frame);
-            self.show_legend(figure::legend(drawn, &state.panels_shown(), &labels));
+            self.drawn = drawn;
         }
-        self.show_labels(labels);
-        if let Some((speed, angles)) = &self.plots {
-            let (panels, time) = (state.panels_shown(), state.playback().time_ms);
-            speed.speed(&panels, time);
-            angles.angles(&panels, time);
-        }
-        self.frames += 1;
-        self.publish(state, &view);
     }
 }
 
@@ -552,11 +581,10 @@ impl Page {
         self.legend_shown = legend;
     }
 
-    /// Tells the status line, and tests, what is shown: the status line, the backend, the
-    /// frame count and the view's world-to-pixel map (as `data-` attributes of the canvas).
+    /// Tells screen readers, and tests, what is shown: the drawing's text alternative, the
+    /// backend, the frame count and the view's world-to-pixel map (as `data-` attributes of
+    /// the canvas).
     fn publish(&self, state: &State, view: &View) {
-        let (line, error) = state.status_line();
-        show(&self.status, &line, error);
         if let Some(description) = &self.description {
             dom::set_text(description, &describe(state));
         }

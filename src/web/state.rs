@@ -1013,6 +1013,9 @@ impl State {
     /// One animation frame: stepped work, the link, the playback.
     fn tick(&mut self, now: f64) -> Vec<Effect> {
         let mut effects = Vec::new();
+        // The plan, the learning run and the check (its start included) share one frame's
+        // budget; a frame that shows a new plan (its whole page to update) does no more.
+        let until = self.frame_end();
         if let Some(scenario) = self.linked.take() {
             self.plan_link(scenario);
             self.note(Change::All);
@@ -1020,9 +1023,6 @@ impl State {
         if std::mem::take(&mut self.check_due) && self.plan.is_none() && self.building.is_none() {
             self.start_check();
         }
-        // The plan, the learning run and the check share one frame's budget; a frame that
-        // shows a new plan (its whole page to update) does no more.
-        let until = self.frame_end();
         let mut committed = false;
         if self.building.is_some() {
             self.work_on_building(until);

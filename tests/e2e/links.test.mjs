@@ -74,8 +74,8 @@ describe('the largest links open without freezing the page', { timeout: 900_000 
           el.value = String(v);
           el.dispatchEvent(new Event('input', { bubbles: true }));
         }, i * 150);
+        await waitForFrames(page, frames + i);
       }
-      await waitForFrames(page, frames + 5);
       const state = await shown(page);
       const measured = await page.evaluate(() => {
         if (window.longTasks === null) return undefined;
