@@ -84,8 +84,19 @@ fn fig7_an_obstacle_removes_some_stored_postures_from_the_choice() {
     }
     assert!(colliding > 10, "only {colliding} stored postures collide");
     assert_collision_free(&task, &outcome);
-    let (a, b) = (outcome.plan.unwrap(), free.plan.unwrap());
-    assert_ne!(a.final_cycle().posture, b.final_cycle().posture);
+    // The obstacle stands where panel A's arm goes: the posture chosen without it would touch
+    // it, so panel B's choice is a visibly different posture (the torso leant further).
+    let (with_it, without) = (
+        outcome.plan.unwrap().final_cycle().posture,
+        free.plan.unwrap().final_cycle().posture,
+    );
+    let limbs = Collider::segments(&task.body, &task.body.joints(&without), &task.contact);
+    assert!(
+        collider.hit(&limbs).is_some(),
+        "panel A's target posture clears the obstacle"
+    );
+    let lean = without.0[0] - with_it.0[0];
+    assert!(lean > 10.0, "the torso leans only {lean}° further in B");
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! The page's classroom behaviour, natively: pinch-zoom and two-finger pan, the focus moving
-//! into a panel and back, the configuration-space inset beside the figure, and the drawing's
+//! into a panel and back, the configuration-space map beside the figure, and the drawing's
 //! text alternative.
 
 use glam::DVec2;
@@ -123,7 +123,7 @@ fn opening_a_panel_moves_the_focus_into_it_and_closing_it_gives_it_back() {
 }
 
 #[test]
-fn the_configuration_space_inset_covers_none_of_the_work_space() {
+fn the_configuration_space_map_is_a_drawing_of_its_own_beside_the_work_space() {
     for size in [[1000, 700], [700, 1000], [360, 460], [1024, 420]] {
         let mut state = opened("", size);
         state.update(Msg::TogglePanel(Panel::ConfigurationSpace));
@@ -131,11 +131,17 @@ fn the_configuration_space_inset_covers_none_of_the_work_space() {
         let view = state.view();
         let (a, b) = (view.to_px(min), view.to_px(max));
         let [x, y, side, _] = state.space_rect().map(f64::from);
-        let apart = a.x.max(b.x) <= x || a.y.min(b.y) >= y + side;
+        let apart = a.x.max(b.x) <= x || a.y.max(b.y) <= y;
         assert!(
             apart,
-            "{size:?}: work-space {a}..{b}, inset at ({x}, {y}) side {side}"
+            "{size:?}: work-space {a}..{b}, map at ({x}, {y}) side {side}"
         );
+        let smaller = f64::from(size[0].min(size[1]));
+        assert!(
+            side >= smaller / 2.0,
+            "{size:?}: the map's side {side} is under half the canvas's smaller side"
+        );
+        assert!(x + side <= f64::from(size[0]) && y + side <= f64::from(size[1]));
         let [w, h] = size.map(f64::from);
         assert!(
             a.x.min(b.x) >= 0.0 && a.x.max(b.x) <= w && a.y.max(b.y) <= h && a.y.min(b.y) >= 0.0

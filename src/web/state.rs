@@ -1259,10 +1259,8 @@ impl State {
         }
     }
 
-    /// The view that fits panel `k`'s frame (the work-space, or its obstacle's where the figure
-    /// is framed so) into a viewport of `size`: when that is the whole canvas and the
-    /// configuration-space panel is open, beside or below its inset (whichever shows it
-    /// larger), so that the inset covers none of it.
+    /// The view that fits panel `k`'s frame (the work-space, or what the figure is framed on)
+    /// into a viewport of `size`.
     fn fit_view(&self, size: [u32; 2], k: usize) -> View {
         let smaller_css = f64::from(size[0].min(size[1])) / self.pixel_ratio;
         let ((min, max), margin) = match self.frames.get(k) {
@@ -1272,39 +1270,20 @@ impl State {
             }
             None => (Scene::workspace(&self.task.body), MARGIN_CSS_PX),
         };
-        let margin = margin * self.pixel_ratio;
-        if self.panel != Panel::ConfigurationSpace || size != self.size {
-            return View::fit(min, max, size, margin);
-        }
-        let [x, y, side, _] = self.space_rect();
-        let [w, h] = self.size;
-        let beside = View::fit(min, max, [x.max(1), h], margin);
-        let top = y + side;
-        let below = View::fit(min, max, [w, h.saturating_sub(top).max(1)], margin);
-        if beside.scale >= below.scale {
-            View {
-                size_px: self.size,
-                ..beside
-            }
-        } else {
-            View {
-                size_px: self.size,
-                origin_px: below.origin_px + DVec2::new(0.0, f64::from(top)),
-                ..below
-            }
-        }
+        View::fit(min, max, size, margin * self.pixel_ratio)
     }
 
     /// The panels' viewports in the canvas: one per panel of the open figure under a title
     /// band, or the whole canvas.
     pub fn panel_rects(&self) -> Vec<[u32; 4]> {
+        let area = self.figure_area();
         match self.preset {
             Some((i, _)) => figure::panel_rects(
                 presets()[i].panels.len(),
-                self.size,
+                area,
                 (figure::TITLE_CSS_PX * self.pixel_ratio) as u32,
             ),
-            None => figure::panel_rects(1, self.size, 0),
+            None => figure::panel_rects(1, area, 0),
         }
     }
 
@@ -1415,12 +1394,50 @@ impl State {
         }
     }
 
-    /// The configuration-space panel's square in the canvas (pixels: x, y, width, height).
+    /// The configuration-space panel's square in the canvas (pixels: x, y, width, height): a
+    /// drawing of its own beside the figure (Fig. 8), right of it on a landscape canvas and
+    /// under it on an upright one, as large as half the canvas allows.
     pub fn space_rect(&self) -> [u32; 4] {
         let [w, h] = self.size;
-        let margin = (8.0 * self.pixel_ratio) as u32;
-        let side = (f64::from(w.min(h)) * 0.45) as u32;
-        [w.saturating_sub(side + margin), margin, side, side]
+        let margin = self.space_margin();
+        if w >= h {
+            let side = h.min(w / 2).saturating_sub(2 * margin).max(1);
+            [
+                w.saturating_sub(side + margin),
+                h.saturating_sub(side) / 2,
+                side,
+                side,
+            ]
+        } else {
+            let side = w.min(h / 2).saturating_sub(2 * margin).max(1);
+            [
+                w.saturating_sub(side) / 2,
+                h.saturating_sub(side + margin),
+                side,
+                side,
+            ]
+        }
+    }
+
+    /// The margin (canvas px) around the configuration-space panel's square.
+    fn space_margin(&self) -> u32 {
+        (8.0 * self.pixel_ratio) as u32
+    }
+
+    /// The part of the canvas (from its top left) that the figure's panels share: all of it,
+    /// or, with the configuration-space panel open, what its square leaves beside or above it.
+    fn figure_area(&self) -> [u32; 2] {
+        let [w, h] = self.size;
+        if self.panel != Panel::ConfigurationSpace {
+            return [w, h];
+        }
+        let [x, y, _, _] = self.space_rect();
+        let margin = self.space_margin();
+        if w >= h {
+            [x.saturating_sub(margin).max(1), h]
+        } else {
+            [w, y.saturating_sub(margin).max(1)]
+        }
     }
 
     /// The hip angle the configuration-space map shows.

@@ -149,7 +149,7 @@ const CLAIMS = {
   4: async (r) => assert.equal(r[0].weights.length, 600, '600 stored postures'),
   5: async (r, page) => runsOnOpening(page, 4),
   6: async (r, page) => runsOnOpening(page, 2),
-  7: async (r) => assert.ok(differs(r[0].target_posture, r[1].target_posture, 1), 'another target posture with the obstacle'),
+  7: async (r) => assert.ok(r[0].target_posture[0] - r[1].target_posture[0] > 10, 'with the obstacle in the arm\'s way, the torso leans over 10° further'),
   8: async (r, page) => assert.notEqual(await page.getAttribute('#scene', 'data-space'), 'null', 'the configuration space is shown'),
   9: async (r) => {
     const sides = new Set(r[0].avoidance.candidates.map((c) => c.side));
