@@ -480,6 +480,28 @@ fn parts_at_risk(task: &Task, outcome: &Outcome) -> Vec<usize> {
     parts
 }
 
+/// Fig. 16 A: the small obstacle stands on the hand's path without it, so that the hand is
+/// seen to go around it: somewhere the path with it lies over 5 cm from every point of the path
+/// without it.
+#[test]
+fn fig16_the_small_obstacle_bends_the_hand_path() {
+    let (_, with_small) = solve(&scenario("fig16-small-obstacle"));
+    let (_, free) = solve(&scenario("fig16-no-obstacle"));
+    let path =
+        |o: &Outcome| -> Vec<DVec2> { o.trajectory.samples.iter().map(|s| s.contact).collect() };
+    let free_path = path(&free);
+    let apart = path(&with_small)
+        .iter()
+        .map(|p| {
+            free_path
+                .iter()
+                .map(|q| p.distance(*q))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    assert!(apart > 5.0, "the paths lie at most {apart} cm apart");
+}
+
 /// The thesis's Fig. 16: "in Panel A, the lower arm was mostly at risk of collision … In Panel
 /// B, however, the upper arm was also at risk". The straight move past the small obstacle
 /// touches it with the forearm alone; past the large one with the forearm and then the upper
