@@ -214,7 +214,8 @@ pub fn panel_labels(
             let at = clear_of(beside(p, 5.0), &mut taken, 22.0);
             labels.push(point(format!("V{i}"), at));
         }
-        labels.extend(side_labels(avoidance, px, &css));
+        let sides = side_labels(panel, avoidance, px, &css, &labels);
+        labels.extend(sides);
     }
     if layers.knowledge {
         labels.extend(named_postures(panel, &css));
@@ -284,26 +285,97 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
     at
 }
 
-/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out from a point
-/// 60 % of the way from the hip to the obstacle, in a view of `px` cm per pixel.
-fn side_labels(avoidance: &Avoidance, px: f64, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<Label> {
+/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 54) from a
+/// point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where neither
+/// name covers a limb of the figure in its start, via or target postures (the arm often lies
+/// along the line), the seat, or a name already placed (`named`: T, the via points), else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
+fn side_labels(
+    panel: &PanelShown,
+    avoidance: &Avoidance,
+    px: f64,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    named: &[Label],
+) -> Vec<Label> {
+    let end = panel.outcome.trajectory.samples.last();
+    let via = avoidance.via_steps.iter().map(|step| step.posture);
+    let limbs: Vec<[DVec2; 2]> = [Some(panel.task.start), end.map(|s| s.posture)]
+        .into_iter()
+        .flatten()
+        .chain(via)
+        .flat_map(|posture| {
+            let joints = panel
+                .task
+                .body
+                .joints(&posture)
+                .0
+                .map(|j| DVec2::from(css(j)));
+            [
+                [joints[0], joints[1]],
+                [joints[1], joints[2]],
+                [joints[2], joints[3]],
+            ]
+        })
+        .chain(seat(&panel.task.body, css))
+        .collect();
     let mut labels = Vec::new();
     for (jto, _) in &avoidance.sides {
-        let normal = jto.above_normal() * 18.0 * px;
-        let middle = jto.hip.lerp(jto.center, 0.6);
-        for (kind, text, at) in [
-            (LabelKind::Above, "above", middle + normal),
-            (LabelKind::Below, "below", middle - normal),
-        ] {
-            let text = text.to_owned();
-            labels.push(Label {
-                text,
-                at: css(at),
-                kind,
-            });
-        }
+        let at = |(f, out): (f64, f64)| {
+            let (middle, normal) = (jto.hip.lerp(jto.center, f), jto.above_normal() * out * px);
+            [middle + normal, middle - normal].map(css)
+        };
+        let clear = |[above, below]: &[[f64; 2]; 2]| {
+            let on_limb = limbs
+                .iter()
+                .any(|limb| covers(limb, *above) || covers(limb, *below));
+            let on_name = named
+                .iter()
+                .filter(|l| l.kind != LabelKind::Title)
+                .any(|l| near(l.at, *above) || near(l.at, *below));
+            !on_limb && !on_name
+        };
+        let places = SIDE_OFFSETS
+            .iter()
+            .flat_map(|&out| SIDE_PLACES.iter().map(move |&f| (f, out)));
+        let [above, below] = places
+            .map(at)
+            .find(clear)
+            .unwrap_or_else(|| at((SIDE_PLACES[0], SIDE_OFFSETS[0])));
+        labels.push(Label {
+            text: "above".to_owned(),
+            at: above,
+            kind: LabelKind::Above,
+        });
+        labels.push(Label {
+            text: "below".to_owned(),
+            at: below,
+            kind: LabelKind::Below,
+        });
     }
     labels
+}
+
+/// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.
+fn near(name: [f64; 2], at: [f64; 2]) -> bool {
+    (name[0] - at[0]).abs() < 30.0 && (name[1] - at[1]).abs() < 16.0
+}
+
+/// The seat's thigh and shank (CSS px).
+fn seat(body: &Body, css: &dyn Fn(DVec2) -> [f64; 2]) -> [[DVec2; 2]; 2] {
+    let [hip, knee, foot] = body.scenery().map(|p| DVec2::from(css(p)));
+    [[hip, knee], [knee, foot]]
+}
+
+/// Where on the line from the hip to the obstacle the JTO line's side names may go, as
+/// fractions of the way, in order of preference, and how far out from it (CSS px).
+const SIDE_PLACES: [f64; 8] = [0.6, 0.45, 0.75, 0.3, 0.9, 0.15, 1.05, 1.2];
+const SIDE_OFFSETS: [f64; 4] = [18.0, 30.0, 42.0, 54.0];
+
+/// Whether the limb from `a` to `b` (CSS px) passes under a side name centred at `at`
+/// ("above" or "below", about 34 × 16 CSS px, with 2 px to spare).
+fn covers([a, b]: &[DVec2; 2], at: [f64; 2]) -> bool {
+    (0..=40)
+        .map(|i| a.lerp(*b, f64::from(i) / 40.0))
+        .any(|p| (p.x - at[0]).abs() < 19.0 && (p.y - at[1]).abs() < 10.0)
 }
 
 /// The via points drawn, numbered from 1: with the tried movements shown, every via point in

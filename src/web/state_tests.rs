@@ -1160,3 +1160,76 @@ fn fig_20_names_the_checks_postures_a_and_b() {
         );
     }
 }
+
+/// The JTO line's "above" and "below" lie off the figure's limbs, in its start, via and target
+/// postures, off the seat and off the names T and V1, V2, …, in every figure that names them,
+/// on a desktop's canvas and a phone's.
+#[test]
+fn the_jto_lines_side_names_lie_off_the_limbs() {
+    for size in [[1000, 700], [380, 420]] {
+        for figure in [9, 12, 13, 14, 18, 19] {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size,
+                pixel_ratio: 1.0,
+            });
+            open_preset(&mut state, figure - 1, 0);
+            let labels = state.labels();
+            let sides: Vec<&Label> = labels
+                .iter()
+                .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below))
+                .collect();
+            assert!(!sides.is_empty(), "Fig. {figure} names the sides");
+            for point in labels.iter().filter(|l| l.kind == LabelKind::Point) {
+                for side in &sides {
+                    let apart = DVec2::from(point.at) - DVec2::from(side.at);
+                    assert!(
+                        apart.x.abs() >= 30.0 || apart.y.abs() >= 16.0,
+                        "Fig. {figure} at {size:?}: \"{}\" touches \"{}\"",
+                        side.text,
+                        point.text
+                    );
+                }
+            }
+            for panel in state.panels_shown() {
+                let [x, y, w, h] = panel.rect.map(f64::from);
+                let in_panel = sides
+                    .iter()
+                    .map(|l| (l, DVec2::from(l.at) - DVec2::new(x, y)));
+                for (label, at) in
+                    in_panel.filter(|(_, at)| at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h)
+                {
+                    for [a, b] in drawn_limbs(&panel) {
+                        let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
+                        let covered = (0..=40)
+                            .map(|i| a.lerp(b, f64::from(i) / 40.0))
+                            .any(|p| (p.x - at.x).abs() < 19.0 && (p.y - at.y).abs() < 10.0);
+                        assert!(
+                            !covered,
+                            "Fig. {figure} at {size:?}: \"{}\" at {at} lies on a limb {a}–{b}",
+                            label.text
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The limbs a panel draws in the start, via and target postures, and the seat (world cm).
+fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
+    let body = &panel.task.body;
+    let end = panel.outcome.trajectory.samples.last().unwrap().posture;
+    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+    let via = avoidance.via_steps.iter().map(|step| step.posture);
+    let [hip, knee, foot] = body.scenery();
+    [panel.task.start, end]
+        .into_iter()
+        .chain(via)
+        .flat_map(|posture| {
+            let joints = body.joints(&posture).0;
+            [0, 1, 2].map(|k| [joints[k], joints[k + 1]])
+        })
+        .chain([[hip, knee], [knee, foot]])
+        .collect()
+}
