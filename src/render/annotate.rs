@@ -28,8 +28,14 @@ impl AngleArc {
     /// The point on the arc's bisector `beyond_px` pixels outside it, in a view of `px` cm per
     /// pixel: where its value is written.
     pub fn label_at(&self, beyond_px: f64, px: f64) -> DVec2 {
-        let middle = (self.from_degrees + self.sweep_degrees / 2.0).to_radians();
-        self.centre + DVec2::from_angle(middle) * (self.radius_px + beyond_px) * px
+        self.label_along(0.5, beyond_px, px)
+    }
+
+    /// The point `beyond_px` pixels outside the arc, `fraction` of the way along its sweep, in
+    /// a view of `px` cm per pixel: where its value is written when the middle is taken.
+    pub fn label_along(&self, fraction: f64, beyond_px: f64, px: f64) -> DVec2 {
+        let at = (self.from_degrees + self.sweep_degrees * fraction).to_radians();
+        self.centre + DVec2::from_angle(at) * (self.radius_px + beyond_px) * px
     }
 }
 

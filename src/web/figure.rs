@@ -437,8 +437,14 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
         .collect()
 }
 
-/// θ1, θ2 and θ3 of `posture` (Fig. 2): each name just outside the middle of its arc, in a
-/// view of `px` cm per pixel, and the values one under the other from the panel's top-left
+/// Where along its arc an angle's name may go, as fractions of the sweep, in order of
+/// preference.
+const TAG_PLACES: [f64; 5] = [0.5, 0.25, 0.75, 0.1, 0.9];
+
+/// θ1, θ2 and θ3 of `posture` (Fig. 2): each name just outside its arc, at the middle or the
+/// first of [`TAG_PLACES`] clear of the names before it and of the other arcs, and nearer its
+/// own joint than theirs (θ1 at the hip and θ3 at the elbow lie close when the upper arm
+/// hangs), in a view of `px` cm per pixel, and the values one under the other from the panel's top-left
 /// corner `corner` (CSS pixels), where they crowd neither the figure nor each other however
 /// close the joints are.
 fn angle_labels(
@@ -449,17 +455,46 @@ fn angle_labels(
     css: &dyn Fn(DVec2) -> [f64; 2],
 ) -> Vec<Label> {
     let arcs = annotate::angle_arcs(&task.body, posture);
-    let tags = arcs.iter().enumerate().map(|(j, arc)| Label {
-        text: format!("θ{}", j + 1),
-        at: css(arc.label_at(9.0, px)),
-        kind: LabelKind::AngleTag,
-    });
+    let mut tags: Vec<Label> = Vec::new();
+    for (j, arc) in arcs.iter().enumerate() {
+        let place = |fraction| css(arc.label_along(fraction, 9.0, px));
+        let clear = |at: &[f64; 2]| {
+            let apart = |other: &[f64; 2]| {
+                (other[0] - at[0]).abs() >= 20.0 || (other[1] - at[1]).abs() >= 14.0
+            };
+            let from = |other: &annotate::AngleArc| {
+                let [x, y] = css(other.centre);
+                DVec2::new(x - at[0], y - at[1]).length()
+            };
+            let own = from(arc);
+            let off_arc = |other: &annotate::AngleArc| {
+                let d = from(other);
+                d > other.radius_px + 8.0 && d > own
+            };
+            tags.iter().all(|t| apart(&t.at))
+                && arcs
+                    .iter()
+                    .enumerate()
+                    .all(|(k, other)| k == j || off_arc(other))
+        };
+        let at = TAG_PLACES
+            .into_iter()
+            .map(place)
+            .find(clear)
+            .unwrap_or_else(|| place(TAG_PLACES[0]));
+        tags.push(Label {
+            text: format!("θ{}", j + 1),
+            at,
+            kind: LabelKind::AngleTag,
+        });
+    }
     let values = (0..3).map(|j| Label {
         text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
         at: [corner[0] + 8.0, corner[1] + 14.0 + 16.0 * j as f64],
         kind: LabelKind::Angle,
     });
-    tags.chain(values).collect()
+    tags.extend(values);
+    tags
 }
 
 /// The axes of the configuration-space panel in the canvas's square `rect` (physical pixels;
@@ -654,8 +689,13 @@ mod tests {
         let v = named("V1") - css(via);
         assert!(v.x > 5.0 && v.y < -5.0 && v.length() < 25.0, "{v}");
         let arcs = annotate::angle_arcs(&task.body, &task.start);
-        let elbow = named("θ3") - css(arcs[2].centre);
-        let beyond = elbow.length() - arcs[2].radius_px;
+        let shoulder = named("θ2") - css(arcs[1].centre);
+        let beyond = shoulder.length() - arcs[1].radius_px;
+        assert!((beyond - 9.0).abs() < 1e-9, "{shoulder}");
+        // θ3 at the elbow, 17 cm above the hip, would cover θ1 there: it moves along its arc.
+        let (hip, elbow) = (named("θ1"), named("θ3"));
+        assert!((hip.x - elbow.x).abs() >= 20.0 || (hip.y - elbow.y).abs() >= 14.0);
+        let beyond = (elbow - css(arcs[2].centre)).length() - arcs[2].radius_px;
         assert!((beyond - 9.0).abs() < 1e-9, "{elbow}");
         let value = named(&format!("θ3 = {:.0}°", task.start.0[2]));
         assert_eq!(

@@ -1233,3 +1233,54 @@ fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
         .chain([[hip, knee], [knee, foot]])
         .collect()
 }
+
+/// Fig. 2 names each joint's angle beside its arc, nearer its joint than the others, the
+/// names apart from each other (θ1 at the hip and θ3 at the elbow lie close when the upper arm
+/// hangs), on a desktop's canvas and a phone's.
+#[test]
+fn fig_2_names_its_angles_apart() {
+    for size in [[1000, 700], [694, 378], [380, 420]] {
+        let mut state = sized("", still);
+        state.update(Msg::Resize {
+            size,
+            pixel_ratio: 1.0,
+        });
+        open_preset(&mut state, 1, 0);
+        let tags: Vec<Label> = state
+            .labels()
+            .into_iter()
+            .filter(|l| l.kind == LabelKind::AngleTag)
+            .collect();
+        assert_eq!(tags.len(), 3, "{size:?}");
+        // Each name lies nearer its own joint than the others: θ1 the hip, θ2 the shoulder, θ3
+        // the elbow.
+        let panel = &state.panels_shown()[0];
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let joints = panel.task.body.joints(&panel.task.start).0;
+        let joint_px = |k: usize| panel.view.to_px(joints[k]) + corner;
+        for (k, tag) in tags.iter().enumerate() {
+            let at = DVec2::from(tag.at);
+            let own = at.distance(joint_px(k));
+            for other in (0..3).filter(|&o| o != k) {
+                assert!(
+                    own < at.distance(joint_px(other)),
+                    "{size:?}: {} at {at} lies nearer joint {other}",
+                    tag.text
+                );
+            }
+        }
+        for (i, a) in tags.iter().enumerate() {
+            for b in &tags[i + 1..] {
+                let apart = DVec2::from(a.at) - DVec2::from(b.at);
+                assert!(
+                    apart.x.abs() >= 20.0 || apart.y.abs() >= 14.0,
+                    "{size:?}: {} at {:?} and {} at {:?}",
+                    a.text,
+                    a.at,
+                    b.text,
+                    b.at
+                );
+            }
+        }
+    }
+}
