@@ -364,6 +364,14 @@ fn fig14_a_case_that_the_first_delay_fails_and_a_later_delay_solves() {
     assert_eq!(failed[0].delay, Some(0.1));
     assert!(last.collision.is_none() && last.delay > Some(0.1));
     assert_collision_free(&task, &outcome);
+    // The first delay's contact comes well into the movement, where its path is seen to cross
+    // the obstacle, not at the start.
+    let duration = outcome.trajectory.samples.last().unwrap().t_ms;
+    let contact = failed[0].collision.as_ref().unwrap().t_ms;
+    assert!(
+        contact > 0.25 * duration,
+        "the first contact at {contact} ms of {duration}"
+    );
 }
 
 #[test]

@@ -9,7 +9,7 @@
 
 use glam::DVec2;
 
-use crate::model::avoidance::Avoidance;
+use crate::model::avoidance::{Avoidance, Stage};
 use crate::model::check::Check;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
@@ -217,6 +217,10 @@ pub fn panel_labels(
         let sides = side_labels(panel, avoidance, px, &css, &labels);
         labels.extend(sides);
     }
+    if let (true, Some(avoidance)) = (layers.attempts, &panel.outcome.avoidance) {
+        let delays = delay_labels(panel, avoidance, &css, &labels);
+        labels.extend(delays);
+    }
     if layers.knowledge {
         labels.extend(named_postures(panel, &css));
     }
@@ -363,6 +367,77 @@ fn near(name: [f64; 2], at: [f64; 2]) -> bool {
 fn seat(body: &Body, css: &dyn Fn(DVec2) -> [f64; 2]) -> [[DVec2; 2]; 2] {
     let [hip, knee, foot] = body.scenery().map(|p| DVec2::from(css(p)));
     [[hip, knee], [knee, foot]]
+}
+
+/// When the delay search settled the reach (Fig. 14), each movement tried named with its
+/// delay, and the final movement with the delay that worked, each where its path lies farthest
+/// from the others' and 16 px out on that side; names that would meet each other or a name
+/// already placed (`named`: T, V1) are moved apart.
+fn delay_labels(
+    panel: &PanelShown,
+    avoidance: &Avoidance,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    named: &[Label],
+) -> Vec<Label> {
+    let (Some(Stage::Delay), Some(last)) = (avoidance.stage, avoidance.via_steps.last()) else {
+        return Vec::new();
+    };
+    let on_screen =
+        |path: &[DVec2]| -> Vec<DVec2> { path.iter().map(|&p| css(p).into()).collect() };
+    let tried: Vec<(f64, Vec<DVec2>)> = avoidance
+        .attempts
+        .iter()
+        .filter(|a| a.collision.is_some())
+        .filter_map(|a| Some((a.delay?, on_screen(&a.path))))
+        .collect();
+    let final_path: Vec<DVec2> = panel
+        .outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| css(s.contact).into())
+        .collect();
+    let others: Vec<DVec2> = tried
+        .iter()
+        .flat_map(|(_, path)| path.iter().copied())
+        .collect();
+    let mut paths = tried
+        .iter()
+        .map(|(delay, path)| (*delay, farthest(path, &final_path)))
+        .collect::<Vec<_>>();
+    paths.push((last.delay, farthest(&final_path, &others)));
+    let mut taken: Vec<[f64; 2]> = named
+        .iter()
+        .filter(|l| l.kind == LabelKind::Point)
+        .map(|l| l.at)
+        .collect();
+    paths
+        .into_iter()
+        .filter_map(|(delay, at)| {
+            let at = at?;
+            Some(Label {
+                text: format!("{:.0} %", delay * 100.0),
+                at: clear_of(at.to_array(), &mut taken, 34.0),
+                kind: LabelKind::Point,
+            })
+        })
+        .collect()
+}
+
+/// The point of `path` (CSS px) farthest from every point of `others`, moved 16 px further
+/// away from the nearest of them: where a name of the path is read as its own.
+fn farthest(path: &[DVec2], others: &[DVec2]) -> Option<DVec2> {
+    let nearest = |p: DVec2| {
+        others
+            .iter()
+            .copied()
+            .min_by(|a, b| a.distance(p).total_cmp(&b.distance(p)))
+    };
+    let (point, from) = path
+        .iter()
+        .filter_map(|&p| Some((p, nearest(p)?)))
+        .max_by(|(p, a), (q, b)| p.distance(*a).total_cmp(&q.distance(*b)))?;
+    Some(point + (point - from).normalize_or_zero() * 16.0)
 }
 
 /// Where on the line from the hip to the obstacle the JTO line's side names may go, as

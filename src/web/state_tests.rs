@@ -1284,3 +1284,44 @@ fn fig_2_names_its_angles_apart() {
         }
     }
 }
+
+/// Fig. 14 names each movement tried with its delay beside its path (within 40 px), and the
+/// final movement with the delay that worked.
+#[test]
+fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 13, 0);
+    let panel = &state.panels_shown()[0];
+    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+    let named: Vec<Label> = state
+        .labels()
+        .into_iter()
+        .filter(|l| l.text.ends_with(" %"))
+        .collect();
+    let tried: Vec<_> = avoidance
+        .attempts
+        .iter()
+        .filter(|a| a.collision.is_some())
+        .collect();
+    assert!(tried.len() >= 2, "the first delays collide");
+    assert_eq!(named.len(), tried.len() + 1, "{named:?}");
+    for (attempt, label) in tried.iter().zip(&named) {
+        assert_eq!(
+            label.text,
+            format!("{:.0} %", attempt.delay.unwrap() * 100.0)
+        );
+        let at = DVec2::from(label.at);
+        let off = attempt
+            .path
+            .iter()
+            .map(|&p| (panel.view.to_px(p) + corner).distance(at))
+            .fold(f64::INFINITY, f64::min);
+        assert!(off < 40.0, "{} lies {off} px from its path", label.text);
+    }
+    let last = avoidance.via_steps.last().unwrap();
+    assert_eq!(
+        named.last().unwrap().text,
+        format!("{:.0} %", last.delay * 100.0)
+    );
+}
