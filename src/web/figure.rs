@@ -574,7 +574,8 @@ fn angle_labels(
 
 /// The axes of the configuration-space panel in the canvas's square `rect` (physical pixels;
 /// Fig. 8): the shoulder angle across and the elbow angle up, each named with its unit and
-/// the ends of its range (the joints' limits), and the hip angle of the slice, written inside
+/// the ends of its range (the joints' limits), and its title with the hip angle of the slice
+/// (the figure's panel title names the reach beside it), written inside
 /// the square's edges so that none falls off the canvas.
 pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64) -> Vec<Label> {
     let [x, y, w, h] = rect.map(|v| f64::from(v) / pixel_ratio);
@@ -586,7 +587,10 @@ pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64)
         kind: LabelKind::Axis,
     };
     vec![
-        axis(format!("hip θ1 = {hip_angle:.0}°"), [x + w / 2.0, top]),
+        axis(
+            format!("configuration space, hip θ1 = {hip_angle:.0}°"),
+            [x + w / 2.0, top],
+        ),
         axis("shoulder θ2 (°) →".to_owned(), [x + w / 2.0, bottom]),
         axis(format!("{:.0}", shoulder[0]), [left + 14.0, bottom]),
         axis(format!("{:.0}", shoulder[1]), [right - 14.0, bottom]),
@@ -878,7 +882,7 @@ mod tests {
         let texts: Vec<&str> = axes.iter().map(|l| l.text.as_str()).collect();
         let [_, shoulder, elbow] = body.limits();
         for wanted in [
-            "hip θ1 = 95°".to_owned(),
+            "configuration space, hip θ1 = 95°".to_owned(),
             "shoulder θ2 (°) →".to_owned(),
             "elbow θ3 (°) ↑".to_owned(),
             format!("{:.0}", shoulder[0]),
