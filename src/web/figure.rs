@@ -279,20 +279,18 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
 /// postures whose hands lie close, would otherwise have their names on top of each other
 /// (Fig. 15, Fig. 3).
 fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2] {
-    while taken
-        .iter()
-        .any(|t| (t[0] - at[0]).abs() < width && (t[1] - at[1]).abs() < 14.0)
-    {
+    while taken.iter().any(|t| overlap(*t, at, [width, 14.0])) {
         at[1] += 15.0;
     }
     taken.push(at);
     at
 }
 
-/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 54) from a
-/// point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where neither
-/// name covers a limb of the figure in its start, via or target postures (the arm often lies
-/// along the line), the seat, or a name already placed (`named`: T, the via points), else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
+/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 54)
+/// from a point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where
+/// neither name covers a limb of the figure in its start, via or target postures (the arm
+/// often lies along the line), the seat, or a name already placed (`named`: T, the via
+/// points), else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
 fn side_labels(
     panel: &PanelShown,
     avoidance: &Avoidance,
@@ -306,19 +304,8 @@ fn side_labels(
         .into_iter()
         .flatten()
         .chain(via)
-        .flat_map(|posture| {
-            let joints = panel
-                .task
-                .body
-                .joints(&posture)
-                .0
-                .map(|j| DVec2::from(css(j)));
-            [
-                [joints[0], joints[1]],
-                [joints[1], joints[2]],
-                [joints[2], joints[3]],
-            ]
-        })
+        .flat_map(|posture| panel.task.body.joints(&posture).segments())
+        .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
         .chain(seat(&panel.task.body, css))
         .collect();
     let mut labels = Vec::new();
@@ -360,7 +347,13 @@ fn side_labels(
 
 /// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.
 fn near(name: [f64; 2], at: [f64; 2]) -> bool {
-    (name[0] - at[0]).abs() < 30.0 && (name[1] - at[1]).abs() < 16.0
+    overlap(name, at, [30.0, 16.0])
+}
+
+/// Whether points `a` and `b` (CSS px) lie closer than `apart` across and up: two names
+/// centred there, or a name and a point of a limb, meet.
+fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
+    (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
 /// The seat's thigh and shank (CSS px).
@@ -450,7 +443,7 @@ const SIDE_OFFSETS: [f64; 4] = [18.0, 30.0, 42.0, 54.0];
 fn covers([a, b]: &[DVec2; 2], at: [f64; 2]) -> bool {
     (0..=40)
         .map(|i| a.lerp(*b, f64::from(i) / 40.0))
-        .any(|p| (p.x - at[0]).abs() < 19.0 && (p.y - at[1]).abs() < 10.0)
+        .any(|p| overlap(p.to_array(), at, [19.0, 10.0]))
 }
 
 /// The via points drawn, numbered from 1: with the tried movements shown, every via point in
@@ -519,9 +512,9 @@ const TAG_PLACES: [f64; 5] = [0.5, 0.25, 0.75, 0.1, 0.9];
 /// θ1, θ2 and θ3 of `posture` (Fig. 2): each name just outside its arc, at the middle or the
 /// first of [`TAG_PLACES`] clear of the names before it and of the other arcs, and nearer its
 /// own joint than theirs (θ1 at the hip and θ3 at the elbow lie close when the upper arm
-/// hangs), in a view of `px` cm per pixel, and the values one under the other from the panel's top-left
-/// corner `corner` (CSS pixels), where they crowd neither the figure nor each other however
-/// close the joints are.
+/// hangs), in a view of `px` cm per pixel, and the values one under the other from the panel's
+/// top-left corner `corner` (CSS pixels), where they crowd neither the figure nor each other
+/// however close the joints are.
 fn angle_labels(
     task: &Task,
     posture: &Posture,
@@ -534,9 +527,7 @@ fn angle_labels(
     for (j, arc) in arcs.iter().enumerate() {
         let place = |fraction| css(arc.label_along(fraction, 9.0, px));
         let clear = |at: &[f64; 2]| {
-            let apart = |other: &[f64; 2]| {
-                (other[0] - at[0]).abs() >= 20.0 || (other[1] - at[1]).abs() >= 14.0
-            };
+            let apart = |other: &[f64; 2]| !overlap(*other, *at, [20.0, 14.0]);
             let from = |other: &annotate::AngleArc| {
                 let [x, y] = css(other.centre);
                 DVec2::new(x - at[0], y - at[1]).length()

@@ -382,8 +382,8 @@ impl Shell {
 
     /// Brings the parts of the page that show an older state up to date, as many as this
     /// frame has time for ([`Due::show`]), and the status line; once all are, counts the frame
-    /// and tells the page what is shown. While only the progress of work under way changed, the picture is left
-    /// as it is drawn.
+    /// and tells the page what is shown. While only the progress of work under way changed,
+    /// the picture is left as it is drawn.
     fn show(&self) {
         let change = self.state.borrow_mut().take_change();
         let state = self.state.borrow();

@@ -1226,10 +1226,8 @@ fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
     [panel.task.start, end]
         .into_iter()
         .chain(via)
-        .flat_map(|posture| {
-            let joints = body.joints(&posture).0;
-            [0, 1, 2].map(|k| [joints[k], joints[k + 1]])
-        })
+        .flat_map(|posture| body.joints(&posture).segments())
+        .map(|(a, b)| [a, b])
         .chain([[hip, knee], [knee, foot]])
         .collect()
 }
