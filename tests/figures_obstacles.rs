@@ -406,9 +406,22 @@ fn lean_back(outcome: &Outcome) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The thesis's Fig. 16: with the small obstacle the torso stays as it moves without one (the
-/// arm does the avoiding); with the large one the whole body is recruited, the torso leaning
-/// back and ending in a markedly different target posture.
+/// How far (degrees) the hip angle strays from its start at any time in the movement.
+fn torso_excursion(outcome: &Outcome) -> f64 {
+    outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| (s.posture.0[0] - DEFAULT_START.0[0]).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The thesis's Fig. 16: "in Panel A … most changes … were made to the trajectory of the upper
+/// and lower arm while the torso remained relatively stable"; in Panel B "the whole body was
+/// employed and the torso was also recruited to move the body backwards". With the small
+/// obstacle the torso never leans back and strays under 8° from its start, less than half as
+/// far as with no obstacle; with the large one it leans back over 10° and ends over 20° from
+/// where it ends with none.
 #[test]
 fn fig16_a_large_obstacle_recruits_the_torso() {
     let large = scenario("fig16-large-obstacle");
@@ -425,14 +438,38 @@ fn fig16_a_large_obstacle_recruits_the_torso() {
         l > 10.0 && s < 1.0 && f < 1.0,
         "the torso leans back {l}° with the large obstacle, {s}° with the small, {f}° with none"
     );
+    let (small, none) = (torso_excursion(&with_small), torso_excursion(&free));
+    assert!(
+        small < 8.0 && small < none / 2.0,
+        "the torso strays {small}° from its start with the small obstacle, {none}° with none"
+    );
     let hip = |o: &Outcome| o.trajectory.samples.last().unwrap().posture.0[0];
     assert!(
-        (hip(&with_small) - hip(&free)).abs() < 3.0 && hip(&with_large) - hip(&free) > 20.0,
-        "the hip ends at {}° with the small obstacle, {}° with the large, {}° with none",
-        hip(&with_small),
+        hip(&with_large) - hip(&free) > 20.0,
+        "the hip ends at {}° with the large obstacle, {}° with none",
         hip(&with_large),
         hip(&free)
     );
+}
+
+/// The thesis's Fig. 16: "the target postures adopted at the end of the obstacle-avoidance
+/// movements in both tasks were markedly different from those adopted for the corresponding
+/// tasks in the absence of an obstacle": with each obstacle some joint ends over 15° from
+/// where it ends with none.
+#[test]
+fn fig16_both_target_postures_differ_markedly_from_the_one_with_no_obstacle() {
+    let (_, free) = solve(&scenario("fig16-no-obstacle"));
+    let end = |o: &Outcome| o.trajectory.samples.last().unwrap().posture.0;
+    for name in ["fig16-small-obstacle", "fig16-large-obstacle"] {
+        let (_, outcome) = solve(&scenario(name));
+        let apart = (0..3)
+            .map(|k| (end(&outcome)[k] - end(&free)[k]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            apart > 15.0,
+            "{name}: the target postures differ by at most {apart}°"
+        );
+    }
 }
 
 /// The thesis's Fig. 16 (docs/model.md §8): a via point with the small and the large obstacle,

@@ -184,8 +184,9 @@ fn the_elbow_arc_is_at_the_elbow_and_the_scale_bar_measures_ten_centimetres() {
         scale: true,
         ..Layers::NONE
     };
-    let (image, view, _) = render_layers(&device, &queue, posture, scale);
-    let [a, _] = annotate::scale_bar(&view);
+    let (image, view, task) = render_layers(&device, &queue, posture, scale);
+    let outcome = task.plan(false).unwrap();
+    let [a, _] = annotate::scale_bar(&view, &task, &outcome);
     let row = view.to_px(a).y.floor() as u32;
     let bar: Vec<u32> = (0..image.width)
         .filter(|&x| close(image.pixel(x, row), reach::render::reach::palette::SCALE))

@@ -10,6 +10,7 @@ use super::View;
 use super::reach::{drawn_postures, palette};
 use super::scene::Scene;
 use crate::model::partition::Side;
+use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 
 /// One joint angle as drawn: an arc about the joint from the direction the angle is measured
@@ -120,18 +121,80 @@ pub fn within_reach(scene: &mut Scene, task: &Task, px: f64) {
 /// The scale bar's length (cm).
 pub const SCALE_BAR_CM: f64 = 10.0;
 
-/// The scale bar's ends in world cm: [`SCALE_BAR_CM`] long, level, its right end 24 pixels in
-/// from the view's bottom-right corner.
-pub fn scale_bar(view: &View) -> [DVec2; 2] {
-    let corner = DVec2::new(f64::from(view.size_px[0]), f64::from(view.size_px[1]));
-    let right = view.to_world(corner - DVec2::splat(24.0));
+/// The scale bar's ends in world cm: [`SCALE_BAR_CM`] long, level, 24 pixels in from a corner
+/// of the view. The corner is the first of bottom-right, bottom-left, top-right and top-left
+/// where neither the bar nor its name above it lies on the seat, the start or target posture's
+/// limbs, the hand path or an obstacle; where none is clear, bottom-right.
+pub fn scale_bar(view: &View, task: &Task, outcome: &Outcome) -> [DVec2; 2] {
+    let [w, h] = view.size_px.map(f64::from);
+    let bar = view.scale * SCALE_BAR_CM;
+    let corners = [
+        DVec2::new(w - 24.0, h - 24.0),
+        DVec2::new(24.0 + bar, h - 24.0),
+        DVec2::new(w - 24.0, 48.0),
+        DVec2::new(24.0 + bar, 48.0),
+    ];
+    let drawn = drawn_points(task, outcome, view);
+    let clear = |right: DVec2| {
+        let (min, max) = bar_box(view, right);
+        let inside = |p: &DVec2| p.cmpge(min).all() && p.cmple(max).all();
+        let grid = (0..=8).flat_map(|i| (0..=4).map(move |j| DVec2::new(i as f64, j as f64)));
+        let mut samples = grid.map(|ij| min + (max - min) * ij / DVec2::new(8.0, 4.0));
+        !drawn.iter().any(inside)
+            && !samples.any(|p| task.obstacles.iter().any(|o| o.contains(view.to_world(p))))
+    };
+    let right = corners
+        .into_iter()
+        .find(|&c| clear(c))
+        .unwrap_or(corners[0]);
+    let right = view.to_world(right);
     [right - DVec2::new(SCALE_BAR_CM, 0.0), right]
 }
 
+/// The box (pixels, top-left and bottom-right) that the scale bar ending at `right` (pixels)
+/// and its name above it take, with 4 pixels to spare: at least 60 pixels wide for the name.
+fn bar_box(view: &View, right: DVec2) -> (DVec2, DVec2) {
+    let bar = view.scale * SCALE_BAR_CM;
+    let half = (bar / 2.0).max(26.0) + 4.0;
+    let middle = right.x - bar / 2.0;
+    (
+        DVec2::new(middle - half, right.y - 30.0),
+        DVec2::new(middle + half, right.y + 10.0),
+    )
+}
+
+/// Points (pixels) along what a panel always draws: the seat, the start and target postures'
+/// limbs and the hand path, each limb sampled every few pixels.
+fn drawn_points(task: &Task, outcome: &Outcome, view: &View) -> Vec<DVec2> {
+    let body = &task.body;
+    let end = outcome
+        .trajectory
+        .samples
+        .last()
+        .map_or(task.start, |s| s.posture);
+    let [hip, knee, foot] = body.scenery();
+    let mut lines = vec![(hip, knee), (knee, foot)];
+    for posture in [task.start, end] {
+        lines.extend(body.joints(&posture).segments());
+    }
+    let mut points: Vec<DVec2> = outcome
+        .trajectory
+        .samples
+        .iter()
+        .map(|s| view.to_px(s.contact))
+        .collect();
+    for (a, b) in lines {
+        let (a, b) = (view.to_px(a), view.to_px(b));
+        let steps = (a.distance(b) / 4.0).ceil().max(1.0) as u32;
+        points.extend((0..=steps).map(|i| a.lerp(b, f64::from(i) / f64::from(steps))));
+    }
+    points
+}
+
 /// Draws the scale bar with a tick up at each end.
-pub fn draw_scale_bar(scene: &mut Scene, view: &View) {
+pub fn draw_scale_bar(scene: &mut Scene, view: &View, task: &Task, outcome: &Outcome) {
     let px = 1.0 / view.scale;
-    let [a, b] = scale_bar(view);
+    let [a, b] = scale_bar(view, task, outcome);
     scene.line(a, b, 1.5 * px, palette::SCALE);
     for end in [a, b] {
         scene.line(end, end + DVec2::Y * 7.0 * px, 1.5 * px, palette::SCALE);
@@ -203,6 +266,13 @@ mod tests {
         assert_eq!([colours(palette::BELOW), colours(palette::ABOVE)], counts);
     }
 
+    /// A task planned at `json`, for the scale bar to keep off.
+    fn planned(json: &str) -> (Task, Outcome) {
+        let task = Scenario::from_json(json).unwrap().to_task().unwrap();
+        let outcome = task.plan(false).unwrap();
+        (task, outcome)
+    }
+
     #[test]
     fn the_scale_bar_is_ten_centimetres_at_the_views_scale() {
         let view = View::fit(
@@ -211,10 +281,35 @@ mod tests {
             [640, 480],
             8.0,
         );
-        let [a, b] = scale_bar(&view);
+        let (task, outcome) = planned("{}");
+        let [a, b] = scale_bar(&view, &task, &outcome);
         assert!((view.to_px(b).x - view.to_px(a).x - 10.0 * view.scale).abs() < 1e-9);
         assert_eq!(a.y, b.y);
         assert!((view.to_px(b) - DVec2::new(616.0, 456.0)).length() < 1e-9);
+    }
+
+    /// Framed close on the figure, the bottom-right corner lies on the seat's shank: the bar
+    /// goes to the next corner, and neither it nor its name lies on anything drawn.
+    #[test]
+    fn the_scale_bar_keeps_off_the_seat_and_the_figure() {
+        let (task, outcome) = planned(r#"{"target": [40, 85]}"#);
+        let [_, knee, foot] = task.body.scenery();
+        let view = View::fit(
+            DVec2::new(-10.0, foot.y),
+            DVec2::new(knee.x + 8.0, 90.0),
+            [200, 240],
+            0.0,
+        );
+        let drawn = drawn_points(&task, &outcome, &view);
+        let on_bar = |right: DVec2| {
+            let (min, max) = bar_box(&view, view.to_px(right));
+            let inside = |p: &&DVec2| p.cmpge(min).all() && p.cmple(max).all();
+            drawn.iter().find(inside).copied()
+        };
+        let corner = view.to_world(DVec2::new(176.0, 216.0));
+        assert!(on_bar(corner).is_some(), "the corner is on the seat");
+        let [_, b] = scale_bar(&view, &task, &outcome);
+        assert_eq!(on_bar(b), None, "the bar ending at {b} lies on the figure");
     }
 
     #[test]

@@ -288,7 +288,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.target, |s| target(s, task.target, px));
     drawing.layer(
         |l| &mut l.scale,
-        |s| annotate::draw_scale_bar(s, input.view),
+        |s| annotate::draw_scale_bar(s, input.view, task, outcome),
     );
     let Drawing {
         mut scene, drawn, ..

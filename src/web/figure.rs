@@ -70,26 +70,45 @@ pub struct Label {
 }
 
 /// The viewports of `count` panels in a canvas of `size` physical pixels, each below a title
-/// band of `title_px`: (x, y, width, height) each. The panels sit side by side, or, where that
-/// gives panels nearer a square (a phone held upright), one under another, each with its own
-/// title band, so that no title overlaps its neighbour's and no panel is a sliver.
-pub fn panel_rects(count: usize, size: [u32; 2], title_px: u32) -> Vec<[u32; 4]> {
+/// band of `title_px`: (x, y, width, height) each. The panels fill a grid of rows and columns,
+/// each with its own title band: side by side on a wide canvas, one under another on a phone
+/// held upright, two by two where that shows more (three panels on a phone). The grid chosen is
+/// the one in which a drawing of `aspect` (width over height) fits largest; a last row with
+/// fewer panels is centred.
+pub fn panel_rects(count: usize, size: [u32; 2], title_px: u32, aspect: f64) -> Vec<[u32; 4]> {
     let count = count.max(1) as u32;
     let [width, height] = size;
-    let title = title_px.min(height.saturating_sub(1));
-    let side = [(width / count).max(1), height.saturating_sub(title).max(1)];
-    let row = height / count;
-    let stacked = [width.max(1), row.saturating_sub(title).max(1)];
-    let squareness = |[w, h]: [u32; 2]| f64::from(w.min(h)) / f64::from(w.max(h));
-    if count > 1 && squareness(stacked) > squareness(side) {
-        (0..count)
-            .map(|i| [0, i * row + title, stacked[0], stacked[1]])
-            .collect()
+    let aspect = if aspect.is_finite() && aspect > 0.0 {
+        aspect
     } else {
-        (0..count)
-            .map(|i| [i * side[0], title, side[0], side[1]])
-            .collect()
-    }
+        1.0
+    };
+    let cell = |columns: u32| {
+        let rows = count.div_ceil(columns);
+        let title = title_px.min((height / rows).saturating_sub(1));
+        [
+            (width / columns).max(1),
+            (height / rows).saturating_sub(title).max(1),
+            title,
+        ]
+    };
+    let fitted = |columns: u32| {
+        let [w, h, _] = cell(columns);
+        f64::from(w).min(f64::from(h) * aspect)
+    };
+    let columns = (1..=count)
+        .rev()
+        .max_by(|&a, &b| fitted(a).total_cmp(&fitted(b)))
+        .unwrap_or(1);
+    let [w, h, title] = cell(columns);
+    (0..count)
+        .map(|i| {
+            let (row, column) = (i / columns, i % columns);
+            let in_row = columns.min(count - row * columns);
+            let indent = (width - in_row * w) / 2 * u32::from(in_row < columns);
+            [indent + column * w, row * (h + title) + title, w, h]
+        })
+        .collect()
 }
 
 /// The margin (cm) around what a panel framed on its obstacle shows.
@@ -231,7 +250,7 @@ pub fn panel_labels(
         labels.extend(angle_labels(panel.task, &posture, px, corner, &css));
     }
     if layers.scale {
-        let [a, b] = annotate::scale_bar(&panel.view);
+        let [a, b] = annotate::scale_bar(&panel.view, panel.task, panel.outcome);
         let [x, y] = css(a.lerp(b, 0.5));
         labels.push(Label {
             text: format!("{SCALE_BAR_CM:.0} cm"),
@@ -683,26 +702,41 @@ mod tests {
 
     #[test]
     fn panels_share_the_width_below_the_title_band() {
-        let rects = panel_rects(3, [1200, 800], 56);
+        let rects = panel_rects(3, [1200, 800], 56, 1.0);
         assert_eq!(
             rects,
             vec![[0, 56, 400, 744], [400, 56, 400, 744], [800, 56, 400, 744]]
         );
-        assert_eq!(panel_rects(1, [640, 480], 0), vec![[0, 0, 640, 480]]);
+        assert_eq!(panel_rects(1, [640, 480], 0, 1.0), vec![[0, 0, 640, 480]]);
     }
 
     #[test]
-    fn on_an_upright_canvas_panels_stack_each_under_its_own_title() {
-        let rects = panel_rects(3, [390, 660], 28);
+    fn on_an_upright_canvas_two_panels_stack_each_under_its_own_title() {
         assert_eq!(
-            rects,
-            vec![[0, 28, 390, 192], [0, 248, 390, 192], [0, 468, 390, 192]]
-        );
-        assert_eq!(
-            panel_rects(2, [390, 500], 28),
+            panel_rects(2, [390, 500], 28, 1.0),
             vec![[0, 28, 390, 222], [0, 278, 390, 222]]
         );
-        assert_eq!(panel_rects(1, [390, 660], 28), vec![[0, 28, 390, 632]]);
+        assert_eq!(panel_rects(1, [390, 660], 28, 1.0), vec![[0, 28, 390, 632]]);
+    }
+
+    /// Three panels on a phone: stacked, a drawing as tall as it is wide would be 145 px; two
+    /// by two it is 195 px, and the third panel is centred under the first two.
+    #[test]
+    fn three_panels_on_a_phone_go_two_by_two() {
+        assert_eq!(
+            panel_rects(3, [390, 520], 28, 0.8),
+            vec![[0, 28, 195, 232], [195, 28, 195, 232], [97, 288, 195, 232]]
+        );
+    }
+
+    /// What fits largest depends on the drawing's shape: a wide one stacks, a tall one sits
+    /// side by side, on the same canvas.
+    #[test]
+    fn the_grid_follows_the_drawings_shape() {
+        let wide = panel_rects(2, [600, 600], 20, 3.0);
+        assert_eq!(wide, vec![[0, 20, 600, 280], [0, 320, 600, 280]]);
+        let tall = panel_rects(2, [600, 600], 20, 0.4);
+        assert_eq!(tall, vec![[0, 20, 300, 580], [300, 20, 300, 580]]);
     }
 
     /// Panel "A" of `task` and `outcome` in `view`, 800 × 600 px under a 28 px title.

@@ -1282,9 +1282,26 @@ impl State {
                 presets()[i].panels.len(),
                 area,
                 (figure::TITLE_CSS_PX * self.pixel_ratio) as u32,
+                self.frame_aspect(),
             ),
-            None => figure::panel_rects(1, area, 0),
+            None => figure::panel_rects(1, area, 0, 1.0),
         }
+    }
+
+    /// The width over the height of what the open figure's panels show: the widest and the
+    /// tallest of their frames, or the work-space.
+    fn frame_aspect(&self) -> f64 {
+        let workspace = [Scene::workspace(&self.task.body)];
+        let frames = if self.frames.is_empty() {
+            &workspace[..]
+        } else {
+            &self.frames[..]
+        };
+        let size = frames
+            .iter()
+            .map(|(min, max)| *max - *min)
+            .fold(DVec2::ZERO, DVec2::max);
+        size.x / size.y
     }
 
     /// The canvas pixel `px` counted from the live panel's viewport.

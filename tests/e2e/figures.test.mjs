@@ -194,6 +194,10 @@ const CLAIMS = {
     assert.ok(viaPoints(small) >= 1 && viaPoints(large) >= 1, 'a via point with both obstacles');
     assert.ok(hipHighest(large) > START_HIP + 5, `the large one leans the torso back: θ1 up to ${hipHighest(large)}°`);
     assert.ok(hipHighest(small) < START_HIP + 5, 'the small one hardly moves the torso');
+    const apart = (a, b) => Math.max(...a.target_posture.map((angle, k) => Math.abs(angle - b.target_posture[k])));
+    for (const [name, panel] of [['small', small], ['large', large]]) {
+      assert.ok(apart(panel, free) > 15, `the ${name} one changes the target posture markedly: ${apart(panel, free)}°`);
+    }
     assert.deepEqual(partsAtRisk(small, 'fig16-small-obstacle'), ['forearm'], 'the small one puts the forearm at risk');
     assert.deepEqual(partsAtRisk(large, 'fig16-large-obstacle'), ['forearm', 'upper arm'], 'the large one the upper arm too');
     const lines = await plotLines(page, 'angle-plot');
