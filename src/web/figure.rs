@@ -17,7 +17,7 @@ use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{Layers, palette};
 use crate::render::scene::SCENERY;
-use crate::render::{Color, View};
+use crate::render::{Color, View, cspace};
 
 /// The height of the title band above the panels, in CSS pixels.
 pub const TITLE_CSS_PX: f64 = 28.0;
@@ -605,7 +605,7 @@ pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64)
         axis(format!("{:.0}", shoulder[0]), [left + 14.0, bottom]),
         axis(format!("{:.0}", shoulder[1]), [right - 14.0, bottom]),
         axis("elbow θ3 (°) ↑".to_owned(), [left + 40.0, y + h / 2.0]),
-        axis(format!("{:.0}", elbow[0]), [left + 14.0, bottom - 16.0]),
+        axis(format!("{:.0}", elbow[0]), [left + 14.0, bottom - 34.0]),
         axis(format!("{:.0}", elbow[1]), [left + 14.0, top + 16.0]),
     ]
 }
@@ -684,6 +684,39 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
 
 /// A layer's swatches: its mark in its colour; the joint angles in the joints' colours, the
 /// classes in theirs, and the construction's grey JTO line beside its gold via points.
+/// The legend of the configuration-space map (Fig. 8): its shading, its dots and its path
+/// with the start, via and target postures' rings, in the colours `render::cspace` draws.
+pub fn space_legend() -> Vec<LegendEntry> {
+    let entry = |name, label, swatches| LegendEntry {
+        name,
+        layer: None,
+        label,
+        swatches,
+    };
+    vec![
+        entry(
+            "space-blocked",
+            "map: shaded where a segment would touch an obstacle",
+            vec![(Mark::Block, cspace::BLOCKED)],
+        ),
+        entry(
+            "space-postures",
+            "map: stored postures above / below the obstacle (size: weight)",
+            vec![(Mark::Dots, palette::ABOVE), (Mark::Dots, palette::BELOW)],
+        ),
+        entry(
+            "space-path",
+            "map: the path through joint space; start, via and target postures",
+            vec![
+                (Mark::Line, palette::PATH),
+                (Mark::Ring, palette::START),
+                (Mark::Ring, palette::VIA),
+                (Mark::Ring, palette::GOAL),
+            ],
+        ),
+    ]
+}
+
 fn swatches(layer: &Layer) -> Vec<(Mark, Color)> {
     match layer.mark {
         Mark::Arcs => palette::JOINT_LINES.map(|c| (Mark::Arcs, c)).to_vec(),
@@ -923,5 +956,16 @@ mod tests {
                 "{label:?}"
             );
         }
+        // The two axes' lowest values, both in the map's bottom-left corner, stand apart:
+        // "0" well above "120", not read as one with it.
+        let tick = |text: String| axes.iter().find(|l| l.text == text).unwrap().at;
+        let (low_elbow, low_shoulder) = (
+            tick(format!("{:.0}", elbow[0])),
+            tick(format!("{:.0}", shoulder[0])),
+        );
+        assert!(
+            !overlap(low_elbow, low_shoulder, [16.0, 30.0]),
+            "{low_elbow:?} {low_shoulder:?}"
+        );
     }
 }

@@ -323,7 +323,7 @@ impl Shell {
                     let (frame, drawn) = frame(&state, &state.view(), painter.srgb_target);
                     let id = painter.paint_for_image(&frame);
                     let labels = state.labels();
-                    let legend = figure::legend(drawn, &state.panels_shown(), &labels);
+                    let legend = state.legend(drawn, &labels);
                     let caption = print::caption(&state);
                     let export = Export::Figure {
                         name,
@@ -412,7 +412,7 @@ impl Page {
             Part::Labels => {
                 let labels = state.labels();
                 if self.drawing.is_some() {
-                    self.show_legend(figure::legend(self.drawn, &state.panels_shown(), &labels));
+                    self.show_legend(state.legend(self.drawn, &labels));
                 }
                 self.show_labels(labels);
             }

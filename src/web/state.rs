@@ -11,7 +11,7 @@
 
 use glam::DVec2;
 
-use super::figure::{self, Label, LabelKind, PanelShown};
+use super::figure::{self, Label, LabelKind, LegendEntry, PanelShown};
 use super::gesture::{Gesture, Touches};
 use super::interaction::{self, CONTROLS, Nudge};
 use super::learning::{self, LearningJob, Run};
@@ -1365,6 +1365,16 @@ impl State {
             },
             ..self.reach_input(&panel.view)
         }
+    }
+
+    /// The legend of what the layers `drawn` and the `labels` show, and of the
+    /// configuration-space map when it is open.
+    pub fn legend(&self, drawn: Layers, labels: &[Label]) -> Vec<LegendEntry> {
+        let mut entries = figure::legend(drawn, &self.panels_shown(), labels);
+        if self.panel == Panel::ConfigurationSpace {
+            entries.extend(figure::space_legend());
+        }
+        entries
     }
 
     /// The labels over the canvas: every panel's title and the names of what it draws, and

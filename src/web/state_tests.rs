@@ -1323,3 +1323,27 @@ fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
         format!("{:.0} %", last.delay * 100.0)
     );
 }
+
+/// Fig. 8's legend names what its configuration-space map draws, and only while the map is
+/// open: the shading, the stored postures' two colours and the path's rings.
+#[test]
+fn the_legend_names_the_configuration_space_map_while_it_is_open() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 7, 0);
+    let names = |state: &State| -> Vec<&str> {
+        let labels = state.labels();
+        state
+            .legend(state.layers(), &labels)
+            .iter()
+            .map(|e| e.name)
+            .filter(|n| n.starts_with("space-"))
+            .collect()
+    };
+    assert_eq!(
+        names(&state),
+        ["space-blocked", "space-postures", "space-path"]
+    );
+    state.update(Msg::TogglePanel(Panel::ConfigurationSpace));
+    assert_eq!(state.panel(), Panel::None);
+    assert!(names(&state).is_empty());
+}
