@@ -212,11 +212,10 @@ pub fn panel_labels(
         kind: LabelKind::Title,
     }];
     let px = 1.0 / panel.view.scale;
-    // A label beside a mark `clear` physical pixels in radius, up and to the right of it.
-    let beside = |world: DVec2, clear: f64| {
-        let [x, y] = css(world);
-        let off = clear / pixel_ratio + 6.0;
-        [x + off, y - off]
+    let room = Room {
+        panel,
+        corner: DVec2::new(x, y),
+        pixel_ratio,
     };
     let point = |text: String, at: [f64; 2]| Label {
         text,
@@ -224,20 +223,27 @@ pub fn panel_labels(
         kind: LabelKind::Point,
     };
     if layers.target {
-        // Between the ring's upper and right ticks, just outside the ring (12 px).
-        labels.push(point("T".to_owned(), beside(panel.task.target, 14.0)));
+        // Between two of the ring's ticks, just outside the ring (12 px), off the obstacles.
+        let at = room.beside(
+            css(panel.task.target),
+            14.0 / pixel_ratio + 6.0,
+            POINT_HALF,
+            &[],
+        );
+        labels.push(point("T".to_owned(), at));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let mut taken: Vec<[f64; 2]> = Vec::new();
         for (i, p) in via_points(avoidance, layers.attempts) {
-            let at = clear_of(beside(p, 5.0), &mut taken, 22.0);
+            let at = room.beside(css(p), 5.0 / pixel_ratio + 6.0, POINT_HALF, &taken);
+            let at = clear_of(at, &mut taken, 22.0);
             labels.push(point(format!("V{i}"), at));
         }
-        let sides = side_labels(panel, avoidance, px, &css, &labels);
+        let sides = side_labels(panel, avoidance, px, &css, &labels, &room);
         labels.extend(sides);
     }
     if let (true, Some(avoidance)) = (layers.attempts, &panel.outcome.avoidance) {
-        let delays = delay_labels(panel, avoidance, &css, &labels);
+        let delays = delay_labels(panel, avoidance, &css, &labels, &room);
         labels.extend(delays);
     }
     if layers.knowledge {
@@ -293,6 +299,58 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
         .collect()
 }
 
+/// Half the width and height (CSS px) of a point's name: T, V1, "20 %".
+const POINT_HALF: [f64; 2] = [12.0, 8.0];
+/// Half the width and height (CSS px) of "above" or "below".
+const SIDE_HALF: [f64; 2] = [19.0, 10.0];
+
+/// What a panel's names must keep off: its obstacles, which a name would hide (the thesis's
+/// point is often where the figure passes them). Positions are CSS pixels of the canvas.
+pub(crate) struct Room<'a> {
+    panel: &'a PanelShown<'a>,
+    /// The panel's top-left corner in the canvas (physical pixels).
+    corner: DVec2,
+    pixel_ratio: f64,
+}
+
+impl Room<'_> {
+    /// Whether a name of half-size `half` centred at `at` would cover an obstacle: some point
+    /// of a 5 × 3 grid over it lies within half a grid step of one.
+    fn covers_obstacle(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        let view = &self.panel.view;
+        let near = half[0].max(half[1]) / 2.0 * self.pixel_ratio / view.scale;
+        let grid = (0..=4).flat_map(|i| (0..=2).map(move |j| (f64::from(i), f64::from(j))));
+        grid.into_iter().any(|(i, j)| {
+            let css = DVec2::new(
+                at[0] + half[0] * (i / 2.0 - 1.0),
+                at[1] + half[1] * (j - 1.0),
+            );
+            let world = view.to_world(css * self.pixel_ratio - self.corner);
+            self.panel
+                .task
+                .obstacles
+                .iter()
+                .any(|o| o.gap(world) < near)
+        })
+    }
+
+    /// Where a name of half-size `half` goes beside a mark at `at`, `off` CSS px out
+    /// diagonally: up and right, else the first of the other diagonals, then twice as far out,
+    /// that neither covers an obstacle nor meets a name in `taken`.
+    fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
+        let ways = [[1.0, -1.0], [1.0, 1.0], [-1.0, -1.0], [-1.0, 1.0]];
+        let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
+        [1.0, 2.0]
+            .into_iter()
+            .flat_map(|out| ways.map(|way| place(way, out)))
+            .find(|&p| {
+                !self.covers_obstacle(p, half)
+                    && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0]))
+            })
+            .unwrap_or_else(|| place(ways[0], 1.0))
+    }
+}
+
 /// `at`, moved down a line at a time until it is clear of every label in `taken` (labels
 /// `width` CSS pixels wide), which it joins: via points a clearance step apart, or stored
 /// postures whose hands lie close, would otherwise have their names on top of each other
@@ -316,6 +374,7 @@ fn side_labels(
     px: f64,
     css: &dyn Fn(DVec2) -> [f64; 2],
     named: &[Label],
+    room: &Room,
 ) -> Vec<Label> {
     let end = panel.outcome.trajectory.samples.last();
     let via = avoidance.via_steps.iter().map(|step| step.posture);
@@ -341,7 +400,9 @@ fn side_labels(
                 .iter()
                 .filter(|l| l.kind != LabelKind::Title)
                 .any(|l| near(l.at, *above) || near(l.at, *below));
-            !on_limb && !on_name
+            let on_obstacle =
+                room.covers_obstacle(*above, SIDE_HALF) || room.covers_obstacle(*below, SIDE_HALF);
+            !on_limb && !on_name && !on_obstacle
         };
         let places = SIDE_OFFSETS
             .iter()
@@ -383,13 +444,14 @@ fn seat(body: &Body, css: &dyn Fn(DVec2) -> [f64; 2]) -> [[DVec2; 2]; 2] {
 
 /// When the delay search settled the reach (Fig. 14), each movement tried named with its
 /// delay, and the final movement with the delay that worked, each where its path lies farthest
-/// from the others' and 16 px out on that side; names that would meet each other or a name
-/// already placed (`named`: T, V1) are moved apart.
+/// from the others' and 16 px out on that side, or, where a name there would cover an obstacle
+/// or meet a name already placed (`named`: T, V1), at the next farthest point that is clear.
 fn delay_labels(
     panel: &PanelShown,
     avoidance: &Avoidance,
     css: &dyn Fn(DVec2) -> [f64; 2],
     named: &[Label],
+    room: &Room,
 ) -> Vec<Label> {
     let (Some(Stage::Delay), Some(last)) = (avoidance.stage, avoidance.via_steps.last()) else {
         return Vec::new();
@@ -423,39 +485,52 @@ fn delay_labels(
         .filter(|l| l.kind == LabelKind::Point)
         .map(|l| l.at)
         .collect();
+    let free = |at: [f64; 2], taken: &[[f64; 2]]| {
+        !room.covers_obstacle(at, [17.0, 8.0])
+            && !taken.iter().any(|t| overlap(*t, at, [34.0, 14.0]))
+    };
     paths
         .into_iter()
-        .filter_map(|(delay, at)| {
-            let at = at?;
+        .filter_map(|(delay, places)| {
+            let at = places
+                .iter()
+                .map(|p| p.to_array())
+                .find(|&p| free(p, &taken));
+            let at = at.unwrap_or(places.first()?.to_array());
             Some(Label {
                 text: format!("{:.0} %", delay * 100.0),
-                at: clear_of(at.to_array(), &mut taken, 34.0),
+                at: clear_of(at, &mut taken, 34.0),
                 kind: LabelKind::Point,
             })
         })
         .collect()
 }
 
-/// The point of `path` (CSS px) farthest from every point of `others`, moved 16 px further
-/// away from the nearest of them: where a name of the path is read as its own.
-fn farthest(path: &[DVec2], others: &[DVec2]) -> Option<DVec2> {
+/// The points of `path` (CSS px), farthest from every point of `others` first, each moved 16 px
+/// further away from the nearest of them: where a name of the path is read as its own, in
+/// order of preference.
+fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<DVec2> {
     let nearest = |p: DVec2| {
         others
             .iter()
             .copied()
             .min_by(|a, b| a.distance(p).total_cmp(&b.distance(p)))
     };
-    let (point, from) = path
+    let mut places: Vec<(f64, DVec2)> = path
         .iter()
-        .filter_map(|&p| Some((p, nearest(p)?)))
-        .max_by(|(p, a), (q, b)| p.distance(*a).total_cmp(&q.distance(*b)))?;
-    Some(point + (point - from).normalize_or_zero() * 16.0)
+        .filter_map(|&p| {
+            let from = nearest(p)?;
+            Some((p.distance(from), p + (p - from).normalize_or_zero() * 16.0))
+        })
+        .collect();
+    places.sort_by(|a, b| b.0.total_cmp(&a.0));
+    places.into_iter().map(|(_, at)| at).collect()
 }
 
 /// Where on the line from the hip to the obstacle the JTO line's side names may go, as
 /// fractions of the way, in order of preference, and how far out from it (CSS px).
 const SIDE_PLACES: [f64; 8] = [0.6, 0.45, 0.75, 0.3, 0.9, 0.15, 1.05, 1.2];
-const SIDE_OFFSETS: [f64; 4] = [18.0, 30.0, 42.0, 54.0];
+const SIDE_OFFSETS: [f64; 6] = [18.0, 30.0, 42.0, 54.0, 70.0, 90.0];
 
 /// Whether the limb from `a` to `b` (CSS px) passes under a side name centred at `at`
 /// ("above" or "below", about 34 × 16 CSS px, with 2 px to spare).

@@ -818,8 +818,9 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
     let at = [(px.x + f64::from(x)) / 2.0, (px.y + f64::from(y)) / 2.0];
     let v1 = state.labels().into_iter().find(|l| l.text == "V1").unwrap();
     let (dx, dy) = (v1.at[0] - at[0], v1.at[1] - at[1]);
+    // Beside its via point on a diagonal, up and right unless that would cover the obstacle.
     assert!(
-        dx > 0.0 && dy < 0.0 && dx.hypot(dy) < 20.0,
+        dx.abs() > 4.0 && dy.abs() > 4.0 && dx.hypot(dy) < 26.0,
         "beside V1: {dx}, {dy}"
     );
     assert!(
@@ -1346,4 +1347,53 @@ fn the_legend_names_the_configuration_space_map_while_it_is_open() {
     state.update(Msg::TogglePanel(Panel::ConfigurationSpace));
     assert_eq!(state.panel(), Panel::None);
     assert!(names(&state).is_empty());
+}
+
+/// No name of a point or a side (T, V1, "20 %", "above", "below") hides an obstacle, in any
+/// figure, on a phone, a laptop and a large screen: the obstacle is often where the figure's
+/// point is. Each name's box (as wide as its text, about 7 CSS px a character, 16 px tall) is
+/// sampled every 2 px, each sample checked against every obstacle of its panel.
+#[test]
+fn no_name_hides_an_obstacle() {
+    let mut hidden = Vec::new();
+    for size in [[390, 520], [1000, 700], [1400, 800]] {
+        for figure in 0..presets().len() {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size,
+                pixel_ratio: 1.0,
+            });
+            open_preset(&mut state, figure, 0);
+            let kinds = [LabelKind::Point, LabelKind::Above, LabelKind::Below];
+            let labels = state.labels();
+            for panel in state.panels_shown() {
+                let [x, y, w, h] = panel.rect.map(f64::from);
+                let corner = DVec2::new(x, y);
+                let inside = |p: DVec2| p.x >= x && p.y >= y && p.x <= x + w && p.y <= y + h;
+                for label in labels.iter().filter(|l| kinds.contains(&l.kind)) {
+                    let at = DVec2::from(label.at);
+                    if !inside(at) {
+                        continue;
+                    }
+                    let half = DVec2::new(3.5 * label.text.chars().count() as f64, 8.0);
+                    let steps = (half * 2.0 / 2.0).ceil();
+                    let covered = (0..=steps.x as u32).any(|i| {
+                        (0..=steps.y as u32).any(|j| {
+                            let p = at - half + DVec2::new(f64::from(i), f64::from(j)) * 2.0;
+                            let world = panel.view.to_world(p - corner);
+                            panel.task.obstacles.iter().any(|o| o.contains(world))
+                        })
+                    });
+                    if covered {
+                        hidden.push(format!(
+                            "Fig. {} at {size:?}: \"{}\"",
+                            figure + 1,
+                            label.text
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
 }
