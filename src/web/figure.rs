@@ -216,6 +216,7 @@ pub fn panel_labels(
         panel,
         corner: DVec2::new(x, y),
         pixel_ratio,
+        limbs: limbs(panel, &css),
     };
     let point = |text: String, at: [f64; 2]| Label {
         text,
@@ -239,7 +240,7 @@ pub fn panel_labels(
             let at = clear_of(at, &mut taken, 22.0);
             labels.push(point(format!("V{i}"), at));
         }
-        let sides = side_labels(panel, avoidance, px, &css, &labels, &room);
+        let sides = side_labels(avoidance, px, &css, &labels, &room);
         labels.extend(sides);
     }
     if let (true, Some(avoidance)) = (layers.attempts, &panel.outcome.avoidance) {
@@ -311,9 +312,23 @@ pub(crate) struct Room<'a> {
     /// The panel's top-left corner in the canvas (physical pixels).
     corner: DVec2,
     pixel_ratio: f64,
+    /// The limbs of the start, via and target postures and the seat (CSS px).
+    limbs: Vec<[DVec2; 2]>,
 }
 
 impl Room<'_> {
+    /// Whether a name of half-size `half` centred at `at` keeps off the obstacles and off the
+    /// limbs of the start, via and target postures and the seat.
+    fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        let on_limb = |[a, b]: &[DVec2; 2]| {
+            let steps = (a.distance(*b) / 3.0).ceil().max(1.0);
+            (0..=steps as u32)
+                .map(|i| a.lerp(*b, f64::from(i) / steps))
+                .any(|p| overlap(p.to_array(), at, half))
+        };
+        !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb)
+    }
+
     /// Whether a name of half-size `half` centred at `at` would cover an obstacle: some point
     /// of a 5 × 3 grid over it lies within half a grid step of one.
     fn covers_obstacle(&self, at: [f64; 2], half: [f64; 2]) -> bool {
@@ -336,17 +351,14 @@ impl Room<'_> {
 
     /// Where a name of half-size `half` goes beside a mark at `at`, `off` CSS px out
     /// diagonally: up and right, else the first of the other diagonals, then twice as far out,
-    /// that neither covers an obstacle nor meets a name in `taken`.
+    /// that is [free](Self::free) and meets no name in `taken`.
     fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
         let ways = [[1.0, -1.0], [1.0, 1.0], [-1.0, -1.0], [-1.0, 1.0]];
         let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
         [1.0, 2.0]
             .into_iter()
             .flat_map(|out| ways.map(|way| place(way, out)))
-            .find(|&p| {
-                !self.covers_obstacle(p, half)
-                    && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0]))
-            })
+            .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
             .unwrap_or_else(|| place(ways[0], 1.0))
     }
 }
@@ -363,29 +375,19 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
     at
 }
 
-/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 54)
+/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 90)
 /// from a point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where
-/// neither name covers a limb of the figure in its start, via or target postures (the arm
-/// often lies along the line), the seat, or a name already placed (`named`: T, the via
-/// points), else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
+/// both names are [free](Room::free), off the obstacles and off the limbs of the figure in its
+/// start, via or target postures (the arm often lies along the line) and the seat, and meet no
+/// name already placed (`named`: T, the via points), else 60 % of the way and 18 pixels out;
+/// in a view of `px` cm per pixel.
 fn side_labels(
-    panel: &PanelShown,
     avoidance: &Avoidance,
     px: f64,
     css: &dyn Fn(DVec2) -> [f64; 2],
     named: &[Label],
     room: &Room,
 ) -> Vec<Label> {
-    let end = panel.outcome.trajectory.samples.last();
-    let via = avoidance.via_steps.iter().map(|step| step.posture);
-    let limbs: Vec<[DVec2; 2]> = [Some(panel.task.start), end.map(|s| s.posture)]
-        .into_iter()
-        .flatten()
-        .chain(via)
-        .flat_map(|posture| panel.task.body.joints(&posture).segments())
-        .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
-        .chain(seat(&panel.task.body, css))
-        .collect();
     let mut labels = Vec::new();
     for (jto, _) in &avoidance.sides {
         let at = |(f, out): (f64, f64)| {
@@ -393,16 +395,11 @@ fn side_labels(
             [middle + normal, middle - normal].map(css)
         };
         let clear = |[above, below]: &[[f64; 2]; 2]| {
-            let on_limb = limbs
-                .iter()
-                .any(|limb| covers(limb, *above) || covers(limb, *below));
             let on_name = named
                 .iter()
                 .filter(|l| l.kind != LabelKind::Title)
                 .any(|l| near(l.at, *above) || near(l.at, *below));
-            let on_obstacle =
-                room.covers_obstacle(*above, SIDE_HALF) || room.covers_obstacle(*below, SIDE_HALF);
-            !on_limb && !on_name && !on_obstacle
+            !on_name && room.free(*above, SIDE_HALF) && room.free(*below, SIDE_HALF)
         };
         let places = SIDE_OFFSETS
             .iter()
@@ -434,6 +431,21 @@ fn near(name: [f64; 2], at: [f64; 2]) -> bool {
 /// centred there, or a name and a point of a limb, meet.
 fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
+}
+
+/// The limbs (CSS px) of the postures a panel always draws, its start, via and target postures,
+/// and the seat's thigh and shank.
+fn limbs(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<[DVec2; 2]> {
+    let end = panel.outcome.trajectory.samples.last();
+    let via = panel.outcome.avoidance.iter().flat_map(|a| &a.via_steps);
+    [Some(panel.task.start), end.map(|s| s.posture)]
+        .into_iter()
+        .flatten()
+        .chain(via.map(|step| step.posture))
+        .flat_map(|posture| panel.task.body.joints(&posture).segments())
+        .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
+        .chain(seat(&panel.task.body, css))
+        .collect()
 }
 
 /// The seat's thigh and shank (CSS px).
@@ -486,8 +498,7 @@ fn delay_labels(
         .map(|l| l.at)
         .collect();
     let free = |at: [f64; 2], taken: &[[f64; 2]]| {
-        !room.covers_obstacle(at, [17.0, 8.0])
-            && !taken.iter().any(|t| overlap(*t, at, [34.0, 14.0]))
+        room.free(at, [17.0, 8.0]) && !taken.iter().any(|t| overlap(*t, at, [34.0, 14.0]))
     };
     paths
         .into_iter()
@@ -531,14 +542,6 @@ fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<DVec2> {
 /// fractions of the way, in order of preference, and how far out from it (CSS px).
 const SIDE_PLACES: [f64; 8] = [0.6, 0.45, 0.75, 0.3, 0.9, 0.15, 1.05, 1.2];
 const SIDE_OFFSETS: [f64; 6] = [18.0, 30.0, 42.0, 54.0, 70.0, 90.0];
-
-/// Whether the limb from `a` to `b` (CSS px) passes under a side name centred at `at`
-/// ("above" or "below", about 34 × 16 CSS px, with 2 px to spare).
-fn covers([a, b]: &[DVec2; 2], at: [f64; 2]) -> bool {
-    (0..=40)
-        .map(|i| a.lerp(*b, f64::from(i) / 40.0))
-        .any(|p| overlap(p.to_array(), at, [19.0, 10.0]))
-}
 
 /// The via points drawn, numbered from 1: with the tried movements shown, every via point in
 /// the order it was tried, each clearance tried for an obstacle giving the next (Fig. 15's V1,
@@ -898,8 +901,13 @@ mod tests {
         let (_, via) = via_points(outcome.avoidance.as_ref().unwrap(), true)
             .next()
             .unwrap();
+        // V1 on a diagonal beside its mark, up and right unless a limb lies there (here the
+        // via posture's forearm, which ends at the via point): then further out.
         let v = named("V1") - css(via);
-        assert!(v.x > 5.0 && v.y < -5.0 && v.length() < 25.0, "{v}");
+        assert!(
+            v.x.abs() > 5.0 && v.y.abs() > 5.0 && v.length() < 35.0,
+            "{v}"
+        );
         let arcs = annotate::angle_arcs(&task.body, &task.start);
         let shoulder = named("θ2") - css(arcs[1].centre);
         let beyond = shoulder.length() - arcs[1].radius_px;

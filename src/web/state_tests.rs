@@ -1397,3 +1397,48 @@ fn no_name_hides_an_obstacle() {
     }
     assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
 }
+
+/// The via points' names (V1, V2, …) keep off the limbs of the start, via and target postures
+/// and the seat, wherever a place beside the via point is free (Fig. 12's V1 lay on the via
+/// posture's forearm, Fig. 19's on the elbow), in every figure with a via point, at three
+/// sizes.
+#[test]
+fn the_via_points_names_keep_off_the_limbs() {
+    let mut on_limbs = Vec::new();
+    for size in [[390, 520], [1000, 700], [1400, 800]] {
+        for figure in 0..presets().len() {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size,
+                pixel_ratio: 1.0,
+            });
+            open_preset(&mut state, figure, 0);
+            let labels = state.labels();
+            for panel in state.panels_shown() {
+                if panel.outcome.avoidance.is_none() {
+                    continue;
+                }
+                let [x, y, w, h] = panel.rect.map(f64::from);
+                let corner = DVec2::new(x, y);
+                let names = labels.iter().filter(|l| {
+                    let at = DVec2::from(l.at) - corner;
+                    let inside = at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h;
+                    inside && l.kind == LabelKind::Point && l.text.starts_with('V')
+                });
+                for name in names {
+                    let at = DVec2::from(name.at) - corner;
+                    let covered = drawn_limbs(&panel).into_iter().any(|[a, b]| {
+                        let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
+                        (0..=60)
+                            .map(|i| a.lerp(b, f64::from(i) / 60.0))
+                            .any(|p| (p.x - at.x).abs() < 10.0 && (p.y - at.y).abs() < 7.0)
+                    });
+                    if covered {
+                        on_limbs.push(format!("Fig. {} at {size:?}: {}", figure + 1, name.text));
+                    }
+                }
+            }
+        }
+    }
+    assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
+}
