@@ -283,13 +283,23 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
         return Vec::new();
     };
     let [x, y, _, _] = panel.rect.map(f64::from);
+    let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
+    let same = |posture: &Posture| {
+        planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
+    };
     [("A", extremes.above), ("B", extremes.below)]
         .into_iter()
         .filter_map(|(name, closest)| {
-            let elbow = panel.task.body.joints(&closest?.posture).0[2];
+            let posture = closest?.posture;
+            let elbow = panel.task.body.joints(&posture).0[2];
             let px = panel.view.to_px(elbow);
+            let text = if same(&posture) {
+                format!("{name} = target posture")
+            } else {
+                name.to_owned()
+            };
             Some(Label {
-                text: name.to_owned(),
+                text,
                 at: [
                     (x + px.x) / pixel_ratio + 12.0,
                     (y + px.y) / pixel_ratio - 12.0,

@@ -1129,7 +1129,8 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
     }
 }
 
-/// Once Fig. 20's check is over, its postures A and B are named beside their elbows.
+/// Once Fig. 20's check is over, its postures A and B are named beside their elbows, B as the
+/// target posture the planner tried too, which it is.
 #[test]
 fn fig_20_names_the_checks_postures_a_and_b() {
     let mut state = sized("", racing);
@@ -1145,19 +1146,34 @@ fn fig_20_names_the_checks_postures_a_and_b() {
     let (check, _) = state.checked().expect("the check is over");
     let extremes = check.extremes.expect("postures A and B");
     let panel = &state.panels_shown()[0];
+    let planned = panel.outcome.plan.as_ref().unwrap().final_cycle().posture;
     for (name, closest) in [("A", extremes.above), ("B", extremes.below)] {
-        let elbow = panel.task.body.joints(&closest.unwrap().posture).0[2];
+        let posture = closest.unwrap().posture;
+        let elbow = panel.task.body.joints(&posture).0[2];
         let px = panel.view.to_px(elbow)
             + DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        // A posture drawn under the target posture tried (here B, 1° from it) says so, or it
+        // would be read as that posture.
+        let under = (0..3).all(|k| (posture.0[k] - planned.0[k]).abs() < 3.0);
+        let text = if under {
+            format!("{name} = target posture")
+        } else {
+            name.to_owned()
+        };
         let label = state
             .labels()
             .into_iter()
-            .find(|l| l.text == name && l.kind == LabelKind::Point)
-            .unwrap_or_else(|| panic!("{name} is named"));
+            .find(|l| l.text == text && l.kind == LabelKind::Point)
+            .unwrap_or_else(|| panic!("{text} is named"));
         let off = DVec2::from(label.at) - px;
         assert!(
             off.x > 0.0 && off.y < 0.0 && off.length() < 25.0,
             "{name}: {off}"
+        );
+        assert_eq!(
+            under,
+            name == "B",
+            "{name}: {posture:?} against {planned:?}"
         );
     }
 }

@@ -209,6 +209,8 @@ const CLAIMS = {
     assert.ok(r.every((p) => viaPoints(p) === 1));
     assert.notEqual(firstContact(r[0]), firstContact(r[1]), 'different body parts at risk');
     await beamsVisible(page, r);
+    const layers = await page.$$eval('#legend li[data-layer]', (rows) => rows.map((row) => row.dataset.layer));
+    assert.ok(layers.includes('straight'), `the straight move and the segment it would hit are drawn: ${layers}`);
   },
   18: async (r) => assert.equal(r[0].avoidance.side, 'below'),
   19: async (r, page) => {
