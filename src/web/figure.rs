@@ -298,12 +298,14 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
             } else {
                 name.to_owned()
             };
+            // Up and right of the elbow, the name's left end 6 px from it, clear of the arm.
+            let half = 3.5 * text.chars().count() as f64;
             Some(Label {
-                text,
                 at: [
-                    (x + px.x) / pixel_ratio + 12.0,
+                    (x + px.x) / pixel_ratio + 6.0 + half,
                     (y + px.y) / pixel_ratio - 12.0,
                 ],
+                text,
                 kind: LabelKind::Point,
             })
         })

@@ -1165,7 +1165,9 @@ fn fig_20_names_the_checks_postures_a_and_b() {
             .into_iter()
             .find(|l| l.text == text && l.kind == LabelKind::Point)
             .unwrap_or_else(|| panic!("{text} is named"));
-        let off = DVec2::from(label.at) - px;
+        // The name's left end (about 7 px a character) up and right of the elbow.
+        let half = 3.5 * text.chars().count() as f64;
+        let off = DVec2::from(label.at) - DVec2::new(half, 0.0) - px;
         assert!(
             off.x > 0.0 && off.y < 0.0 && off.length() < 25.0,
             "{name}: {off}"
