@@ -8,7 +8,7 @@ use glam::DVec2;
 
 use super::View;
 use super::reach::{drawn_postures, palette};
-use super::scene::Scene;
+use super::scene::{FigureStyle, Scene};
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
@@ -95,7 +95,8 @@ pub fn classes(task: &Task) -> Option<Vec<(DVec2, Side)>> {
 }
 
 /// The stored postures by class: a disc above the JTO line, a diamond below, in the colours
-/// the configuration-space panel gives them too.
+/// the configuration-space panel gives them too; and the two examples of
+/// [`class_examples`] drawn whole, each in its class's colour.
 pub fn draw_classes(scene: &mut Scene, task: &Task, px: f64) {
     for (hand, side) in classes(task).into_iter().flatten() {
         match side {
@@ -105,6 +106,28 @@ pub fn draw_classes(scene: &mut Scene, task: &Task, px: f64) {
             }
         }
     }
+    let colours = [palette::ABOVE, palette::BELOW];
+    for (posture, colour) in class_examples(task).into_iter().flatten().zip(colours) {
+        scene.figure_at(&task.body.joints(&posture), FigureStyle::ghost(colour));
+    }
+}
+
+/// Fig. 9's two examples among the stored postures: A, above the first obstacle's JTO line as
+/// its shoulder is, and B, below it although its shoulder lies above the line (an arm segment
+/// crossing the line flips the class: the thesis's posture B). Each is the stored posture of
+/// its kind whose hand lies nearest the target; `None` without an obstacle, or where the
+/// knowledge base has no posture of one kind.
+pub fn class_examples(task: &Task) -> Option<[Posture; 2]> {
+    let jto = task.jto(0)?;
+    let nearest = |side: Side| {
+        let of_kind = task.knowledge.postures().iter().filter(|p| {
+            let joints = task.body.joints(p);
+            jto.offset(joints.0[1]) >= 0.0 && task.class_of(&jto, &joints) == side
+        });
+        let gap = |p: &&Posture| task.body.contact(p, &task.contact).distance(task.target);
+        of_kind.min_by(|a, b| gap(a).total_cmp(&gap(b))).copied()
+    };
+    Some([nearest(Side::Above)?, nearest(Side::Below)?])
 }
 
 /// The outline of each obstacle's part within reach, dashed, when the obstacle reaches beyond
@@ -263,7 +286,34 @@ mod tests {
         let mut scene = Scene::new(palette::PAGE);
         draw_classes(&mut scene, &task, 0.5);
         let colours = |c| scene.primitives.iter().filter(|p| p.color == c).count();
-        assert_eq!([colours(palette::BELOW), colours(palette::ABOVE)], counts);
+        // Beyond one mark per stored posture, each class's example drawn whole.
+        let mut example = Scene::new(palette::PAGE);
+        let [a, _] = class_examples(&task).unwrap();
+        example.figure_at(&task.body.joints(&a), FigureStyle::ghost(palette::ABOVE));
+        let whole = example.primitives.len();
+        assert_eq!(
+            [colours(palette::BELOW), colours(palette::ABOVE)],
+            [counts[0] + whole, counts[1] + whole]
+        );
+    }
+
+    /// Fig. 9's examples: A is classed above as its shoulder lies; B is classed below although
+    /// its shoulder lies above the line, an arm segment across it flipping its class; both are
+    /// stored postures.
+    #[test]
+    fn fig_9s_example_b_is_below_though_its_shoulder_is_above() {
+        let json = include_str!("../../scenarios/figures/fig09-partitioning.json");
+        let task = Scenario::from_json(json).unwrap().to_task().unwrap();
+        let jto = task.jto(0).unwrap();
+        let [a, b] = class_examples(&task).expect("both examples");
+        for (posture, side) in [(a, Side::Above), (b, Side::Below)] {
+            let joints = task.body.joints(&posture);
+            assert!(jto.offset(joints.0[1]) >= 0.0, "the shoulder is above");
+            assert_eq!(task.class_of(&jto, &joints), side);
+            assert!(task.knowledge.postures().contains(&posture));
+        }
+        let none = Scenario::from_json(r#"{"target": [77.3, 18.1]}"#).unwrap();
+        assert_eq!(class_examples(&none.to_task().unwrap()), None);
     }
 
     /// A task planned at `json`, for the scale bar to keep off.

@@ -125,8 +125,9 @@ pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
 /// The world box (cm) that a figure's panel shows unless it is framed on its obstacle: all it
 /// draws, that is the seat, the figure at every sample of its movement, the target, the
 /// obstacles, the via postures and each via point's construction, the straight move where it
-/// is drawn and the stored hand locations where they are drawn, with [`FRAME_MARGIN_CM`]
-/// around them. Framed so, the figure fills its panel; the whole work-space left most of a
+/// is drawn and the stored hand locations where they are drawn (not where they are drawn by
+/// class, Fig. 9: there the figure and its JTO line are the point, and the classes are seen
+/// around them as far as the frame reaches), with [`FRAME_MARGIN_CM`] around them. Framed so, the figure fills its panel; the whole work-space left most of a
 /// panel empty, above and behind the seated figure.
 pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2, DVec2) {
     let body = &task.body;
@@ -143,7 +144,7 @@ pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2,
     {
         points.extend(straight.samples.iter().flat_map(|s| s.joints.0));
     }
-    if layers.knowledge {
+    if layers.knowledge && !layers.classes {
         let stored = task.knowledge.postures().iter();
         points.extend(stored.map(|p| body.contact(p, &task.contact)));
     }
@@ -250,6 +251,9 @@ pub fn panel_labels(
     if layers.knowledge {
         labels.extend(named_postures(panel, &css));
     }
+    if layers.classes {
+        labels.extend(class_example_labels(panel, &css, &room, &labels));
+    }
     if layers.angles {
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
@@ -308,6 +312,46 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
                 text,
                 kind: LabelKind::Point,
             })
+        })
+        .collect()
+}
+
+/// Fig. 9's two example postures named beside their elbows ("A: above", and "B: below", whose
+/// shoulder lies above the JTO line but whose arm crosses it): right of the elbow, else left,
+/// above or below it, the first place [free](Room::free) that meets no name already placed
+/// (`named`).
+fn class_example_labels(
+    panel: &PanelShown,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    room: &Room,
+    named: &[Label],
+) -> Vec<Label> {
+    let Some(examples) = annotate::class_examples(panel.task) else {
+        return Vec::new();
+    };
+    let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let texts = ["A: above", "B: below (its arm crosses the line)"];
+    examples
+        .iter()
+        .zip(texts)
+        .map(|(posture, text)| {
+            let [x, y] = css(panel.task.body.joints(posture).0[2]);
+            let half = [3.5 * text.len() as f64, 8.0];
+            let out = half[0] + 10.0;
+            let places = [[x + out, y], [x - out, y], [x, y - 18.0], [x, y + 18.0]];
+            let clear = |p: &[f64; 2]| {
+                room.free(*p, half)
+                    && !taken
+                        .iter()
+                        .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
+            };
+            let at = places.into_iter().find(clear).unwrap_or(places[0]);
+            taken.push(at);
+            Label {
+                text: text.to_owned(),
+                at,
+                kind: LabelKind::Posture,
+            }
         })
         .collect()
 }

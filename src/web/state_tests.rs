@@ -1460,3 +1460,26 @@ fn the_via_points_names_keep_off_the_limbs() {
     }
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
+
+/// Fig. 9 names its two example postures beside their elbows: A above the JTO line, and B
+/// below it though its shoulder lies above (an arm segment crossing flips it).
+#[test]
+fn fig_9_names_its_example_postures_a_and_b() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 8, 0);
+    let panel = &state.panels_shown()[0];
+    let examples = crate::render::annotate::class_examples(panel.task).unwrap();
+    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+    let named: Vec<Label> = state
+        .labels()
+        .into_iter()
+        .filter(|l| l.kind == LabelKind::Posture)
+        .collect();
+    assert_eq!(named.len(), 2, "{named:?}");
+    for ((label, posture), start) in named.iter().zip(examples).zip(["A: above", "B: below"]) {
+        assert!(label.text.starts_with(start), "{}", label.text);
+        let elbow = panel.view.to_px(panel.task.body.joints(&posture).0[2]) + corner;
+        let off = DVec2::from(label.at).distance(elbow);
+        assert!(off < 150.0, "{} lies {off} px from its elbow", label.text);
+    }
+}
