@@ -125,9 +125,8 @@ pub fn obstacle_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
 /// The world box (cm) that a figure's panel shows unless it is framed on its obstacle: all it
 /// draws, that is the seat, the figure at every sample of its movement, the target, the
 /// obstacles, the via postures and each via point's construction, the straight move where it
-/// is drawn and the stored hand locations where they are drawn (not where they are drawn by
-/// class, Fig. 9: there the figure and its JTO line are the point, and the classes are seen
-/// around them as far as the frame reaches), with [`FRAME_MARGIN_CM`] around them. Framed so, the figure fills its panel; the whole work-space left most of a
+/// is drawn and the stored hand locations where they are drawn, with [`FRAME_MARGIN_CM`]
+/// around them. Framed so, the figure fills its panel; the whole work-space left most of a
 /// panel empty, above and behind the seated figure.
 pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2, DVec2) {
     let body = &task.body;
@@ -144,7 +143,7 @@ pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2,
     {
         points.extend(straight.samples.iter().flat_map(|s| s.joints.0));
     }
-    if layers.knowledge && !layers.classes {
+    if layers.knowledge {
         let stored = task.knowledge.postures().iter();
         points.extend(stored.map(|p| body.contact(p, &task.contact)));
     }

@@ -44,6 +44,12 @@ pub enum Frame {
     /// whole work-space.
     #[serde(rename = "obstacle")]
     Obstacle,
+    /// What the figure's panels draw but the stored hand locations, the same box for all of
+    /// them: where the figure's postures are the point (Fig. 7, 9), the whole knowledge base
+    /// left the figure a few dozen pixels tall; the stored postures are seen around it as far
+    /// as the frame reaches.
+    #[serde(rename = "figure")]
+    Figure,
 }
 
 /// One panel of a figure: a scenario drawn in its own part of the canvas under its title.

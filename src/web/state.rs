@@ -754,7 +754,14 @@ impl State {
         self.frames = match preset.view {
             Frame::WorkSpace => Vec::new(),
             Frame::Obstacle => self.obstacle_frames(preset, variant),
-            Frame::Content => self.content_frames(preset, variant),
+            Frame::Content => self.content_frames(preset, variant, annotated(preset)),
+            Frame::Figure => {
+                let layers = Layers {
+                    knowledge: false,
+                    ..annotated(preset)
+                };
+                self.content_frames(preset, variant, layers)
+            }
         };
         self.preset = Some((index, variant));
         self.layers = annotated(preset);
@@ -790,12 +797,16 @@ impl State {
             .collect()
     }
 
-    /// The frame of every panel of `preset`: one box around what all of them draw (the live
-    /// one `variant` planned here for it, the others as planned beside it), so that the panels
-    /// compare at one scale.
-    fn content_frames(&mut self, preset: &Preset, variant: usize) -> Vec<(DVec2, DVec2)> {
+    /// The frame of every panel of `preset`: one box around what all of them draw with `layers`
+    /// (the live one `variant` planned here for it, the others as planned beside it), so that
+    /// the panels compare at one scale.
+    fn content_frames(
+        &mut self,
+        preset: &Preset,
+        variant: usize,
+        layers: Layers,
+    ) -> Vec<(DVec2, DVec2)> {
         let live = plan_panel(preset.panels[variant].scenario, &mut self.cache);
-        let layers = annotated(preset);
         let boxes = self.figure_panels.iter().map(|planned| {
             let (task, outcome) = planned.as_ref().unwrap_or(&live);
             figure::content_frame(task, outcome, &layers)
