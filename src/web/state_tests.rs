@@ -1182,11 +1182,12 @@ fn fig_20_names_the_checks_postures_a_and_b() {
 
 /// The JTO line's "above" and "below" lie off the figure's limbs, in its start, via and target
 /// postures, off the seat and off the names T and V1, V2, …, in every figure that names them,
-/// on a desktop's canvas and a phone's.
+/// on a desktop's canvas and a phone's (Fig. 13, framed close on its hand paths, leaves them out of
+/// its panels).
 #[test]
 fn the_jto_lines_side_names_lie_off_the_limbs() {
     for size in [[1000, 700], [380, 420]] {
-        for figure in [9, 12, 13, 14, 18, 19] {
+        for figure in [9, 12, 14, 18, 19] {
             let mut state = sized("", still);
             state.update(Msg::Resize {
                 size,
