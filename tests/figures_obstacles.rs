@@ -375,7 +375,7 @@ fn fig14_a_case_that_the_first_delay_fails_and_a_later_delay_solves() {
 }
 
 #[test]
-fn fig15_a_case_that_only_a_larger_clearance_solves() {
+fn fig15_a_case_that_only_a_larger_clearance_solves_the_third_via_point() {
     let (task, outcome) = solve(&scenario("fig15-moving-the-via-point"));
     let avoidance = outcome.avoidance.as_ref().unwrap();
     assert_eq!(avoidance.stage, Some(Stage::Clearance));
@@ -391,7 +391,14 @@ fn fig15_a_case_that_only_a_larger_clearance_solves() {
         "every delay is tried at the first clearance"
     );
     assert!(at_first.iter().all(|a| a.collision.is_some()));
-    assert!(avoidance.via_steps[0].clearance > first);
+    // As in the thesis: the movements through V1 and through V2 all collide; V3 works.
+    let step = task.avoidance.clearance_step;
+    let through_v2 = avoidance
+        .attempts
+        .iter()
+        .filter(|a| (a.clearance - (first + step)).abs() < 1e-9);
+    assert!(through_v2.clone().count() > 0 && through_v2.clone().all(|a| a.collision.is_some()));
+    assert!((avoidance.via_steps[0].clearance - (first + 2.0 * step)).abs() < 1e-9);
     assert_collision_free(&task, &outcome);
 }
 

@@ -1122,7 +1122,7 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
     let tried: Vec<DVec2> = figure::via_points(avoidance, true)
         .map(|(_, p)| p)
         .collect();
-    assert!(tried.len() >= 6, "{} via points", tried.len());
+    assert_eq!(tried.len(), 3, "V1, V2 and V3, as in the thesis");
     for point in tried {
         let px = panel.view.to_px(point);
         assert!(px.x > 0.0 && px.x < f64::from(w) && px.y > 0.0 && px.y < f64::from(h));
