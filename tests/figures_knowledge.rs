@@ -86,18 +86,32 @@ fn fig1_at_the_edge_of_reach_only_the_torso_leant_fully_with_the_arm_straight_ge
     );
 }
 
+/// The thesis's Fig. 2: each angle turns its segment counter-clockwise from the extension of
+/// the segment before, so each segment's direction is the sum of the angles up to it. Fig. 2's
+/// posture (75°, 230°, 60°) keeps the three segments apart: the torso leant 15° forward, the
+/// upper arm at 305° (down and forward), the forearm at 365° = 5° (just above level); its
+/// target is where that puts the fingertip, so nothing moves.
 #[test]
 fn fig2_angles_are_measured_from_the_segment_before() {
     let task = scenario("fig02-conventions").to_task().unwrap();
+    assert_eq!(task.start.0, [75.0, 230.0, 60.0]);
     let joints = task.body.joints(&task.start);
-    // θ1 = 90° from the thigh (+x): the torso stands upright.
-    assert!((joints.0[1] - DVec2::new(0.0, 50.0)).length() < 1e-12);
-    // θ2 = 180° from the torso's extension: the upper arm hangs straight down.
-    assert!((joints.0[2] - DVec2::new(0.0, 17.0)).length() < 1e-12);
-    // θ3 = 90° counter-clockwise from the upper arm's extension: the forearm points forward.
+    let [torso, upper, fore] = task.body.segments();
+    let along = |degrees: f64, length: f64| length * DVec2::from_angle(degrees.to_radians());
+    let shoulder = along(75.0, torso);
+    let elbow = shoulder + along(75.0 + 230.0, upper);
+    let tip = elbow + along(75.0 + 230.0 + 60.0, fore);
+    for (k, wanted) in [(1, shoulder), (2, elbow), (3, tip)] {
+        assert!(
+            (joints.0[k] - wanted).length() < 1e-9,
+            "joint {k}: {}",
+            joints.0[k]
+        );
+    }
+    let target = DVec2::from_array(scenario("fig02-conventions").target);
     assert!(
-        (joints.fingertip() - DVec2::from_array(scenario("fig02-conventions").target)).length()
-            < 1e-12
+        (tip - target).length() < 1e-3,
+        "the target is the fingertip: {tip}"
     );
 }
 

@@ -134,7 +134,7 @@ const CLAIMS = {
     assert.ok(many.weights.filter((w) => w > 0.02).length >= 3, 'B: several stored postures share the weight');
   },
   2: async (r, page) => {
-    assert.deepEqual(r[0].trajectory.postures[0], [90, 180, 90], 'upright, arm hanging, forearm forward');
+    assert.deepEqual(r[0].trajectory.postures[0], [75, 230, 60], 'the torso leant, the arm down and forward, the forearm level: the segments apart');
     const angles = await page.$$eval('#labels .label-angle', (ls) => ls.map((l) => l.textContent));
     assert.deepEqual(angles.map((a) => a.slice(0, 2)), ['θ1', 'θ2', 'θ3'], 'the angles are labelled');
   },
