@@ -394,14 +394,23 @@ pub fn drawn_postures(count: usize, weights: Option<&[f64]>) -> impl Iterator<It
     })
 }
 
+/// The most stored postures that are drawn whole and named (Fig. 3's A, B and C): a larger
+/// knowledge base is drawn as its hand locations only.
+pub const NAMED_POSTURES: usize = 5;
+
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
-/// in the adopted cycle (Fig. 3) when weights are known.
+/// in the adopted cycle (Fig. 3) when weights are known; a knowledge base of at most
+/// [`NAMED_POSTURES`] is drawn whole too, each posture a thin figure, so that Fig. 3's A, B
+/// and C are seen as postures.
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
     let rotations = task.knowledge.rotations();
+    let whole = rotations.len() <= NAMED_POSTURES;
     for (i, share) in drawn_postures(rotations.len(), weights) {
-        let location = task
-            .body
-            .contact_location(&task.body.joints_from(&rotations[i]), &task.contact);
+        let joints = task.body.joints_from(&rotations[i]);
+        if whole {
+            scene.figure_at(&joints, FigureStyle::ghost(palette::KNOWLEDGE));
+        }
+        let location = task.body.contact_location(&joints, &task.contact);
         let radius = (1.5 + 6.0 * share.sqrt()) * px;
         scene.disc(location, radius, palette::KNOWLEDGE);
     }

@@ -15,7 +15,7 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::reach::{Layers, palette};
+use crate::render::reach::{Layers, NAMED_POSTURES, palette};
 use crate::render::scene::SCENERY;
 use crate::render::{Color, View, cspace};
 
@@ -621,12 +621,11 @@ pub(crate) fn via_points(
 /// With a knowledge base of a few postures (Fig. 3), each stored posture named A, B, C, … at
 /// its hand location with its weight in the reach.
 fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<Label> {
-    const NAMED: usize = 5;
     let postures = panel.task.knowledge.postures();
     let Some(weights) = panel.outcome.weights.as_ref() else {
         return Vec::new();
     };
-    if postures.len() > NAMED {
+    if postures.len() > NAMED_POSTURES {
         return Vec::new();
     }
     let mut named: Vec<(usize, f64, [f64; 2])> = postures
