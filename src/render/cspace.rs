@@ -4,11 +4,11 @@
 //! the stored postures (colour: above or below the first obstacle; size: weight), the start,
 //! via and target postures and the movement's path through joint space.
 
+use super::View;
 use super::frame::MapUniforms;
 use super::pipeline::{UniformPipeline, begin_pass, uniform_pipeline};
 use super::reach::palette;
 use super::scene::Scene;
-use super::{Color, View};
 use crate::model::body::ContactPoint;
 use crate::model::obstacle::Obstacle;
 use crate::model::partition::Side;
@@ -17,13 +17,12 @@ use crate::model::{Body, Posture, Task};
 use bytemuck::Zeroable;
 use glam::DVec2;
 
+/// The map's colours of postures that collide and of those that do not, kept with the rest of
+/// the palette (the legend names them on every build).
+pub use super::reach::palette::{BLOCKED, FREE};
 /// The most obstacles the map shows: as many as a scenario may have (the shader's array holds
 /// two entries each; a test checks that `shaders/cspace.wgsl` says the same).
 pub use crate::model::obstacle::MAX_OBSTACLES;
-/// Colour of postures that collide.
-pub const BLOCKED: Color = Color::hex(0x9a7070);
-/// Colour of collision-free postures.
-pub const FREE: Color = Color::hex(0xf4f1ea);
 
 /// What the map shows: the body, its contact point (a tool counts as a segment), the hip
 /// angle of the slice, the obstacles and the limbs' thickness.

@@ -26,6 +26,10 @@ use crate::model::{Posture, Task};
 pub mod palette {
     use super::Color;
     pub const KNOWLEDGE: Color = Color([92, 110, 140, 200]);
+    /// The configuration-space map's colour of postures that collide (Fig. 8).
+    pub const BLOCKED: Color = Color::hex(0x9a7070);
+    /// The configuration-space map's colour of collision-free postures.
+    pub const FREE: Color = Color::hex(0xf4f1ea);
     pub const OBSTACLE: Color = Color([201, 206, 214, 255]);
     pub const OBSTACLE_EDGE: Color = Color([92, 98, 112, 255]);
     /// Vermillion.

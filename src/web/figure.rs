@@ -17,7 +17,7 @@ use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{Layers, NAMED_POSTURES, palette};
 use crate::render::scene::SCENERY;
-use crate::render::{Color, View, cspace};
+use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
 pub const TITLE_CSS_PX: f64 = 28.0;
@@ -817,7 +817,7 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
 /// A layer's swatches: its mark in its colour; the joint angles in the joints' colours, the
 /// classes in theirs, and the construction's grey JTO line beside its gold via points.
 /// The legend of the configuration-space map (Fig. 8): its shading, its dots and its path
-/// with the start, via and target postures' rings, in the colours `render::cspace` draws.
+/// with the start, via and target postures' rings, in the colours `render::cspace` draws them in.
 pub fn space_legend() -> Vec<LegendEntry> {
     let entry = |name, label, swatches| LegendEntry {
         name,
@@ -829,7 +829,7 @@ pub fn space_legend() -> Vec<LegendEntry> {
         entry(
             "space-blocked",
             "map: shaded where a segment would touch an obstacle",
-            vec![(Mark::Block, cspace::BLOCKED)],
+            vec![(Mark::Block, palette::BLOCKED)],
         ),
         entry(
             "space-postures",
