@@ -15,7 +15,7 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement, ImageBitmap};
 use super::controls::Controls;
 use super::describe::describe;
 use super::dom;
-use super::figure::{self, Label, LabelKind, LegendEntry};
+use super::figure::{Label, LabelKind, LegendEntry};
 use super::gpu::Preference;
 use super::inbox::Inbox;
 use super::learning_panel::LearningPanel;

@@ -1368,7 +1368,7 @@ impl State {
             task: panel.task,
             outcome: panel.outcome,
             view: &panel.view,
-            weights: panel.outcome.weights.as_deref(),
+            weights: self.weights_shown(panel.outcome),
             focus: if live {
                 self.reach_input(&panel.view).focus
             } else {
@@ -1418,6 +1418,13 @@ impl State {
         labels
     }
 
+    /// The stored postures' weights in `outcome`'s reach, which size their dots (Fig. 3), while
+    /// the target they were weighed for is drawn; without it (Fig. 4, the hand locations alone)
+    /// every dot is drawn the same size, as weights for an unseen target would only mislead.
+    fn weights_shown<'a>(&self, outcome: &'a Outcome) -> Option<&'a [f64]> {
+        outcome.weights.as_deref().filter(|_| self.layers.target)
+    }
+
     /// What to draw now, in `view`.
     pub fn reach_input<'a>(&'a self, view: &'a View) -> ReachInput<'a> {
         ReachInput {
@@ -1426,7 +1433,7 @@ impl State {
             time_ms: self.playback.time_ms,
             layers: self.layers,
             view,
-            weights: self.outcome.weights.as_deref(),
+            weights: self.weights_shown(&self.outcome),
             focus: (self.canvas_focused || self.dragging.is_some()).then_some(self.focus),
             check: self.checked.as_ref().map(|(check, _)| check),
         }

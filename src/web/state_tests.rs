@@ -1484,3 +1484,19 @@ fn fig_9_names_its_example_postures_a_and_b() {
         assert!(off < 150.0, "{} lies {off} px from its elbow", label.text);
     }
 }
+
+/// The dots are sized by weight only while the target they were weighed for is drawn: Fig. 3
+/// sizes them, Fig. 4 (the hand locations alone, no target) draws them all alike.
+#[test]
+fn the_dots_are_sized_by_weight_only_beside_their_target() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 2, 0);
+    let view = state.view();
+    assert!(state.reach_input(&view).weights.is_some(), "Fig. 3");
+    open_preset(&mut state, 3, 0);
+    let view = state.view();
+    assert!(state.outcome().weights.is_some());
+    assert!(state.reach_input(&view).weights.is_none(), "Fig. 4");
+    let panels = state.panels_shown();
+    assert!(state.panel_input(&panels[0]).weights.is_none());
+}
