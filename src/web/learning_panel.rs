@@ -182,7 +182,15 @@ impl LearningPanel {
         let (w, h) = self.begin();
         let c = self.plot.context();
         let (left, right, top, bottom) = (34.0, w - 40.0, 32.0, h - 30.0);
-        let (lo, hi) = (10f64.log10(), 10_000f64.log10());
+        // The sizes run, with half a size step's room each side (10 to 10,000 before any).
+        let sizes = rows.iter().map(|r| r.0);
+        let smallest = sizes.clone().fold(f64::INFINITY, f64::min);
+        let largest = sizes.fold(0.0, f64::max);
+        let (lo, hi) = if rows.is_empty() {
+            (1.0, 4.0)
+        } else {
+            ((smallest / 1.5).log10(), (largest * 1.5).log10())
+        };
         let x = |m: f64| left + (right - left) * (m.log10() - lo) / (hi - lo);
         let top_cycles = rows.iter().map(|r| r.1).fold(1.0, f64::max);
         let top_error = rows.iter().map(|r| r.2).fold(1.0, f64::max);
@@ -190,18 +198,32 @@ impl LearningPanel {
         // One label a line, so that they never overlap however narrow the chart.
         let _ = c.fill_text("■ solid: mean cycles (left axis)", 6.0, 12.0);
         let _ = c.fill_text("● dashed: first-cycle error, cm (right axis)", 6.0, 25.0);
-        for m in [10.0, 100.0, 1000.0, 10_000.0] {
-            let _ = c.fill_text(&format!("{m}"), x(m) - 8.0, bottom + 13.0);
-        }
+        // A tick at each size run, but none within 28 px of the one before.
         c.set_text_align("center");
+        let mut last = f64::NEG_INFINITY;
+        for row in rows {
+            if x(row.0) - last >= 28.0 {
+                let _ = c.fill_text(&format!("{}", row.0), x(row.0), bottom + 13.0);
+                last = x(row.0);
+            }
+        }
         let name = "stored postures m (log scale)";
         let _ = c.fill_text(name, (left + right) / 2.0, h - 3.0);
-        c.set_text_align("right");
-        let _ = c.fill_text(&format!("{top_cycles:.1}"), left - 4.0, top + 4.0);
-        let _ = c.fill_text("0", left - 4.0, bottom);
-        c.set_text_align("left");
-        let _ = c.fill_text(&format!("{top_error:.1}"), right + 4.0, top + 4.0);
-        let _ = c.fill_text("0", right + 4.0, bottom);
+        // Each axis at 0, half its top and its top.
+        for (fraction, y) in [(0.0, bottom), (0.5, (top + bottom) / 2.0), (1.0, top)] {
+            c.set_text_align("right");
+            let _ = c.fill_text(
+                &format!("{:.1}", top_cycles * fraction),
+                left - 4.0,
+                y + 4.0,
+            );
+            c.set_text_align("left");
+            let _ = c.fill_text(
+                &format!("{:.1}", top_error * fraction),
+                right + 4.0,
+                y + 4.0,
+            );
+        }
         frame(c, [left, right, top, bottom], true);
         for (value, top_value, colour) in [(1, top_cycles, LIMB), (2, top_error, palette::PATH)] {
             c.set_stroke_style_str(&colour.css());
@@ -239,55 +261,107 @@ impl LearningPanel {
         }
     }
 
-    /// Fig. 6: the stored hand locations before practice (grey squares) and now (blue
-    /// discs), and the practised target (a vermillion ring).
+    /// Fig. 6 as the thesis draws it: the stored hand locations before practice (panel A,
+    /// grey squares) and now (panel B, blue discs), side by side at one scale, each with the
+    /// practised target (a vermillion ring 15 cm in radius).
     fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
         let (w, h) = self.begin();
         let c = self.plot.context();
-        // The world from −45 to 125 cm forward and −50 to 130 cm up, in the room the axes
-        // leave.
-        let (left, right, top, bottom) = (30.0, w - 6.0, 30.0, h - 28.0);
-        let scale = ((right - left) / 170.0).min((bottom - top) / 180.0);
-        let to = |p: DVec2| (left + (p.x + 45.0) * scale, bottom - (p.y + 50.0) * scale);
-        c.set_fill_style_str(&palette::KNOWLEDGE.css());
-        for &p in before {
-            let (x, y) = to(p);
-            c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
+        let (top, bottom) = (40.0, h - 28.0);
+        let width = ((w - 48.0) / 2.0).max(1.0);
+        let scale = (width / 170.0).min((bottom - top) / 180.0);
+        c.set_fill_style_str(&palette::MUTED.css());
+        c.set_text_align("left");
+        let _ = c.fill_text("hand locations; ring: 15 cm around the target", 6.0, 12.0);
+        let panels = [("A: before practice", before, true), ("B: now", now, false)];
+        for (k, (title, points, squares)) in panels.into_iter().enumerate() {
+            let left = 30.0 + k as f64 * (width + 12.0);
+            let panel = ScatterPanel {
+                left,
+                bottom,
+                scale,
+            };
+            panel.draw(c, points, squares, target);
+            panel.axes(c, title, k == 0);
         }
-        c.set_fill_style_str(&palette::PATH.css());
-        for &p in now {
-            let (x, y) = to(p);
-            c.begin_path();
-            let _ = c.arc(x, y, 2.0, 0.0, std::f64::consts::TAU);
-            c.fill();
+    }
+}
+
+/// One of Fig. 6's two scatter panels: the world from −45 to 125 cm forward and −50 to 130 cm
+/// up, from `left` to the right and from `bottom` up (CSS px), at `scale` px per cm.
+struct ScatterPanel {
+    left: f64,
+    bottom: f64,
+    scale: f64,
+}
+
+impl ScatterPanel {
+    fn to(&self, p: DVec2) -> (f64, f64) {
+        (
+            self.left + (p.x + 45.0) * self.scale,
+            self.bottom - (p.y + 50.0) * self.scale,
+        )
+    }
+
+    /// The hand locations (grey squares, or blue discs) and the target's ring, clipped to the
+    /// panel's frame (a few hands lie behind the hip, beyond −45 cm).
+    fn draw(&self, c: &CanvasRenderingContext2d, points: &[DVec2], squares: bool, target: DVec2) {
+        let (x0, y0) = self.to(DVec2::new(-45.0, -50.0));
+        let (x1, y1) = self.to(DVec2::new(125.0, 130.0));
+        c.save();
+        c.begin_path();
+        c.rect(x0, y1, x1 - x0, y0 - y1);
+        c.clip();
+        let colour = if squares {
+            palette::KNOWLEDGE
+        } else {
+            palette::PATH
+        };
+        c.set_fill_style_str(&colour.css());
+        for &p in points {
+            let (x, y) = self.to(p);
+            if squares {
+                c.fill_rect(x - 1.5, y - 1.5, 3.0, 3.0);
+            } else {
+                c.begin_path();
+                let _ = c.arc(x, y, 2.0, 0.0, std::f64::consts::TAU);
+                c.fill();
+            }
         }
-        let (x, y) = to(target);
+        let (x, y) = self.to(target);
         c.set_stroke_style_str(&palette::TARGET.css());
         c.set_line_width(2.0);
         c.begin_path();
-        let _ = c.arc(x, y, 15.0 * scale, 0.0, std::f64::consts::TAU);
+        let _ = c.arc(x, y, 15.0 * self.scale, 0.0, std::f64::consts::TAU);
         c.stroke();
+        c.restore();
+    }
+
+    /// The panel's title over it, its frame, the forward ticks under it and, on the first
+    /// panel (`up`), the upward ticks left of it; each axis named with its unit.
+    fn axes(&self, c: &CanvasRenderingContext2d, title: &str, up: bool) {
+        let (x0, y0) = self.to(DVec2::new(-45.0, -50.0));
+        let (x1, y1) = self.to(DVec2::new(125.0, 130.0));
         c.set_fill_style_str(&palette::MUTED.css());
-        let _ = c.fill_text(
-            "hand locations: grey squares before practice, blue discs now; ring: 15 cm around the target",
-            6.0,
-            12.0,
-        );
-        let (x0, y0) = to(DVec2::new(-45.0, -50.0));
-        let (x1, y1) = to(DVec2::new(125.0, 130.0));
+        c.set_text_align("center");
+        let _ = c.fill_text(title, (x0 + x1) / 2.0, y1 - 6.0);
         frame(c, [x0, x1, y1, y0], false);
-        for cm in [-40.0, 0.0, 40.0, 80.0, 120.0] {
-            let (x, y) = to(DVec2::splat(cm));
-            // Ticks along the frame, which holds every hand location drawn.
+        for cm in [-40.0, 40.0, 120.0] {
+            let (x, y) = self.to(DVec2::splat(cm));
             c.set_text_align("center");
             let _ = c.fill_text(&format!("{cm:.0}"), x, y0 + 12.0);
-            c.set_text_align("right");
-            let _ = c.fill_text(&format!("{cm:.0}"), x0 - 3.0, y + 4.0);
+            if up {
+                c.set_text_align("right");
+                let _ = c.fill_text(&format!("{cm:.0}"), x0 - 3.0, y + 4.0);
+            }
         }
         c.set_text_align("center");
         let _ = c.fill_text("forward (cm)", (x0 + x1) / 2.0, y0 + 25.0);
-        c.set_text_align("left");
-        let _ = c.fill_text("up (cm)", 4.0, y1 - 10.0);
+        if up {
+            // Over the upward ticks, left of the panel's title (centred over the panel).
+            c.set_text_align("left");
+            let _ = c.fill_text("up (cm)", 4.0, y1 - 6.0);
+        }
     }
 }
 
