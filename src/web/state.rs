@@ -1382,6 +1382,12 @@ impl State {
     /// configuration-space map when it is open.
     pub fn legend(&self, drawn: Layers, labels: &[Label]) -> Vec<LegendEntry> {
         let mut entries = figure::legend(drawn, &self.panels_shown(), labels);
+        if !self.layers.target {
+            // The dots are all alike without their target (`weights_shown`).
+            for entry in entries.iter_mut().filter(|e| e.name == "knowledge") {
+                entry.label = "stored hand locations";
+            }
+        }
         if self.panel == Panel::ConfigurationSpace {
             entries.extend(figure::space_legend());
         }

@@ -1499,4 +1499,8 @@ fn the_dots_are_sized_by_weight_only_beside_their_target() {
     assert!(state.reach_input(&view).weights.is_none(), "Fig. 4");
     let panels = state.panels_shown();
     assert!(state.panel_input(&panels[0]).weights.is_none());
+    let labels = state.labels();
+    let legend = state.legend(state.layers(), &labels);
+    let knowledge = legend.iter().find(|e| e.name == "knowledge").unwrap();
+    assert_eq!(knowledge.label, "stored hand locations", "no sizes to explain");
 }
