@@ -281,3 +281,33 @@ proptest! {
         prop_assert!(plan.cycles() >= 1 && plan.cycles() <= 20);
     }
 }
+
+/// The thesis's Fig. 1, the degrees of freedom problem: far inside the work-space many quite
+/// different postures put the hand on one point (five drawn, their hip angles over 40° apart at
+/// the extremes); at the edge of reach one does. Each lies within the joint ranges and puts the
+/// fingertip on the target.
+#[test]
+fn fig1_many_postures_reach_a_point_inside_and_one_at_the_edge() {
+    use reach::model::check::{EXACT_CM, postures_reaching};
+    let reaching = |name: &str| {
+        let task = scenario(name).to_task().unwrap();
+        let postures = postures_reaching(&task, 5);
+        for p in &postures {
+            assert!(task.body.fits(p), "{name}: {p:?} within the ranges");
+            let miss = task.body.contact(p, &task.contact).distance(task.target);
+            assert!(miss <= EXACT_CM, "{name}: {p:?} misses by {miss} cm");
+        }
+        postures
+    };
+    let many = reaching("fig01-many-postures-one-point");
+    assert_eq!(many.len(), 5);
+    let hips: Vec<f64> = many.iter().map(|p| p.0[0]).collect();
+    let spread = hips.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+        - hips.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+    assert!(spread > 40.0, "hip angles {hips:?}");
+    assert_eq!(
+        reaching("fig01-edge-of-reach").len(),
+        1,
+        "one posture at the edge"
+    );
+}

@@ -113,6 +113,36 @@ pub struct Check {
     pub cell: [f64; JOINT_COUNT],
 }
 
+/// How close (cm) a posture of [`postures_reaching`] brings the contact point to the target.
+pub const EXACT_CM: f64 = 0.1;
+
+/// Fig. 1's degrees of freedom problem: up to `count` postures within the joint ranges that
+/// bring the contact point onto the target (within [`EXACT_CM`]; obstacles ignored), as far
+/// apart as the ranges allow. They are the analytic sweep's exact arm solutions over the hip's
+/// range (docs/model.md §7), taken at even steps along it, none within 15° of one taken
+/// already in every joint. Far inside the work-space there are many; at the edge of reach, where the
+/// torso must lean as far as it goes with the arm straight, one.
+pub fn postures_reaching(task: &Task, count: usize) -> Vec<Posture> {
+    let setting = Setting::of(task);
+    let exact: Vec<Posture> = setting
+        .hip_angles()
+        .into_iter()
+        .flat_map(|hip| setting.candidates(hip))
+        .filter(|p| setting.closest(*p).error <= EXACT_CM)
+        .collect();
+    let mut taken: Vec<Posture> = Vec::new();
+    let last = exact.len().saturating_sub(1) as f64;
+    for k in 0..count.min(exact.len()) {
+        let at = (k as f64 * last / (count.max(2) - 1) as f64).round() as usize;
+        let posture = exact[at];
+        let apart = |p: &Posture| (0..JOINT_COUNT).any(|j| (p.0[j] - posture.0[j]).abs() >= 15.0);
+        if taken.iter().all(apart) {
+            taken.push(posture);
+        }
+    }
+    taken
+}
+
 /// Checks `task` at once (see [`CheckRun`]).
 pub fn check(task: &Task) -> Result<Check, InputError> {
     let mut run = CheckRun::begin(task)?;
@@ -405,6 +435,21 @@ struct Setting {
 }
 
 impl Setting {
+    fn of(task: &Task) -> Self {
+        Setting {
+            lever: Lever::of(&task.body, &task.contact),
+            lever_arms: task.body.lever_arms(&task.contact),
+            body: task.body.clone(),
+            start: task.start,
+            target: task.target,
+            contact: task.contact,
+            acceptable_distance: task.correction.acceptable_distance,
+            collider: Collider::new(&task.obstacles, task.avoidance.limb_thickness),
+            obstacles: task.obstacles.clone(),
+            jto: None,
+        }
+    }
+
     fn closest(&self, posture: Posture) -> Closest {
         let contact = self.body.contact(&posture, &self.contact);
         Closest {
@@ -780,19 +825,7 @@ impl CheckRun {
     pub fn begin(task: &Task) -> Result<Self, InputError> {
         task.validate()?;
         task.scene().check_start()?;
-        let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
-        let setting = Setting {
-            lever: Lever::of(&task.body, &task.contact),
-            lever_arms: task.body.lever_arms(&task.contact),
-            body: task.body.clone(),
-            start: task.start,
-            target: task.target,
-            contact: task.contact,
-            acceptable_distance: task.correction.acceptable_distance,
-            collider,
-            obstacles: task.obstacles.clone(),
-            jto: None,
-        };
+        let setting = Setting::of(task);
         let grid = Grid::new(setting.body.limits());
         let hips = setting.hip_angles();
         Ok(Self {

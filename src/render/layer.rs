@@ -87,7 +87,7 @@ impl Mark {
 
 /// Every layer, in the order the page lists them; those added later come last, so that old
 /// links of one digit per layer still read.
-pub const LAYERS: [Layer; 16] = [
+pub const LAYERS: [Layer; 17] = [
     layer!(
         knowledge,
         "stored hand locations (size: weight)",
@@ -149,6 +149,12 @@ pub const LAYERS: [Layer; 16] = [
         Dashed
     ),
     layer!(scale, "scale bar: 10 cm", palette::SCALE, Bar),
+    layer!(
+        reaching,
+        "postures that put the hand on the target",
+        palette::TRUTH,
+        Ghost
+    ),
 ];
 
 /// The layers on in `a` or in `b`.

@@ -10,7 +10,7 @@ use super::annotate;
 use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
-use crate::model::check::Check;
+use crate::model::check::{Check, postures_reaching};
 use crate::model::movement::Trajectory;
 use crate::model::obstacle::{Collider, Obstacle};
 use crate::model::partition::Side;
@@ -120,6 +120,8 @@ pub struct Layers {
     pub classes: bool,
     pub within: bool,
     pub scale: bool,
+    /// Fig. 1: postures that put the contact point on the target ([`postures_reaching`]).
+    pub reaching: bool,
 }
 
 impl Layers {
@@ -141,6 +143,7 @@ impl Layers {
         classes: true,
         within: true,
         scale: true,
+        reaching: true,
     };
 
     /// Every layer off: only the scenery and the handles are drawn.
@@ -161,6 +164,7 @@ impl Layers {
         classes: false,
         within: false,
         scale: false,
+        reaching: false,
     };
 
     /// What the page shows at first: everything but the tried movements, the strobe, the
@@ -171,6 +175,7 @@ impl Layers {
         strobe: false,
         angles: false,
         classes: false,
+        reaching: false,
         ..Self::ALL
     };
 }
@@ -259,6 +264,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
         |s| knowledge(s, task, input.weights, px),
     );
     drawing.layer(|l| &mut l.classes, |s| annotate::draw_classes(s, task, px));
+    drawing.layer(|l| &mut l.reaching, |s| reaching(s, task));
     drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
     drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
     if let Some(avoidance) = &outcome.avoidance {
@@ -401,6 +407,21 @@ pub fn drawn_postures(count: usize, weights: Option<&[f64]>) -> impl Iterator<It
 /// The most stored postures that are drawn whole and named (Fig. 3's A, B and C): a larger
 /// knowledge base is drawn as its hand locations only.
 pub const NAMED_POSTURES: usize = 5;
+
+/// The most postures drawn reaching the target (Fig. 1).
+pub const REACHING_DRAWN: usize = 5;
+
+/// Fig. 1: up to [`REACHING_DRAWN`] postures, as different as the joint ranges allow, that put
+/// the contact point on the target, each a thin figure: many far inside the work-space, one at
+/// the edge of reach.
+fn reaching(scene: &mut Scene, task: &Task) {
+    for posture in postures_reaching(task, REACHING_DRAWN) {
+        scene.figure_at(
+            &task.body.joints(&posture),
+            FigureStyle::ghost(palette::TRUTH),
+        );
+    }
+}
 
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
 /// in the adopted cycle (Fig. 3) when weights are known; a knowledge base of at most

@@ -1502,5 +1502,8 @@ fn the_dots_are_sized_by_weight_only_beside_their_target() {
     let labels = state.labels();
     let legend = state.legend(state.layers(), &labels);
     let knowledge = legend.iter().find(|e| e.name == "knowledge").unwrap();
-    assert_eq!(knowledge.label, "stored hand locations", "no sizes to explain");
+    assert_eq!(
+        knowledge.label, "stored hand locations",
+        "no sizes to explain"
+    );
 }

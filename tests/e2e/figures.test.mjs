@@ -128,10 +128,12 @@ async function runsOnOpening(page, rows) {
 
 /** Each figure's claim (docs/model.md §8), on its panels' results `r`, left to right. */
 const CLAIMS = {
-  1: async (r) => {
+  1: async (r, page) => {
     const [edge, many] = r;
     assert.ok(edge.target_posture[0] < 45 && edge.target_posture[2] < 25, 'A: the torso leant, the arm straight');
     assert.ok(many.weights.filter((w) => w > 0.02).length >= 3, 'B: several stored postures share the weight');
+    const layers = await page.$$eval('#legend li[data-layer]', (rows) => rows.map((row) => row.dataset.layer));
+    assert.ok(layers.includes('reaching'), `the postures that reach the target are drawn: ${layers}`);
   },
   2: async (r, page) => {
     assert.deepEqual(r[0].trajectory.postures[0], [75, 230, 60], 'the torso leant, the arm down and forward, the forearm level: the segments apart');
