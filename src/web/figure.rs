@@ -275,6 +275,25 @@ pub fn panel_labels(
         let inside = (left..right).contains(&l.at[0]) && (top..bottom).contains(&l.at[1]);
         l.kind == LabelKind::Title || inside
     });
+    // A long name near the panel's side ("B = target posture", Fig. 9's B) is moved in, so
+    // that it is not cut at the edge of the canvas or run over the panel beside.
+    // Names of postures start at their point (web/style.css); the others are centred on it.
+    let moved = [
+        LabelKind::Point,
+        LabelKind::Posture,
+        LabelKind::Above,
+        LabelKind::Below,
+    ];
+    for label in labels.iter_mut().filter(|l| moved.contains(&l.kind)) {
+        let half = 3.5 * label.text.chars().count() as f64 + 2.0;
+        let (low, high) = match label.kind {
+            LabelKind::Posture => (left, right - 2.0 * half),
+            _ => (left + half, right - half),
+        };
+        if low < high {
+            label.at[0] = label.at[0].clamp(low, high);
+        }
+    }
     labels
 }
 
@@ -317,8 +336,9 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
 
 /// Fig. 9's two example postures named beside their elbows ("A: above", and "B: below", whose
 /// shoulder lies above the JTO line but whose arm crosses it): right of the elbow, else left,
-/// above or below it, the first place [free](Room::free) that meets no name already placed
-/// (`named`).
+/// above, below or on a diagonal, near it and then further out, the first place
+/// [free](Room::free) that meets no name already placed (`named`), else the first off the
+/// obstacles.
 fn class_example_labels(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
@@ -329,7 +349,7 @@ fn class_example_labels(
         return Vec::new();
     };
     let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
-    let texts = ["A: above", "B: below (its arm crosses the line)"];
+    let texts = ["A: above", "B: below (arm crosses)"];
     examples
         .iter()
         .zip(texts)
@@ -337,19 +357,42 @@ fn class_example_labels(
             let [x, y] = css(panel.task.body.joints(posture).0[2]);
             let half = [3.5 * text.len() as f64, 8.0];
             let out = half[0] + 10.0;
-            let places = [[x + out, y], [x - out, y], [x, y - 18.0], [x, y + 18.0]];
+            // Right, left, above, below, then the diagonals, near and then further out.
+            let ways = [
+                [1.0, 0.0],
+                [-1.0, 0.0],
+                [0.0, -1.0],
+                [0.0, 1.0],
+                [1.0, -1.0],
+                [1.0, 1.0],
+                [-1.0, -1.0],
+                [-1.0, 1.0],
+            ];
+            let places: Vec<[f64; 2]> = [1.0, 1.8]
+                .into_iter()
+                .flat_map(|far| ways.map(|[dx, dy]| [x + dx * out * far, y + dy * 18.0 * far]))
+                .collect();
             let clear = |p: &[f64; 2]| {
                 room.free(*p, half)
                     && !taken
                         .iter()
                         .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
             };
-            let at = places.into_iter().find(clear).unwrap_or(places[0]);
+            let off_obstacles = |p: &[f64; 2]| {
+                !room.covers_obstacle(*p, half)
+                    && !taken
+                        .iter()
+                        .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
+            };
+            let at = places.iter().copied().find(clear);
+            let at = at
+                .or_else(|| places.iter().copied().find(off_obstacles))
+                .unwrap_or(places[0]);
             taken.push(at);
             Label {
                 text: text.to_owned(),
                 at,
-                kind: LabelKind::Posture,
+                kind: LabelKind::Point,
             }
         })
         .collect()

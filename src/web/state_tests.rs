@@ -1474,7 +1474,7 @@ fn fig_9_names_its_example_postures_a_and_b() {
     let named: Vec<Label> = state
         .labels()
         .into_iter()
-        .filter(|l| l.kind == LabelKind::Posture)
+        .filter(|l| l.text.starts_with("A: ") || l.text.starts_with("B: "))
         .collect();
     assert_eq!(named.len(), 2, "{named:?}");
     for ((label, posture), start) in named.iter().zip(examples).zip(["A: above", "B: below"]) {
