@@ -275,9 +275,15 @@ pub fn panel_labels(
         let inside = (left..right).contains(&l.at[0]) && (top..bottom).contains(&l.at[1]);
         l.kind == LabelKind::Title || inside
     });
-    // A long name near the panel's side ("B = target posture", Fig. 9's B) is moved in, so
-    // that it is not cut at the edge of the canvas or run over the panel beside.
-    // Names of postures start at their point (web/style.css); the others are centred on it.
+    keep_inside(&mut labels, [left, right]);
+    labels
+}
+
+/// Moves each name of a point, a posture or a side within `[left, right]` (CSS px), so that a
+/// long one near the panel's side ("B = target posture", Fig. 9's B) is not cut at the edge of
+/// the canvas or run over the panel beside. Names of postures start at their point
+/// (web/style.css); the others are centred on it.
+fn keep_inside(labels: &mut [Label], [left, right]: [f64; 2]) {
     let moved = [
         LabelKind::Point,
         LabelKind::Posture,
@@ -294,7 +300,6 @@ pub fn panel_labels(
             label.at[0] = label.at[0].clamp(low, high);
         }
     }
-    labels
 }
 
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
@@ -304,12 +309,12 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
     let Some(extremes) = check.extremes.filter(|_| check.path.is_none()) else {
         return Vec::new();
     };
-    let [x, y, _, _] = panel.rect.map(f64::from);
+    let [x, y, w, _] = panel.rect.map(f64::from);
     let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
     let same = |posture: &Posture| {
         planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
     };
-    [("A", extremes.above), ("B", extremes.below)]
+    let mut labels: Vec<Label> = [("A", extremes.above), ("B", extremes.below)]
         .into_iter()
         .filter_map(|(name, closest)| {
             let posture = closest?.posture;
@@ -331,7 +336,10 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
                 kind: LabelKind::Point,
             })
         })
-        .collect()
+        .collect();
+    let [left, right] = [x, x + w].map(|v| v / pixel_ratio);
+    keep_inside(&mut labels, [left, right]);
+    labels
 }
 
 /// Fig. 9's two example postures named beside their elbows ("A: above", and "B: below", whose

@@ -1507,3 +1507,41 @@ fn the_dots_are_sized_by_weight_only_beside_their_target() {
         "no sizes to explain"
     );
 }
+
+/// On a phone every name of a point, posture or side lies wholly inside its panel: none is cut
+/// at the canvas's edge or runs over the panel beside (Fig. 3's "A (weight 0.88)", Fig. 9's
+/// B and Fig. 20's "B = target posture" were).
+#[test]
+fn every_name_lies_inside_its_panel_on_a_phone() {
+    let mut outside = Vec::new();
+    for figure in 0..presets().len() {
+        let mut state = sized("", still);
+        state.update(Msg::Resize {
+            size: [390, 520],
+            pixel_ratio: 1.0,
+        });
+        open_preset(&mut state, figure, 0);
+        let labels = state.labels();
+        for panel in state.panels_shown() {
+            let [x, y, w, h] = panel.rect.map(f64::from);
+            for label in &labels {
+                let [lx, ly] = label.at;
+                if !(x..x + w).contains(&lx) || !(y..y + h).contains(&ly) {
+                    continue;
+                }
+                let width = 7.0 * label.text.chars().count() as f64;
+                let (start, end) = match label.kind {
+                    LabelKind::Posture => (lx, lx + width),
+                    LabelKind::Point | LabelKind::Above | LabelKind::Below => {
+                        (lx - width / 2.0, lx + width / 2.0)
+                    }
+                    _ => continue,
+                };
+                if start < x || end > x + w {
+                    outside.push(format!("Fig. {}: \"{}\"", figure + 1, label.text));
+                }
+            }
+        }
+    }
+    assert!(outside.is_empty(), "cut at the panel's edge: {outside:#?}");
+}
