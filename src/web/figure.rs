@@ -11,6 +11,7 @@ use glam::DVec2;
 
 use crate::model::avoidance::{Avoidance, Stage};
 use crate::model::check::Check;
+use crate::model::obstacle::Collider;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
@@ -247,6 +248,9 @@ pub fn panel_labels(
         let delays = delay_labels(panel, avoidance, &css, &labels, &room);
         labels.extend(delays);
     }
+    if let (true, Some(avoidance)) = (layers.straight, &panel.outcome.avoidance) {
+        labels.extend(collision_label(panel, avoidance, &css, &room, &labels));
+    }
     if layers.knowledge {
         labels.extend(named_postures(panel, &css));
     }
@@ -342,11 +346,39 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
     labels
 }
 
+/// The straight move's first contact named at the segment it would hit, "forearm would hit"
+/// (Fig. 10, 17: which body part is at risk), beside the segment's point nearest the obstacle
+/// (in the panel even when it is framed close on the obstacle; [`Room::name_beside`]).
+fn collision_label(
+    panel: &PanelShown,
+    avoidance: &Avoidance,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    room: &Room,
+    named: &[Label],
+) -> Option<Label> {
+    let (trajectory, Some(collision)) = avoidance.straight.as_ref()? else {
+        return None;
+    };
+    let sample = trajectory.samples.get(collision.sample)?;
+    let segments = Collider::segments(&panel.task.body, &sample.joints, &panel.task.contact);
+    let &(a, b) = segments.get(collision.hit.segment)?;
+    let obstacle = panel.task.obstacles.get(collision.hit.obstacle)?;
+    let touching = (0..=20)
+        .map(|i| a.lerp(b, f64::from(i) / 20.0))
+        .min_by(|p, q| obstacle.gap(*p).total_cmp(&obstacle.gap(*q)))?;
+    let text = format!("{} would hit", collision.hit.segment_name());
+    let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let at = room.name_beside(css(touching), &text, &taken);
+    Some(Label {
+        text,
+        at,
+        kind: LabelKind::Point,
+    })
+}
+
 /// Fig. 9's two example postures named beside their elbows ("A: above", and "B: below", whose
-/// shoulder lies above the JTO line but whose arm crosses it): right of the elbow, else left,
-/// above, below or on a diagonal, near it and then further out, the first place
-/// [free](Room::free) that meets no name already placed (`named`), else the first off the
-/// obstacles.
+/// shoulder lies above the JTO line but whose arm crosses it), beside the elbow
+/// ([`Room::name_beside`]), apart from the names already placed (`named`).
 fn class_example_labels(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
@@ -362,40 +394,8 @@ fn class_example_labels(
         .iter()
         .zip(texts)
         .map(|(posture, text)| {
-            let [x, y] = css(panel.task.body.joints(posture).0[2]);
-            let half = [3.5 * text.len() as f64, 8.0];
-            let out = half[0] + 10.0;
-            // Right, left, above, below, then the diagonals, near and then further out.
-            let ways = [
-                [1.0, 0.0],
-                [-1.0, 0.0],
-                [0.0, -1.0],
-                [0.0, 1.0],
-                [1.0, -1.0],
-                [1.0, 1.0],
-                [-1.0, -1.0],
-                [-1.0, 1.0],
-            ];
-            let places: Vec<[f64; 2]> = [1.0, 1.8]
-                .into_iter()
-                .flat_map(|far| ways.map(|[dx, dy]| [x + dx * out * far, y + dy * 18.0 * far]))
-                .collect();
-            let clear = |p: &[f64; 2]| {
-                room.free(*p, half)
-                    && !taken
-                        .iter()
-                        .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
-            };
-            let off_obstacles = |p: &[f64; 2]| {
-                !room.covers_obstacle(*p, half)
-                    && !taken
-                        .iter()
-                        .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
-            };
-            let at = places.iter().copied().find(clear);
-            let at = at
-                .or_else(|| places.iter().copied().find(off_obstacles))
-                .unwrap_or(places[0]);
+            let elbow = css(panel.task.body.joints(posture).0[2]);
+            let at = room.name_beside(elbow, text, &taken);
             taken.push(at);
             Label {
                 text: text.to_owned(),
@@ -423,8 +423,8 @@ pub(crate) struct Room<'a> {
 }
 
 impl Room<'_> {
-    /// Whether a name of half-size `half` centred at `at` keeps off the obstacles and off the
-    /// limbs of the start, via and target postures and the seat.
+    /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
+    /// obstacles and off the limbs of the start, via and target postures and the seat.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
         let on_limb = |[a, b]: &[DVec2; 2]| {
             let steps = (a.distance(*b) / 3.0).ceil().max(1.0);
@@ -432,7 +432,16 @@ impl Room<'_> {
                 .map(|i| a.lerp(*b, f64::from(i) / steps))
                 .any(|p| overlap(p.to_array(), at, half))
         };
-        !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb)
+        !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb) && self.inside(at, half)
+    }
+
+    /// Whether a name of half-size `half` centred at `at` lies wholly inside the panel.
+    fn inside(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
+        at[0] - half[0] >= x
+            && at[0] + half[0] <= x + w
+            && at[1] - half[1] >= y
+            && at[1] + half[1] <= y + h
     }
 
     /// Whether a name of half-size `half` centred at `at` would cover an obstacle: some point
@@ -466,6 +475,68 @@ impl Room<'_> {
             .flat_map(|out| ways.map(|way| place(way, out)))
             .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
             .unwrap_or_else(|| place(ways[0], 1.0))
+    }
+
+    /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:
+    /// its near end 10 px right of the point, else left of it, 18 px above or below it or on a
+    /// diagonal, near and then a step further out (three times: 20 px across, 14 px up each); the
+    /// first place [free](Self::free) that meets no name in `taken`, else the first off the
+    /// obstacles, else the [nearest free place](Self::nearest_free_place) in the panel.
+    fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[[f64; 2]]) -> [f64; 2] {
+        let half = [3.5 * text.chars().count() as f64, 8.0];
+        let out = half[0] + 10.0;
+        let ways = [
+            [1.0, 0.0],
+            [-1.0, 0.0],
+            [0.0, -1.0],
+            [0.0, 1.0],
+            [1.0, -1.0],
+            [1.0, 1.0],
+            [-1.0, -1.0],
+            [-1.0, 1.0],
+        ];
+        let places: Vec<[f64; 2]> = [0.0, 1.0, 2.0, 3.0]
+            .into_iter()
+            .flat_map(|step| {
+                let (across, up) = (out + 20.0 * step, 18.0 + 14.0 * step);
+                ways.map(|[dx, dy]| [x + dx * across, y + dy * up])
+            })
+            .collect();
+        let apart = |p: &[f64; 2]| {
+            !taken
+                .iter()
+                .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
+        };
+        let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
+        let off_obstacles =
+            |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
+        let at = places
+            .iter()
+            .find(clear)
+            .or_else(|| places.iter().find(off_obstacles));
+        at.copied()
+            .or_else(|| self.nearest_free_place([x, y], half, &apart))
+            .unwrap_or(places[0])
+    }
+
+    /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
+    /// `half` lies inside the panel, off the obstacles, and is `apart` from the other names:
+    /// for a name that no place beside its point can hold (an obstacle filling a close-up).
+    fn nearest_free_place(
+        &self,
+        at: [f64; 2],
+        half: [f64; 2],
+        apart: &dyn Fn(&[f64; 2]) -> bool,
+    ) -> Option<[f64; 2]> {
+        let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
+        let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
+        let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
+        grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
+            .filter(|p| self.inside(*p, half) && !self.covers_obstacle(*p, half) && apart(p))
+            .min_by(|p, q| {
+                let d = |p: &[f64; 2]| (p[0] - at[0]).hypot(p[1] - at[1]);
+                d(p).total_cmp(&d(q))
+            })
     }
 }
 

@@ -1545,3 +1545,45 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
     }
     assert!(outside.is_empty(), "cut at the panel's edge: {outside:#?}");
 }
+
+/// Fig. 17 names the body part each straight move would hit, a different one in each panel,
+/// beside the segment's middle: which part is at risk is read in the picture, not only in the
+/// answer.
+#[test]
+fn fig_17_names_the_segment_each_straight_move_would_hit() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 16, 0);
+    let labels = state.labels();
+    let mut named = Vec::new();
+    for panel in state.panels_shown() {
+        let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+        let (straight, collision) = avoidance.straight.as_ref().unwrap();
+        let collision = collision.unwrap();
+        let text = format!("{} would hit", collision.hit.segment_name());
+        let joints = &straight.samples[collision.sample].joints;
+        let segments = crate::model::obstacle::Collider::segments(
+            &panel.task.body,
+            joints,
+            &panel.task.contact,
+        );
+        let (a, b) = segments[collision.hit.segment];
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let middle = panel.view.to_px(a.lerp(b, 0.5)) + corner;
+        let middle = middle.clamp(
+            corner,
+            corner + DVec2::new(f64::from(panel.rect[2]), f64::from(panel.rect[3])),
+        );
+        let label = labels
+            .iter()
+            .filter(|l| l.text == text)
+            .min_by(|p, q| {
+                let d = |l: &&Label| DVec2::from(l.at).distance(middle);
+                d(p).total_cmp(&d(q))
+            })
+            .unwrap_or_else(|| panic!("{text} is named"));
+        let off = DVec2::from(label.at).distance(middle);
+        assert!(off < 250.0, "{text} lies {off} px from the segment");
+        named.push(text);
+    }
+    assert_ne!(named[0], named[1], "a different part at risk in each panel");
+}
