@@ -1368,6 +1368,22 @@ fn the_legend_names_the_configuration_space_map_while_it_is_open() {
     assert!(names(&state).is_empty());
 }
 
+/// Opens every figure at each of `sizes` (CSS px, pixel ratio 1), and has `visit` look at the
+/// state, the figure's number and the size.
+fn each_figure(sizes: &[[u32; 2]], mut visit: impl FnMut(&State, usize, [u32; 2])) {
+    for &size in sizes {
+        for index in 0..presets().len() {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size,
+                pixel_ratio: 1.0,
+            });
+            open_preset(&mut state, index, 0);
+            visit(&state, index + 1, size);
+        }
+    }
+}
+
 /// No name of a point or a side (T, V1, "20 %", "above", "below") hides an obstacle, in any
 /// figure, on a phone, a laptop and a large screen: the obstacle is often where the figure's
 /// point is. Each name's box (as wide as its text, about 7 CSS px a character, 16 px tall) is
@@ -1375,14 +1391,9 @@ fn the_legend_names_the_configuration_space_map_while_it_is_open() {
 #[test]
 fn no_name_hides_an_obstacle() {
     let mut hidden = Vec::new();
-    for size in [[390, 520], [1000, 700], [1400, 800]] {
-        for figure in 0..presets().len() {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size,
-                pixel_ratio: 1.0,
-            });
-            open_preset(&mut state, figure, 0);
+    each_figure(
+        &[[390, 520], [1000, 700], [1400, 800]],
+        |state, figure, size| {
             let kinds = [LabelKind::Point, LabelKind::Above, LabelKind::Below];
             let labels = state.labels();
             for panel in state.panels_shown() {
@@ -1404,16 +1415,12 @@ fn no_name_hides_an_obstacle() {
                         })
                     });
                     if covered {
-                        hidden.push(format!(
-                            "Fig. {} at {size:?}: \"{}\"",
-                            figure + 1,
-                            label.text
-                        ));
+                        hidden.push(format!("Fig. {} at {size:?}: \"{}\"", figure, label.text));
                     }
                 }
             }
-        }
-    }
+        },
+    );
     assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
 }
 
@@ -1424,14 +1431,9 @@ fn no_name_hides_an_obstacle() {
 #[test]
 fn the_via_points_names_keep_off_the_limbs() {
     let mut on_limbs = Vec::new();
-    for size in [[390, 520], [1000, 700], [1400, 800]] {
-        for figure in 0..presets().len() {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size,
-                pixel_ratio: 1.0,
-            });
-            open_preset(&mut state, figure, 0);
+    each_figure(
+        &[[390, 520], [1000, 700], [1400, 800]],
+        |state, figure, size| {
             let labels = state.labels();
             for panel in state.panels_shown() {
                 if panel.outcome.avoidance.is_none() {
@@ -1453,12 +1455,12 @@ fn the_via_points_names_keep_off_the_limbs() {
                             .any(|p| (p.x - at.x).abs() < 10.0 && (p.y - at.y).abs() < 7.0)
                     });
                     if covered {
-                        on_limbs.push(format!("Fig. {} at {size:?}: {}", figure + 1, name.text));
+                        on_limbs.push(format!("Fig. {} at {size:?}: {}", figure, name.text));
                     }
                 }
             }
-        }
-    }
+        },
+    );
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
@@ -1514,13 +1516,7 @@ fn the_dots_are_sized_by_weight_only_beside_their_target() {
 #[test]
 fn every_name_lies_inside_its_panel_on_a_phone() {
     let mut outside = Vec::new();
-    for figure in 0..presets().len() {
-        let mut state = sized("", still);
-        state.update(Msg::Resize {
-            size: [390, 520],
-            pixel_ratio: 1.0,
-        });
-        open_preset(&mut state, figure, 0);
+    each_figure(&[[390, 520]], |state, figure, _| {
         let labels = state.labels();
         for panel in state.panels_shown() {
             let [x, y, w, h] = panel.rect.map(f64::from);
@@ -1538,11 +1534,11 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
                     _ => continue,
                 };
                 if start < x || end > x + w {
-                    outside.push(format!("Fig. {}: \"{}\"", figure + 1, label.text));
+                    outside.push(format!("Fig. {figure}: \"{}\"", label.text));
                 }
             }
         }
-    }
+    });
     assert!(outside.is_empty(), "cut at the panel's edge: {outside:#?}");
 }
 
