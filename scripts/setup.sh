@@ -135,8 +135,11 @@ build_site() {
     --config 'profile.release.opt-level="z"' >/dev/null
   rm -f dist/pkg/.gitignore
   say "optimising the wasm for size (wasm-opt -Oz): $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped before"
-  tools/node_modules/.bin/wasm-opt -Oz --converge --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  # --low-memory-unused: Rust's wasm places no data in the first kilobyte (the stack sits below
+  # 1 MiB and grows down toward it, the data above), so loads and stores may fold their offsets.
+  tools/node_modules/.bin/wasm-opt -Oz --converge --low-memory-unused --enable-bulk-memory \
+    --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
+    --enable-reference-types --enable-multivalue \
     dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm
   say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped; minifying the generated JavaScript (terser)"
   tools/node_modules/.bin/terser dist/pkg/reach.js --module --compress --mangle -o dist/pkg/reach.js
