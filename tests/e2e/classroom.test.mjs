@@ -138,6 +138,9 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
     await fillField(projector.page, '#learning-trials', '1');
     await projector.page.click('#run-fig5');
     await projector.page.waitForFunction(() => /^done/.test(document.getElementById('learning-state').textContent));
+    // The click scrolled the drawing's column to the run button; the screenshot shows it from
+    // the top, the figure's title whole.
+    await projector.page.evaluate(() => document.querySelector('.stage').scrollTo(0, 0));
     await readmeScreenshot(projector.page, 'projector.png');
   });
 
