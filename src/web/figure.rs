@@ -17,7 +17,7 @@ use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{Layers, NAMED_POSTURES, palette};
-use crate::render::scene::SCENERY;
+use crate::render::scene::{FINGERTIP, SCENERY};
 use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
@@ -910,6 +910,11 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
                     entries.push(part("goal", "target posture", ghost(palette::GOAL)));
                 }
             }
+            "figure" if on => entries.push(part(
+                "figure",
+                "figure; dot: the fingertip",
+                vec![(Mark::Figure, layer.colour), (Mark::Dots, FINGERTIP)],
+            )),
             _ if on => entries.push(part(layer.name, layer.label, swatches(layer))),
             _ => {}
         }
@@ -1129,6 +1134,14 @@ mod tests {
             ]
         );
         assert!(super::legend(Layers::NONE, &[], &[]).is_empty());
+        // The figure's row names its orange fingertip dot too.
+        let figure = Layers {
+            figure: true,
+            ..Layers::NONE
+        };
+        let row = super::legend(figure, &[], &[]).remove(0);
+        assert_eq!(row.name, "figure");
+        assert!(row.swatches.contains(&(Mark::Dots, FINGERTIP)), "{row:?}");
     }
 
     /// Every drawn thing has its row: each ghost posture in its own colour, the obstacle's
