@@ -750,6 +750,13 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
     if postures.len() > NAMED_POSTURES {
         return Vec::new();
     }
+    // In a panel under 260 CSS px wide (two side by side on a phone) the names are short,
+    // "B: 0.88", so that they fit beside the hand rather than over the figure.
+    let [left, _] = css(panel.view.to_world(DVec2::ZERO));
+    let [right, _] = css(panel
+        .view
+        .to_world(DVec2::new(f64::from(panel.view.size_px[0]), 0.0)));
+    let narrow = right - left < 260.0;
     let mut named: Vec<(usize, f64, [f64; 2])> = postures
         .iter()
         .zip(weights)
@@ -771,7 +778,11 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
     named
         .into_iter()
         .map(|(i, w, at)| Label {
-            text: format!("{} (weight {w:.2})", char::from(b'A' + i as u8)),
+            text: if narrow {
+                format!("{}: {w:.2}", char::from(b'A' + i as u8))
+            } else {
+                format!("{} (weight {w:.2})", char::from(b'A' + i as u8))
+            },
             at,
             kind: LabelKind::Posture,
         })

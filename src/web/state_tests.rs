@@ -1583,3 +1583,26 @@ fn fig_17_names_the_segment_each_straight_move_would_hit() {
     }
     assert_ne!(named[0], named[1], "a different part at risk in each panel");
 }
+
+/// Fig. 3's names of A, B and C give their weights in full on a desktop and in short on a
+/// phone, where two panels side by side leave each under 260 px: "B: 0.88".
+#[test]
+fn fig_3_names_its_postures_in_short_on_a_phone() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 2, 0);
+    let weights = state.outcome().weights.clone().unwrap();
+    let long = label_texts(&state, LabelKind::Posture);
+    assert!(
+        long.contains(&format!("B (weight {:.2})", weights[1])),
+        "{long:?}"
+    );
+    state.update(Msg::Resize {
+        size: [390, 520],
+        pixel_ratio: 1.0,
+    });
+    let short = label_texts(&state, LabelKind::Posture);
+    assert!(
+        short.contains(&format!("B: {:.2}", weights[1])),
+        "{short:?}"
+    );
+}
