@@ -921,9 +921,11 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
                     entries.push(part("goal", "target posture", ghost(palette::GOAL)));
                 }
             }
+            // The figure's swatch shows its orange fingertip dot too; a longer name would
+            // wrap the legend strip and take height from the drawing.
             "figure" if on => entries.push(part(
                 "figure",
-                "figure; dot: the fingertip",
+                "figure",
                 vec![(Mark::Figure, layer.colour), (Mark::Dots, FINGERTIP)],
             )),
             _ if on => entries.push(part(layer.name, layer.label, swatches(layer))),
