@@ -186,9 +186,10 @@ fn bar_box(view: &View, right: DVec2) -> (DVec2, DVec2) {
     )
 }
 
-/// Points (pixels) along what a panel always draws: the seat, the start and target postures'
-/// limbs and the hand path, each limb sampled every few pixels.
-fn drawn_points(task: &Task, outcome: &Outcome, view: &View) -> Vec<DVec2> {
+/// The segments (world cm) of what every panel draws, whatever its layers: the seat's thigh and
+/// shank, and the limbs of the start posture and of the posture the movement ends in (the start
+/// when nothing moves). The scale bar keeps off them, and so do the figure's names.
+pub fn always_drawn(task: &Task, outcome: &Outcome) -> Vec<(DVec2, DVec2)> {
     let body = &task.body;
     let end = outcome
         .trajectory
@@ -196,17 +197,23 @@ fn drawn_points(task: &Task, outcome: &Outcome, view: &View) -> Vec<DVec2> {
         .last()
         .map_or(task.start, |s| s.posture);
     let [hip, knee, foot] = body.scenery();
-    let mut lines = vec![(hip, knee), (knee, foot)];
+    let mut segments = vec![(hip, knee), (knee, foot)];
     for posture in [task.start, end] {
-        lines.extend(body.joints(&posture).segments());
+        segments.extend(body.joints(&posture).segments());
     }
+    segments
+}
+
+/// Points (pixels) along what a panel always draws ([`always_drawn`]) and the hand path, each
+/// segment sampled every few pixels.
+fn drawn_points(task: &Task, outcome: &Outcome, view: &View) -> Vec<DVec2> {
     let mut points: Vec<DVec2> = outcome
         .trajectory
         .samples
         .iter()
         .map(|s| view.to_px(s.contact))
         .collect();
-    for (a, b) in lines {
+    for (a, b) in always_drawn(task, outcome) {
         let (a, b) = (view.to_px(a), view.to_px(b));
         let steps = (a.distance(b) / 4.0).ceil().max(1.0) as u32;
         points.extend((0..=steps).map(|i| a.lerp(b, f64::from(i) / f64::from(steps))));

@@ -252,7 +252,7 @@ pub fn panel_labels(
         labels.extend(collision_label(panel, avoidance, &css, &room, &labels));
     }
     if layers.knowledge {
-        labels.extend(named_postures(panel, &css));
+        labels.extend(named_postures(panel, &css, w / pixel_ratio));
     }
     if layers.classes {
         labels.extend(class_example_labels(panel, &css, &room, &labels));
@@ -610,25 +610,17 @@ fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
-/// The limbs (CSS px) of the postures a panel always draws, its start, via and target postures,
-/// and the seat's thigh and shank.
+/// The limbs (CSS px) of the postures a panel always draws and the seat
+/// ([`annotate::always_drawn`]), and those of its via postures.
 fn limbs(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<[DVec2; 2]> {
-    let end = panel.outcome.trajectory.samples.last();
+    let body = &panel.task.body;
     let via = panel.outcome.avoidance.iter().flat_map(|a| &a.via_steps);
-    [Some(panel.task.start), end.map(|s| s.posture)]
+    let via = via.flat_map(|step| body.joints(&step.posture).segments());
+    annotate::always_drawn(panel.task, panel.outcome)
         .into_iter()
-        .flatten()
-        .chain(via.map(|step| step.posture))
-        .flat_map(|posture| panel.task.body.joints(&posture).segments())
+        .chain(via)
         .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
-        .chain(seat(&panel.task.body, css))
         .collect()
-}
-
-/// The seat's thigh and shank (CSS px).
-fn seat(body: &Body, css: &dyn Fn(DVec2) -> [f64; 2]) -> [[DVec2; 2]; 2] {
-    let [hip, knee, foot] = body.scenery().map(|p| DVec2::from(css(p)));
-    [[hip, knee], [knee, foot]]
 }
 
 /// When the delay search settled the reach (Fig. 14), each movement tried named with its
@@ -741,8 +733,13 @@ pub(crate) fn via_points(
 }
 
 /// With a knowledge base of a few postures (Fig. 3), each stored posture named A, B, C, … at
-/// its hand location with its weight in the reach.
-fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<Label> {
+/// its hand location with its weight in the reach, in short in a panel `width_css` wide under
+/// 260 CSS px.
+fn named_postures(
+    panel: &PanelShown,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    width_css: f64,
+) -> Vec<Label> {
     let postures = panel.task.knowledge.postures();
     let Some(weights) = panel.outcome.weights.as_ref() else {
         return Vec::new();
@@ -752,11 +749,7 @@ fn named_postures(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<La
     }
     // In a panel under 260 CSS px wide (two side by side on a phone) the names are short,
     // "B: 0.88", so that they fit beside the hand rather than over the figure.
-    let [left, _] = css(panel.view.to_world(DVec2::ZERO));
-    let [right, _] = css(panel
-        .view
-        .to_world(DVec2::new(f64::from(panel.view.size_px[0]), 0.0)));
-    let narrow = right - left < 260.0;
+    let narrow = width_css < 260.0;
     let mut named: Vec<(usize, f64, [f64; 2])> = postures
         .iter()
         .zip(weights)
