@@ -345,7 +345,7 @@ fn fig13_at_10_percent_one_speed_peak_and_a_straighter_path_at_60_two_peaks_thro
 }
 
 #[test]
-fn fig14_a_case_that_the_first_delay_fails_and_a_later_delay_solves() {
+fn fig14_the_hand_paths_of_delays_10_and_20_percent_cross_the_obstacle_and_30_percent_misses_it() {
     let (task, outcome) = solve(&scenario("fig14-changing-the-delay"));
     let avoidance = outcome.avoidance.as_ref().unwrap();
     assert_eq!(avoidance.stage, Some(Stage::Delay));
@@ -355,23 +355,32 @@ fn fig14_a_case_that_the_first_delay_fails_and_a_later_delay_solves() {
         .iter()
         .filter(|a| a.clearance == first_clearance)
         .collect();
-    assert!(tried.len() >= 2);
+    let delays: Vec<_> = tried.iter().map(|a| a.delay).collect();
+    assert_eq!(
+        delays,
+        [Some(0.1), Some(0.2), Some(0.3)],
+        "as in the thesis"
+    );
     let (last, failed) = tried.split_last().unwrap();
-    assert!(
-        failed.iter().all(|a| a.collision.is_some()),
-        "every earlier delay collides"
-    );
-    assert_eq!(failed[0].delay, Some(0.1));
-    assert!(last.collision.is_none() && last.delay > Some(0.1));
+    let obstacle = &task.obstacles[0];
+    for attempt in failed {
+        assert!(attempt.collision.is_some(), "{:?} collides", attempt.delay);
+        // The thesis's picture: the hand path itself goes through the obstacle, by a
+        // centimetre or more, not only a limb touching it.
+        let nearest = attempt
+            .path
+            .iter()
+            .map(|p| p.distance(obstacle.center()))
+            .fold(f64::INFINITY, f64::min);
+        let depth = obstacle.bounding_radius() - nearest;
+        assert!(
+            depth > 1.0,
+            "{:?}'s hand path enters by {depth}",
+            attempt.delay
+        );
+    }
+    assert!(last.collision.is_none());
     assert_collision_free(&task, &outcome);
-    // The first delay's contact comes well into the movement, where its path is seen to cross
-    // the obstacle, not at the start.
-    let duration = outcome.trajectory.samples.last().unwrap().t_ms;
-    let contact = failed[0].collision.as_ref().unwrap().t_ms;
-    assert!(
-        contact > 0.25 * duration,
-        "the first contact at {contact} ms of {duration}"
-    );
 }
 
 #[test]

@@ -235,11 +235,24 @@ pub fn panel_labels(
         labels.push(point("T".to_owned(), at));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
+        let points: Vec<[f64; 2]> = via_points(avoidance, layers.attempts)
+            .map(|(_, p)| css(p))
+            .collect();
+        let named: Vec<[f64; 2]> = labels.iter().skip(1).map(|l| l.at).collect();
+        let row = layers
+            .attempts
+            .then(|| room.own_places(&points, &named))
+            .flatten();
         let mut taken: Vec<[f64; 2]> = Vec::new();
-        for (i, p) in via_points(avoidance, layers.attempts) {
-            let at = room.beside(css(p), 5.0 / pixel_ratio + 6.0, POINT_HALF, &taken);
-            let at = clear_of(at, &mut taken, 22.0);
-            labels.push(point(format!("V{i}"), at));
+        for (i, &p) in points.iter().enumerate() {
+            let at = row.as_ref().map_or_else(
+                || {
+                    let at = room.beside(p, 5.0 / pixel_ratio + 6.0, POINT_HALF, &taken);
+                    clear_of(at, &mut taken, 22.0)
+                },
+                |row| row[i],
+            );
+            labels.push(point(format!("V{}", i + 1), at));
         }
         let sides = side_labels(avoidance, px, &css, &labels, &room);
         labels.extend(sides);
@@ -477,6 +490,97 @@ impl Room<'_> {
             .unwrap_or_else(|| place(ways[0], 1.0))
     }
 
+    /// The names of via points a clearance step apart (`points`, CSS px; Fig. 15's V1, V2,
+    /// V3), each nearer its own point than any other so that none is read as its neighbour's:
+    /// for each, the first place on a diagonal or an axis 14 to 42 px out that is
+    /// [free](Self::free), meets no name in `named` or placed before, and is at most two thirds
+    /// as far from its point as from any other; else, where the points lie too close for that
+    /// (a phone), the [row beside their line](Self::row_beside). `None` for fewer than two
+    /// points, or where neither fits.
+    fn own_places(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
+        if points.len() < 2 {
+            return None;
+        }
+        let apart = [22.0, 14.0];
+        let ways = [
+            [1.0, -1.0],
+            [1.0, 1.0],
+            [-1.0, -1.0],
+            [-1.0, 1.0],
+            [0.0, -1.4],
+            [0.0, 1.4],
+            [1.4, 0.0],
+            [-1.4, 0.0],
+        ];
+        let mut placed: Vec<[f64; 2]> = Vec::new();
+        for (i, p) in points.iter().enumerate() {
+            let own = |at: &[f64; 2]| {
+                let d = |q: &[f64; 2]| (at[0] - q[0]).hypot(at[1] - q[1]);
+                let others = points.iter().enumerate().filter(|(j, _)| *j != i);
+                others
+                    .map(|(_, q)| d(q))
+                    .all(|other| d(p) <= other * 2.0 / 3.0)
+            };
+            let at = [10.0, 15.0, 20.0, 30.0]
+                .into_iter()
+                .flat_map(|out| ways.map(|[dx, dy]| [p[0] + dx * out, p[1] + dy * out]))
+                .find(|at| {
+                    let meets = named.iter().chain(&placed).any(|t| overlap(*t, *at, apart));
+                    own(at) && self.free(*at, POINT_HALF) && !meets
+                });
+            match at {
+                Some(at) => placed.push(at),
+                None => return self.row_beside(points, named),
+            }
+        }
+        Some(placed)
+    }
+
+    /// The names of via points a clearance step apart along their line (`points`, CSS px; Fig.
+    /// 15's V1, V2, V3), in a row beside the line, each straight out from its own point, so
+    /// that their order along the line reads at a glance: at the first distance out (14 to
+    /// 84 px), on either side, where every name is [free](Self::free) and meets no name in
+    /// `named` or of the row, else where every name is at least off the obstacles (on a phone
+    /// a limb may pass under a name: their order matters more); names closer together than a
+    /// name's size go out alternately one step further. `None` for fewer than two points, or
+    /// where no such row fits.
+    fn row_beside(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
+        let (first, last) = (DVec2::from(*points.first()?), DVec2::from(*points.last()?));
+        let along = (last - first).try_normalize()?;
+        let apart = [22.0, 14.0];
+        let crowded = points.windows(2).any(|w| overlap(w[0], w[1], apart));
+        let row = |normal: DVec2, out: f64| -> Vec<[f64; 2]> {
+            let step = |i: usize| if crowded && i % 2 == 1 { 16.0 } else { 0.0 };
+            let at = |(i, p): (usize, &[f64; 2])| DVec2::from(*p) + normal * (out + step(i));
+            points
+                .iter()
+                .enumerate()
+                .map(at)
+                .map(|p| p.to_array())
+                .collect()
+        };
+        let fits = |row: &Vec<[f64; 2]>, strict: bool| {
+            row.iter().enumerate().all(|(i, p)| {
+                let meets = named
+                    .iter()
+                    .chain(&row[..i])
+                    .any(|t| overlap(*t, *p, apart));
+                let room = if strict {
+                    self.free(*p, POINT_HALF)
+                } else {
+                    self.inside(*p, POINT_HALF) && !self.covers_obstacle(*p, POINT_HALF)
+                };
+                room && !meets
+            })
+        };
+        let rows: Vec<Vec<[f64; 2]>> = [14.0, 24.0, 34.0, 46.0, 64.0, 84.0]
+            .into_iter()
+            .flat_map(|out| [along.perp(), -along.perp()].map(|normal| row(normal, out)))
+            .collect();
+        let first = |strict| rows.iter().find(|r| fits(r, strict)).cloned();
+        first(true).or_else(|| first(false))
+    }
+
     /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:
     /// its near end 10 px right of the point, else left of it, 18 px above or below it or on a
     /// diagonal, near and then a step further out (three times: 20 px across, 14 px up each); the
@@ -567,24 +671,26 @@ fn side_labels(
 ) -> Vec<Label> {
     let mut labels = Vec::new();
     for (jto, _) in &avoidance.sides {
-        let at = |(f, out): (f64, f64)| {
-            let (middle, normal) = (jto.hip.lerp(jto.center, f), jto.above_normal() * out * px);
-            [middle + normal, middle - normal].map(css)
+        // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
+        let at = |f: f64, out: f64, sign: f64| {
+            css(jto.hip.lerp(jto.center, f) + jto.above_normal() * (sign * out * px))
         };
-        let clear = |[above, below]: &[[f64; 2]; 2]| {
+        let clear = |p: &[f64; 2]| {
             let on_name = named
                 .iter()
                 .filter(|l| l.kind != LabelKind::Title)
-                .any(|l| near(l.at, *above) || near(l.at, *below));
-            !on_name && room.free(*above, SIDE_HALF) && room.free(*below, SIDE_HALF)
+                .any(|l| near(l.at, *p));
+            !on_name && room.free(*p, SIDE_HALF)
         };
-        let places = SIDE_OFFSETS
+        // Each side's name at the first distance out that is clear, both at the same fraction.
+        let side = |f: f64, sign: f64| SIDE_OFFSETS.iter().map(|&out| at(f, out, sign)).find(clear);
+        let [above, below] = SIDE_PLACES
             .iter()
-            .flat_map(|&out| SIDE_PLACES.iter().map(move |&f| (f, out)));
-        let [above, below] = places
-            .map(at)
-            .find(clear)
-            .unwrap_or_else(|| at((SIDE_PLACES[0], SIDE_OFFSETS[0])));
+            .find_map(|&f| Some([side(f, 1.0)?, side(f, -1.0)?]))
+            .unwrap_or_else(|| {
+                let (f, out) = (SIDE_PLACES[0], SIDE_OFFSETS[0]);
+                [at(f, out, 1.0), at(f, out, -1.0)]
+            });
         labels.push(Label {
             text: "above".to_owned(),
             at: above,
@@ -1057,6 +1163,62 @@ mod tests {
         (task, outcome)
     }
 
+    /// Fig. 15's V1, V2 and V3 are each named nearer their own point than any other, or,
+    /// where the points lie too close for that (a phone's scale), in their order along the
+    /// via-point line, on one side of it; no two names overlap.
+    #[test]
+    fn fig15s_via_point_names_cannot_be_read_as_their_neighbours() {
+        let json = include_str!("../../scenarios/figures/fig15-moving-the-via-point.json");
+        let (task, outcome) = planned(json);
+        let avoidance = outcome.avoidance.as_ref().unwrap();
+        let world: Vec<DVec2> = via_points(avoidance, true).map(|(_, p)| p).collect();
+        assert_eq!(world.len(), 3, "V1, V2, V3");
+        for (size, near) in [([380, 300], false), ([800, 600], true)] {
+            let view = View::fit(DVec2::new(20.0, 30.0), DVec2::new(90.0, 110.0), size, 8.0);
+            let panel = PanelShown {
+                rect: [0, 28, size[0], size[1]],
+                ..panel_a(&task, &outcome, view)
+            };
+            let labels = panel_labels(&panel, Layers::ALL, 0.0, 1.0);
+            let css: Vec<DVec2> = world
+                .iter()
+                .map(|&w| view.to_px(w) + DVec2::new(0.0, 28.0))
+                .collect();
+            let named: Vec<DVec2> = (1..=3)
+                .map(|i| {
+                    let label = labels.iter().find(|l| l.text == format!("V{i}"));
+                    DVec2::from(label.expect("named").at)
+                })
+                .collect();
+            let nearest_own = named.iter().enumerate().all(|(i, n)| {
+                let own = n.distance(css[i]);
+                (0..3).all(|j| j == i || own <= n.distance(css[j]) * 2.0 / 3.0)
+            });
+            let along = (css[2] - css[0]).normalize();
+            let order: Vec<f64> = named.iter().map(|n| (*n - css[0]).dot(along)).collect();
+            let side: Vec<f64> = named
+                .iter()
+                .zip(&css)
+                .map(|(n, p)| (*n - *p).perp_dot(along))
+                .collect();
+            let in_a_row = order[0] < order[1]
+                && order[1] < order[2]
+                && side
+                    .iter()
+                    .all(|s| s.signum() == side[0].signum() && s.abs() >= 14.0);
+            assert!(nearest_own || in_a_row, "{size:?}: {named:?} for {css:?}");
+            assert_eq!(nearest_own, near, "{size:?}: {named:?} for {css:?}");
+            for (i, a) in named.iter().enumerate() {
+                for b in &named[i + 1..] {
+                    assert!(
+                        (a.x - b.x).abs() >= 22.0 || (a.y - b.y).abs() >= 14.0,
+                        "{size:?}"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn the_target_and_via_labels_sit_beside_their_marks_and_the_angles_by_their_arcs() {
         let json = include_str!("../../scenarios/figures/fig11-via-line-rect.json");
@@ -1068,7 +1230,12 @@ mod tests {
             8.0,
         );
         let panel = panel_a(&task, &outcome, view);
-        let labels = panel_labels(&panel, Layers::ALL, 0.0, 1.0);
+        // The final movement's one via point (the tried ones, Fig. 15's row, are another test's).
+        let layers = Layers {
+            attempts: false,
+            ..Layers::ALL
+        };
+        let labels = panel_labels(&panel, layers, 0.0, 1.0);
         let css = |world: DVec2| view.to_px(world) + DVec2::new(0.0, 28.0);
         let named = |text: &str| {
             let label = labels.iter().find(|l| l.text == text).expect(text);
@@ -1085,7 +1252,7 @@ mod tests {
         );
         assert!(corner.length() > 13.25, "clear of the ring: {t}");
         assert!(t.length() < 30.0, "beside the ring: {t}");
-        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap(), true)
+        let (_, via) = via_points(outcome.avoidance.as_ref().unwrap(), false)
             .next()
             .unwrap();
         // V1 on a diagonal beside its mark, up and right unless a limb lies there (here the

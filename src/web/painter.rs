@@ -121,7 +121,8 @@ impl Painter {
         self.post(&frame.to_bytes(), true)
     }
 
-    /// Reads what the worker said in `message` (a frame drawn begins the worker's rest).
+    /// Reads what the worker said in `message` (a frame drawn, or one it could not draw, begins
+    /// the worker's rest).
     pub fn read(&mut self, message: &JsValue) -> Reply {
         let text = |name| field(message, name).as_string().unwrap_or_default();
         match text("kind").as_str() {
@@ -136,7 +137,12 @@ impl Painter {
                     .map_err(|_| text("problem")),
             },
             "panic" => Reply::Panic(text("message")),
-            _ => Reply::Problem(text("problem")),
+            _ => {
+                // A frame that could not be drawn is done with all the same: counting it keeps
+                // the next frame from waiting for an answer that will not come.
+                self.pacing.drawn(dom::now());
+                Reply::Problem(text("problem"))
+            }
         }
     }
 

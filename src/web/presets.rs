@@ -118,7 +118,7 @@ macro_rules! scenario_files {
 }
 
 /// Every scenario file a figure panel may name.
-pub const SCENARIOS: [(&str, &str); 29] = scenario_files![
+pub const SCENARIOS: [(&str, &str); 30] = scenario_files![
     "fig01-edge-of-reach",
     "fig01-many-postures-one-point",
     "fig02-conventions",
@@ -148,6 +148,7 @@ pub const SCENARIOS: [(&str, &str); 29] = scenario_files![
     "fig18-reaching-under",
     "fig19-reaching-over",
     "fig20-insoluble",
+    "fig20-without-the-obstacle",
 ];
 
 /// The figures' words, as the page is built with them.
@@ -290,7 +291,7 @@ mod tests {
     }
 
     #[test]
-    fn every_preset_scenario_plans_and_only_fig20_is_insoluble() {
+    fn every_preset_scenario_plans_and_only_fig20s_panel_a_is_insoluble() {
         for p in presets() {
             for panel in &p.panels {
                 let label = &panel.title;
@@ -302,7 +303,7 @@ mod tests {
                 let insoluble = matches!(outcome.status, ReachStatus::Insoluble(_));
                 assert_eq!(
                     insoluble,
-                    p.figure == 20,
+                    panel.file == "fig20-insoluble",
                     "Fig. {} {label}: {:?}",
                     p.figure,
                     outcome.status

@@ -1361,20 +1361,20 @@ impl State {
             .collect()
     }
 
-    /// What to draw in one of [`State::panels_shown`]: the focus ring only in the live one.
+    /// What to draw in one of [`State::panels_shown`]: the focus ring and the ground-truth
+    /// check, which is of the live task, only in the live one (Fig. 20's panel B, the task
+    /// without its obstacle, must not show A's postures A and B).
     pub fn panel_input<'a>(&'a self, panel: &'a PanelShown<'a>) -> ReachInput<'a> {
         let live = std::ptr::eq(panel.task, &self.task);
+        let shown = self.reach_input(&panel.view);
         ReachInput {
             task: panel.task,
             outcome: panel.outcome,
             view: &panel.view,
             weights: self.weights_shown(panel.outcome),
-            focus: if live {
-                self.reach_input(&panel.view).focus
-            } else {
-                None
-            },
-            ..self.reach_input(&panel.view)
+            focus: shown.focus.filter(|_| live),
+            check: shown.check.filter(|_| live),
+            ..shown
         }
     }
 

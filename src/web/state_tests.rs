@@ -1178,6 +1178,13 @@ fn fig_20_names_the_checks_postures_a_and_b() {
             "{name}: {posture:?} against {planned:?}"
         );
     }
+    // The check is of panel A's task: panel B, the target without the obstacle, draws the
+    // thesis's target posture TP alone.
+    let panels = state.panels_shown();
+    let checked = |k: usize| state.panel_input(&panels[k]).check.is_some();
+    assert!(checked(0) && !checked(1));
+    assert!(panels[1].task.obstacles.is_empty());
+    assert!(matches!(panels[1].outcome.status, ReachStatus::Reached));
 }
 
 /// The JTO line's "above" and "below" lie off the figure's limbs, in its start, via and target

@@ -221,6 +221,12 @@ const CLAIMS = {
   },
   20: async (r, page) => {
     assert.equal(r[0].status, 'insoluble');
+    // B: without the obstacle a target posture reaches the target, its forearm where A's
+    // obstacle lies (the thesis's TP).
+    assert.equal(r[1].status, 'reached');
+    const { circle } = JSON.parse(readFileSync(new URL('../../scenarios/figures/fig20-insoluble.json', import.meta.url))).obstacles[0];
+    const tp = r[1].trajectory.joints.at(-1);
+    assert.ok(gap([tp[2], tp[3]], circle.center, circle.radius) < 0, 'the target posture\'s forearm enters the obstacle');
     if ((await shown(page)).check.verdict === null) await page.click('#run-check');
     await page.waitForFunction(() => {
       const { check } = JSON.parse(window.reach.shown());
