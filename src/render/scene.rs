@@ -42,12 +42,14 @@ pub const JOINT: Color = Color::hex(0x14213d);
 /// Colour of the fingertip mark.
 pub const FINGERTIP: Color = Color::hex(0xd55e00);
 
-/// Half the thickness of a drawn limb (cm).
-pub const LIMB_RADIUS: f64 = 2.0;
+/// Half the thickness of a drawn limb (cm). The model's limbs are lines (a limb thickness of 0,
+/// docs/model.md §7), so the stick figure is drawn thin, as the thesis's is: drawn 4 cm thick,
+/// a limb that clears an obstacle by under 2 cm looked as if it touched it (Fig. 16–18).
+pub const LIMB_RADIUS: f64 = 1.0;
 /// Radius of a joint disc (cm).
-pub const JOINT_RADIUS: f64 = 3.0;
+pub const JOINT_RADIUS: f64 = 1.8;
 /// Radius of the fingertip mark (cm).
-pub const FINGERTIP_RADIUS: f64 = 2.2;
+pub const FINGERTIP_RADIUS: f64 = 1.5;
 
 /// A background and the primitives drawn over it, in order.
 #[derive(Clone, Debug, PartialEq)]

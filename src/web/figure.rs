@@ -10,7 +10,7 @@
 use glam::DVec2;
 
 use crate::model::avoidance::{Avoidance, Stage};
-use crate::model::check::Check;
+use crate::model::check::{Check, Closest};
 use crate::model::obstacle::Collider;
 use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
@@ -151,16 +151,27 @@ pub fn content_frame(task: &Task, outcome: &Outcome, layers: &Layers) -> (DVec2,
     bounds(&points)
 }
 
+/// The world box (cm) that a panel framed on its via points shows (Fig. 15): the target, the
+/// obstacles' bounding circles' boxes and every via point tried, each with its construction,
+/// with [`FRAME_MARGIN_CM`] around them. The hand paths run on beyond it, down to the start.
+pub fn via_frame(task: &Task, outcome: &Outcome) -> (DVec2, DVec2) {
+    let mut points = construction_points(task, outcome);
+    let tried = outcome.avoidance.iter().flat_map(|a| &a.attempts);
+    points.extend(tried.map(|a| a.via.point));
+    bounds(&points)
+}
+
 /// What a panel framed on its obstacle must show: the hand path, the target, the obstacles'
 /// bounding circles' boxes and each via point's construction.
 fn obstacle_points(task: &Task, outcome: &Outcome) -> Vec<DVec2> {
-    let mut points: Vec<DVec2> = outcome
-        .trajectory
-        .samples
-        .iter()
-        .map(|s| s.contact)
-        .collect();
-    points.push(task.target);
+    let mut points = construction_points(task, outcome);
+    points.extend(outcome.trajectory.samples.iter().map(|s| s.contact));
+    points
+}
+
+/// The target, the obstacles' bounding circles' boxes and each via point's construction.
+fn construction_points(task: &Task, outcome: &Outcome) -> Vec<DVec2> {
+    let mut points = vec![task.target];
     for obstacle in &task.obstacles {
         let reach = DVec2::splat(obstacle.bounding_radius());
         points.extend([obstacle.center() - reach, obstacle.center() + reach]);
@@ -308,7 +319,7 @@ fn keep_inside(labels: &mut [Label], [left, right]: [f64; 2]) {
         LabelKind::Below,
     ];
     for label in labels.iter_mut().filter(|l| moved.contains(&l.kind)) {
-        let half = 3.5 * label.text.chars().count() as f64 + 2.0;
+        let half = half_width(&label.text) + 2.0;
         let (low, high) = match label.kind {
             LabelKind::Posture => (left, right - 2.0 * half),
             _ => (left + half, right - half),
@@ -317,6 +328,13 @@ fn keep_inside(labels: &mut [Label], [left, right]: [f64; 2]) {
             label.at[0] = label.at[0].clamp(low, high);
         }
     }
+}
+
+/// Half the width (CSS px) of a name set in 12 px text, about 7 px a character, on its longest
+/// line (a name may take two: Fig. 20's "B = target posture" and its miss).
+fn half_width(text: &str) -> f64 {
+    let longest = text.lines().map(|l| l.chars().count()).max().unwrap_or(0);
+    3.5 * longest as f64
 }
 
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
@@ -334,16 +352,18 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
     let mut labels: Vec<Label> = [("A", extremes.above), ("B", extremes.below)]
         .into_iter()
         .filter_map(|(name, closest)| {
-            let posture = closest?.posture;
+            let Closest { posture, error, .. } = closest?;
             let elbow = panel.task.body.joints(&posture).0[2];
             let px = panel.view.to_px(elbow);
+            // How far each leaves the hand from the target, to two decimals: beside the
+            // acceptable distance (1.9 cm), a miss of 1.95 cm must not read as 1.9 or 2.0.
             let text = if same(&posture) {
-                format!("{name} = target posture")
+                format!("{name} = target posture\n{error:.2} cm from T")
             } else {
-                name.to_owned()
+                format!("{name}: {error:.2} cm from T")
             };
             // Up and right of the elbow, the name's left end 6 px from it, clear of the arm.
-            let half = 3.5 * text.chars().count() as f64;
+            let half = half_width(&text);
             Some(Label {
                 at: [
                     (x + px.x) / pixel_ratio + 6.0 + half,
@@ -550,7 +570,7 @@ impl Room<'_> {
         let apart = [22.0, 14.0];
         let crowded = points.windows(2).any(|w| overlap(w[0], w[1], apart));
         let row = |normal: DVec2, out: f64| -> Vec<[f64; 2]> {
-            let step = |i: usize| if crowded && i % 2 == 1 { 16.0 } else { 0.0 };
+            let step = |i: usize| if crowded && i % 2 == 1 { 24.0 } else { 0.0 };
             let at = |(i, p): (usize, &[f64; 2])| DVec2::from(*p) + normal * (out + step(i));
             points
                 .iter()
@@ -587,7 +607,7 @@ impl Room<'_> {
     /// first place [free](Self::free) that meets no name in `taken`, else the first off the
     /// obstacles, else the [nearest free place](Self::nearest_free_place) in the panel.
     fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[[f64; 2]]) -> [f64; 2] {
-        let half = [3.5 * text.chars().count() as f64, 8.0];
+        let half = [half_width(text), 8.0];
         let out = half[0] + 10.0;
         let ways = [
             [1.0, 0.0],

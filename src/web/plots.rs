@@ -121,12 +121,15 @@ impl Plot {
         let (w, h) = self.begin();
         let lines = plot_lines::lines(panels, plot_lines::SPEED);
         let speeds: Vec<Vec<f64>> = lines.iter().map(|l| l.trajectory.contact_speed()).collect();
+        // An eighth above the fastest speed, so that a peak's circle stays clear of the
+        // axis's name above the plotting area.
         let top = speeds
             .iter()
             .flatten()
             .copied()
             .fold(0.0, f64::max)
-            .max(1.0);
+            .max(1.0)
+            * 1.125;
         let frame = Frame::new([0.0, w], [14.0, h - 16.0], duration(&lines), [0.0, top]);
         frame.value_axis(&self.context, "hand speed (cm/s)", axis_colour(&lines));
         frame.time_axis(&self.context);

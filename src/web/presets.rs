@@ -50,6 +50,12 @@ pub enum Frame {
     /// as the frame reaches.
     #[serde(rename = "figure")]
     Figure,
+    /// The obstacle, the target and every via point tried with its construction, but not the
+    /// hand path ([`via_frame`](super::figure::via_frame)): Fig. 15's via points lie a
+    /// clearance step, 5 cm, apart, under 15 pixels when the frame reaches down to where the
+    /// movement starts.
+    #[serde(rename = "via points")]
+    ViaPoints,
 }
 
 /// One panel of a figure: a scenario drawn in its own part of the canvas under its title.

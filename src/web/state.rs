@@ -753,7 +753,8 @@ impl State {
             .collect();
         self.frames = match preset.view {
             Frame::WorkSpace => Vec::new(),
-            Frame::Obstacle => self.obstacle_frames(preset, variant),
+            Frame::Obstacle => self.panel_frames(preset, variant, figure::obstacle_frame),
+            Frame::ViaPoints => self.panel_frames(preset, variant, figure::via_frame),
             Frame::Content => self.content_frames(preset, variant, annotated(preset)),
             Frame::Figure => {
                 let layers = Layers {
@@ -784,15 +785,21 @@ impl State {
         }
     }
 
-    /// The obstacle frame of each panel of `preset` (Fig. 11, 15, 17), the live one `variant`
-    /// planned here for it, the others as planned beside it.
-    fn obstacle_frames(&mut self, preset: &Preset, variant: usize) -> Vec<(DVec2, DVec2)> {
+    /// Each panel of `preset` framed on its own by `frame` (on its obstacle: Fig. 11, 13, 14,
+    /// 17; on its via points: Fig. 15), the live one `variant` planned here for it, the others
+    /// as planned beside it.
+    fn panel_frames(
+        &mut self,
+        preset: &Preset,
+        variant: usize,
+        frame: fn(&Task, &Outcome) -> (DVec2, DVec2),
+    ) -> Vec<(DVec2, DVec2)> {
         let live = plan_panel(preset.panels[variant].scenario, &mut self.cache);
         self.figure_panels
             .iter()
             .map(|planned| {
                 let (task, outcome) = planned.as_ref().unwrap_or(&live);
-                figure::obstacle_frame(task, outcome)
+                frame(task, outcome)
             })
             .collect()
     }

@@ -1129,6 +1129,52 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
     }
 }
 
+/// Fig. 15 is framed on its via points: on a phone and a laptop V1, V2 and V3, a clearance
+/// step apart, are drawn 20 px apart or more, inside the panel, each named nearer its own point
+/// than the others (framed on the whole hand path, as the other close-ups are, they lay 14 px
+/// apart at a laptop's size, too close to name).
+#[test]
+fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
+    for size in [[358, 340], [694, 364]] {
+        let mut state = sized("", still);
+        state.update(Msg::Resize {
+            size,
+            pixel_ratio: 1.0,
+        });
+        open_preset(&mut state, 14, 0);
+        let panel = &state.panels_shown()[0];
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+        let points: Vec<DVec2> = figure::via_points(avoidance, true)
+            .map(|(_, p)| panel.view.to_px(p) + corner)
+            .collect();
+        assert_eq!(points.len(), 3);
+        for pair in points.windows(2) {
+            let apart = pair[0].distance(pair[1]);
+            assert!(apart >= 20.0, "{size:?}: {apart} px apart");
+        }
+        let labels = state.labels();
+        for (i, point) in points.iter().enumerate() {
+            let name = format!("V{}", i + 1);
+            let label = labels.iter().find(|l| l.text == name).expect("named");
+            let at = DVec2::from(label.at);
+            let [x, y, w, h] = panel.rect.map(f64::from);
+            assert!(
+                at.x > x && at.y > y && at.x < x + w && at.y < y + h,
+                "{name} inside"
+            );
+            let own = at.distance(*point);
+            for (j, other) in points.iter().enumerate().filter(|(j, _)| *j != i) {
+                assert!(
+                    own < at.distance(*other),
+                    "{size:?}: {name} nearer V{}",
+                    j + 1
+                );
+            }
+        }
+    }
+}
+
 /// Once Fig. 20's check is over, its postures A and B are named beside their elbows, B as the
 /// target posture the planner tried too, which it is.
 #[test]
@@ -1148,25 +1194,29 @@ fn fig_20_names_the_checks_postures_a_and_b() {
     let panel = &state.panels_shown()[0];
     let planned = panel.outcome.plan.as_ref().unwrap().final_cycle().posture;
     for (name, closest) in [("A", extremes.above), ("B", extremes.below)] {
-        let posture = closest.unwrap().posture;
+        let closest = closest.unwrap();
+        let posture = closest.posture;
         let elbow = panel.task.body.joints(&posture).0[2];
         let px = panel.view.to_px(elbow)
             + DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         // A posture drawn under the target posture tried (here B, 1° from it) says so, or it
         // would be read as that posture.
         let under = (0..3).all(|k| (posture.0[k] - planned.0[k]).abs() < 3.0);
+        let miss = format!("{:.2} cm from T", closest.error);
         let text = if under {
-            format!("{name} = target posture")
+            format!("{name} = target posture\n{miss}")
         } else {
-            name.to_owned()
+            format!("{name}: {miss}")
         };
+        assert!(closest.error > 1.9, "{name} misses A");
         let label = state
             .labels()
             .into_iter()
             .find(|l| l.text == text && l.kind == LabelKind::Point)
             .unwrap_or_else(|| panic!("{text} is named"));
-        // The name's left end (about 7 px a character) up and right of the elbow.
-        let half = 3.5 * text.chars().count() as f64;
+        // The name's left end (about 7 px a character, on its longest line) up and right of
+        // the elbow.
+        let half = 3.5 * text.lines().map(|l| l.chars().count()).max().unwrap() as f64;
         let off = DVec2::from(label.at) - DVec2::new(half, 0.0) - px;
         assert!(
             off.x > 0.0 && off.y < 0.0 && off.length() < 25.0,

@@ -290,7 +290,7 @@ export const COLOURS = {
   joint: [0x14, 0x21, 0x3d],
   fingertip: [0xd5, 0x5e, 0x00],
 };
-export const RADII = { limb: 2.0, joint: 3.0, fingertip: 2.2 };
+export const RADII = { limb: 1.0, joint: 1.8, fingertip: 1.5 };
 
 /** Hip, shoulder, elbow and fingertip (cm) of the default body at `posture` (eq. 1-2). */
 export function joints(posture = [90, 180, 90], lengths = [50, 33, 45]) {
