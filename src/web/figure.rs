@@ -36,6 +36,10 @@ pub enum LabelKind {
     Above,
     /// "below" on a JTO line, on the side of the stored postures drawn as diamonds.
     Below,
+    /// Fig. 9's example posture above the JTO line, "A: above", underlined as "above" is.
+    ExampleAbove,
+    /// Fig. 9's example posture below it, "B: below (arm crosses)", underlined as "below" is.
+    ExampleBelow,
     /// A joint angle's value (Fig. 2), in the panel's top-left corner.
     Angle,
     /// A joint angle's name at its arc.
@@ -54,6 +58,8 @@ impl LabelKind {
             Self::Posture => "posture",
             Self::Above => "above",
             Self::Below => "below",
+            Self::ExampleAbove => "example-above",
+            Self::ExampleBelow => "example-below",
             Self::Angle => "angle",
             Self::AngleTag => "angle-tag",
             Self::Scale => "scale",
@@ -317,6 +323,8 @@ fn keep_inside(labels: &mut [Label], [left, right]: [f64; 2]) {
         LabelKind::Posture,
         LabelKind::Above,
         LabelKind::Below,
+        LabelKind::ExampleAbove,
+        LabelKind::ExampleBelow,
     ];
     for label in labels.iter_mut().filter(|l| moved.contains(&l.kind)) {
         let half = half_width(&label.text) + 2.0;
@@ -409,9 +417,12 @@ fn collision_label(
     })
 }
 
-/// Fig. 9's two example postures named beside their elbows ("A: above", and "B: below", whose
-/// shoulder lies above the JTO line but whose arm crosses it), beside the elbow
-/// ([`Room::name_beside`]), apart from the names already placed (`named`).
+/// Fig. 9's two example postures named beside their shoulders ("A: above", and "B: below",
+/// whose shoulder lies above the JTO line but whose arm crosses it), where the two ghosts stand
+/// apart from each other and from the figure, each on the side away from the other's
+/// ([`Room::name_away`], else [`Room::name_beside`]), apart from the names already placed
+/// (`named`); each underlined in its side's colour and dash, as the ghost is
+/// drawn, so that name and posture pair up even where the figures cross.
 fn class_example_labels(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
@@ -422,18 +433,24 @@ fn class_example_labels(
         return Vec::new();
     };
     let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
-    let texts = ["A: above", "B: below (arm crosses)"];
-    examples
+    let names = [
+        ("A: above", LabelKind::ExampleAbove),
+        ("B: below (arm crosses)", LabelKind::ExampleBelow),
+    ];
+    let shoulders = examples.map(|p| DVec2::from(css(panel.task.body.joints(&p).0[1])));
+    shoulders
         .iter()
-        .zip(texts)
-        .map(|(posture, text)| {
-            let elbow = css(panel.task.body.joints(posture).0[2]);
-            let at = room.name_beside(elbow, text, &taken);
+        .zip(shoulders.iter().rev())
+        .zip(names)
+        .map(|((&shoulder, &other), (text, kind))| {
+            let at = room
+                .name_away(shoulder, other, text, &taken)
+                .unwrap_or_else(|| room.name_beside(shoulder.to_array(), text, &taken));
             taken.push(at);
             Label {
                 text: text.to_owned(),
                 at,
-                kind: LabelKind::Point,
+                kind,
             }
         })
         .collect()
@@ -599,6 +616,37 @@ impl Room<'_> {
             .collect();
         let first = |strict| rows.iter().find(|r| fits(r, strict)).cloned();
         first(true).or_else(|| first(false))
+    }
+
+    /// Where a name `text` goes beside a point at `at` so that it is nearer `at` than `from`,
+    /// another point it could be read as naming: out from `at` on the side away from `from`,
+    /// straight away first and then up to 90° either side, near and then further out; the
+    /// first place [free](Self::free) that meets no name in `taken`, `None` if none is.
+    fn name_away(
+        &self,
+        at: DVec2,
+        from: DVec2,
+        text: &str,
+        taken: &[[f64; 2]],
+    ) -> Option<[f64; 2]> {
+        let half = [half_width(text), 8.0];
+        let away = (at - from).try_normalize()?;
+        let turns = [0.0_f64, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0];
+        let places = [1.0, 1.5, 2.0].into_iter().flat_map(|out| {
+            turns.map(|turn| {
+                let way = DVec2::from_angle(turn.to_radians()).rotate(away);
+                at + way * DVec2::new(half[0] + 8.0, half[1] + 8.0) * out
+            })
+        });
+        let apart = |p: &DVec2| {
+            !taken
+                .iter()
+                .any(|t| overlap(*t, p.to_array(), [half[0] + 20.0, 16.0]))
+        };
+        places
+            .filter(|p| p.distance(at) < p.distance(from))
+            .find(|p| self.free(p.to_array(), half) && apart(p))
+            .map(|p| p.to_array())
     }
 
     /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:

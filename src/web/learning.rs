@@ -6,7 +6,9 @@
 use glam::DVec2;
 
 use crate::model::job::Job;
-use crate::model::learning::{LearningExperiment, LearningRun, PosturesExperiment, PosturesRun};
+use crate::model::learning::{
+    LearningExperiment, LearningRow, LearningRun, PosturesExperiment, PosturesRun,
+};
 use crate::model::report;
 
 /// A whole-number input of the panel.
@@ -186,10 +188,13 @@ impl LearningJob {
             }
             LearningJob::Practice(run) => {
                 let (before, now) = run.locations();
+                let rows = run.rows();
+                let error = |row: Option<&LearningRow>| row.map_or(f64::NAN, |r| r.first_error);
                 let plot = Plot::Practice {
                     before: before.to_vec(),
                     now,
                     target: run.target(),
+                    errors: [error(rows.first()), error(rows.last())],
                 };
                 (report::learning_csv(run.rows()), plot)
             }
@@ -223,11 +228,13 @@ pub enum Plot {
     None,
     /// Fig. 5: (stored postures, mean cycles, mean first-cycle error) per size.
     Postures(Vec<(f64, f64, f64)>),
-    /// Fig. 6: stored hand locations before practice and now, and the practised target.
+    /// Fig. 6: stored hand locations before practice and now, the practised target, and the
+    /// first-cycle error there (cm) before practice and now (NaN before the first row).
     Practice {
         before: Vec<DVec2>,
         now: Vec<DVec2>,
         target: DVec2,
+        errors: [f64; 2],
     },
 }
 
@@ -288,5 +295,26 @@ mod tests {
         let rows = experiment.run(|_, _| {}).unwrap();
         assert_eq!(whole.csv, report::postures_csv(&rows));
         assert!(matches!(whole.plot, Plot::Postures(ref p) if p.len() == 4));
+    }
+
+    /// Fig. 6's chart says the first-cycle error at the target before practice and now: the
+    /// first and the last rows' (the thesis: expertise lowers it).
+    #[test]
+    fn the_practice_chart_carries_the_first_cycle_error_before_and_now() {
+        let target = DVec2::new(78.0, 50.0);
+        let mut job = LearningJob::new(Run::Practice, [100.0, 1.0, 1.0], target).unwrap();
+        while !job.step() {}
+        let LearningJob::Practice(run) = &job else {
+            unreachable!("a practice run")
+        };
+        let rows = run.rows().to_vec();
+        let Plot::Practice { errors, .. } = job.shown(true).plot else {
+            panic!("Fig. 6's plot")
+        };
+        assert_eq!(
+            errors,
+            [rows[0].first_error, rows.last().unwrap().first_error]
+        );
+        assert!(rows.len() > 1 && errors[0] != errors[1], "{errors:?}");
     }
 }

@@ -165,7 +165,8 @@ impl LearningPanel {
                     before,
                     now,
                     target,
-                } => self.plot_scatter(before, now, *target),
+                    errors,
+                } => self.plot_scatter(before, now, *target, *errors),
             }
         }
         self.shown = Some(shown.clone());
@@ -263,16 +264,24 @@ impl LearningPanel {
 
     /// Fig. 6 as the thesis draws it: the stored hand locations before practice (panel A,
     /// grey squares) and now (panel B, blue discs), side by side at one scale, each with the
-    /// practised target (a vermillion ring 15 cm in radius).
-    fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2) {
+    /// practised target (a vermillion ring 15 cm in radius); over them, the first-cycle error
+    /// at the target before practice and now (`errors`, cm), which the thesis says falls.
+    fn plot_scatter(&self, before: &[DVec2], now: &[DVec2], target: DVec2, errors: [f64; 2]) {
         let (w, h) = self.begin();
         let c = self.plot.context();
-        let (top, bottom) = (40.0, h - 28.0);
+        let (top, bottom) = (54.0, h - 28.0);
         let width = ((w - 48.0) / 2.0).max(1.0);
         let scale = (width / 170.0).min((bottom - top) / 180.0);
         c.set_fill_style_str(&palette::MUTED.css());
         c.set_text_align("left");
         let _ = c.fill_text("hand locations; ring: 15 cm around the target", 6.0, 12.0);
+        if errors.iter().all(|e| e.is_finite()) {
+            let [before_error, now_error] = errors;
+            let line = format!(
+                "first-cycle error at the target: {before_error:.2} cm before, {now_error:.2} cm now"
+            );
+            let _ = c.fill_text(&line, 6.0, 25.0);
+        }
         let panels = [("A: before practice", before, true), ("B: now", now, false)];
         for (k, (title, points, squares)) in panels.into_iter().enumerate() {
             let left = 30.0 + k as f64 * (width + 12.0);
@@ -348,8 +357,12 @@ impl ScatterPanel {
         frame(c, [x0, x1, y1, y0], false);
         for cm in [-40.0, 40.0, 120.0] {
             let (x, y) = self.to(DVec2::splat(cm));
-            c.set_text_align("center");
-            let _ = c.fill_text(&format!("{cm:.0}"), x, y0 + 12.0);
+            // Panel B's −40 would run into panel A's 120, 12 px to its left: the panels share
+            // one scale, so B is read from 40.
+            if up || cm > 0.0 {
+                c.set_text_align("center");
+                let _ = c.fill_text(&format!("{cm:.0}"), x, y0 + 12.0);
+            }
             if up {
                 c.set_text_align("right");
                 let _ = c.fill_text(&format!("{cm:.0}"), x0 - 3.0, y + 4.0);
@@ -358,9 +371,10 @@ impl ScatterPanel {
         c.set_text_align("center");
         let _ = c.fill_text("forward (cm)", (x0 + x1) / 2.0, y0 + 25.0);
         if up {
-            // Over the upward ticks, left of the panel's title (centred over the panel).
+            // Over the upward ticks, a line above the panel's title (centred over the panel),
+            // which it would run into on a narrow chart.
             c.set_text_align("left");
-            let _ = c.fill_text("up (cm)", 4.0, y1 - 6.0);
+            let _ = c.fill_text("up (cm)", 4.0, y1 - 18.0);
         }
     }
 }

@@ -1451,7 +1451,13 @@ fn no_name_hides_an_obstacle() {
     each_figure(
         &[[390, 520], [1000, 700], [1400, 800]],
         |state, figure, size| {
-            let kinds = [LabelKind::Point, LabelKind::Above, LabelKind::Below];
+            let kinds = [
+                LabelKind::Point,
+                LabelKind::Above,
+                LabelKind::Below,
+                LabelKind::ExampleAbove,
+                LabelKind::ExampleBelow,
+            ];
             let labels = state.labels();
             for panel in state.panels_shown() {
                 let [x, y, w, h] = panel.rect.map(f64::from);
@@ -1521,26 +1527,42 @@ fn the_via_points_names_keep_off_the_limbs() {
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
-/// Fig. 9 names its two example postures beside their elbows: A above the JTO line, and B
-/// below it though its shoulder lies above (an arm segment crossing flips it).
+/// Fig. 9 names its two example postures beside their shoulders, each nearer its own than the
+/// other's and underlined as its side is: A above the JTO line, and B below it though its
+/// shoulder lies above (an arm segment crossing flips it).
 #[test]
 fn fig_9_names_its_example_postures_a_and_b() {
-    let mut state = sized("", still);
-    open_preset(&mut state, 8, 0);
-    let panel = &state.panels_shown()[0];
-    let examples = crate::render::annotate::class_examples(panel.task).unwrap();
-    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
-    let named: Vec<Label> = state
-        .labels()
-        .into_iter()
-        .filter(|l| l.text.starts_with("A: ") || l.text.starts_with("B: "))
-        .collect();
-    assert_eq!(named.len(), 2, "{named:?}");
-    for ((label, posture), start) in named.iter().zip(examples).zip(["A: above", "B: below"]) {
-        assert!(label.text.starts_with(start), "{}", label.text);
-        let elbow = panel.view.to_px(panel.task.body.joints(&posture).0[2]) + corner;
-        let off = DVec2::from(label.at).distance(elbow);
-        assert!(off < 150.0, "{} lies {off} px from its elbow", label.text);
+    for size in [[390, 520], [1000, 700]] {
+        let mut state = sized("", still);
+        state.update(Msg::Resize {
+            size,
+            pixel_ratio: 1.0,
+        });
+        open_preset(&mut state, 8, 0);
+        let panel = &state.panels_shown()[0];
+        let examples = crate::render::annotate::class_examples(panel.task).unwrap();
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let shoulders =
+            examples.map(|p| panel.view.to_px(panel.task.body.joints(&p).0[1]) + corner);
+        let labels = state.labels();
+        let kinds = [LabelKind::ExampleAbove, LabelKind::ExampleBelow];
+        for (k, (kind, start)) in kinds.into_iter().zip(["A: above", "B: below"]).enumerate() {
+            let label = labels.iter().find(|l| l.kind == kind).expect("named");
+            assert!(label.text.starts_with(start), "{}", label.text);
+            let at = DVec2::from(label.at);
+            let (own, other) = (at.distance(shoulders[k]), at.distance(shoulders[1 - k]));
+            assert!(
+                own < other,
+                "{size:?}: {} nearer the other shoulder",
+                label.text
+            );
+            let reach = 3.5 * label.text.chars().count() as f64 + 60.0;
+            assert!(
+                own < reach,
+                "{size:?}: {} lies {own} px from its shoulder",
+                label.text
+            );
+        }
     }
 }
 
@@ -1585,9 +1607,11 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
                 let width = 7.0 * label.text.chars().count() as f64;
                 let (start, end) = match label.kind {
                     LabelKind::Posture => (lx, lx + width),
-                    LabelKind::Point | LabelKind::Above | LabelKind::Below => {
-                        (lx - width / 2.0, lx + width / 2.0)
-                    }
+                    LabelKind::Point
+                    | LabelKind::Above
+                    | LabelKind::Below
+                    | LabelKind::ExampleAbove
+                    | LabelKind::ExampleBelow => (lx - width / 2.0, lx + width / 2.0),
                     _ => continue,
                 };
                 if start < x || end > x + w {
