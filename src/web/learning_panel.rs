@@ -277,9 +277,8 @@ impl LearningPanel {
         let _ = c.fill_text("hand locations; ring: 15 cm around the target", 6.0, 12.0);
         if errors.iter().all(|e| e.is_finite()) {
             let [before_error, now_error] = errors;
-            let line = format!(
-                "first-cycle error at the target: {before_error:.2} cm before, {now_error:.2} cm now"
-            );
+            let line =
+                format!("first-cycle error at the target: {before_error:.2} → {now_error:.2} cm");
             let _ = c.fill_text(&line, 6.0, 25.0);
         }
         let panels = [("A: before practice", before, true), ("B: now", now, false)];
