@@ -4,6 +4,7 @@
 //! straight move's collision (Fig. 10), ghost postures and a strobe of the movement (the
 //! thesis's cartoons), the hand path, the target and the figure at the current time.
 
+use crate::model::Joints;
 use glam::DVec2;
 
 use super::annotate;
@@ -297,6 +298,10 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     );
     drawing.layer(|l| &mut l.target, |s| target(s, task.target, px));
     drawing.layer(
+        |l| &mut l.knowledge,
+        |s| named_hands(s, task, input.weights, px),
+    );
+    drawing.layer(
         |l| &mut l.scale,
         |s| annotate::draw_scale_bar(s, input.view, task, outcome),
     );
@@ -425,8 +430,8 @@ fn reaching(scene: &mut Scene, task: &Task) {
 
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
 /// in the adopted cycle (Fig. 3) when weights are known; a knowledge base of at most
-/// [`NAMED_POSTURES`] is drawn whole too, each posture a thin figure, so that Fig. 3's A, B
-/// and C are seen as postures.
+/// [`NAMED_POSTURES`] is drawn whole instead, each posture a thin figure, so that Fig. 3's A,
+/// B and C are seen as postures, and its hands go over the target ([`named_hands`]).
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
     let rotations = task.knowledge.rotations();
     let whole = rotations.len() <= NAMED_POSTURES;
@@ -434,11 +439,37 @@ fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
         let joints = task.body.joints_from(&rotations[i]);
         if whole {
             scene.figure_at(&joints, FigureStyle::ghost(palette::KNOWLEDGE));
+        } else {
+            hand(scene, task, &joints, share, px);
         }
-        let location = task.body.contact_location(&joints, &task.contact);
-        let radius = (1.5 + 6.0 * share.sqrt()) * px;
-        scene.disc(location, radius, palette::KNOWLEDGE);
     }
+}
+
+/// The hands of a knowledge base drawn whole (Fig. 3), over the target: the postures that bid
+/// for it lie within a few centimetres of it, under its ring, where their weights (the dots'
+/// sizes) are the figure's point.
+fn named_hands(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
+    let rotations = task.knowledge.rotations();
+    if rotations.len() > NAMED_POSTURES {
+        return;
+    }
+    for (i, share) in drawn_postures(rotations.len(), weights) {
+        hand(
+            scene,
+            task,
+            &task.body.joints_from(&rotations[i]),
+            share,
+            px,
+        );
+    }
+}
+
+/// One stored posture's hand location, a dot whose area is proportional to its `share` of the
+/// largest weight.
+fn hand(scene: &mut Scene, task: &Task, joints: &Joints, share: f64, px: f64) {
+    let location = task.body.contact_location(joints, &task.contact);
+    let radius = (1.5 + 6.0 * share.sqrt()) * px;
+    scene.disc(location, radius, palette::KNOWLEDGE);
 }
 
 fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
@@ -747,6 +778,37 @@ mod tests {
             focus: None,
             check: None,
         }
+    }
+
+    /// Fig. 3's few stored postures are drawn whole, and their hands, the dots sized by weight,
+    /// over the target's ring, which lies over A's and B's hands, a few centimetres from it.
+    #[test]
+    fn a_few_stored_postures_have_their_hands_drawn_over_the_target() {
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig03-task-demands.json"
+        ));
+        let view = view();
+        let layers = Layers {
+            knowledge: true,
+            target: true,
+            ..Layers::NONE
+        };
+        let drawn = scene(&input(&task, &outcome, &view, layers));
+        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let last_target = colours.iter().rposition(|&c| c == palette::TARGET).unwrap();
+        let hands = colours[last_target..]
+            .iter()
+            .filter(|&&c| c == palette::KNOWLEDGE)
+            .count();
+        assert_eq!(hands, task.knowledge.len(), "every hand over the target");
+        // A large knowledge base's dots stay under it, where 600 would hide it.
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig04-hand-locations.json"
+        ));
+        let drawn = scene(&input(&task, &outcome, &view, layers));
+        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let first_target = colours.iter().position(|&c| c == palette::TARGET).unwrap();
+        assert!(!colours[first_target..].contains(&palette::KNOWLEDGE));
     }
 
     #[test]
