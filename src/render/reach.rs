@@ -290,6 +290,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.figure, |s| figure(s, task, &posture, px));
     // The construction over the figure, whose limbs would hide the beams and via points.
     if let Some(avoidance) = &outcome.avoidance {
+        drawing.layer(|l| &mut l.attempts, |s| tried_via_points(s, avoidance, px));
         drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
     }
     drawing.layer(
@@ -333,17 +334,25 @@ impl Drawing {
     }
 }
 
-/// Every movement tried, dotted, and its via point, a hollow diamond (Fig. 15).
+/// Every movement tried, dotted (Fig. 14, 15); their via points are drawn over the figure
+/// ([`tried_via_points`]).
 fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for attempt in &avoidance.attempts {
-        let size = DVec2::splat(7.0 * px);
-        scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
         scene.dashed_path(
             &attempt.path,
             1.0 * px,
             DOTTED.map(|d| d * px),
             palette::ATTEMPT,
         );
+    }
+}
+
+/// The via point of every movement tried, a hollow diamond, over the figure, whose arm passes
+/// close by them and would hide them (Fig. 15's V1 and V2 lay under its elbow).
+fn tried_via_points(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
+    let size = DVec2::splat(7.0 * px);
+    for attempt in &avoidance.attempts {
+        scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
     }
 }
 
@@ -627,18 +636,33 @@ fn truth(scene: &mut Scene, task: &Task, check: &Check, px: f64) {
 
 /// Postures at even times along the movement, like the thesis's cartoons.
 fn strobe(scene: &mut Scene, task: &Task, trajectory: &Trajectory) {
+    for posture in strobe_postures(trajectory) {
+        scene.figure_at(
+            &task.body.joints(&posture),
+            FigureStyle::ghost(palette::STROBE),
+        );
+    }
+}
+
+/// The postures the strobe draws: nine, at even times from the start to the end.
+pub fn strobe_postures(trajectory: &Trajectory) -> Vec<Posture> {
     let duration = trajectory.duration_ms();
     if duration <= 0.0 {
-        return;
+        return Vec::new();
     }
-    for i in 0..=8 {
-        if let Some(sample) = trajectory.sample_at(duration * f64::from(i) / 8.0) {
-            scene.figure_at(
-                &task.body.joints(&sample.posture),
-                FigureStyle::ghost(palette::STROBE),
-            );
-        }
-    }
+    (0..=8)
+        .filter_map(|i| trajectory.sample_at(duration * f64::from(i) / 8.0))
+        .map(|sample| sample.posture)
+        .collect()
+}
+
+/// The posture the straight move is drawn in (Fig. 10, 17): at its first contact, if it has
+/// one.
+pub fn straight_contact_posture(avoidance: &Avoidance) -> Option<Posture> {
+    let (trajectory, Some(collision)) = avoidance.straight.as_ref()? else {
+        return None;
+    };
+    trajectory.samples.get(collision.sample).map(|s| s.posture)
 }
 
 #[cfg(test)]
@@ -778,6 +802,38 @@ mod tests {
             focus: None,
             check: None,
         }
+    }
+
+    /// Fig. 15's tried via points, V1 and V2, are drawn over the figure, whose elbow passes
+    /// over them; the movements tried stay under it.
+    #[test]
+    fn the_tried_via_points_are_drawn_over_the_figure() {
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig15-moving-the-via-point.json"
+        ));
+        let view = view();
+        let layers = Layers {
+            attempts: true,
+            figure: true,
+            ..Layers::NONE
+        };
+        let drawn = scene(&input(&task, &outcome, &view, layers));
+        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let last_limb = colours.iter().rposition(|&c| c == LIMB).unwrap();
+        let first_limb = colours.iter().position(|&c| c == LIMB).unwrap();
+        let tried = outcome.avoidance.as_ref().unwrap().attempts.len();
+        let after = colours[last_limb..]
+            .iter()
+            .filter(|&&c| c == palette::ATTEMPT);
+        assert_eq!(
+            after.count(),
+            tried,
+            "a diamond per movement tried, over the figure"
+        );
+        let before = colours[..first_limb]
+            .iter()
+            .filter(|&&c| c == palette::ATTEMPT);
+        assert!(before.count() > tried, "the movements' dots under it");
     }
 
     /// Fig. 3's few stored postures are drawn whole, and their hands, the dots sized by weight,

@@ -16,7 +16,7 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::reach::{Layers, NAMED_POSTURES, palette};
+use crate::render::reach::{self, Layers, NAMED_POSTURES, palette};
 use crate::render::scene::{FINGERTIP, SCENERY};
 use crate::render::{Color, View};
 
@@ -208,6 +208,18 @@ pub struct PanelShown<'a> {
     pub rect: [u32; 4],
 }
 
+impl PanelShown<'_> {
+    /// Where the world point (cm) lies in the canvas, in CSS pixels; `pixel_ratio` turns the
+    /// view's physical pixels into CSS pixels.
+    fn css(&self, pixel_ratio: f64) -> impl Fn(DVec2) -> [f64; 2] + '_ {
+        let [x, y] = [self.rect[0], self.rect[1]].map(f64::from);
+        move |world: DVec2| {
+            let px = self.view.to_px(world);
+            [(x + px.x) / pixel_ratio, (y + px.y) / pixel_ratio]
+        }
+    }
+}
+
 /// The labels of one panel, for the layers shown, at the time `time_ms`; `pixel_ratio` turns
 /// the view's physical pixels into CSS pixels.
 pub fn panel_labels(
@@ -217,10 +229,7 @@ pub fn panel_labels(
     pixel_ratio: f64,
 ) -> Vec<Label> {
     let [x, y, w, h] = panel.rect.map(f64::from);
-    let css = |world: DVec2| {
-        let px = panel.view.to_px(world);
-        [(x + px.x) / pixel_ratio, (y + px.y) / pixel_ratio]
-    };
+    let css = panel.css(pixel_ratio);
     let mut labels = vec![Label {
         text: panel.title.to_owned(),
         at: [
@@ -230,12 +239,7 @@ pub fn panel_labels(
         kind: LabelKind::Title,
     }];
     let px = 1.0 / panel.view.scale;
-    let room = Room {
-        panel,
-        corner: DVec2::new(x, y),
-        pixel_ratio,
-        limbs: limbs(panel, &css),
-    };
+    let room = Room::of(panel, layers, pixel_ratio, &[]);
     let point = |text: String, at: [f64; 2]| Label {
         text,
         at,
@@ -346,23 +350,35 @@ fn half_width(text: &str) -> f64 {
 }
 
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
-/// the obstacle, named beside their elbows (where the two differ most), when the check found
-/// no path and the ground-truth layer draws them.
-pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<Label> {
+/// the obstacle, each named with how far it leaves the hand from T, beside its elbow (where the
+/// two differ most), off the obstacle, the limbs drawn (theirs too) and the names `named`
+/// ([`Room::name_beside`]), when the check found no path and the ground-truth layer draws them.
+pub fn truth_labels(
+    panel: &PanelShown,
+    check: &Check,
+    layers: Layers,
+    pixel_ratio: f64,
+    named: &[Label],
+) -> Vec<Label> {
     let Some(extremes) = check.extremes.filter(|_| check.path.is_none()) else {
         return Vec::new();
     };
-    let [x, y, w, _] = panel.rect.map(f64::from);
+    let [x, _, w, _] = panel.rect.map(f64::from);
     let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
     let same = |posture: &Posture| {
         planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
     };
-    let mut labels: Vec<Label> = [("A", extremes.above), ("B", extremes.below)]
+    let both: Vec<(&str, Closest)> = [("A", extremes.above), ("B", extremes.below)]
         .into_iter()
-        .filter_map(|(name, closest)| {
-            let Closest { posture, error, .. } = closest?;
-            let elbow = panel.task.body.joints(&posture).0[2];
-            let px = panel.view.to_px(elbow);
+        .filter_map(|(name, closest)| Some((name, closest?)))
+        .collect();
+    let postures: Vec<Posture> = both.iter().map(|(_, c)| c.posture).collect();
+    let room = Room::of(panel, layers, pixel_ratio, &postures);
+    let css = panel.css(pixel_ratio);
+    let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let mut labels: Vec<Label> = both
+        .into_iter()
+        .map(|(name, Closest { posture, error, .. })| {
             // How far each leaves the hand from the target, to two decimals: beside the
             // acceptable distance (1.9 cm), a miss of 1.95 cm must not read as 1.9 or 2.0.
             let text = if same(&posture) {
@@ -370,16 +386,14 @@ pub fn truth_labels(panel: &PanelShown, check: &Check, pixel_ratio: f64) -> Vec<
             } else {
                 format!("{name}: {error:.2} cm from T")
             };
-            // Up and right of the elbow, the name's left end 6 px from it, clear of the arm.
-            let half = half_width(&text);
-            Some(Label {
-                at: [
-                    (x + px.x) / pixel_ratio + 6.0 + half,
-                    (y + px.y) / pixel_ratio - 12.0,
-                ],
+            let elbow = css(panel.task.body.joints(&posture).0[2]);
+            let at = room.name_beside(elbow, &text, &taken);
+            taken.push(at);
+            Label {
+                at,
                 text,
                 kind: LabelKind::Point,
-            })
+            }
         })
         .collect();
     let [left, right] = [x, x + w].map(|v| v / pixel_ratio);
@@ -468,11 +482,29 @@ pub(crate) struct Room<'a> {
     /// The panel's top-left corner in the canvas (physical pixels).
     corner: DVec2,
     pixel_ratio: f64,
-    /// The limbs of the start, via and target postures and the seat (CSS px).
+    /// The segments a name must keep off (CSS px): the limbs of the start, via and target
+    /// postures and the seat, and, where their layers are on, the hand path, the strobe's
+    /// postures and the straight move's posture at its contact.
     limbs: Vec<[DVec2; 2]>,
 }
 
-impl Room<'_> {
+impl<'a> Room<'a> {
+    /// The room for names in `panel` with `layers` drawn: off its [`limbs`] and those of
+    /// the postures `also` drawn (Fig. 20's A and B).
+    fn of(panel: &'a PanelShown<'a>, layers: Layers, pixel_ratio: f64, also: &[Posture]) -> Self {
+        let css = panel.css(pixel_ratio);
+        let mut segments = limbs(panel, layers, &css);
+        let body = &panel.task.body;
+        let more = also.iter().flat_map(|p| body.joints(p).segments());
+        segments.extend(more.map(|(a, b)| [a, b].map(|j| DVec2::from(css(j)))));
+        Self {
+            panel,
+            corner: DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])),
+            pixel_ratio,
+            limbs: segments,
+        }
+    }
+
     /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
     /// obstacles and off the limbs of the start, via and target postures and the seat.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
@@ -515,12 +547,12 @@ impl Room<'_> {
     }
 
     /// Where a name of half-size `half` goes beside a mark at `at`, `off` CSS px out
-    /// diagonally: up and right, else the first of the other diagonals, then twice as far out,
-    /// that is [free](Self::free) and meets no name in `taken`.
+    /// diagonally: up and right, else the first of the other diagonals, then twice and three
+    /// times as far out, that is [free](Self::free) and meets no name in `taken`.
     fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
         let ways = [[1.0, -1.0], [1.0, 1.0], [-1.0, -1.0], [-1.0, 1.0]];
         let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
-        [1.0, 2.0]
+        [1.0, 2.0, 3.0]
             .into_iter()
             .flat_map(|out| ways.map(|way| place(way, out)))
             .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
@@ -576,11 +608,11 @@ impl Room<'_> {
     /// The names of via points a clearance step apart along their line (`points`, CSS px; Fig.
     /// 15's V1, V2, V3), in a row beside the line, each straight out from its own point, so
     /// that their order along the line reads at a glance: at the first distance out (14 to
-    /// 84 px), on either side, where every name is [free](Self::free) and meets no name in
-    /// `named` or of the row, else where every name is at least off the obstacles (on a phone
-    /// a limb may pass under a name: their order matters more); names closer together than a
-    /// name's size go out alternately one step further. `None` for fewer than two points, or
-    /// where no such row fits.
+    /// 46 px), on either side, where every name is [free](Self::free) and meets no name in
+    /// `named` or of the row, else where every name is at least off the obstacles (a limb or
+    /// the hand path may pass under a name: near its point, it is read as its point's), else
+    /// free 64 or 84 px out; names closer together than a name's size go out alternately one
+    /// step further. `None` for fewer than two points, or where no such row fits.
     fn row_beside(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
         let (first, last) = (DVec2::from(*points.first()?), DVec2::from(*points.last()?));
         let along = (last - first).try_normalize()?;
@@ -610,12 +642,17 @@ impl Room<'_> {
                 room && !meets
             })
         };
-        let rows: Vec<Vec<[f64; 2]>> = [14.0, 24.0, 34.0, 46.0, 64.0, 84.0]
-            .into_iter()
-            .flat_map(|out| [along.perp(), -along.perp()].map(|normal| row(normal, out)))
-            .collect();
-        let first = |strict| rows.iter().find(|r| fits(r, strict)).cloned();
-        first(true).or_else(|| first(false))
+        let rows = |outs: &[f64]| -> Vec<Vec<[f64; 2]>> {
+            outs.iter()
+                .flat_map(|&out| [along.perp(), -along.perp()].map(|normal| row(normal, out)))
+                .collect()
+        };
+        let (near, far) = (rows(&[14.0, 24.0, 34.0, 46.0]), rows(&[64.0, 84.0]));
+        let first = |rows: &[Vec<[f64; 2]>], strict| rows.iter().find(|r| fits(r, strict)).cloned();
+        // Near the points on a limb, rather than far from them off it.
+        first(&near, true)
+            .or_else(|| first(&near, false))
+            .or_else(|| first(&far, true))
     }
 
     /// Where a name `text` goes beside a point at `at` so that it is nearer `at` than `from`,
@@ -784,15 +821,37 @@ fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
-/// The limbs (CSS px) of the postures a panel always draws and the seat
-/// ([`annotate::always_drawn`]), and those of its via postures.
-fn limbs(panel: &PanelShown, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<[DVec2; 2]> {
-    let body = &panel.task.body;
-    let via = panel.outcome.avoidance.iter().flat_map(|a| &a.via_steps);
-    let via = via.flat_map(|step| body.joints(&step.posture).segments());
-    annotate::always_drawn(panel.task, panel.outcome)
+/// The segments (CSS px) a panel's names keep off: the limbs of the postures it always draws
+/// and the seat ([`annotate::always_drawn`]) and of its via postures, and, with `layers` on,
+/// the strobe's postures, the straight move's posture at its contact and the hand path, which
+/// the names of the JTO line's sides and of the delays had lain on (Fig. 14, 17, 18, 19).
+fn limbs(panel: &PanelShown, layers: Layers, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<[DVec2; 2]> {
+    let (body, outcome) = (&panel.task.body, panel.outcome);
+    let avoidance = outcome.avoidance.as_ref();
+    let mut postures: Vec<Posture> = avoidance
+        .iter()
+        .flat_map(|a| &a.via_steps)
+        .map(|step| step.posture)
+        .collect();
+    if layers.strobe {
+        postures.extend(reach::strobe_postures(&outcome.trajectory));
+    }
+    if layers.straight {
+        postures.extend(avoidance.and_then(reach::straight_contact_posture));
+    }
+    let mut segments = annotate::always_drawn(panel.task, outcome);
+    segments.extend(postures.iter().flat_map(|p| body.joints(p).segments()));
+    if layers.path {
+        let path: Vec<DVec2> = outcome
+            .trajectory
+            .samples
+            .iter()
+            .map(|s| s.contact)
+            .collect();
+        segments.extend(path.windows(2).map(|w| (w[0], w[1])));
+    }
+    segments
         .into_iter()
-        .chain(via)
         .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
         .collect()
 }
@@ -835,13 +894,19 @@ fn delay_labels(
         .map(|(delay, path)| (*delay, farthest(path, &final_path)))
         .collect::<Vec<_>>();
     paths.push((last.delay, farthest(&final_path, &others)));
+    // Off the names of points and of the JTO line's sides placed before.
     let mut taken: Vec<[f64; 2]> = named
         .iter()
-        .filter(|l| l.kind == LabelKind::Point)
+        .filter(|l| {
+            matches!(
+                l.kind,
+                LabelKind::Point | LabelKind::Above | LabelKind::Below
+            )
+        })
         .map(|l| l.at)
         .collect();
     let free = |at: [f64; 2], taken: &[[f64; 2]]| {
-        room.free(at, [17.0, 8.0]) && !taken.iter().any(|t| overlap(*t, at, [34.0, 14.0]))
+        room.free(at, [17.0, 8.0]) && !taken.iter().any(|t| overlap(*t, at, [34.0, 16.0]))
     };
     paths
         .into_iter()

@@ -53,7 +53,7 @@ pub enum Frame {
     /// The obstacle, the target and every via point tried with its construction, but not the
     /// hand path ([`via_frame`](super::figure::via_frame)): Fig. 15's via points lie a
     /// clearance step, 5 cm, apart, under 15 pixels when the frame reaches down to where the
-    /// movement starts.
+    /// movement starts; Fig. 14's small obstacle was 40 pixels across.
     #[serde(rename = "via points")]
     ViaPoints,
 }

@@ -1416,7 +1416,9 @@ impl State {
             let panels = self.panels_shown();
             let live = panels.iter().find(|p| std::ptr::eq(p.task, &self.task));
             if let Some(panel) = live {
-                labels.extend(figure::truth_labels(panel, check, self.pixel_ratio));
+                let named =
+                    figure::truth_labels(panel, check, self.layers, self.pixel_ratio, &labels);
+                labels.extend(named);
             }
         }
         if self.panel == Panel::ConfigurationSpace {

@@ -818,10 +818,16 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
     let at = [(px.x + f64::from(x)) / 2.0, (px.y + f64::from(y)) / 2.0];
     let v1 = state.labels().into_iter().find(|l| l.text == "V1").unwrap();
     let (dx, dy) = (v1.at[0] - at[0], v1.at[1] - at[1]);
-    // Beside its via point on a diagonal, up and right unless that would cover the obstacle.
+    // Beside its via point, nearer it than V2 (a clearance step out along the line).
+    let v2 = state.outcome().avoidance.as_ref().unwrap().attempts[10]
+        .via
+        .point;
+    let px2 = state.view().to_px(v2);
+    let at2 = [(px2.x + f64::from(x)) / 2.0, (px2.y + f64::from(y)) / 2.0];
+    let to_v2 = (v1.at[0] - at2[0]).hypot(v1.at[1] - at2[1]);
     assert!(
-        dx.abs() > 4.0 && dy.abs() > 4.0 && dx.hypot(dy) < 26.0,
-        "beside V1: {dx}, {dy}"
+        dx.hypot(dy) < 45.0 && dx.hypot(dy) < to_v2,
+        "beside V1: {dx}, {dy}; {to_v2} px from V2"
     );
     assert!(
         state.labels().iter().any(|l| l.text == "V2"),
@@ -1214,14 +1220,15 @@ fn fig_20_names_the_checks_postures_a_and_b() {
             .into_iter()
             .find(|l| l.text == text && l.kind == LabelKind::Point)
             .unwrap_or_else(|| panic!("{text} is named"));
-        // The name's left end (about 7 px a character, on its longest line) up and right of
-        // the elbow.
-        let half = 3.5 * text.lines().map(|l| l.chars().count()).max().unwrap() as f64;
-        let off = DVec2::from(label.at) - DVec2::new(half, 0.0) - px;
-        assert!(
-            off.x > 0.0 && off.y < 0.0 && off.length() < 25.0,
-            "{name}: {off}"
+        // The name's box (about 7 px a character on its longest line, 16 px a line) beside
+        // the elbow: its nearest edge within 30 px of it.
+        let half = DVec2::new(
+            3.5 * text.lines().map(|l| l.chars().count()).max().unwrap() as f64,
+            8.0 * text.lines().count() as f64,
         );
+        let at = DVec2::from(label.at);
+        let gap = ((at - px).abs() - half).max(DVec2::ZERO).length();
+        assert!(gap < 30.0, "{name}: {gap} px from its elbow");
         assert_eq!(
             under,
             name == "B",
