@@ -147,6 +147,7 @@ fn render_layers(
         weights: None,
         focus: None,
         check: None,
+        compared: None,
     };
     let image = render_image(device, queue, &reach_scene(&input), &view).expect("offscreen");
     (image, view, task)

@@ -207,6 +207,9 @@ pub struct ReachInput<'a> {
     pub focus: Option<Handle>,
     /// The ground-truth check of the task, once one has run.
     pub check: Option<&'a Check>,
+    /// Another panel's target posture to draw with the ghosts (Fig. 20's TP, planned without
+    /// the obstacle), its limb that would hit an obstacle here marked.
+    pub compared: Option<Posture>,
 }
 
 /// The positions of every handle, in world cm, for picking and drawing.
@@ -274,6 +277,9 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     }
     drawing.scene.scenery(&task.body);
     drawing.layer(|l| &mut l.ghosts, |s| ghosts(s, input));
+    if let Some(posture) = &input.compared {
+        drawing.layer(|l| &mut l.ghosts, |s| compared(s, task, posture, px));
+    }
     drawing.layer(|l| &mut l.refinement, |s| refinement(s, input, px));
     if let Some(check) = input.check {
         drawing.layer(|l| &mut l.truth, |s| truth(s, task, check, px));
@@ -555,13 +561,42 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
     let Some(sample) = trajectory.samples.get(collision.sample) else {
         return;
     };
+    let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
+    collision_figure(
+        scene,
+        &sample.joints,
+        &segments,
+        Some(collision.hit.segment),
+        px,
+    );
+}
+
+/// Fig. 20's TP, the target posture planned without the obstacle, as the straight move's
+/// posture is drawn: a faint mauve figure, the limb that hits an obstacle here dark red and
+/// crossed.
+fn compared(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
+    let joints = task.body.joints(posture);
+    let segments = Collider::segments(&task.body, &joints, &task.contact);
+    let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
+    let hit = collider.hit(&segments);
+    collision_figure(scene, &joints, &segments, hit.map(|h| h.segment), px);
+}
+
+/// A faint mauve figure with its limb `hit` (of `segments`) dark red and crossed: the straight
+/// move's posture at its contact (Fig. 10), Fig. 20's TP.
+fn collision_figure(
+    scene: &mut Scene,
+    joints: &Joints,
+    segments: &[(DVec2, DVec2)],
+    hit: Option<usize>,
+    px: f64,
+) {
     let mut style = FigureStyle::ghost(palette::STRAIGHT);
-    if let Some(color) = style.limbs.get_mut(collision.hit.segment) {
+    if let Some(color) = hit.and_then(|k| style.limbs.get_mut(k)) {
         *color = palette::COLLISION;
     }
-    scene.figure_at(&sample.joints, style);
-    let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
-    if let Some(&(a, b)) = segments.get(collision.hit.segment) {
+    scene.figure_at(joints, style);
+    if let Some(&(a, b)) = hit.and_then(|k| segments.get(k)) {
         scene.line(a, b, LIMB_RADIUS * 0.8, palette::COLLISION);
         scene.cross(a.lerp(b, 0.5), 9.0 * px, 1.5 * px, palette::COLLISION);
     }
@@ -698,6 +733,7 @@ mod tests {
             weights: outcome.weights.as_deref(),
             focus: None,
             check: None,
+            compared: None,
         };
         let all = scene(&input(Layers::ALL)).primitives.len();
         let without_knowledge = scene(&input(Layers {
@@ -730,6 +766,7 @@ mod tests {
                     weights: None,
                     focus: None,
                     check,
+                    compared: None,
                 };
                 scene(&input).primitives.len()
             };
@@ -801,7 +838,38 @@ mod tests {
             weights: None,
             focus: None,
             check: None,
+            compared: None,
         }
+    }
+
+    /// A posture compared with (Fig. 20's TP) is drawn with the ghosts, the limb that would hit
+    /// the obstacle dark red; none without it.
+    #[test]
+    fn a_compared_posture_marks_the_limb_that_would_hit() {
+        let (task, outcome) = solved(include_str!("../../scenarios/figures/fig20-insoluble.json"));
+        let (_, free) = solved(include_str!(
+            "../../scenarios/figures/fig20-without-the-obstacle.json"
+        ));
+        let tp = free.plan.as_ref().unwrap().final_cycle().posture;
+        let view = view();
+        let layers = Layers {
+            ghosts: true,
+            ..Layers::NONE
+        };
+        let red = |compared| {
+            let shown = ReachInput {
+                compared,
+                ..input(&task, &outcome, &view, layers)
+            };
+            let drawn = scene(&shown);
+            drawn
+                .primitives
+                .iter()
+                .filter(|p| p.color == palette::COLLISION)
+                .count()
+        };
+        assert_eq!(red(None), 0);
+        assert!(red(Some(tp)) >= 3, "the forearm, its band and its cross");
     }
 
     /// Fig. 15's tried via points, V1 and V2, are drawn over the figure, whose elbow passes

@@ -11,9 +11,9 @@ use glam::DVec2;
 
 use crate::model::avoidance::{Avoidance, Stage};
 use crate::model::check::{Check, Closest};
-use crate::model::obstacle::Collider;
+use crate::model::obstacle::{Collider, Hit};
 use crate::model::task::Outcome;
-use crate::model::{Body, Posture, Task};
+use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{self, Layers, NAMED_POSTURES, palette};
@@ -206,6 +206,8 @@ pub struct PanelShown<'a> {
     pub outcome: &'a Outcome,
     pub view: View,
     pub rect: [u32; 4],
+    /// Another panel's target posture drawn here too, named TP (Fig. 20).
+    pub compared: Option<Posture>,
 }
 
 impl PanelShown<'_> {
@@ -240,11 +242,7 @@ pub fn panel_labels(
     }];
     let px = 1.0 / panel.view.scale;
     let room = Room::of(panel, layers, pixel_ratio, &[]);
-    let point = |text: String, at: [f64; 2]| Label {
-        text,
-        at,
-        kind: LabelKind::Point,
-    };
+    let point = point_label;
     if layers.target {
         // Between two of the ring's ticks, just outside the ring (12 px), off the obstacles.
         let at = room.beside(
@@ -284,6 +282,9 @@ pub fn panel_labels(
     }
     if let (true, Some(avoidance)) = (layers.straight, &panel.outcome.avoidance) {
         labels.extend(collision_label(panel, avoidance, &css, &room, &labels));
+    }
+    if layers.ghosts {
+        labels.extend(compared_label(panel, &css, &room, &labels));
     }
     if layers.knowledge {
         labels.extend(named_postures(panel, &css, w / pixel_ratio));
@@ -415,20 +416,65 @@ fn collision_label(
         return None;
     };
     let sample = trajectory.samples.get(collision.sample)?;
-    let segments = Collider::segments(&panel.task.body, &sample.joints, &panel.task.contact);
-    let &(a, b) = segments.get(collision.hit.segment)?;
-    let obstacle = panel.task.obstacles.get(collision.hit.obstacle)?;
+    let text = format!("{} would hit", collision.hit.segment_name());
+    hit_label(
+        panel,
+        (&sample.joints, &collision.hit),
+        text,
+        (css, room),
+        named,
+    )
+}
+
+/// Fig. 20's TP, the posture of the panel this one compares with (the target without the
+/// obstacle), named at the limb that would hit the obstacle here, "TP: forearm would hit", or
+/// at its hand if none would.
+fn compared_label(
+    panel: &PanelShown,
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    room: &Room,
+    named: &[Label],
+) -> Option<Label> {
+    let task = panel.task;
+    let joints = task.body.joints(&panel.compared?);
+    let segments = Collider::segments(&task.body, &joints, &task.contact);
+    let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
+    let Some(hit) = collider.hit(&segments) else {
+        let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+        let at = room.name_beside(css(joints.fingertip()), "TP", &taken);
+        return Some(point_label("TP".to_owned(), at));
+    };
+    let text = format!("TP: {} would hit", hit.segment_name());
+    hit_label(panel, (&joints, &hit), text, (css, room), named)
+}
+
+/// `text` beside the point of the limb `hit` names (of the figure at `joints`) nearest the
+/// obstacle it hits, off the names `named`.
+fn hit_label(
+    panel: &PanelShown,
+    (joints, hit): (&Joints, &Hit),
+    text: String,
+    (css, room): (&dyn Fn(DVec2) -> [f64; 2], &Room),
+    named: &[Label],
+) -> Option<Label> {
+    let segments = Collider::segments(&panel.task.body, joints, &panel.task.contact);
+    let &(a, b) = segments.get(hit.segment)?;
+    let obstacle = panel.task.obstacles.get(hit.obstacle)?;
     let touching = (0..=20)
         .map(|i| a.lerp(b, f64::from(i) / 20.0))
         .min_by(|p, q| obstacle.gap(*p).total_cmp(&obstacle.gap(*q)))?;
-    let text = format!("{} would hit", collision.hit.segment_name());
     let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
     let at = room.name_beside(css(touching), &text, &taken);
-    Some(Label {
+    Some(point_label(text, at))
+}
+
+/// A name of a point of the reach (T, V1, a limb that would hit) at `at`.
+fn point_label(text: String, at: [f64; 2]) -> Label {
+    Label {
         text,
         at,
         kind: LabelKind::Point,
-    })
+    }
 }
 
 /// Fig. 9's two example postures named beside their shoulders ("A: above", and "B: below",
@@ -1152,6 +1198,10 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
                 if target {
                     entries.push(part("goal", "target posture", ghost(palette::GOAL)));
                 }
+                if panels.iter().any(|p| p.compared.is_some()) {
+                    let label = "TP: the target posture without the obstacle";
+                    entries.push(part("compared", label, ghost(palette::STRAIGHT)));
+                }
             }
             // The figure's swatch shows its orange fingertip dot too; a longer name would
             // wrap the legend strip and take height from the drawing.
@@ -1284,6 +1334,7 @@ mod tests {
             outcome,
             view,
             rect: [0, 28, 800, 600],
+            compared: None,
         }
     }
 

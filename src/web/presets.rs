@@ -69,6 +69,10 @@ pub struct FigurePanel {
     /// The scenario (JSON), found by `file` among [`SCENARIOS`].
     #[serde(skip)]
     pub scenario: &'static str,
+    /// Another panel of the figure (its index) whose target posture this one draws too, named
+    /// TP (Fig. 20: the target posture without the obstacle, its forearm through it).
+    #[serde(default)]
+    pub compare: Option<usize>,
 }
 
 /// The "try this" question of a figure, with the model's answer that the page reveals.
@@ -171,7 +175,13 @@ impl Figures {
             if let Some(unknown) = preset.layer_names.iter().find(|n| layer_named(n).is_none()) {
                 return Err(format!("Fig. {fig}: layers: no layer is named {unknown:?}"));
             }
-            for panel in &mut preset.panels {
+            let count = preset.panels.len();
+            for (k, panel) in preset.panels.iter_mut().enumerate() {
+                if panel.compare.is_some_and(|j| j >= count || j == k) {
+                    return Err(format!(
+                        "Fig. {fig}: panels: compare must name another of its {count} panels"
+                    ));
+                }
                 panel.scenario = SCENARIOS
                     .iter()
                     .find(|(file, _)| *file == panel.file)
@@ -242,6 +252,14 @@ mod tests {
         assert_eq!(err, "Fig. 2: panels: no scenario file \"fig02\"");
         let unknown_field = FIGURES_JSON.replacen("\"tool\"", "\"tools\"", 1);
         assert!(Figures::parse(&unknown_field).is_err());
+        for bad in ["\"compare\": 2", "\"compare\": 0"] {
+            let json = FIGURES_JSON.replacen("\"compare\": 1", bad, 1);
+            let err = Figures::parse(&json).err().unwrap();
+            assert_eq!(
+                err,
+                "Fig. 20: panels: compare must name another of its 2 panels"
+            );
+        }
     }
 
     /// The tour never shows the same picture twice: no scenario opens two figures or two

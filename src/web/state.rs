@@ -1340,7 +1340,14 @@ impl State {
                 outcome: &self.outcome,
                 view: self.view(),
                 rect: rects[0],
+                compared: None,
             }];
+        };
+        // A panel's target posture, as planned (the live one's here).
+        let posture_of = |k: usize| {
+            let found = self.figure_panels.get(k)?.as_ref();
+            let outcome = found.map_or(&self.outcome, |(_, o)| o);
+            Some(outcome.plan.as_ref()?.final_cycle().posture)
         };
         presets()[i]
             .panels
@@ -1363,6 +1370,7 @@ impl State {
                     outcome,
                     view,
                     rect,
+                    compared: panel.compare.and_then(posture_of),
                 }
             })
             .collect()
@@ -1370,7 +1378,8 @@ impl State {
 
     /// What to draw in one of [`State::panels_shown`]: the focus ring and the ground-truth
     /// check, which is of the live task, only in the live one (Fig. 20's panel B, the task
-    /// without its obstacle, must not show A's postures A and B).
+    /// without its obstacle, must not show A's postures A and B); the posture of the panel it
+    /// compares with (Fig. 20's TP).
     pub fn panel_input<'a>(&'a self, panel: &'a PanelShown<'a>) -> ReachInput<'a> {
         let live = std::ptr::eq(panel.task, &self.task);
         let shown = self.reach_input(&panel.view);
@@ -1381,6 +1390,7 @@ impl State {
             weights: self.weights_shown(panel.outcome),
             focus: shown.focus.filter(|_| live),
             check: shown.check.filter(|_| live),
+            compared: panel.compared,
             ..shown
         }
     }
@@ -1451,6 +1461,7 @@ impl State {
             weights: self.weights_shown(&self.outcome),
             focus: (self.canvas_focused || self.dragging.is_some()).then_some(self.focus),
             check: self.checked.as_ref().map(|(check, _)| check),
+            compared: None,
         }
     }
 

@@ -4,6 +4,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::*;
+use crate::model::obstacle::Collider;
 use crate::render::layer::LAYERS;
 
 /// A clock that never moves: stepped work always finishes within the message.
@@ -1179,6 +1180,35 @@ fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
             }
         }
     }
+}
+
+/// Fig. 20's first panel draws the thesis's TP, the target posture its second panel plans
+/// without the obstacle, whose forearm goes through the obstacle: named at it, and in the
+/// legend.
+#[test]
+fn fig_20_draws_the_target_posture_without_the_obstacle_through_it() {
+    let mut state = sized("", still);
+    open_preset(&mut state, 19, 0);
+    let panels = state.panels_shown();
+    let tp = panels[1]
+        .outcome
+        .plan
+        .as_ref()
+        .unwrap()
+        .final_cycle()
+        .posture;
+    assert_eq!(panels[0].compared, Some(tp));
+    assert_eq!(panels[1].compared, None);
+    assert_eq!(state.panel_input(&panels[0]).compared, Some(tp));
+    let task = panels[0].task;
+    let joints = task.body.joints(&tp);
+    let collider = Collider::new(&task.obstacles, 0.0);
+    let hit = collider.hit(&Collider::segments(&task.body, &joints, &task.contact));
+    assert_eq!(hit.map(|h| h.segment_name()), Some("forearm"));
+    let labels = state.labels();
+    assert!(labels.iter().any(|l| l.text == "TP: forearm would hit"));
+    let legend = state.legend(state.layers(), &labels);
+    assert!(legend.iter().any(|e| e.label.starts_with("TP: ")));
 }
 
 /// Once Fig. 20's check is over, its postures A and B are named beside their elbows, B as the

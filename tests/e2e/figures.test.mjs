@@ -227,6 +227,7 @@ const CLAIMS = {
     const { circle } = JSON.parse(readFileSync(new URL('../../scenarios/figures/fig20-insoluble.json', import.meta.url))).obstacles[0];
     const tp = r[1].trajectory.joints.at(-1);
     assert.ok(gap([tp[2], tp[3]], circle.center, circle.radius) < 0, 'the target posture\'s forearm enters the obstacle');
+    assert.equal(await page.locator('#labels .label', { hasText: 'TP: forearm would hit' }).count(), 1, 'TP drawn and named in the first panel');
     if ((await shown(page)).check.verdict === null) await page.click('#run-check');
     await page.waitForFunction(() => {
       const { check } = JSON.parse(window.reach.shown());
