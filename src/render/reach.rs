@@ -262,6 +262,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
         drawn: Layers::NONE,
         on: input.layers,
     };
+    drawing.scene.thick_at(px);
     let (task, outcome) = (input.task, input.outcome);
     drawing.layer(
         |l| &mut l.knowledge,
@@ -368,7 +369,8 @@ fn figure(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
     scene.figure_at(&joints, FigureStyle::SOLID);
     let contact = task.body.contact(posture, &task.contact);
     if contact != joints.fingertip() {
-        scene.line(joints.fingertip(), contact, LIMB_RADIUS * 0.5, LIMB);
+        let radius = LIMB_RADIUS * 0.5 * scene.figure_scale;
+        scene.line(joints.fingertip(), contact, radius, LIMB);
         scene.disc(contact, 3.0 * px, FINGERTIP);
     }
 }
@@ -597,7 +599,12 @@ fn collision_figure(
     }
     scene.figure_at(joints, style);
     if let Some(&(a, b)) = hit.and_then(|k| segments.get(k)) {
-        scene.line(a, b, LIMB_RADIUS * 0.8, palette::COLLISION);
+        scene.line(
+            a,
+            b,
+            LIMB_RADIUS * 0.8 * scene.figure_scale,
+            palette::COLLISION,
+        );
         scene.cross(a.lerp(b, 0.5), 9.0 * px, 1.5 * px, palette::COLLISION);
     }
 }

@@ -50,12 +50,19 @@ pub const LIMB_RADIUS: f64 = 1.0;
 pub const JOINT_RADIUS: f64 = 1.8;
 /// Radius of the fingertip mark (cm).
 pub const FINGERTIP_RADIUS: f64 = 1.5;
+/// The least half-thickness of a drawn limb (pixels): where a centimetre is under 3.5 pixels
+/// (the whole work-space on a laptop, any figure on a phone), the figure is drawn thicker, in
+/// proportion, so that its 2 cm limbs do not thin to a hairline ([`Scene::thick_at`]).
+pub const LEAST_LIMB_PX: f64 = 3.5;
 
 /// A background and the primitives drawn over it, in order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     pub background: Color,
     pub primitives: Vec<Primitive>,
+    /// How many times thicker than [`LIMB_RADIUS`] and the joints' radii the figure and the
+    /// seat are drawn (1, or more at a small scale: [`Scene::thick_at`]).
+    pub figure_scale: f64,
 }
 
 impl Scene {
@@ -73,27 +80,36 @@ impl Scene {
         Self {
             background,
             primitives: Vec::new(),
+            figure_scale: 1.0,
         }
+    }
+
+    /// Draws the figure and the seat no thinner than [`LEAST_LIMB_PX`] a limb's half at a view
+    /// of `px` cm a pixel.
+    pub fn thick_at(&mut self, px: f64) {
+        self.figure_scale = (LEAST_LIMB_PX * px / LIMB_RADIUS).max(1.0);
     }
 
     /// Adds the thigh and shank, which never move.
     pub fn scenery(&mut self, body: &Body) {
         let [hip, knee, foot] = body.scenery();
-        self.line(hip, knee, LIMB_RADIUS, SCENERY);
-        self.line(knee, foot, LIMB_RADIUS, SCENERY);
+        let radius = LIMB_RADIUS * self.figure_scale;
+        self.line(hip, knee, radius, SCENERY);
+        self.line(knee, foot, radius, SCENERY);
     }
 
     /// Adds the moving segments, the joints and the fingertip at `joints`, in `style`.
     pub fn figure_at(&mut self, joints: &Joints, style: FigureStyle) {
+        let scale = style.scale * self.figure_scale;
         for (k, (a, b)) in joints.segments().into_iter().enumerate() {
-            self.line(a, b, LIMB_RADIUS * style.scale, style.limbs[k]);
+            self.line(a, b, LIMB_RADIUS * scale, style.limbs[k]);
         }
         for &p in &joints.0[..joints.0.len() - 1] {
-            self.disc(p, JOINT_RADIUS * style.scale, style.joints);
+            self.disc(p, JOINT_RADIUS * scale, style.joints);
         }
         self.disc(
             joints.fingertip(),
-            FINGERTIP_RADIUS * style.scale,
+            FINGERTIP_RADIUS * scale,
             style.fingertip,
         );
     }
@@ -255,6 +271,28 @@ impl FigureStyle {
 mod tests {
     use super::*;
     use crate::model::body::DEFAULT_START;
+
+    /// Thin where a centimetre is many pixels, no thinner than 3.5 px a limb's half where it is
+    /// few: at 2 px a centimetre the limbs are drawn 1.75 cm in half-thickness, and the joints
+    /// in proportion.
+    #[test]
+    fn the_figure_is_never_drawn_thinner_than_its_least_pixels() {
+        let body = Body::default();
+        let radii = |px_per_cm: f64| {
+            let mut scene = Scene::new(BACKGROUND);
+            scene.thick_at(1.0 / px_per_cm);
+            scene.figure_at(&body.joints(&DEFAULT_START), FigureStyle::SOLID);
+            let radius = |k: usize| match scene.primitives[k].shape {
+                Shape::Capsule { radius, .. } => radius,
+                _ => unreachable!("limbs and joints are capsules"),
+            };
+            (radius(0), radius(3))
+        };
+        assert_eq!(radii(10.0), (LIMB_RADIUS, JOINT_RADIUS));
+        let (limb, joint) = radii(2.0);
+        assert!((limb * 2.0 - LEAST_LIMB_PX).abs() < 1e-12, "{limb}");
+        assert!((joint / limb - JOINT_RADIUS / LIMB_RADIUS).abs() < 1e-12);
+    }
 
     #[test]
     fn the_figure_draws_scenery_limbs_joints_and_the_fingertip_in_order() {

@@ -291,6 +291,8 @@ export const COLOURS = {
   fingertip: [0xd5, 0x5e, 0x00],
 };
 export const RADII = { limb: 1.0, joint: 1.8, fingertip: 1.5 };
+/** The least half-thickness of a limb as drawn, in pixels (src/render/scene.rs, LEAST_LIMB_PX). */
+export const LEAST_LIMB_PX = 3.5;
 
 /** Hip, shoulder, elbow and fingertip (cm) of the default body at `posture` (eq. 1-2). */
 export function joints(posture = [90, 180, 90], lengths = [50, 33, 45]) {
@@ -304,17 +306,22 @@ export function joints(posture = [90, 180, 90], lengths = [50, 33, 45]) {
   return points;
 }
 
-/** The figure's shapes in drawing order, as [a, b, radius, colour]. */
-export function figureShapes(posture) {
+/**
+ * The figure's shapes in drawing order, as [a, b, radius, colour], at a view of `scale` pixels
+ * a centimetre: where a limb would be under LEAST_LIMB_PX, the figure is drawn thicker.
+ */
+export function figureShapes(posture, scale = Infinity) {
   const j = joints(posture);
   const knee = [45, 0];
   const foot = [45, -45];
+  const thick = Math.max(1, LEAST_LIMB_PX / (scale * RADII.limb));
+  const [limb, joint, fingertip] = [RADII.limb, RADII.joint, RADII.fingertip].map((r) => r * thick);
   return [
-    [j[0], knee, RADII.limb, COLOURS.scenery],
-    [knee, foot, RADII.limb, COLOURS.scenery],
-    ...[0, 1, 2].map((k) => [j[k], j[k + 1], RADII.limb, COLOURS.limb]),
-    ...[0, 1, 2].map((k) => [j[k], j[k], RADII.joint, COLOURS.joint]),
-    [j[3], j[3], RADII.fingertip, COLOURS.fingertip],
+    [j[0], knee, limb, COLOURS.scenery],
+    [knee, foot, limb, COLOURS.scenery],
+    ...[0, 1, 2].map((k) => [j[k], j[k + 1], limb, COLOURS.limb]),
+    ...[0, 1, 2].map((k) => [j[k], j[k], joint, COLOURS.joint]),
+    [j[3], j[3], fingertip, COLOURS.fingertip],
   ];
 }
 
@@ -351,7 +358,7 @@ export function sameColour(found, wanted, tolerance = 3) {
  * background. Returns counts of what was checked; throws on the first wrong pixel.
  */
 export function checkFigure(image, view, posture = [90, 180, 90], extra = []) {
-  const shapes = [...extra, ...figureShapes(posture)];
+  const shapes = [...extra, ...figureShapes(posture, view.scale)];
   const edge = 2.0 / view.scale;
   const toPx = ([x, y]) => [view.originX + x * view.scale, view.originY - y * view.scale];
   const toWorld = ([px, py]) => [(px - view.originX) / view.scale, (view.originY - py) / view.scale];
