@@ -1707,13 +1707,17 @@ fn run_until(job: &mut dyn Job, clock: fn() -> f64, until: f64) -> bool {
 /// The layers figure `preset` opens with: its own (the joint angles among them where the
 /// figure names them, Fig. 2) and the annotations that make its point — the scale bar always,
 /// the part within reach of an obstacle that reaches beyond it, and the stored postures'
-/// classes where it shows them with the JTO lines (Fig. 9).
+/// classes where it shows them with the JTO lines (Fig. 9), in place of their hand locations:
+/// the same hands, grey and sized by weight, lay under the classes' discs and diamonds and,
+/// near the target, looked like more obstacles.
 fn annotated(preset: &Preset) -> Layers {
     let layers = preset.layers();
+    let classes = layers.knowledge && layers.construction;
     Layers {
         scale: true,
         within: layers.obstacles,
-        classes: layers.knowledge && layers.construction,
+        classes,
+        knowledge: layers.knowledge && !classes,
         ..layers
     }
 }

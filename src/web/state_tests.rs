@@ -848,18 +848,24 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
 }
 
 /// Each figure opens with the annotations that make its point: the scale bar in every one, the
-/// joint angles in Fig. 2, the stored postures' classes in Fig. 9, and the joint angles on
-/// demand in any other.
+/// joint angles in Fig. 2, the stored postures' classes in Fig. 9 (in place of their grey hand
+/// locations, Fig. 4's), and the joint angles on demand in any other.
 #[test]
 fn figures_open_with_their_annotations_and_the_angles_are_a_layer() {
     let mut state = sized("", still);
-    for (index, angles, classes) in [(1, true, false), (8, false, true), (10, false, false)] {
+    let cases = [
+        (1, true, false, false),
+        (3, false, false, true),
+        (8, false, true, false),
+        (10, false, false, false),
+    ];
+    for (index, angles, classes, knowledge) in cases {
         state.update(Msg::Preset { index, variant: 0 });
         let layers = state.layers();
         assert!(layers.scale, "Fig. {}", index + 1);
         assert_eq!(
-            (layers.angles, layers.classes),
-            (angles, classes),
+            (layers.angles, layers.classes, layers.knowledge),
+            (angles, classes, knowledge),
             "Fig. {}",
             index + 1
         );
