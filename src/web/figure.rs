@@ -74,6 +74,35 @@ pub struct Label {
     pub text: String,
     pub at: [f64; 2],
     pub kind: LabelKind,
+    /// The point it names, for the names placed where the room is, away from it: a thin line
+    /// joins the two where the name lies far from it ([`Label::leader_line`]).
+    pub leader: Option<[f64; 2]>,
+}
+
+/// How far (CSS px) a name's box may lie from the point it names without a leader line.
+const LEADER_AFTER_PX: f64 = 24.0;
+
+impl Label {
+    /// This label, naming `point`.
+    fn pointing(self, point: [f64; 2]) -> Self {
+        Self {
+            leader: Some(point),
+            ..self
+        }
+    }
+
+    /// The leader line from the point it names to the nearest point of its box, where the box
+    /// lies more than [`LEADER_AFTER_PX`] from the point (a crowded corner: Fig. 20's names).
+    pub fn leader_line(&self) -> Option<[[f64; 2]; 2]> {
+        let point = DVec2::from(self.leader?);
+        let half = DVec2::new(
+            half_width(&self.text),
+            8.0 * self.text.lines().count() as f64,
+        );
+        let at = DVec2::from(self.at);
+        let end = point.clamp(at - half, at + half);
+        (end.distance(point) > LEADER_AFTER_PX).then_some([point.to_array(), end.to_array()])
+    }
 }
 
 /// The viewports of `count` panels in a canvas of `size` physical pixels, each below a title
@@ -239,6 +268,7 @@ pub fn panel_labels(
             y / pixel_ratio - TITLE_CSS_PX / 2.0,
         ],
         kind: LabelKind::Title,
+        leader: None,
     }];
     let px = 1.0 / panel.view.scale;
     let room = Room::of(panel, layers, pixel_ratio, &[]);
@@ -305,6 +335,7 @@ pub fn panel_labels(
             text: format!("{SCALE_BAR_CM:.0} cm"),
             at: [x, y - 8.0 / pixel_ratio - 8.0],
             kind: LabelKind::Scale,
+            leader: None,
         });
     }
     // Only what lies in the panel is named: framed on its obstacle (Fig. 11, 17), a JTO line's
@@ -390,11 +421,7 @@ pub fn truth_labels(
             let elbow = css(panel.task.body.joints(&posture).0[2]);
             let at = room.name_beside(elbow, &text, &taken);
             taken.push(at);
-            Label {
-                at,
-                text,
-                kind: LabelKind::Point,
-            }
+            point_label(text, at).pointing(elbow)
         })
         .collect();
     let [left, right] = [x, x + w].map(|v| v / pixel_ratio);
@@ -465,7 +492,7 @@ fn hit_label(
         .min_by(|p, q| obstacle.gap(*p).total_cmp(&obstacle.gap(*q)))?;
     let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
     let at = room.name_beside(css(touching), &text, &taken);
-    Some(point_label(text, at))
+    Some(point_label(text, at).pointing(css(touching)))
 }
 
 /// A name of a point of the reach (T, V1, a limb that would hit) at `at`.
@@ -474,6 +501,7 @@ fn point_label(text: String, at: [f64; 2]) -> Label {
         text,
         at,
         kind: LabelKind::Point,
+        leader: None,
     }
 }
 
@@ -511,7 +539,9 @@ fn class_example_labels(
                 text: text.to_owned(),
                 at,
                 kind,
+                leader: None,
             }
+            .pointing(shoulder.to_array())
         })
         .collect()
 }
@@ -846,11 +876,13 @@ fn side_labels(
             text: "above".to_owned(),
             at: above,
             kind: LabelKind::Above,
+            leader: None,
         });
         labels.push(Label {
             text: "below".to_owned(),
             at: below,
             kind: LabelKind::Below,
+            leader: None,
         });
     }
     labels
@@ -966,6 +998,7 @@ fn delay_labels(
                 text: format!("{:.0} %", delay * 100.0),
                 at: clear_of(at, &mut taken, 34.0),
                 kind: LabelKind::Point,
+                leader: None,
             })
         })
         .collect()
@@ -1063,6 +1096,7 @@ fn named_postures(
             },
             at,
             kind: LabelKind::Posture,
+            leader: None,
         })
         .collect()
 }
@@ -1114,12 +1148,14 @@ fn angle_labels(
             text: format!("θ{}", j + 1),
             at,
             kind: LabelKind::AngleTag,
+            leader: None,
         });
     }
     let values = (0..3).map(|j| Label {
         text: format!("θ{} = {:.0}°", j + 1, posture.0[j]),
         at: [corner[0] + 8.0, corner[1] + 14.0 + 16.0 * j as f64],
         kind: LabelKind::Angle,
+        leader: None,
     });
     tags.extend(values);
     tags
@@ -1138,6 +1174,7 @@ pub fn space_axes(body: &Body, rect: [u32; 4], hip_angle: f64, pixel_ratio: f64)
         text,
         at,
         kind: LabelKind::Axis,
+        leader: None,
     };
     vec![
         axis(

@@ -524,7 +524,8 @@ impl Page {
             .iter()
             .map(|l| {
                 format!(
-                    "<span class=\"label label-{}\" style=\"left:{:.1}px;top:{:.1}px\">{}</span>",
+                    "{}<span class=\"label label-{}\" style=\"left:{:.1}px;top:{:.1}px\">{}</span>",
+                    l.leader_line().map_or(String::new(), leader),
                     l.kind.name(),
                     l.at[0],
                     l.at[1],
@@ -686,6 +687,18 @@ fn label_layer(canvas: &HtmlCanvasElement) -> Result<Element, String> {
 }
 
 /// `text` with the characters HTML gives a meaning escaped.
+/// A leader line from `from` to `to` (CSS px): a thin rule turned about its start.
+fn leader([from, to]: [[f64; 2]; 2]) -> String {
+    let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+    format!(
+        "<span class=\"leader\" style=\"left:{:.1}px;top:{:.1}px;width:{:.1}px;transform:rotate({:.1}deg)\"></span>",
+        from[0],
+        from[1],
+        dx.hypot(dy),
+        dy.atan2(dx).to_degrees()
+    )
+}
+
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")

@@ -1212,7 +1212,31 @@ fn fig_20_draws_the_target_posture_without_the_obstacle_through_it() {
     let hit = collider.hit(&Collider::segments(&task.body, &joints, &task.contact));
     assert_eq!(hit.map(|h| h.segment_name()), Some("forearm"));
     let labels = state.labels();
-    assert!(labels.iter().any(|l| l.text == "TP: forearm would hit"));
+    let named = labels.iter().find(|l| l.text == "TP: forearm would hit");
+    let named = named.expect("TP named");
+    // It names a point of TP's forearm; placed far from it, in a crowded corner, a leader line
+    // joins them, ending at the name's box.
+    let corner = DVec2::new(f64::from(panels[0].rect[0]), f64::from(panels[0].rect[1]));
+    let css = |w: DVec2| panels[0].view.to_px(w) + corner;
+    let point = DVec2::from(named.leader.expect("the point it names"));
+    let on_forearm =
+        crate::model::obstacle::distance_to_segment(point, css(joints.0[2]), css(joints.0[3]));
+    assert!(on_forearm < 1.0, "{on_forearm} px off the forearm");
+    let half = DVec2::new(3.5 * named.text.len() as f64, 8.0);
+    let gap = ((DVec2::from(named.at) - point).abs() - half)
+        .max(DVec2::ZERO)
+        .length();
+    match named.leader_line() {
+        Some([from, to]) => {
+            assert_eq!(DVec2::from(from), point);
+            let to = DVec2::from(to) - DVec2::from(named.at);
+            assert!(
+                to.x.abs() <= half.x + 1e-9 && to.y.abs() <= half.y + 1e-9,
+                "{to}"
+            );
+        }
+        None => assert!(gap <= 24.0, "{gap} px away without a leader"),
+    }
     let legend = state.legend(state.layers(), &labels);
     assert!(legend.iter().any(|e| e.label.starts_with("TP: ")));
 }
