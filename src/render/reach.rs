@@ -830,6 +830,13 @@ mod tests {
         View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 10.0)
     }
 
+    /// The colours of the primitives drawn for `task` and `outcome` with `layers`, in order.
+    fn drawn_colours(task: &Task, outcome: &Outcome, layers: Layers) -> Vec<Color> {
+        let view = view();
+        let drawn = scene(&input(task, outcome, &view, layers));
+        drawn.primitives.iter().map(|p| p.color).collect()
+    }
+
     fn input<'a>(
         task: &'a Task,
         outcome: &'a Outcome,
@@ -886,14 +893,12 @@ mod tests {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig15-moving-the-via-point.json"
         ));
-        let view = view();
         let layers = Layers {
             attempts: true,
             figure: true,
             ..Layers::NONE
         };
-        let drawn = scene(&input(&task, &outcome, &view, layers));
-        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let colours = drawn_colours(&task, &outcome, layers);
         let last_limb = colours.iter().rposition(|&c| c == LIMB).unwrap();
         let first_limb = colours.iter().position(|&c| c == LIMB).unwrap();
         let tried = outcome.avoidance.as_ref().unwrap().attempts.len();
@@ -918,14 +923,12 @@ mod tests {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig03-task-demands.json"
         ));
-        let view = view();
         let layers = Layers {
             knowledge: true,
             target: true,
             ..Layers::NONE
         };
-        let drawn = scene(&input(&task, &outcome, &view, layers));
-        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let colours = drawn_colours(&task, &outcome, layers);
         let last_target = colours.iter().rposition(|&c| c == palette::TARGET).unwrap();
         let hands = colours[last_target..]
             .iter()
@@ -936,8 +939,7 @@ mod tests {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig04-hand-locations.json"
         ));
-        let drawn = scene(&input(&task, &outcome, &view, layers));
-        let colours: Vec<Color> = drawn.primitives.iter().map(|p| p.color).collect();
+        let colours = drawn_colours(&task, &outcome, layers);
         let first_target = colours.iter().position(|&c| c == palette::TARGET).unwrap();
         assert!(!colours[first_target..].contains(&palette::KNOWLEDGE));
     }
