@@ -354,11 +354,14 @@ fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     }
 }
 
-/// The via point of every movement tried, a hollow diamond, over the figure, whose arm passes
-/// close by them and would hide them (Fig. 15's V1 and V2 lay under its elbow).
+/// The via point of every movement tried, a hollow diamond filled with the paper's colour, over
+/// the figure, whose arm passes close by them and would hide them (Fig. 15's V1 and V2 lay
+/// under its elbow).
 fn tried_via_points(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     let size = DVec2::splat(7.0 * px);
     for attempt in &avoidance.attempts {
+        // On the paper's colour, so that a hollow diamond on a limb still reads as one.
+        scene.rect(attempt.via.point, size, 45.0, 0.0, BACKGROUND);
         scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
     }
 }
@@ -887,7 +890,7 @@ mod tests {
     }
 
     /// Fig. 15's tried via points, V1 and V2, are drawn over the figure, whose elbow passes
-    /// over them; the movements tried stay under it.
+    /// over them, each filled with the paper's colour; the movements tried stay under it.
     #[test]
     fn the_tried_via_points_are_drawn_over_the_figure() {
         let (task, outcome) = solved(include_str!(
@@ -914,6 +917,9 @@ mod tests {
             .iter()
             .filter(|&&c| c == palette::ATTEMPT);
         assert!(before.count() > tried, "the movements' dots under it");
+        let filled = colours[last_limb..].windows(2);
+        let filled = filled.filter(|w| w == &[BACKGROUND, palette::ATTEMPT]);
+        assert_eq!(filled.count(), tried, "each filled with the paper's colour");
     }
 
     /// Fig. 3's few stored postures are drawn whole, and their hands, the dots sized by weight,
