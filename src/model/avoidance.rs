@@ -423,6 +423,11 @@ impl Scene<'_> {
         collider.hit(&self.segments(posture)).is_none()
     }
 
+    /// The first obstacle a limb of the figure at `posture` touches, and the limb.
+    pub(crate) fn hit(&self, posture: &Posture) -> Option<Hit> {
+        self.collider().hit(&self.segments(posture))
+    }
+
     pub(crate) fn jto(&self, obstacle: usize) -> JtoLine {
         JtoLine::new(self.body, &self.obstacles[obstacle], self.reach())
     }

@@ -135,6 +135,13 @@ impl Task {
         self.scene().side_of_joints(jto, joints)
     }
 
+    /// The first obstacle a limb of the figure at `posture` touches, and the limb, as the search
+    /// checks postures (the limbs `avoidance.limb_thickness` thick): Fig. 20's TP, planned
+    /// without the obstacle, drawn and named with its forearm through it.
+    pub fn hit(&self, posture: &Posture) -> Option<obstacle::Hit> {
+        self.scene().hit(posture)
+    }
+
     /// The JTO line of obstacle `index` as the search draws it (Fig. 9): from the hip to the
     /// centre of the obstacle's part within the body's reach.
     pub fn jto(&self, index: usize) -> Option<JtoLine> {

@@ -582,9 +582,8 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
 fn compared(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
     let joints = task.body.joints(posture);
     let segments = Collider::segments(&task.body, &joints, &task.contact);
-    let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
-    let hit = collider.hit(&segments);
-    collision_figure(scene, &joints, &segments, hit.map(|h| h.segment), px);
+    let hit = task.hit(posture).map(|h| h.segment);
+    collision_figure(scene, &joints, &segments, hit, px);
 }
 
 /// A faint mauve figure with its limb `hit` (of `segments`) dark red and crossed: the straight

@@ -462,11 +462,9 @@ fn compared_label(
     room: &Room,
     named: &[Label],
 ) -> Option<Label> {
-    let task = panel.task;
-    let joints = task.body.joints(&panel.compared?);
-    let segments = Collider::segments(&task.body, &joints, &task.contact);
-    let collider = Collider::new(&task.obstacles, task.avoidance.limb_thickness);
-    let Some(hit) = collider.hit(&segments) else {
+    let (task, posture) = (panel.task, panel.compared?);
+    let joints = task.body.joints(&posture);
+    let Some(hit) = task.hit(&posture) else {
         let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
         let at = room.name_beside(css(joints.fingertip()), "TP", &taken);
         return Some(point_label("TP".to_owned(), at));

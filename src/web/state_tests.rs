@@ -1149,12 +1149,7 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
 #[test]
 fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
     for size in [[358, 340], [694, 364]] {
-        let mut state = sized("", still);
-        state.update(Msg::Resize {
-            size,
-            pixel_ratio: 1.0,
-        });
-        open_preset(&mut state, 14, 0);
+        let state = figure_at(14, size);
         let panel = &state.panels_shown()[0];
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let avoidance = panel.outcome.avoidance.as_ref().unwrap();
@@ -1211,6 +1206,7 @@ fn fig_20_draws_the_target_posture_without_the_obstacle_through_it() {
     let collider = Collider::new(&task.obstacles, 0.0);
     let hit = collider.hit(&Collider::segments(&task.body, &joints, &task.contact));
     assert_eq!(hit.map(|h| h.segment_name()), Some("forearm"));
+    assert_eq!(task.hit(&tp), hit, "as the page draws and names it");
     let labels = state.labels();
     let named = labels.iter().find(|l| l.text == "TP: forearm would hit");
     let named = named.expect("TP named");
@@ -1312,12 +1308,7 @@ fn fig_20_names_the_checks_postures_a_and_b() {
 fn the_jto_lines_side_names_lie_off_the_limbs() {
     for size in [[1000, 700], [380, 420]] {
         for figure in [9, 12, 14, 18, 19] {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size,
-                pixel_ratio: 1.0,
-            });
-            open_preset(&mut state, figure - 1, 0);
+            let state = figure_at(figure - 1, size);
             let labels = state.labels();
             let sides: Vec<&Label> = labels
                 .iter()
@@ -1382,12 +1373,7 @@ fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
 #[test]
 fn fig_2_names_its_angles_apart() {
     for size in [[1000, 700], [694, 378], [380, 420]] {
-        let mut state = sized("", still);
-        state.update(Msg::Resize {
-            size,
-            pixel_ratio: 1.0,
-        });
-        open_preset(&mut state, 1, 0);
+        let state = figure_at(1, size);
         let tags: Vec<Label> = state
             .labels()
             .into_iter()
@@ -1492,17 +1478,24 @@ fn the_legend_names_the_configuration_space_map_while_it_is_open() {
     assert!(names(&state).is_empty());
 }
 
+/// Figure `index` (0 to 19) opened on a canvas of `size` CSS pixels
+/// at a pixel ratio of 1.
+fn figure_at(index: usize, size: [u32; 2]) -> State {
+    let mut state = sized("", still);
+    state.update(Msg::Resize {
+        size,
+        pixel_ratio: 1.0,
+    });
+    open_preset(&mut state, index, 0);
+    state
+}
+
 /// Opens every figure at each of `sizes` (CSS px, pixel ratio 1), and has `visit` look at the
 /// state, the figure's number and the size.
 fn each_figure(sizes: &[[u32; 2]], mut visit: impl FnMut(&State, usize, [u32; 2])) {
     for &size in sizes {
         for index in 0..presets().len() {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size,
-                pixel_ratio: 1.0,
-            });
-            open_preset(&mut state, index, 0);
+            let state = figure_at(index, size);
             visit(&state, index + 1, size);
         }
     }
@@ -1600,12 +1593,7 @@ fn the_via_points_names_keep_off_the_limbs() {
 #[test]
 fn fig_9_names_its_example_postures_a_and_b() {
     for size in [[390, 520], [1000, 700]] {
-        let mut state = sized("", still);
-        state.update(Msg::Resize {
-            size,
-            pixel_ratio: 1.0,
-        });
-        open_preset(&mut state, 8, 0);
+        let state = figure_at(8, size);
         let panel = &state.panels_shown()[0];
         let examples = crate::render::annotate::class_examples(panel.task).unwrap();
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
