@@ -188,7 +188,7 @@ fn bar_box(view: &View, right: DVec2) -> (DVec2, DVec2) {
 
 /// The segments (world cm) of what every panel draws, whatever its layers: the seat's thigh and
 /// shank, and the limbs of the start posture and of the posture the movement ends in (the start
-/// when nothing moves). The scale bar keeps off them, and so do the figure's names.
+/// when nothing moves). The scale bar keeps off them.
 pub fn always_drawn(task: &Task, outcome: &Outcome) -> Vec<(DVec2, DVec2)> {
     let body = &task.body;
     let end = outcome

@@ -249,6 +249,9 @@ pub fn angle_handle(obstacle: &Obstacle) -> DVec2 {
     }
 }
 
+/// Half the width of the drawn hand path (pixels).
+pub const PATH_HALF_PX: f64 = 1.5;
+
 /// The scene for `input`.
 pub fn scene(input: &ReachInput) -> Scene {
     drawn_scene(input).0
@@ -288,7 +291,13 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.strobe, |s| strobe(s, task, &outcome.trajectory));
     drawing.layer(
         |l| &mut l.path,
-        |s| s.path(&outcome.trajectory.contact_path(), 1.5 * px, palette::PATH),
+        |s| {
+            s.path(
+                &outcome.trajectory.contact_path(),
+                PATH_HALF_PX * px,
+                palette::PATH,
+            )
+        },
     );
     let posture = outcome
         .trajectory
@@ -297,8 +306,8 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.figure, |s| figure(s, task, &posture, px));
     // The construction over the figure, whose limbs would hide the beams and via points.
     if let Some(avoidance) = &outcome.avoidance {
-        drawing.layer(|l| &mut l.attempts, |s| tried_via_points(s, avoidance, px));
         drawing.layer(|l| &mut l.construction, |s| construction(s, avoidance, px));
+        drawing.layer(|l| &mut l.attempts, |s| tried_via_points(s, avoidance, px));
     }
     drawing.layer(
         |l| &mut l.angles,
@@ -354,17 +363,27 @@ fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     }
 }
 
-/// The via point of every movement tried, a hollow diamond filled with the paper's colour, over
-/// the figure, whose arm passes close by them and would hide them (Fig. 15's V1 and V2 lay
-/// under its elbow).
+/// The via point of every movement tried but the via points the reach settled on (drawn
+/// solid by [`construction`]), a hollow diamond filled with the paper's colour, over
+/// the figure and the via-point line, whose arm and dashes pass through them and would hide
+/// them (Fig. 15's V1 and V2 lay under its elbow; at 7 px, V1 was lost among the dashes).
 fn tried_via_points(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
-    let size = DVec2::splat(7.0 * px);
-    for attempt in &avoidance.attempts {
+    let size = DVec2::splat(VIA_MARK_PX * px);
+    let settled = |p: DVec2| {
+        avoidance
+            .via_steps
+            .iter()
+            .any(|s| s.via.point.distance(p) < 1e-9)
+    };
+    for attempt in avoidance.attempts.iter().filter(|a| !settled(a.via.point)) {
         // On the paper's colour, so that a hollow diamond on a limb still reads as one.
         scene.rect(attempt.via.point, size, 45.0, 0.0, BACKGROUND);
-        scene.rect(attempt.via.point, size, 45.0, 1.5 * px, palette::ATTEMPT);
+        scene.rect(attempt.via.point, size, 45.0, 2.0 * px, palette::ATTEMPT);
     }
 }
+
+/// The side of a via point's diamond (pixels).
+const VIA_MARK_PX: f64 = 9.0;
 
 /// The figure at `posture`, and the contact point where it is not the fingertip.
 fn figure(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
@@ -550,7 +569,7 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
                 palette::CONSTRUCTION,
             );
         }
-        let size = DVec2::splat(7.0 * px);
+        let size = DVec2::splat(VIA_MARK_PX * px);
         scene.rect(via.point, size, 45.0, 0.0, palette::CONSTRUCTION);
     }
 }
@@ -891,7 +910,7 @@ mod tests {
     /// Fig. 15's tried via points, V1 and V2, are drawn over the figure, whose elbow passes
     /// over them, each filled with the paper's colour; the movements tried stay under it.
     #[test]
-    fn the_tried_via_points_are_drawn_over_the_figure() {
+    fn the_tried_via_points_are_drawn_over_the_figure_and_the_via_line() {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig15-moving-the-via-point.json"
         ));
@@ -903,7 +922,14 @@ mod tests {
         let colours = drawn_colours(&task, &outcome, layers);
         let last_limb = colours.iter().rposition(|&c| c == LIMB).unwrap();
         let first_limb = colours.iter().position(|&c| c == LIMB).unwrap();
-        let tried = outcome.avoidance.as_ref().unwrap().attempts.len();
+        let avoidance = outcome.avoidance.as_ref().unwrap();
+        let settled = avoidance.via_steps[0].via.point;
+        // V1 and V2's movements; V3's, which the reach settled on, are drawn solid.
+        let tried = avoidance.attempts.iter();
+        let tried = tried
+            .filter(|a| a.via.point.distance(settled) > 1e-9)
+            .count();
+        assert!(tried > 0 && tried < avoidance.attempts.len());
         let after = colours[last_limb..]
             .iter()
             .filter(|&&c| c == palette::ATTEMPT);
@@ -919,6 +945,19 @@ mod tests {
         let filled = colours[last_limb..].windows(2);
         let filled = filled.filter(|w| w == &[BACKGROUND, palette::ATTEMPT]);
         assert_eq!(filled.count(), tried, "each filled with the paper's colour");
+        let with_line = Layers {
+            construction: true,
+            ..layers
+        };
+        let colours = drawn_colours(&task, &outcome, with_line);
+        let line = colours.iter().rposition(|&c| c == palette::CONSTRUCTION);
+        let last_fill = colours.iter().rposition(|&c| c == BACKGROUND).unwrap();
+        let first_diamond = last_fill + 2 - tried * 2;
+        assert_eq!(colours[first_diamond], BACKGROUND);
+        assert!(
+            line.unwrap() < first_diamond,
+            "the via line under the diamonds"
+        );
     }
 
     /// Fig. 3's few stored postures are drawn whole, and their hands, the dots sized by weight,

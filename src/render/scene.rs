@@ -90,6 +90,14 @@ impl Scene {
         self.figure_scale = (LEAST_LIMB_PX * px / LIMB_RADIUS).max(1.0);
     }
 
+    /// How wide the figure is drawn at `px_per_cm` pixels a centimetre, as [`Scene::thick_at`]
+    /// draws it: a limb's half-thickness and a joint disc's radius, in pixels. A name must keep
+    /// this far off a limb's line, which is all the model knows of it.
+    pub fn figure_radii_px(px_per_cm: f64) -> [f64; 2] {
+        let limb = (LIMB_RADIUS * px_per_cm).max(LEAST_LIMB_PX);
+        [limb, limb * JOINT_RADIUS / LIMB_RADIUS]
+    }
+
     /// Adds the thigh and shank, which never move.
     pub fn scenery(&mut self, body: &Body) {
         let [hip, knee, foot] = body.scenery();
@@ -292,6 +300,12 @@ mod tests {
         let (limb, joint) = radii(2.0);
         assert!((limb * 2.0 - LEAST_LIMB_PX).abs() < 1e-12, "{limb}");
         assert!((joint / limb - JOINT_RADIUS / LIMB_RADIUS).abs() < 1e-12);
+        for px_per_cm in [2.0, 10.0] {
+            let [limb, joint] = Scene::figure_radii_px(px_per_cm);
+            let (drawn_limb, drawn_joint) = radii(px_per_cm);
+            assert!((limb - drawn_limb * px_per_cm).abs() < 1e-12, "{limb}");
+            assert!((joint - drawn_joint * px_per_cm).abs() < 1e-12, "{joint}");
+        }
     }
 
     #[test]

@@ -17,7 +17,7 @@ use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{self, Layers, NAMED_POSTURES, palette};
-use crate::render::scene::{FINGERTIP, SCENERY};
+use crate::render::scene::{FINGERTIP, SCENERY, Scene};
 use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
@@ -290,7 +290,7 @@ pub fn panel_labels(
         let named: Vec<[f64; 2]> = labels.iter().skip(1).map(|l| l.at).collect();
         let row = layers
             .attempts
-            .then(|| room.own_places(&points, &named))
+            .then(|| room.via_names(&points, &named))
             .flatten();
         let mut taken: Vec<[f64; 2]> = Vec::new();
         for (i, &p) in points.iter().enumerate() {
@@ -301,7 +301,7 @@ pub fn panel_labels(
                 },
                 |row| row[i],
             );
-            labels.push(point(format!("V{}", i + 1), at));
+            labels.push(point(format!("V{}", i + 1), at).pointing(p));
         }
         let sides = side_labels(avoidance, px, &css, &labels, &room);
         labels.extend(sides);
@@ -556,21 +556,39 @@ pub(crate) struct Room<'a> {
     /// The panel's top-left corner in the canvas (physical pixels).
     corner: DVec2,
     pixel_ratio: f64,
-    /// The segments a name must keep off (CSS px): the limbs of the start, via and target
-    /// postures and the seat, and, where their layers are on, the hand path, the strobe's
-    /// postures and the straight move's posture at its contact.
-    limbs: Vec<[DVec2; 2]>,
+    /// What a name must keep off (CSS px), each as wide as it is drawn: the limbs and joints
+    /// of the start, via and target postures and the seat, and, where their layers are on, the
+    /// hand path, the strobe's postures and the straight move's posture at its contact.
+    limbs: Vec<Stroke>,
+}
+
+/// A drawn line a name must keep off: its ends (CSS px; one point for a joint's disc) and how
+/// far out from the line it is drawn.
+#[derive(Clone, Copy)]
+struct Stroke {
+    ends: [DVec2; 2],
+    half: f64,
+}
+
+impl Stroke {
+    /// Whether the stroke touches a name of half-size `half` centred at `at`: some point
+    /// every 3 px along it lies within the name's box grown by the stroke's half-width.
+    fn meets(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        let [a, b] = self.ends;
+        let grown = half.map(|h| h + self.half);
+        let steps = (a.distance(b) / 3.0).ceil().max(1.0);
+        (0..=steps as u32)
+            .map(|i| a.lerp(b, f64::from(i) / steps))
+            .any(|p| overlap(p.to_array(), at, grown))
+    }
 }
 
 impl<'a> Room<'a> {
     /// The room for names in `panel` with `layers` drawn: off its [`limbs`] and those of
     /// the postures `also` drawn (Fig. 20's A and B).
     fn of(panel: &'a PanelShown<'a>, layers: Layers, pixel_ratio: f64, also: &[Posture]) -> Self {
-        let css = panel.css(pixel_ratio);
-        let mut segments = limbs(panel, layers, &css);
-        let body = &panel.task.body;
-        let more = also.iter().flat_map(|p| body.joints(p).segments());
-        segments.extend(more.map(|(a, b)| [a, b].map(|j| DVec2::from(css(j)))));
+        let mut segments = limbs(panel, layers, pixel_ratio);
+        segments.extend(figure_strokes(panel, also, pixel_ratio));
         Self {
             panel,
             corner: DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])),
@@ -582,12 +600,7 @@ impl<'a> Room<'a> {
     /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
     /// obstacles and off the limbs of the start, via and target postures and the seat.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
-        let on_limb = |[a, b]: &[DVec2; 2]| {
-            let steps = (a.distance(*b) / 3.0).ceil().max(1.0);
-            (0..=steps as u32)
-                .map(|i| a.lerp(*b, f64::from(i) / steps))
-                .any(|p| overlap(p.to_array(), at, half))
-        };
+        let on_limb = |stroke: &Stroke| stroke.meets(at, half);
         !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb) && self.inside(at, half)
     }
 
@@ -624,9 +637,18 @@ impl<'a> Room<'a> {
     /// diagonally: up and right, else the first of the other diagonals, then twice and three
     /// times as far out, that is [free](Self::free) and meets no name in `taken`.
     fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
-        let ways = [[1.0, -1.0], [1.0, 1.0], [-1.0, -1.0], [-1.0, 1.0]];
+        let ways = [
+            [1.0, -1.0],
+            [1.0, 1.0],
+            [-1.0, -1.0],
+            [-1.0, 1.0],
+            [0.0, -1.4],
+            [0.0, 1.4],
+            [1.4, 0.0],
+            [-1.4, 0.0],
+        ];
         let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
-        [1.0, 2.0, 3.0]
+        [1.0, 2.0, 3.0, 4.0, 5.0]
             .into_iter()
             .flat_map(|out| ways.map(|way| place(way, out)))
             .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
@@ -634,16 +656,38 @@ impl<'a> Room<'a> {
     }
 
     /// The names of via points a clearance step apart (`points`, CSS px; Fig. 15's V1, V2,
-    /// V3), each nearer its own point than any other so that none is read as its neighbour's:
-    /// for each, the first place on a diagonal or an axis 14 to 42 px out that is
-    /// [free](Self::free), meets no name in `named` or placed before, and is at most two thirds
-    /// as far from its point as from any other; else, where the points lie too close for that
-    /// (a phone), the [row beside their line](Self::row_beside). `None` for fewer than two
-    /// points, or where neither fits.
-    fn own_places(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
+    /// V3), each read as its own point's and none as its neighbour's, off the limbs as they are
+    /// drawn wherever that fits: each name [nearest its own point](Self::own_places); else [in
+    /// a row](Self::row_beside) beside their line, near it and then further out, joined to
+    /// their points by leader lines (on a phone the figure's thick arm may cover every place
+    /// near a point: Fig. 15's V2); else each joined to its own point from further out; else in
+    /// a row near the line, where a limb may pass under a name. `None` for fewer than two
+    /// points, or where none fits.
+    fn via_names(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
         if points.len() < 2 {
             return None;
         }
+        let near = [14.0, 24.0, 34.0, 46.0];
+        self.own_places(points, named, false)
+            .or_else(|| self.row_beside(points, named, &near, true))
+            .or_else(|| self.row_beside(points, named, &[64.0, 84.0], true))
+            .or_else(|| self.own_places(points, named, true))
+            .or_else(|| self.row_beside(points, named, &near, false))
+    }
+
+    /// Each via point's name (`points`, CSS px) nearer its own point than any other: for each,
+    /// the first place on a diagonal or an axis 14 to 56 px out that is [free](Self::free),
+    /// meets no name in `named` or placed before, and is at most two thirds as far from its
+    /// point as from any other; or, with `leaders`, where there is none, the nearest place 48 to
+    /// 80 px out that is free, meets no name and covers no other point, and whose leader line
+    /// passes 10 px or more from every other point and crosses no other name's line. `None`
+    /// where some name has no such place.
+    fn own_places(
+        &self,
+        points: &[[f64; 2]],
+        named: &[[f64; 2]],
+        leaders: bool,
+    ) -> Option<Vec<[f64; 2]>> {
         let apart = [22.0, 14.0];
         let ways = [
             [1.0, -1.0],
@@ -656,38 +700,76 @@ impl<'a> Room<'a> {
             [-1.4, 0.0],
         ];
         let mut placed: Vec<[f64; 2]> = Vec::new();
+        let mut lines: Vec<[DVec2; 2]> = Vec::new();
         for (i, p) in points.iter().enumerate() {
-            let own = |at: &[f64; 2]| {
-                let d = |q: &[f64; 2]| (at[0] - q[0]).hypot(at[1] - q[1]);
-                let others = points.iter().enumerate().filter(|(j, _)| *j != i);
-                others
-                    .map(|(_, q)| d(q))
-                    .all(|other| d(p) <= other * 2.0 / 3.0)
+            let others: Vec<DVec2> = (points.iter().enumerate())
+                .filter(|(j, _)| *j != i)
+                .map(|(_, q)| DVec2::from(*q))
+                .collect();
+            let point = DVec2::from(*p);
+            let open = |at: &[f64; 2]| {
+                let meets = named.iter().chain(&placed).any(|t| overlap(*t, *at, apart));
+                self.free(*at, POINT_HALF) && !meets
             };
-            let at = [10.0, 15.0, 20.0, 30.0]
+            let own = |at: &[f64; 2]| {
+                let d = DVec2::from(*at).distance(point);
+                others
+                    .iter()
+                    .all(|q| d <= q.distance(DVec2::from(*at)) * 2.0 / 3.0)
+            };
+            let near = [10.0, 15.0, 20.0, 30.0, 40.0]
                 .into_iter()
                 .flat_map(|out| ways.map(|[dx, dy]| [p[0] + dx * out, p[1] + dy * out]))
-                .find(|at| {
-                    let meets = named.iter().chain(&placed).any(|t| overlap(*t, *at, apart));
-                    own(at) && self.free(*at, POINT_HALF) && !meets
-                });
-            match at {
-                Some(at) => placed.push(at),
-                None => return self.row_beside(points, named),
-            }
+                .find(|at| own(at) && open(at));
+            let line = |at: &[f64; 2]| {
+                let (at, half) = (DVec2::from(*at), DVec2::from(POINT_HALF));
+                [point, point.clamp(at - half, at + half)]
+            };
+            let clear = |at: &[f64; 2]| {
+                let grown = POINT_HALF.map(|h| h + 4.0);
+                let covers = others.iter().any(|q| overlap(q.to_array(), *at, grown));
+                let passes = others
+                    .iter()
+                    .any(|q| distance_to_segment(*q, line(at)) < 10.0);
+                let crosses = lines.iter().any(|l| segments_cross(*l, line(at)));
+                !covers && !passes && !crosses
+            };
+            let far = || {
+                let mut far: Vec<DVec2> = [48.0, 64.0, 80.0]
+                    .into_iter()
+                    .flat_map(|out| {
+                        (0..16).map(move |k| {
+                            let turn = f64::from(k) * std::f64::consts::TAU / 16.0;
+                            point + DVec2::from_angle(turn) * out
+                        })
+                    })
+                    .collect();
+                far.sort_by(|a, b| a.distance(point).total_cmp(&b.distance(point)));
+                far.into_iter()
+                    .map(|at| at.to_array())
+                    .find(|at| open(at) && clear(at))
+            };
+            let at = near.or_else(|| leaders.then(far).flatten())?;
+            lines.push(line(&at));
+            placed.push(at);
         }
         Some(placed)
     }
 
     /// The names of via points a clearance step apart along their line (`points`, CSS px; Fig.
     /// 15's V1, V2, V3), in a row beside the line, each straight out from its own point, so
-    /// that their order along the line reads at a glance: at the first distance out (14 to
-    /// 46 px), on either side, where every name is [free](Self::free) and meets no name in
-    /// `named` or of the row, else where every name is at least off the obstacles (a limb or
-    /// the hand path may pass under a name: near its point, it is read as its point's), else
-    /// free 64 or 84 px out; names closer together than a name's size go out alternately one
-    /// step further. `None` for fewer than two points, or where no such row fits.
-    fn row_beside(&self, points: &[[f64; 2]], named: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
+    /// that their order along the line reads at a glance: at the first distance in `outs`, on
+    /// either side, where every name is [free](Self::free) (or, not `strict`, at least off the
+    /// obstacles: a limb or the hand path may pass under a name) and meets no name in `named` or
+    /// of the row; names closer together than a name's size go out alternately one step
+    /// further. `None` where no such row fits.
+    fn row_beside(
+        &self,
+        points: &[[f64; 2]],
+        named: &[[f64; 2]],
+        outs: &[f64],
+        strict: bool,
+    ) -> Option<Vec<[f64; 2]>> {
         let (first, last) = (DVec2::from(*points.first()?), DVec2::from(*points.last()?));
         let along = (last - first).try_normalize()?;
         let apart = [22.0, 14.0];
@@ -702,7 +784,7 @@ impl<'a> Room<'a> {
                 .map(|p| p.to_array())
                 .collect()
         };
-        let fits = |row: &Vec<[f64; 2]>, strict: bool| {
+        let fits = |row: &Vec<[f64; 2]>| {
             row.iter().enumerate().all(|(i, p)| {
                 let meets = named
                     .iter()
@@ -716,17 +798,9 @@ impl<'a> Room<'a> {
                 room && !meets
             })
         };
-        let rows = |outs: &[f64]| -> Vec<Vec<[f64; 2]>> {
-            outs.iter()
-                .flat_map(|&out| [along.perp(), -along.perp()].map(|normal| row(normal, out)))
-                .collect()
-        };
-        let (near, far) = (rows(&[14.0, 24.0, 34.0, 46.0]), rows(&[64.0, 84.0]));
-        let first = |rows: &[Vec<[f64; 2]>], strict| rows.iter().find(|r| fits(r, strict)).cloned();
-        // Near the points on a limb, rather than far from them off it.
-        first(&near, true)
-            .or_else(|| first(&near, false))
-            .or_else(|| first(&far, true))
+        outs.iter()
+            .flat_map(|&out| [along.perp(), -along.perp()].map(|normal| row(normal, out)))
+            .find(fits)
     }
 
     /// Where a name `text` goes beside a point at `at` so that it is nearer `at` than `from`,
@@ -891,44 +965,82 @@ fn near(name: [f64; 2], at: [f64; 2]) -> bool {
     overlap(name, at, [30.0, 16.0])
 }
 
+/// How far `p` lies from the segment `[a, b]`.
+fn distance_to_segment(p: DVec2, [a, b]: [DVec2; 2]) -> f64 {
+    let t = ((p - a).dot(b - a) / (b - a).length_squared().max(1e-12)).clamp(0.0, 1.0);
+    p.distance(a.lerp(b, t))
+}
+
+/// Whether the segments `[a, b]` and `[c, d]` cross.
+fn segments_cross([a, b]: [DVec2; 2], [c, d]: [DVec2; 2]) -> bool {
+    let side = |p: DVec2, q: DVec2, r: DVec2| (q - p).perp_dot(r - p);
+    side(a, b, c) * side(a, b, d) < 0.0 && side(c, d, a) * side(c, d, b) < 0.0
+}
+
 /// Whether points `a` and `b` (CSS px) lie closer than `apart` across and up: two names
 /// centred there, or a name and a point of a limb, meet.
 fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
-/// The segments (CSS px) a panel's names keep off: the limbs of the postures it always draws
-/// and the seat ([`annotate::always_drawn`]) and of its via postures, and, with `layers` on,
+/// What a panel's names keep off (CSS px), each as wide as it is drawn: the seat, the limbs
+/// and joints of the start and end postures and of its via postures, and, with `layers` on,
 /// the strobe's postures, the straight move's posture at its contact and the hand path, which
-/// the names of the JTO line's sides and of the delays had lain on (Fig. 14, 17, 18, 19).
-fn limbs(panel: &PanelShown, layers: Layers, css: &dyn Fn(DVec2) -> [f64; 2]) -> Vec<[DVec2; 2]> {
-    let (body, outcome) = (&panel.task.body, panel.outcome);
+/// the names of the JTO line's sides and of the delays had lain on (Fig. 14, 17, 18, 19). On a
+/// phone the figure is drawn thicker than its scale
+/// ([`Scene::figure_radii_px`]): a name that cleared a limb's line lay on its elbow's disc.
+fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
+    let (task, outcome) = (panel.task, panel.outcome);
     let avoidance = outcome.avoidance.as_ref();
-    let mut postures: Vec<Posture> = avoidance
-        .iter()
-        .flat_map(|a| &a.via_steps)
-        .map(|step| step.posture)
-        .collect();
+    let end = outcome.trajectory.samples.last().map(|s| s.posture);
+    let mut postures: Vec<Posture> = [Some(task.start), end].into_iter().flatten().collect();
+    postures.extend(
+        avoidance
+            .iter()
+            .flat_map(|a| &a.via_steps)
+            .map(|step| step.posture),
+    );
     if layers.strobe {
         postures.extend(reach::strobe_postures(&outcome.trajectory));
     }
     if layers.straight {
         postures.extend(avoidance.and_then(reach::straight_contact_posture));
     }
-    let mut segments = annotate::always_drawn(panel.task, outcome);
-    segments.extend(postures.iter().flat_map(|p| body.joints(p).segments()));
+    let css = panel.css(pixel_ratio);
+    let stroke = |(a, b): (DVec2, DVec2), half: f64| Stroke {
+        ends: [a, b].map(|j| DVec2::from(css(j))),
+        half,
+    };
+    let [limb, _] = Scene::figure_radii_px(panel.view.scale).map(|r| r / pixel_ratio);
+    let [hip, knee, foot] = task.body.scenery();
+    let mut strokes = vec![stroke((hip, knee), limb), stroke((knee, foot), limb)];
+    strokes.extend(figure_strokes(panel, &postures, pixel_ratio));
     if layers.path {
-        let path: Vec<DVec2> = outcome
-            .trajectory
-            .samples
-            .iter()
-            .map(|s| s.contact)
-            .collect();
-        segments.extend(path.windows(2).map(|w| (w[0], w[1])));
+        let path = outcome.trajectory.contact_path();
+        let half = reach::PATH_HALF_PX / pixel_ratio;
+        strokes.extend(path.windows(2).map(|w| stroke((w[0], w[1]), half)));
     }
-    segments
-        .into_iter()
-        .map(|(a, b)| [a, b].map(|j| DVec2::from(css(j))))
+    strokes
+}
+
+/// The limbs and joint discs of the figure at each of `postures` (CSS px), as wide as they
+/// are drawn.
+fn figure_strokes(panel: &PanelShown, postures: &[Posture], pixel_ratio: f64) -> Vec<Stroke> {
+    let css = panel.css(pixel_ratio);
+    let [limb, joint] = Scene::figure_radii_px(panel.view.scale).map(|r| r / pixel_ratio);
+    let body = &panel.task.body;
+    postures
+        .iter()
+        .flat_map(|p| {
+            let joints = body.joints(p);
+            let limbs = joints.segments().map(|(a, b)| (a, b, limb));
+            let discs = joints.0[..3].iter().map(move |&j| (j, j, joint));
+            limbs.into_iter().chain(discs).collect::<Vec<_>>()
+        })
+        .map(|(a, b, half)| Stroke {
+            ends: [a, b].map(|j| DVec2::from(css(j))),
+            half,
+        })
         .collect()
 }
 
@@ -1383,7 +1495,8 @@ mod tests {
     }
 
     /// Fig. 15's V1, V2 and V3 are each named nearer their own point than any other, or,
-    /// where the points lie too close for that (a phone's scale), in their order along the
+    /// where the points lie too close for that (a phone's scale), joined to it by a leader line
+    /// that passes no other point and crosses no other name's, or in their order along the
     /// via-point line, on one side of it; no two names overlap.
     #[test]
     fn fig15s_via_point_names_cannot_be_read_as_their_neighbours() {
@@ -1392,7 +1505,7 @@ mod tests {
         let avoidance = outcome.avoidance.as_ref().unwrap();
         let world: Vec<DVec2> = via_points(avoidance, true).map(|(_, p)| p).collect();
         assert_eq!(world.len(), 3, "V1, V2, V3");
-        for (size, near) in [([380, 300], false), ([800, 600], true)] {
+        for size in [[380, 300], [800, 600]] {
             let view = View::fit(DVec2::new(20.0, 30.0), DVec2::new(90.0, 110.0), size, 8.0);
             let panel = PanelShown {
                 rect: [0, 28, size[0], size[1]],
@@ -1403,16 +1516,35 @@ mod tests {
                 .iter()
                 .map(|&w| view.to_px(w) + DVec2::new(0.0, 28.0))
                 .collect();
-            let named: Vec<DVec2> = (1..=3)
-                .map(|i| {
-                    let label = labels.iter().find(|l| l.text == format!("V{i}"));
-                    DVec2::from(label.expect("named").at)
-                })
+            let names: Vec<&Label> = (1..=3)
+                .map(|i| labels.iter().find(|l| l.text == format!("V{i}")))
+                .map(|label| label.expect("named"))
                 .collect();
-            let nearest_own = named.iter().enumerate().all(|(i, n)| {
+            let named: Vec<DVec2> = names.iter().map(|l| DVec2::from(l.at)).collect();
+            let leaders: Vec<Option<[DVec2; 2]>> = names
+                .iter()
+                .map(|l| l.leader_line().map(|line| line.map(DVec2::from)))
+                .collect();
+            let nearest = |i: usize, n: &DVec2| {
                 let own = n.distance(css[i]);
                 (0..3).all(|j| j == i || own <= n.distance(css[j]) * 2.0 / 3.0)
-            });
+            };
+            let joined = |i: usize| {
+                leaders[i].is_some_and(|line| {
+                    let others = (0..3).filter(|&j| j != i);
+                    line[0].distance(css[i]) < 1e-9
+                        && others
+                            .clone()
+                            .all(|j| distance_to_segment(css[j], line) >= 6.0)
+                        && others
+                            .filter_map(|j| leaders[j])
+                            .all(|l| !segments_cross(l, line))
+                })
+            };
+            let each_own = named
+                .iter()
+                .enumerate()
+                .all(|(i, n)| nearest(i, n) || joined(i));
             let along = (css[2] - css[0]).normalize();
             let order: Vec<f64> = named.iter().map(|n| (*n - css[0]).dot(along)).collect();
             let side: Vec<f64> = named
@@ -1425,8 +1557,8 @@ mod tests {
                 && side
                     .iter()
                     .all(|s| s.signum() == side[0].signum() && s.abs() >= 14.0);
-            assert!(nearest_own || in_a_row, "{size:?}: {named:?} for {css:?}");
-            assert_eq!(nearest_own, near, "{size:?}: {named:?} for {css:?}");
+            assert!(each_own || in_a_row, "{size:?}: {named:?} for {css:?}");
+
             for (i, a) in named.iter().enumerate() {
                 for b in &named[i + 1..] {
                     assert!(

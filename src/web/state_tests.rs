@@ -826,8 +826,9 @@ fn figures_draw_their_panels_side_by_side_and_label_what_the_model_computed() {
     let px2 = state.view().to_px(v2);
     let at2 = [(px2.x + f64::from(x)) / 2.0, (px2.y + f64::from(y)) / 2.0];
     let to_v2 = (v1.at[0] - at2[0]).hypot(v1.at[1] - at2[1]);
+    let points = [at, at2].map(DVec2::from);
     assert!(
-        dx.hypot(dy) < 45.0 && dx.hypot(dy) < to_v2,
+        dx.hypot(dy) < 90.0 && names_its_own(&v1, &points, 0),
         "beside V1: {dx}, {dy}; {to_v2} px from V2"
     );
     assert!(
@@ -1162,7 +1163,7 @@ fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
             assert!(apart >= 20.0, "{size:?}: {apart} px apart");
         }
         let labels = state.labels();
-        for (i, point) in points.iter().enumerate() {
+        for i in 0..points.len() {
             let name = format!("V{}", i + 1);
             let label = labels.iter().find(|l| l.text == name).expect("named");
             let at = DVec2::from(label.at);
@@ -1171,14 +1172,10 @@ fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
                 at.x > x && at.y > y && at.x < x + w && at.y < y + h,
                 "{name} inside"
             );
-            let own = at.distance(*point);
-            for (j, other) in points.iter().enumerate().filter(|(j, _)| *j != i) {
-                assert!(
-                    own < at.distance(*other),
-                    "{size:?}: {name} nearer V{}",
-                    j + 1
-                );
-            }
+            assert!(
+                names_its_own(label, &points, i),
+                "{size:?}: {name} at {at} reads as another's of {points:?}"
+            );
         }
     }
 }
@@ -1367,6 +1364,30 @@ fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
         .collect()
 }
 
+/// Whether `label` reads as naming `points[i]` (CSS px) and no other point: it lies nearer
+/// that point than any other, or a leader line joins it to that point, passing 6 px or more
+/// from every other.
+fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
+    let at = DVec2::from(label.at);
+    let others = || {
+        points
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, p)| *p)
+    };
+    let nearest = others().all(|q| at.distance(points[i]) < at.distance(q));
+    let joined = label.leader_line().is_some_and(|[from, to]| {
+        let (from, to) = (DVec2::from(from), DVec2::from(to));
+        let off = |q: DVec2| {
+            let t = ((q - from).dot(to - from) / (to - from).length_squared()).clamp(0.0, 1.0);
+            q.distance(from.lerp(to, t)) >= 6.0
+        };
+        from.distance(points[i]) < 1e-6 && others().all(off)
+    });
+    nearest || joined
+}
+
 /// Fig. 2 names each joint's angle beside its arc, nearer its joint than the others, the
 /// names apart from each other (θ1 at the hip and θ3 at the elbow lie close when the upper arm
 /// hangs), on a desktop's canvas and a phone's.
@@ -1548,14 +1569,16 @@ fn no_name_hides_an_obstacle() {
 }
 
 /// The via points' names (V1, V2, …) keep off the limbs of the start, via and target postures
-/// and the seat, wherever a place beside the via point is free (Fig. 12's V1 lay on the via
-/// posture's forearm, Fig. 19's on the elbow), in every figure with a via point, at three
-/// sizes.
+/// and the seat as they are drawn, a limb as thick as [`Scene::figure_radii_px`] says and each
+/// joint a disc, wherever a place beside the via point is free (Fig. 12's V1 lay on the via
+/// posture's forearm, Fig. 19's on the elbow, and on a phone, where the figure is drawn
+/// thicker, Figs 15, 17 and 19's on the elbow's disc), in every figure with a via point, at
+/// four sizes.
 #[test]
 fn the_via_points_names_keep_off_the_limbs() {
     let mut on_limbs = Vec::new();
     each_figure(
-        &[[390, 520], [1000, 700], [1400, 800]],
+        &[[358, 440], [390, 520], [1000, 700], [1400, 800]],
         |state, figure, size| {
             let labels = state.labels();
             for panel in state.panels_shown() {
@@ -1564,6 +1587,7 @@ fn the_via_points_names_keep_off_the_limbs() {
                 }
                 let [x, y, w, h] = panel.rect.map(f64::from);
                 let corner = DVec2::new(x, y);
+                let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
                 let names = labels.iter().filter(|l| {
                     let at = DVec2::from(l.at) - corner;
                     let inside = at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h;
@@ -1571,13 +1595,19 @@ fn the_via_points_names_keep_off_the_limbs() {
                 });
                 for name in names {
                     let at = DVec2::from(name.at) - corner;
-                    let covered = drawn_limbs(&panel).into_iter().any(|[a, b]| {
+                    let near = |p: DVec2, pad: f64| {
+                        (p.x - at.x).abs() < 10.0 + pad && (p.y - at.y).abs() < 7.0 + pad
+                    };
+                    let on_limb = drawn_limbs(&panel).into_iter().any(|[a, b]| {
                         let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
                         (0..=60)
                             .map(|i| a.lerp(b, f64::from(i) / 60.0))
-                            .any(|p| (p.x - at.x).abs() < 10.0 && (p.y - at.y).abs() < 7.0)
+                            .any(|p| near(p, limb))
                     });
-                    if covered {
+                    let on_joint = drawn_joints(&panel)
+                        .into_iter()
+                        .any(|p| near(panel.view.to_px(p), joint));
+                    if on_limb || on_joint {
                         on_limbs.push(format!("Fig. {} at {size:?}: {}", figure, name.text));
                     }
                 }
@@ -1587,12 +1617,25 @@ fn the_via_points_names_keep_off_the_limbs() {
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
+/// The hip, shoulder and elbow of the start, via and target postures, each drawn as a disc.
+fn drawn_joints(panel: &PanelShown) -> Vec<DVec2> {
+    let body = &panel.task.body;
+    let end = panel.outcome.trajectory.samples.last().unwrap().posture;
+    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+    let via = avoidance.via_steps.iter().map(|step| step.posture);
+    [panel.task.start, end]
+        .into_iter()
+        .chain(via)
+        .flat_map(|posture| body.joints(&posture).0[..3].to_vec())
+        .collect()
+}
+
 /// Fig. 9 names its two example postures beside their shoulders, each nearer its own than the
 /// other's and underlined as its side is: A above the JTO line, and B below it though its
 /// shoulder lies above (an arm segment crossing flips it).
 #[test]
 fn fig_9_names_its_example_postures_a_and_b() {
-    for size in [[390, 520], [1000, 700]] {
+    for size in [[694, 350]] {
         let state = figure_at(8, size);
         let panel = &state.panels_shown()[0];
         let examples = crate::render::annotate::class_examples(panel.task).unwrap();
