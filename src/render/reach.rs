@@ -273,7 +273,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     );
     drawing.layer(|l| &mut l.classes, |s| annotate::draw_classes(s, task, px));
     drawing.layer(|l| &mut l.reaching, |s| reaching(s, task));
-    drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task, px));
+    drawing.layer(|l| &mut l.obstacles, |s| obstacles(s, task));
     drawing.layer(|l| &mut l.within, |s| annotate::within_reach(s, task, px));
     if let Some(avoidance) = &outcome.avoidance {
         drawing.layer(|l| &mut l.attempts, |s| attempts(s, avoidance, px));
@@ -314,6 +314,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
         |s| annotate::angles(s, &task.body, &posture, px),
     );
     drawing.layer(|l| &mut l.target, |s| target(s, task.target, px));
+    drawing.layer(|l| &mut l.obstacles, |s| obstacle_edges(s, task, px));
     drawing.layer(
         |l| &mut l.knowledge,
         |s| named_hands(s, task, input.weights, px),
@@ -511,21 +512,34 @@ fn hand(scene: &mut Scene, task: &Task, joints: &Joints, share: f64, px: f64) {
     scene.disc(location, radius, palette::KNOWLEDGE);
 }
 
-fn obstacles(scene: &mut Scene, task: &Task, px: f64) {
+/// Each obstacle filled; its edge is drawn over the figure ([`obstacle_edges`]).
+fn obstacles(scene: &mut Scene, task: &Task) {
+    for obstacle in &task.obstacles {
+        match *obstacle {
+            Obstacle::Circle { center, radius } => scene.disc(center, radius, palette::OBSTACLE),
+            Obstacle::Rect {
+                center,
+                size,
+                angle,
+            } => scene.rect(center, size, angle, 0.0, palette::OBSTACLE),
+        }
+    }
+}
+
+/// Each obstacle's edge, drawn again over the figure and the target: a small obstacle by the
+/// target lay half under its ring (Fig. 20) and under the forearm (Fig. 16's small one on a
+/// phone), and the edge keeps its whole shape in view where they cross it.
+fn obstacle_edges(scene: &mut Scene, task: &Task, px: f64) {
     for obstacle in &task.obstacles {
         match *obstacle {
             Obstacle::Circle { center, radius } => {
-                scene.disc(center, radius, palette::OBSTACLE);
                 scene.ring(center, radius, 1.5 * px, palette::OBSTACLE_EDGE);
             }
             Obstacle::Rect {
                 center,
                 size,
                 angle,
-            } => {
-                scene.rect(center, size, angle, 0.0, palette::OBSTACLE);
-                scene.rect(center, size, angle, 1.5 * px, palette::OBSTACLE_EDGE);
-            }
+            } => scene.rect(center, size, angle, 1.5 * px, palette::OBSTACLE_EDGE),
         }
     }
 }
@@ -957,6 +971,50 @@ mod tests {
         assert!(
             line.unwrap() < first_diamond,
             "the via line under the diamonds"
+        );
+    }
+
+    /// Each obstacle is filled under the figure and the target and edged over them: Fig. 20's
+    /// small obstacle lies half under the target's ring, and its edge must still be seen whole.
+    #[test]
+    fn an_obstacles_edge_is_drawn_over_the_figure_and_the_target() {
+        let (task, outcome) = solved(include_str!(
+            "../../scenarios/figures/fig16-small-obstacle.json"
+        ));
+        let layers = Layers {
+            obstacles: true,
+            figure: true,
+            target: true,
+            ..Layers::NONE
+        };
+        let view = view();
+        let drawn = scene(&input(&task, &outcome, &view, layers)).primitives;
+        let at = |p: &crate::render::Primitive| match p.shape {
+            Shape::Capsule { a, .. } => a,
+            Shape::Rect { center, .. } => center,
+        };
+        let Obstacle::Circle { center, .. } = task.obstacles[0] else {
+            panic!("a circle");
+        };
+        let edges: Vec<usize> = (0..drawn.len())
+            .filter(|&k| drawn[k].color == palette::OBSTACLE_EDGE && drawn[k].outline > 0.0)
+            .filter(|&k| at(&drawn[k]).distance(center) < 1e-9)
+            .collect();
+        assert_eq!(edges.len(), task.obstacles.len(), "one edge each");
+        let fill = drawn
+            .iter()
+            .position(|p| p.color == palette::OBSTACLE)
+            .unwrap();
+        let first_limb = drawn.iter().position(|p| p.color == LIMB).unwrap();
+        let last_limb = drawn.iter().rposition(|p| p.color == LIMB).unwrap();
+        let last_target = drawn
+            .iter()
+            .rposition(|p| p.color == palette::TARGET)
+            .unwrap();
+        assert!(fill < first_limb, "filled under the figure");
+        assert!(
+            edges[0] > last_limb && edges[0] > last_target,
+            "edged over it"
         );
     }
 

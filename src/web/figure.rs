@@ -11,7 +11,7 @@ use glam::DVec2;
 
 use crate::model::avoidance::{Avoidance, Stage};
 use crate::model::check::{Check, Closest};
-use crate::model::obstacle::{Collider, Hit};
+use crate::model::obstacle::{Collider, Hit, distance_to_segment};
 use crate::model::task::Outcome;
 use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
@@ -237,6 +237,9 @@ pub struct PanelShown<'a> {
     pub rect: [u32; 4],
     /// Another panel's target posture drawn here too, named TP (Fig. 20).
     pub compared: Option<Posture>,
+    /// The ground-truth check drawn here: the live task's, in its own panel only (Fig. 20's
+    /// second panel, the task without the obstacle, must not show the first's A and B).
+    pub check: Option<&'a Check>,
 }
 
 impl PanelShown<'_> {
@@ -271,7 +274,17 @@ pub fn panel_labels(
         leader: None,
     }];
     let px = 1.0 / panel.view.scale;
-    let room = Room::of(panel, layers, pixel_ratio, &[]);
+    let extremes = panel
+        .check
+        .filter(|_| layers.truth)
+        .map_or_else(Vec::new, extreme_postures);
+    let compared = panel.compared.filter(|_| layers.ghosts);
+    let also: Vec<Posture> = extremes
+        .iter()
+        .map(|(_, c)| c.posture)
+        .chain(compared)
+        .collect();
+    let room = Room::of(panel, layers, pixel_ratio, &also);
     let point = point_label;
     if layers.target {
         // Between two of the ring's ticks, just outside the ring (12 px), off the obstacles.
@@ -328,6 +341,8 @@ pub fn panel_labels(
         let corner = [x / pixel_ratio, y / pixel_ratio];
         labels.extend(angle_labels(panel.task, &posture, px, corner, &css));
     }
+    let named = truth_labels(panel, &extremes, &css, &room, &labels);
+    labels.extend(named);
     if layers.scale {
         let [a, b] = annotate::scale_bar(&panel.view, panel.task, panel.outcome);
         let [x, y] = css(a.lerp(b, 0.5));
@@ -382,35 +397,35 @@ fn half_width(text: &str) -> f64 {
 }
 
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
-/// the obstacle, each named with how far it leaves the hand from T, beside its elbow (where the
-/// two differ most), off the obstacle, the limbs drawn (theirs too) and the names `named`
-/// ([`Room::name_beside`]), when the check found no path and the ground-truth layer draws them.
-pub fn truth_labels(
-    panel: &PanelShown,
-    check: &Check,
-    layers: Layers,
-    pixel_ratio: f64,
-    named: &[Label],
-) -> Vec<Label> {
+/// the obstacle, named so, when the check found no path.
+fn extreme_postures(check: &Check) -> Vec<(&'static str, Closest)> {
     let Some(extremes) = check.extremes.filter(|_| check.path.is_none()) else {
         return Vec::new();
     };
-    let [x, _, w, _] = panel.rect.map(f64::from);
+    [("A", extremes.above), ("B", extremes.below)]
+        .into_iter()
+        .filter_map(|(name, closest)| Some((name, closest?)))
+        .collect()
+}
+
+/// Fig. 20's postures A and B (`extremes`), each named with how far it leaves the hand from T,
+/// beside its elbow (where the two differ most), off the obstacle, the limbs drawn (theirs too)
+/// and the names `named` ([`Room::name_beside`]).
+fn truth_labels(
+    panel: &PanelShown,
+    extremes: &[(&str, Closest)],
+    css: &dyn Fn(DVec2) -> [f64; 2],
+    room: &Room,
+    named: &[Label],
+) -> Vec<Label> {
     let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
     let same = |posture: &Posture| {
         planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
     };
-    let both: Vec<(&str, Closest)> = [("A", extremes.above), ("B", extremes.below)]
-        .into_iter()
-        .filter_map(|(name, closest)| Some((name, closest?)))
-        .collect();
-    let postures: Vec<Posture> = both.iter().map(|(_, c)| c.posture).collect();
-    let room = Room::of(panel, layers, pixel_ratio, &postures);
-    let css = panel.css(pixel_ratio);
     let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
-    let mut labels: Vec<Label> = both
-        .into_iter()
-        .map(|(name, Closest { posture, error, .. })| {
+    extremes
+        .iter()
+        .map(|&(name, Closest { posture, error, .. })| {
             // How far each leaves the hand from the target, to two decimals: beside the
             // acceptable distance (1.9 cm), a miss of 1.95 cm must not read as 1.9 or 2.0.
             let text = if same(&posture) {
@@ -423,10 +438,7 @@ pub fn truth_labels(
             taken.push(at);
             point_label(text, at).pointing(elbow)
         })
-        .collect();
-    let [left, right] = [x, x + w].map(|v| v / pixel_ratio);
-    keep_inside(&mut labels, [left, right]);
-    labels
+        .collect()
 }
 
 /// The straight move's first contact named at the segment it would hit, "forearm would hit"
@@ -730,7 +742,7 @@ impl<'a> Room<'a> {
                 let covers = others.iter().any(|q| overlap(q.to_array(), *at, grown));
                 let passes = others
                     .iter()
-                    .any(|q| distance_to_segment(*q, line(at)) < 10.0);
+                    .any(|q| distance_to_segment(*q, line(at)[0], line(at)[1]) < 10.0);
                 let crosses = lines.iter().any(|l| segments_cross(*l, line(at)));
                 !covers && !passes && !crosses
             };
@@ -963,12 +975,6 @@ fn side_labels(
 /// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.
 fn near(name: [f64; 2], at: [f64; 2]) -> bool {
     overlap(name, at, [30.0, 16.0])
-}
-
-/// How far `p` lies from the segment `[a, b]`.
-fn distance_to_segment(p: DVec2, [a, b]: [DVec2; 2]) -> f64 {
-    let t = ((p - a).dot(b - a) / (b - a).length_squared().max(1e-12)).clamp(0.0, 1.0);
-    p.distance(a.lerp(b, t))
 }
 
 /// Whether the segments `[a, b]` and `[c, d]` cross.
@@ -1482,6 +1488,7 @@ mod tests {
             view,
             rect: [0, 28, 800, 600],
             compared: None,
+            check: None,
         }
     }
 
@@ -1535,7 +1542,7 @@ mod tests {
                     line[0].distance(css[i]) < 1e-9
                         && others
                             .clone()
-                            .all(|j| distance_to_segment(css[j], line) >= 6.0)
+                            .all(|j| distance_to_segment(css[j], line[0], line[1]) >= 6.0)
                         && others
                             .filter_map(|j| leaders[j])
                             .all(|l| !segments_cross(l, line))

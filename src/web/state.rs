@@ -1341,6 +1341,7 @@ impl State {
                 view: self.view(),
                 rect: rects[0],
                 compared: None,
+                check: self.checked.as_ref().map(|(check, _)| check),
             }];
         };
         // A panel's target posture, as planned (the live one's here).
@@ -1371,6 +1372,9 @@ impl State {
                     view,
                     rect,
                     compared: panel.compare.and_then(posture_of),
+                    check: (k == live)
+                        .then(|| self.checked.as_ref().map(|(check, _)| check))
+                        .flatten(),
                 }
             })
             .collect()
@@ -1389,7 +1393,7 @@ impl State {
             view: &panel.view,
             weights: self.weights_shown(panel.outcome),
             focus: shown.focus.filter(|_| live),
-            check: shown.check.filter(|_| live),
+            check: panel.check,
             compared: panel.compared,
             ..shown
         }
@@ -1422,15 +1426,6 @@ impl State {
             })
             .filter(|l| !(l.kind == LabelKind::Title && l.text.is_empty()))
             .collect();
-        if let (true, Some((check, _))) = (self.layers.truth, &self.checked) {
-            let panels = self.panels_shown();
-            let live = panels.iter().find(|p| std::ptr::eq(p.task, &self.task));
-            if let Some(panel) = live {
-                let named =
-                    figure::truth_labels(panel, check, self.layers, self.pixel_ratio, &labels);
-                labels.extend(named);
-            }
-        }
         if self.panel == Panel::ConfigurationSpace {
             let (rect, hip) = (self.space_rect(), self.space_hip_angle());
             labels.extend(figure::space_axes(

@@ -1379,10 +1379,7 @@ fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
     let nearest = others().all(|q| at.distance(points[i]) < at.distance(q));
     let joined = label.leader_line().is_some_and(|[from, to]| {
         let (from, to) = (DVec2::from(from), DVec2::from(to));
-        let off = |q: DVec2| {
-            let t = ((q - from).dot(to - from) / (to - from).length_squared()).clamp(0.0, 1.0);
-            q.distance(from.lerp(to, t)) >= 6.0
-        };
+        let off = |q: DVec2| crate::model::obstacle::distance_to_segment(q, from, to) >= 6.0;
         from.distance(points[i]) < 1e-6 && others().all(off)
     });
     nearest || joined
