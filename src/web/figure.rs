@@ -95,10 +95,7 @@ impl Label {
     /// lies more than [`LEADER_AFTER_PX`] from the point (a crowded corner: Fig. 20's names).
     pub fn leader_line(&self) -> Option<[[f64; 2]; 2]> {
         let point = DVec2::from(self.leader?);
-        let half = DVec2::new(
-            half_width(&self.text),
-            8.0 * self.text.lines().count() as f64,
-        );
+        let half = DVec2::from(name_half(&self.text));
         let at = DVec2::from(self.at);
         let end = point.clamp(at - half, at + half);
         (end.distance(point) > LEADER_AFTER_PX).then_some([point.to_array(), end.to_array()])
@@ -389,6 +386,11 @@ fn keep_inside(labels: &mut [Label], [left, right]: [f64; 2]) {
     }
 }
 
+/// Half the width and height (CSS px) of a name's box: [`half_width`], and 8 px a line.
+fn name_half(text: &str) -> [f64; 2] {
+    [half_width(text), 8.0 * text.lines().count().max(1) as f64]
+}
+
 /// Half the width (CSS px) of a name set in 12 px text, about 7 px a character, on its longest
 /// line (a name may take two: Fig. 20's "B = target posture" and its miss).
 fn half_width(text: &str) -> f64 {
@@ -555,6 +557,10 @@ fn class_example_labels(
         })
         .collect()
 }
+
+/// How far (CSS px) a name of a posture or a body part may go from its point, joined to it by
+/// a leader line, to keep off the limbs, before it is placed on them.
+const FREE_WITHIN_PX: f64 = 100.0;
 
 /// Half the width and height (CSS px) of a point's name: T, V1, "20 %".
 const POINT_HALF: [f64; 2] = [12.0, 8.0];
@@ -826,7 +832,7 @@ impl<'a> Room<'a> {
         text: &str,
         taken: &[[f64; 2]],
     ) -> Option<[f64; 2]> {
-        let half = [half_width(text), 8.0];
+        let half = name_half(text);
         let away = (at - from).try_normalize()?;
         let turns = [0.0_f64, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0];
         let places = [1.0, 1.5, 2.0].into_iter().flat_map(|out| {
@@ -849,10 +855,11 @@ impl<'a> Room<'a> {
     /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:
     /// its near end 10 px right of the point, else left of it, 18 px above or below it or on a
     /// diagonal, near and then a step further out (three times: 20 px across, 14 px up each); the
-    /// first place [free](Self::free) that meets no name in `taken`, else the first off the
-    /// obstacles, else the [nearest free place](Self::nearest_free_place) in the panel.
+    /// first place [free](Self::free) that meets no name in `taken`, else the [nearest free
+    /// place](Self::nearest_free_place) within [`FREE_WITHIN_PX`], else the first place beside
+    /// it off the obstacles, else the nearest place in the panel off them.
     fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[[f64; 2]]) -> [f64; 2] {
-        let half = [half_width(text), 8.0];
+        let half = name_half(text);
         let out = half[0] + 10.0;
         let ways = [
             [1.0, 0.0],
@@ -879,29 +886,36 @@ impl<'a> Room<'a> {
         let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
         let off_obstacles =
             |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
-        let at = places
-            .iter()
-            .find(clear)
-            .or_else(|| places.iter().find(off_obstacles));
-        at.copied()
-            .or_else(|| self.nearest_free_place([x, y], half, &apart))
+        let near_and_free = || {
+            let at = self.nearest_free_place([x, y], half, &apart, true)?;
+            ((at[0] - x).hypot(at[1] - y) <= FREE_WITHIN_PX).then_some(at)
+        };
+        let at = places.iter().find(clear).copied().or_else(near_and_free);
+        at.or_else(|| places.iter().find(off_obstacles).copied())
+            .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
             .unwrap_or(places[0])
     }
 
     /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
-    /// `half` lies inside the panel, off the obstacles, and is `apart` from the other names:
-    /// for a name that no place beside its point can hold (an obstacle filling a close-up).
+    /// `half` lies inside the panel, off the obstacles (and, `off_limbs`, [free](Self::free)),
+    /// and is `apart` from the other names: for a name that no place beside its point can hold
+    /// (crowded limbs by the target: Fig. 20's TP; an obstacle filling a close-up).
     fn nearest_free_place(
         &self,
         at: [f64; 2],
         half: [f64; 2],
         apart: &dyn Fn(&[f64; 2]) -> bool,
+        off_limbs: bool,
     ) -> Option<[f64; 2]> {
         let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
         let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
         let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
+        let room = |p: &[f64; 2]| {
+            let clear = self.inside(*p, half) && !self.covers_obstacle(*p, half);
+            clear && (!off_limbs || self.free(*p, half))
+        };
         grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
-            .filter(|p| self.inside(*p, half) && !self.covers_obstacle(*p, half) && apart(p))
+            .filter(|p| room(p) && apart(p))
             .min_by(|p, q| {
                 let d = |p: &[f64; 2]| (p[0] - at[0]).hypot(p[1] - at[1]);
                 d(p).total_cmp(&d(q))

@@ -1385,6 +1385,65 @@ fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
     nearest || joined
 }
 
+/// Fig. 20's names, of TP's limb that would hit and of the check's postures A and B, keep off
+/// the limbs drawn in its first panel, as thick as they are drawn: the start posture's, TP's, A's
+/// and B's, which crowd the corner by the target; on a phone TP's name lay on B's elbow.
+#[test]
+fn fig_20s_names_keep_off_its_postures() {
+    for size in [[358, 540], [694, 364], [1000, 700]] {
+        let mut state = sized("", racing);
+        state.update(Msg::Resize {
+            size,
+            pixel_ratio: 1.0,
+        });
+        open_preset(&mut state, 19, 0);
+        for now in 0..20_000 {
+            if state.progress().is_none() && state.check_progress().is_none() {
+                break;
+            }
+            state.update(Msg::Tick {
+                now: f64::from(now) * 16.0,
+            });
+        }
+        let panels = state.panels_shown();
+        let panel = &panels[0];
+        let check = panel.check.expect("the check is drawn in the first panel");
+        let extremes = check.extremes.expect("postures A and B");
+        let postures = [extremes.above, extremes.below]
+            .map(|c| c.unwrap().posture)
+            .into_iter()
+            .chain([panel.task.start, panel.compared.expect("TP")]);
+        let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+        let mut drawn: Vec<(DVec2, DVec2, f64)> = Vec::new();
+        for posture in postures {
+            let joints = panel.task.body.joints(&posture);
+            let at = |p: DVec2| panel.view.to_px(p) + corner;
+            drawn.extend(joints.segments().map(|(a, b)| (at(a), at(b), limb)));
+            drawn.extend(joints.0[..3].iter().map(|&j| (at(j), at(j), joint)));
+        }
+        let names = state.labels().into_iter().filter(|l| {
+            l.kind == LabelKind::Point && (l.text.starts_with("TP") || l.text.contains("from T"))
+        });
+        let mut count = 0;
+        for label in names {
+            count += 1;
+            let lines = label.text.lines();
+            let longest = lines.clone().map(|l| l.chars().count()).max().unwrap();
+            let half = DVec2::new(3.5 * longest as f64, 8.0 * lines.count() as f64);
+            let at = DVec2::from(label.at);
+            let on = drawn.iter().any(|&(a, b, pad)| {
+                (0..=40).map(|i| a.lerp(b, f64::from(i) / 40.0)).any(|p| {
+                    let d = (p - at).abs();
+                    d.x < half.x + pad && d.y < half.y + pad
+                })
+            });
+            assert!(!on, "{size:?}: {:?} lies on a limb", label.text);
+        }
+        assert_eq!(count, 3, "{size:?}: TP, A and B named");
+    }
+}
+
 /// Fig. 2 names each joint's angle beside its arc, nearer its joint than the others, the
 /// names apart from each other (θ1 at the hip and θ3 at the elbow lie close when the upper arm
 /// hangs), on a desktop's canvas and a phone's.
