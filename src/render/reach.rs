@@ -418,6 +418,9 @@ fn handles_and_focus(scene: &mut Scene, input: &ReachInput, px: f64) {
 const DASHED: [f64; 2] = [9.0, 5.0];
 const DOTTED: [f64; 2] = [1.0, 5.0];
 
+/// How far (pixels) the target's mark reaches from its centre: the ends of its ticks.
+pub const TARGET_REACH_PX: f64 = 20.0;
+
 /// The target: a ring with a dot in it and four ticks around it, a mark no path has.
 fn target(scene: &mut Scene, at: DVec2, px: f64) {
     scene.ring(at, 12.0 * px, 2.5 * px, palette::TARGET);
@@ -425,7 +428,7 @@ fn target(scene: &mut Scene, at: DVec2, px: f64) {
     for d in [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y] {
         scene.line(
             at + d * 14.0 * px,
-            at + d * 20.0 * px,
+            at + d * TARGET_REACH_PX * px,
             1.25 * px,
             palette::TARGET,
         );

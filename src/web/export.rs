@@ -15,6 +15,8 @@ const PAPER: &str = "#f8f6f1";
 const INK: &str = "#14213d";
 /// The labels' backing, the paper at 80 % (as `.label` in web/style.css).
 const LABEL_BACKING: &str = "rgba(248, 246, 241, 0.8)";
+/// The colour of a leader line: the ink at the page's 70 % opacity.
+const LEADER: &str = "rgba(20, 33, 61, 0.7)";
 const FONT: &str = "system-ui, sans-serif";
 
 /// `drawing` (the canvas as the drawing worker drew it) as a PNG data URL.
@@ -61,6 +63,9 @@ pub fn compose(
     c.fill_rect(0.0, 0.0, width, f64::from(sheet.height()));
     c.draw_image_with_image_bitmap(figure, 0.0, 0.0)
         .map_err(|_| "the browser could not copy the figure for print")?;
+    for line in labels.iter().filter_map(Label::leader_line) {
+        draw_leader(&c, line, scale);
+    }
     for label in labels {
         draw_label(&c, label, scale);
     }
@@ -80,8 +85,20 @@ fn context(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, Strin
         .ok_or_else(|| "the browser gave no 2-D context to compose the figure in".to_owned())
 }
 
+/// A leader line as the page draws it (`.leader` in web/style.css): a thin rule, under the
+/// labels, from the point a name is placed away from to its box.
+fn draw_leader(c: &CanvasRenderingContext2d, [from, to]: [[f64; 2]; 2], scale: f64) {
+    c.set_stroke_style_str(LEADER);
+    c.set_line_width(scale);
+    c.begin_path();
+    c.move_to(from[0] * scale, from[1] * scale);
+    c.line_to(to[0] * scale, to[1] * scale);
+    c.stroke();
+}
+
 /// A label as the page shows it (`.label` in web/style.css): centred on its point, or, for
-/// postures and angles, starting there; on a backing of paper.
+/// postures and angles, starting there; on a backing of paper; a line at a time (Fig. 20's
+/// "B = target posture" and its miss).
 fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
     let (weight, size) = match label.kind {
         LabelKind::Title => ("600 ", 14.0),
@@ -91,18 +108,22 @@ fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
     let starts_at_point = matches!(label.kind, LabelKind::Posture | LabelKind::Angle);
     c.set_text_align(if starts_at_point { "left" } else { "center" });
     c.set_text_baseline("middle");
-    let [x, y] = label.at.map(|v| v * scale);
-    let text_width = c.measure_text(&label.text).map_or(0.0, |m| m.width());
+    let [x, centre] = label.at.map(|v| v * scale);
     let (pad, height) = (2.0 * scale, 1.2 * size * scale);
-    let left = if starts_at_point {
-        x
-    } else {
-        x - text_width / 2.0
-    };
-    c.set_fill_style_str(LABEL_BACKING);
-    c.fill_rect(left - pad, y - height / 2.0, text_width + 2.0 * pad, height);
-    c.set_fill_style_str(INK);
-    let _ = c.fill_text(&label.text, x, y);
+    let count = label.text.lines().count().max(1);
+    for (k, line) in label.text.lines().enumerate() {
+        let y = centre + height * (k as f64 - (count - 1) as f64 / 2.0);
+        let text_width = c.measure_text(line).map_or(0.0, |m| m.width());
+        let left = if starts_at_point {
+            x
+        } else {
+            x - text_width / 2.0
+        };
+        c.set_fill_style_str(LABEL_BACKING);
+        c.fill_rect(left - pad, y - height / 2.0, text_width + 2.0 * pad, height);
+        c.set_fill_style_str(INK);
+        let _ = c.fill_text(line, x, y);
+    }
 }
 
 /// The legend's `rows` from `top`: each layer's swatches in their colours, then its name.

@@ -16,7 +16,7 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::reach::{self, Layers, NAMED_POSTURES, palette};
+use crate::render::reach::{self, Layers, NAMED_POSTURES, TARGET_REACH_PX, palette};
 use crate::render::scene::{FINGERTIP, SCENERY, Scene};
 use crate::render::{Color, View};
 
@@ -96,7 +96,9 @@ impl Label {
     pub fn leader_line(&self) -> Option<[[f64; 2]; 2]> {
         let point = DVec2::from(self.leader?);
         let half = DVec2::from(name_half(&self.text));
-        let at = DVec2::from(self.at);
+        // A posture's name starts at `at` (web/style.css); the others are centred on it.
+        let starts = matches!(self.kind, LabelKind::Posture | LabelKind::Angle);
+        let at = DVec2::from(self.at) + DVec2::new(if starts { half.x } else { 0.0 }, 0.0);
         let end = point.clamp(at - half, at + half);
         (end.distance(point) > LEADER_AFTER_PX).then_some([point.to_array(), end.to_array()])
     }
@@ -276,10 +278,11 @@ pub fn panel_labels(
         .filter(|_| layers.truth)
         .map_or_else(Vec::new, extreme_postures);
     let compared = panel.compared.filter(|_| layers.ghosts);
-    let also: Vec<Posture> = extremes
-        .iter()
-        .map(|(_, c)| c.posture)
+    let stored = panel.task.knowledge.postures();
+    let whole = (layers.knowledge && stored.len() <= NAMED_POSTURES).then_some(stored);
+    let also: Vec<Posture> = (extremes.iter().map(|(_, c)| c.posture))
         .chain(compared)
+        .chain(whole.into_iter().flatten().copied())
         .collect();
     let room = Room::of(panel, layers, pixel_ratio, &also);
     let point = point_label;
@@ -327,7 +330,8 @@ pub fn panel_labels(
         labels.extend(compared_label(panel, &css, &room, &labels));
     }
     if layers.knowledge {
-        labels.extend(named_postures(panel, &css, w / pixel_ratio));
+        let names = named_postures(panel, &css, (w / pixel_ratio, pixel_ratio), &room, &labels);
+        labels.extend(names);
     }
     if layers.classes {
         labels.extend(class_example_labels(panel, &css, &room, &labels));
@@ -1181,12 +1185,18 @@ pub(crate) fn via_points(
 }
 
 /// With a knowledge base of a few postures (Fig. 3), each stored posture named A, B, C, … at
-/// its hand location with its weight in the reach, in short in a panel `width_css` wide under
-/// 260 CSS px.
+/// its hand location with its weight in the reach, in short in a panel under 260 CSS px wide
+/// (`width_css`, at `pixel_ratio`): each name, top to bottom, at the place nearest its hand
+/// that is [free](Room::free) (of the stored postures' limbs too), off the target's ring and
+/// ticks and off the names `named` and those placed before, joined to the hand by a leader
+/// line where it lies far from it (A's and B's hands lie within the ring on a phone); else
+/// right of the hand, moved down clear of the names above it.
 fn named_postures(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
-    width_css: f64,
+    (width_css, pixel_ratio): (f64, f64),
+    room: &Room,
+    named: &[Label],
 ) -> Vec<Label> {
     let postures = panel.task.knowledge.postures();
     let Some(weights) = panel.outcome.weights.as_ref() else {
@@ -1198,37 +1208,61 @@ fn named_postures(
     // In a panel under 260 CSS px wide (two side by side on a phone) the names are short,
     // "B: 0.88", so that they fit beside the hand rather than over the figure.
     let narrow = width_css < 260.0;
-    let mut named: Vec<(usize, f64, [f64; 2])> = postures
+    let text = |i: usize, w: f64| {
+        let name = char::from(b'A' + i as u8);
+        if narrow {
+            format!("{name}: {w:.2}")
+        } else {
+            format!("{name} (weight {w:.2})")
+        }
+    };
+    let mut hands: Vec<(String, DVec2)> = postures
         .iter()
         .zip(weights)
         .enumerate()
         .map(|(i, (p, &w))| {
-            let [x, y] = css(panel.task.body.contact(p, &panel.task.contact));
-            (i, w, [x + 8.0, y])
+            let hand = css(panel.task.body.contact(p, &panel.task.contact));
+            (text(i, w), DVec2::from(hand))
         })
         .collect();
-    // Top to bottom, each moved down clear of those above it ("B (weight 0.88)" is about 110
-    // pixels wide).
-    named.sort_by(|a, b| a.2[1].total_cmp(&b.2[1]));
-    let mut taken = Vec::new();
-    for (_, _, at) in &mut named {
-        *at = clear_of(*at, &mut taken, 115.0);
-    }
-    // Listed A, B, C, as a screen reader reads them.
-    named.sort_by_key(|&(i, _, _)| i);
-    named
-        .into_iter()
-        .map(|(i, w, at)| Label {
-            text: if narrow {
-                format!("{}: {w:.2}", char::from(b'A' + i as u8))
-            } else {
-                format!("{} (weight {w:.2})", char::from(b'A' + i as u8))
-            },
-            at,
+    hands.sort_by(|a, b| a.1.y.total_cmp(&b.1.y));
+    let target = DVec2::from(css(panel.task.target));
+    let ring = TARGET_REACH_PX / pixel_ratio + 2.0;
+    let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let mut fallback = Vec::new();
+    let mut labels: Vec<Label> = Vec::new();
+    for (text, hand) in hands {
+        let half = DVec2::from(name_half(&text));
+        let on_ring = |c: DVec2| overlap(c.to_array(), target.to_array(), (half + ring).into());
+        let meets = |c: DVec2| {
+            let apart = [half.x + 12.0, 15.0];
+            taken.iter().any(|t| overlap(*t, c.to_array(), apart))
+        };
+        let gap = |c: DVec2| ((c - hand).abs() - half).max(DVec2::ZERO).length();
+        let grid = (-15..=15).flat_map(|a| (-15..=15).map(move |b| DVec2::new(a as f64, b as f64)));
+        let mut places: Vec<DVec2> = grid
+            .map(|d| hand + d * 6.0)
+            .filter(|&c| gap(c) >= 6.0)
+            .collect();
+        places.sort_by(|a, b| gap(*a).total_cmp(&gap(*b)));
+        let free = |c: &DVec2| room.free(c.to_array(), half.into()) && !on_ring(*c) && !meets(*c);
+        let centre = places.into_iter().find(free).unwrap_or_else(|| {
+            let [x, y] = clear_of([hand.x + 8.0, hand.y], &mut fallback, 115.0);
+            DVec2::new(x + half.x, y)
+        });
+        // Each name's centre, as the other names' are: a posture's name starts at `at`.
+        taken.push(centre.to_array());
+        let label = Label {
+            text,
+            at: [centre.x - half.x, centre.y],
             kind: LabelKind::Posture,
             leader: None,
-        })
-        .collect()
+        };
+        labels.push(label.pointing(hand.to_array()));
+    }
+    // Listed A, B, C, as a screen reader reads them.
+    labels.sort_by(|a, b| a.text.cmp(&b.text));
+    labels
 }
 
 /// Where along its arc an angle's name may go, as fractions of the sweep, in order of

@@ -1444,6 +1444,41 @@ fn fig_20s_names_keep_off_its_postures() {
     }
 }
 
+/// Fig. 3's names of its stored postures and their weights keep off the target's mark (its
+/// ring and ticks), where A's and B's hands lie on a phone ("B: 0.88" lay on the ring), and
+/// each is joined to its hand by a leader line where it lies far from it.
+#[test]
+fn fig_3s_weights_keep_off_the_target() {
+    for size in [[358, 540], [694, 364], [1000, 700]] {
+        let state = figure_at(2, size);
+        let labels = state.labels();
+        for panel in state.panels_shown() {
+            let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+            let target = panel.view.to_px(panel.task.target) + corner;
+            let reach = crate::render::reach::TARGET_REACH_PX;
+            let [x, y, w, h] = panel.rect.map(f64::from);
+            let names = labels.iter().filter(|l| {
+                let at = DVec2::from(l.at);
+                let inside = at.x >= x && at.x <= x + w && at.y >= y && at.y <= y + h;
+                l.kind == LabelKind::Posture && inside
+            });
+            let mut count = 0;
+            for name in names {
+                count += 1;
+                let width = 7.0 * name.text.chars().count() as f64;
+                let (left, right) = (name.at[0], name.at[0] + width);
+                let (top, bottom) = (name.at[1] - 8.0, name.at[1] + 8.0);
+                let apart = target.x + reach <= left
+                    || target.x - reach >= right
+                    || target.y + reach <= top
+                    || target.y - reach >= bottom;
+                assert!(apart, "{size:?}: {:?} on the target at {target}", name.text);
+            }
+            assert_eq!(count, 3, "{size:?}: A, B and C named in {:?}", panel.title);
+        }
+    }
+}
+
 /// Fig. 2 names each joint's angle beside its arc, nearer its joint than the others, the
 /// names apart from each other (θ1 at the hip and θ3 at the elbow lie close when the upper arm
 /// hangs), on a desktop's canvas and a phone's.
