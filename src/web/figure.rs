@@ -566,6 +566,19 @@ fn class_example_labels(
 /// a leader line, to keep off the limbs, before it is placed on them.
 const FREE_WITHIN_PX: f64 = 100.0;
 
+/// The ways out from a point that its name is tried in, in order: the diagonals, up and right
+/// first, then the axes, as far out.
+const AROUND: [[f64; 2]; 8] = [
+    [1.0, -1.0],
+    [1.0, 1.0],
+    [-1.0, -1.0],
+    [-1.0, 1.0],
+    [0.0, -1.4],
+    [0.0, 1.4],
+    [1.4, 0.0],
+    [-1.4, 0.0],
+];
+
 /// Half the width and height (CSS px) of a point's name: T, V1, "20 %".
 const POINT_HALF: [f64; 2] = [12.0, 8.0];
 /// Half the width and height (CSS px) of "above" or "below".
@@ -593,15 +606,25 @@ struct Stroke {
 }
 
 impl Stroke {
-    /// Whether the stroke touches a name of half-size `half` centred at `at`: some point
-    /// every 3 px along it lies within the name's box grown by the stroke's half-width.
+    /// Whether the stroke touches a name of half-size `half` centred at `at`: its line passes
+    /// through the name's box grown by the stroke's half-width (the segment clipped to the box,
+    /// an axis at a time).
     fn meets(&self, at: [f64; 2], half: [f64; 2]) -> bool {
-        let [a, b] = self.ends;
-        let grown = half.map(|h| h + self.half);
-        let steps = (a.distance(b) / 3.0).ceil().max(1.0);
-        (0..=steps as u32)
-            .map(|i| a.lerp(b, f64::from(i) / steps))
-            .any(|p| overlap(p.to_array(), at, grown))
+        let [a, b] = self.ends.map(|p| p - DVec2::from(at));
+        let grown = DVec2::from(half) + self.half;
+        let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
+        for (from, span, limit) in [(a.x, b.x - a.x, grown.x), (a.y, b.y - a.y, grown.y)] {
+            if span.abs() < 1e-12 {
+                if from.abs() >= limit {
+                    return false;
+                }
+                continue;
+            }
+            let (t0, t1) = ((-limit - from) / span, (limit - from) / span);
+            enter = enter.max(t0.min(t1));
+            leave = leave.min(t0.max(t1));
+        }
+        enter <= leave
     }
 }
 
@@ -656,25 +679,16 @@ impl<'a> Room<'a> {
     }
 
     /// Where a name of half-size `half` goes beside a mark at `at`, `off` CSS px out
-    /// diagonally: up and right, else the first of the other diagonals, then twice and three
-    /// times as far out, that is [free](Self::free) and meets no name in `taken`.
+    /// diagonally: up and right, else the first of the other diagonals or the axes
+    /// ([`AROUND`]), then two to five times as far out, that is [free](Self::free) and meets no
+    /// name in `taken`; else up and right.
     fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
-        let ways = [
-            [1.0, -1.0],
-            [1.0, 1.0],
-            [-1.0, -1.0],
-            [-1.0, 1.0],
-            [0.0, -1.4],
-            [0.0, 1.4],
-            [1.4, 0.0],
-            [-1.4, 0.0],
-        ];
         let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
         [1.0, 2.0, 3.0, 4.0, 5.0]
             .into_iter()
-            .flat_map(|out| ways.map(|way| place(way, out)))
+            .flat_map(|out| AROUND.map(|way| place(way, out)))
             .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
-            .unwrap_or_else(|| place(ways[0], 1.0))
+            .unwrap_or_else(|| place(AROUND[0], 1.0))
     }
 
     /// The names of via points a clearance step apart (`points`, CSS px; Fig. 15's V1, V2,
@@ -711,16 +725,6 @@ impl<'a> Room<'a> {
         leaders: bool,
     ) -> Option<Vec<[f64; 2]>> {
         let apart = [22.0, 14.0];
-        let ways = [
-            [1.0, -1.0],
-            [1.0, 1.0],
-            [-1.0, -1.0],
-            [-1.0, 1.0],
-            [0.0, -1.4],
-            [0.0, 1.4],
-            [1.4, 0.0],
-            [-1.4, 0.0],
-        ];
         let mut placed: Vec<[f64; 2]> = Vec::new();
         let mut lines: Vec<[DVec2; 2]> = Vec::new();
         for (i, p) in points.iter().enumerate() {
@@ -741,7 +745,7 @@ impl<'a> Room<'a> {
             };
             let near = [10.0, 15.0, 20.0, 30.0, 40.0]
                 .into_iter()
-                .flat_map(|out| ways.map(|[dx, dy]| [p[0] + dx * out, p[1] + dy * out]))
+                .flat_map(|out| AROUND.map(|[dx, dy]| [p[0] + dx * out, p[1] + dy * out]))
                 .find(|at| own(at) && open(at));
             let line = |at: &[f64; 2]| {
                 let (at, half) = (DVec2::from(*at), DVec2::from(POINT_HALF));
@@ -890,10 +894,7 @@ impl<'a> Room<'a> {
         let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
         let off_obstacles =
             |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
-        let near_and_free = || {
-            let at = self.nearest_free_place([x, y], half, &apart, true)?;
-            ((at[0] - x).hypot(at[1] - y) <= FREE_WITHIN_PX).then_some(at)
-        };
+        let near_and_free = || self.nearest_free_place([x, y], half, &apart, true);
         let at = places.iter().find(clear).copied().or_else(near_and_free);
         at.or_else(|| places.iter().find(off_obstacles).copied())
             .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
@@ -901,7 +902,8 @@ impl<'a> Room<'a> {
     }
 
     /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
-    /// `half` lies inside the panel, off the obstacles (and, `off_limbs`, [free](Self::free)),
+    /// `half` lies inside the panel, off the obstacles (and, `off_limbs`, [free](Self::free)
+    /// and within [`FREE_WITHIN_PX`] of `at`),
     /// and is `apart` from the other names: for a name that no place beside its point can hold
     /// (crowded limbs by the target: Fig. 20's TP; an obstacle filling a close-up).
     fn nearest_free_place(
@@ -914,16 +916,23 @@ impl<'a> Room<'a> {
         let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
         let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
         let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
+        let d = |p: &[f64; 2]| (p[0] - at[0]).hypot(p[1] - at[1]);
+        let within = if off_limbs {
+            FREE_WITHIN_PX
+        } else {
+            f64::INFINITY
+        };
+        let mut places: Vec<[f64; 2]> = grid
+            .map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
+            .filter(|p| d(p) <= within)
+            .collect();
+        // Nearest first, so that the search stops at the first that fits.
+        places.sort_by(|p, q| d(p).total_cmp(&d(q)));
         let room = |p: &[f64; 2]| {
-            let clear = self.inside(*p, half) && !self.covers_obstacle(*p, half);
+            let clear = self.inside(*p, half) && apart(p) && !self.covers_obstacle(*p, half);
             clear && (!off_limbs || self.free(*p, half))
         };
-        grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
-            .filter(|p| room(p) && apart(p))
-            .min_by(|p, q| {
-                let d = |p: &[f64; 2]| (p[0] - at[0]).hypot(p[1] - at[1]);
-                d(p).total_cmp(&d(q))
-            })
+        places.into_iter().find(room)
     }
 }
 
@@ -1515,6 +1524,24 @@ mod tests {
             panel_rects(3, [390, 520], 28, 0.8),
             vec![[0, 28, 195, 232], [195, 28, 195, 232], [97, 288, 195, 232]]
         );
+    }
+
+    /// A stroke meets a name's box where its line, grown by its half-width, passes through
+    /// the box: across it, beside it within the half-width, or a joint's disc at a corner.
+    #[test]
+    fn a_stroke_meets_a_name_it_passes_within_its_half_width() {
+        let stroke = |a: [f64; 2], b: [f64; 2], half: f64| Stroke {
+            ends: [a, b].map(DVec2::from),
+            half,
+        };
+        let (at, half) = ([100.0, 50.0], [10.0, 5.0]);
+        assert!(stroke([80.0, 70.0], [120.0, 30.0], 0.0).meets(at, half), "across");
+        assert!(!stroke([112.0, 20.0], [112.0, 80.0], 1.0).meets(at, half));
+        assert!(stroke([112.0, 20.0], [112.0, 80.0], 3.0).meets(at, half));
+        assert!(!stroke([112.0, 20.0], [112.0, 40.0], 3.0).meets(at, half), "ends short");
+        assert!(stroke([113.0, 57.0], [113.0, 57.0], 4.0).meets(at, half), "a disc");
+        assert!(!stroke([113.0, 58.0], [113.0, 58.0], 2.5).meets(at, half));
+        assert!(!stroke([70.0, 20.0], [130.0, 30.0], 2.0).meets(at, half), "above");
     }
 
     /// What fits largest depends on the drawing's shape: a wide one stacks, a tall one sits

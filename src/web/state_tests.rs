@@ -1234,11 +1234,13 @@ fn fig_20_draws_the_target_posture_without_the_obstacle_through_it() {
     assert!(legend.iter().any(|e| e.label.starts_with("TP: ")));
 }
 
-/// Once Fig. 20's check is over, its postures A and B are named beside their elbows, B as the
-/// target posture the planner tried too, which it is.
-#[test]
-fn fig_20_names_the_checks_postures_a_and_b() {
+/// Fig. 20 opened on a canvas of `size` (CSS px), its plan and its ground-truth check over.
+fn fig_20_checked(size: [u32; 2]) -> State {
     let mut state = sized("", racing);
+    state.update(Msg::Resize {
+        size,
+        pixel_ratio: 1.0,
+    });
     open_preset(&mut state, 19, 0);
     for now in 0..20_000 {
         if state.progress().is_none() && state.check_progress().is_none() {
@@ -1248,6 +1250,14 @@ fn fig_20_names_the_checks_postures_a_and_b() {
             now: f64::from(now) * 16.0,
         });
     }
+    state
+}
+
+/// Once Fig. 20's check is over, its postures A and B are named beside their elbows, B as the
+/// target posture the planner tried too, which it is.
+#[test]
+fn fig_20_names_the_checks_postures_a_and_b() {
+    let state = fig_20_checked([1000, 700]);
     let (check, _) = state.checked().expect("the check is over");
     let extremes = check.extremes.expect("postures A and B");
     let panel = &state.panels_shown()[0];
@@ -1391,20 +1401,7 @@ fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
 #[test]
 fn fig_20s_names_keep_off_its_postures() {
     for size in [[358, 540], [694, 364], [1000, 700]] {
-        let mut state = sized("", racing);
-        state.update(Msg::Resize {
-            size,
-            pixel_ratio: 1.0,
-        });
-        open_preset(&mut state, 19, 0);
-        for now in 0..20_000 {
-            if state.progress().is_none() && state.check_progress().is_none() {
-                break;
-            }
-            state.update(Msg::Tick {
-                now: f64::from(now) * 16.0,
-            });
-        }
+        let state = fig_20_checked(size);
         let panels = state.panels_shown();
         let panel = &panels[0];
         let check = panel.check.expect("the check is drawn in the first panel");
