@@ -760,20 +760,15 @@ impl<'a> Room<'a> {
                 let crosses = lines.iter().any(|l| segments_cross(*l, line(at)));
                 !covers && !passes && !crosses
             };
+            // Ring by ring, so nearest first.
             let far = || {
-                let mut far: Vec<DVec2> = [48.0, 64.0, 80.0]
-                    .into_iter()
-                    .flat_map(|out| {
-                        (0..16).map(move |k| {
-                            let turn = f64::from(k) * std::f64::consts::TAU / 16.0;
-                            point + DVec2::from_angle(turn) * out
-                        })
+                let mut far = [48.0, 64.0, 80.0].into_iter().flat_map(|out| {
+                    (0..16).map(move |k| {
+                        let turn = f64::from(k) * std::f64::consts::TAU / 16.0;
+                        (point + DVec2::from_angle(turn) * out).to_array()
                     })
-                    .collect();
-                far.sort_by(|a, b| a.distance(point).total_cmp(&b.distance(point)));
-                far.into_iter()
-                    .map(|at| at.to_array())
-                    .find(|at| open(at) && clear(at))
+                });
+                far.find(|at| open(at) && clear(at))
             };
             let at = near.or_else(|| leaders.then(far).flatten())?;
             lines.push(line(&at));
@@ -922,17 +917,13 @@ impl<'a> Room<'a> {
         } else {
             f64::INFINITY
         };
-        let mut places: Vec<[f64; 2]> = grid
-            .map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
-            .filter(|p| d(p) <= within)
-            .collect();
-        // Nearest first, so that the search stops at the first that fits.
-        places.sort_by(|p, q| d(p).total_cmp(&d(q)));
         let room = |p: &[f64; 2]| {
             let clear = self.inside(*p, half) && apart(p) && !self.covers_obstacle(*p, half);
             clear && (!off_limbs || self.free(*p, half))
         };
-        places.into_iter().find(room)
+        grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
+            .filter(|p| d(p) <= within && room(p))
+            .min_by(|p, q| d(p).total_cmp(&d(q)))
     }
 }
 
@@ -1225,22 +1216,21 @@ fn named_postures(
             format!("{name} (weight {w:.2})")
         }
     };
-    let mut hands: Vec<(String, DVec2)> = postures
+    let hands: Vec<DVec2> = postures
         .iter()
-        .zip(weights)
-        .enumerate()
-        .map(|(i, (p, &w))| {
-            let hand = css(panel.task.body.contact(p, &panel.task.contact));
-            (text(i, w), DVec2::from(hand))
-        })
+        .map(|p| DVec2::from(css(panel.task.body.contact(p, &panel.task.contact))))
         .collect();
-    hands.sort_by(|a, b| a.1.y.total_cmp(&b.1.y));
     let target = DVec2::from(css(panel.task.target));
     let ring = TARGET_REACH_PX / pixel_ratio + 2.0;
     let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
     let mut fallback = Vec::new();
-    let mut labels: Vec<Label> = Vec::new();
-    for (text, hand) in hands {
+    let mut labels: Vec<Option<Label>> = vec![None; hands.len()];
+    // Top to bottom.
+    while let Some(i) = (0..hands.len())
+        .filter(|&i| labels[i].is_none())
+        .min_by(|&i, &j| hands[i].y.total_cmp(&hands[j].y))
+    {
+        let (text, hand) = (text(i, weights[i]), hands[i]);
         let half = DVec2::from(name_half(&text));
         let on_ring = |c: DVec2| overlap(c.to_array(), target.to_array(), (half + ring).into());
         let meets = |c: DVec2| {
@@ -1249,13 +1239,12 @@ fn named_postures(
         };
         let gap = |c: DVec2| ((c - hand).abs() - half).max(DVec2::ZERO).length();
         let grid = (-15..=15).flat_map(|a| (-15..=15).map(move |b| DVec2::new(a as f64, b as f64)));
-        let mut places: Vec<DVec2> = grid
-            .map(|d| hand + d * 6.0)
-            .filter(|&c| gap(c) >= 6.0)
-            .collect();
-        places.sort_by(|a, b| gap(*a).total_cmp(&gap(*b)));
         let free = |c: &DVec2| room.free(c.to_array(), half.into()) && !on_ring(*c) && !meets(*c);
-        let centre = places.into_iter().find(free).unwrap_or_else(|| {
+        let places = grid.map(|d| hand + d * 6.0).filter(|&c| gap(c) >= 6.0);
+        let nearest = places
+            .filter(free)
+            .min_by(|a, b| gap(*a).total_cmp(&gap(*b)));
+        let centre = nearest.unwrap_or_else(|| {
             let [x, y] = clear_of([hand.x + 8.0, hand.y], &mut fallback, 115.0);
             DVec2::new(x + half.x, y)
         });
@@ -1267,11 +1256,10 @@ fn named_postures(
             kind: LabelKind::Posture,
             leader: None,
         };
-        labels.push(label.pointing(hand.to_array()));
+        labels[i] = Some(label.pointing(hand.to_array()));
     }
     // Listed A, B, C, as a screen reader reads them.
-    labels.sort_by(|a, b| a.text.cmp(&b.text));
-    labels
+    labels.into_iter().flatten().collect()
 }
 
 /// Where along its arc an angle's name may go, as fractions of the sweep, in order of
@@ -1535,13 +1523,25 @@ mod tests {
             half,
         };
         let (at, half) = ([100.0, 50.0], [10.0, 5.0]);
-        assert!(stroke([80.0, 70.0], [120.0, 30.0], 0.0).meets(at, half), "across");
+        assert!(
+            stroke([80.0, 70.0], [120.0, 30.0], 0.0).meets(at, half),
+            "across"
+        );
         assert!(!stroke([112.0, 20.0], [112.0, 80.0], 1.0).meets(at, half));
         assert!(stroke([112.0, 20.0], [112.0, 80.0], 3.0).meets(at, half));
-        assert!(!stroke([112.0, 20.0], [112.0, 40.0], 3.0).meets(at, half), "ends short");
-        assert!(stroke([113.0, 57.0], [113.0, 57.0], 4.0).meets(at, half), "a disc");
+        assert!(
+            !stroke([112.0, 20.0], [112.0, 40.0], 3.0).meets(at, half),
+            "ends short"
+        );
+        assert!(
+            stroke([113.0, 57.0], [113.0, 57.0], 4.0).meets(at, half),
+            "a disc"
+        );
         assert!(!stroke([113.0, 58.0], [113.0, 58.0], 2.5).meets(at, half));
-        assert!(!stroke([70.0, 20.0], [130.0, 30.0], 2.0).meets(at, half), "above");
+        assert!(
+            !stroke([70.0, 20.0], [130.0, 30.0], 2.0).meets(at, half),
+            "above"
+        );
     }
 
     /// What fits largest depends on the drawing's shape: a wide one stacks, a tall one sits
