@@ -1007,23 +1007,31 @@ fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
-/// What a panel's names keep off (CSS px), each as wide as it is drawn: the seat, the limbs
-/// and joints of the start and end postures and of its via postures, and, with `layers` on,
-/// the strobe's postures, the straight move's posture at its contact and the hand path, which
+/// What a panel's names keep off (CSS px), each as wide as it is drawn: the seat, and, with
+/// `layers` on, the limbs and joints of the figure where it ends and of the start, via and
+/// target postures' ghosts, the strobe's postures, the straight move's posture at its contact and the hand path, which
 /// the names of the JTO line's sides and of the delays had lain on (Fig. 14, 17, 18, 19). On a
 /// phone the figure is drawn thicker than its scale
 /// ([`Scene::figure_radii_px`]): a name that cleared a limb's line lay on its elbow's disc.
 fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     let (task, outcome) = (panel.task, panel.outcome);
     let avoidance = outcome.avoidance.as_ref();
-    let end = outcome.trajectory.samples.last().map(|s| s.posture);
-    let mut postures: Vec<Posture> = [Some(task.start), end].into_iter().flatten().collect();
-    postures.extend(
-        avoidance
+    // The figure where the movement ends (or stands, when nothing moves), and the ghosts: the
+    // start, via and target postures.
+    let end = outcome
+        .trajectory
+        .samples
+        .last()
+        .map_or(task.start, |s| s.posture);
+    let mut postures: Vec<Posture> = layers.figure.then_some(end).into_iter().collect();
+    if layers.ghosts {
+        let via = avoidance
             .iter()
             .flat_map(|a| &a.via_steps)
-            .map(|step| step.posture),
-    );
+            .map(|step| step.posture);
+        let planned = outcome.plan.as_ref().map(|p| p.final_cycle().posture);
+        postures.extend([task.start].into_iter().chain(via).chain(planned));
+    }
     if layers.strobe {
         postures.extend(reach::strobe_postures(&outcome.trajectory));
     }

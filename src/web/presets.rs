@@ -228,7 +228,8 @@ mod tests {
     use crate::model::task::ReachStatus;
 
     /// Every figure entry of `figures.json` parses, names known layers and scenario files, and
-    /// has its words; Fig. 1 to 20 in order.
+    /// has its words; Fig. 1 to 20 in order; each shows the figure, but Fig. 15, which draws
+    /// the hand paths alone, as the thesis does (the arm lay over its via points).
     #[test]
     fn every_figure_parses_with_known_layers_and_scenarios_in_order() {
         let figures = Figures::parse(FIGURES_JSON).unwrap();
@@ -237,7 +238,13 @@ mod tests {
         for p in &figures.figures {
             assert!(!p.panels.is_empty() && p.caption.len() > 80 && !p.title.is_empty());
             assert!(!p.question.ask.is_empty() && !p.question.answer.is_empty());
-            assert!(p.layers().figure, "Fig. {} shows the figure", p.figure);
+            let paths_alone = p.figure == 15;
+            assert_eq!(
+                p.layers().figure,
+                !paths_alone,
+                "Fig. {} shows the figure",
+                p.figure
+            );
             assert!(p.panels.iter().all(|panel| !panel.title.is_empty()));
         }
     }

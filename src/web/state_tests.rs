@@ -1341,7 +1341,7 @@ fn the_jto_lines_side_names_lie_off_the_limbs() {
                 for (label, at) in
                     in_panel.filter(|(_, at)| at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h)
                 {
-                    for [a, b] in drawn_limbs(&panel) {
+                    for [a, b] in drawn_limbs(&panel, state.layers()) {
                         let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
                         let covered = (0..=40)
                             .map(|i| a.lerp(b, f64::from(i) / 40.0))
@@ -1358,20 +1358,32 @@ fn the_jto_lines_side_names_lie_off_the_limbs() {
     }
 }
 
-/// The limbs a panel draws in the start, via and target postures, and the seat (world cm).
-fn drawn_limbs(panel: &PanelShown) -> Vec<[DVec2; 2]> {
+/// The limbs a panel draws with `layers` (world cm): the postures it draws ([`drawn_postures`]) and
+/// the seat.
+fn drawn_limbs(panel: &PanelShown, layers: Layers) -> Vec<[DVec2; 2]> {
     let body = &panel.task.body;
-    let end = panel.outcome.trajectory.samples.last().unwrap().posture;
-    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
-    let via = avoidance.via_steps.iter().map(|step| step.posture);
     let [hip, knee, foot] = body.scenery();
-    [panel.task.start, end]
+    drawn_postures(panel, layers)
         .into_iter()
-        .chain(via)
         .flat_map(|posture| body.joints(&posture).segments())
         .map(|(a, b)| [a, b])
         .chain([[hip, knee], [knee, foot]])
         .collect()
+}
+
+/// The postures a panel draws with `layers`: the figure where the movement ends, and the
+/// ghosts of the start, via and target postures.
+fn drawn_postures(panel: &PanelShown, layers: Layers) -> Vec<crate::model::Posture> {
+    let end = panel.outcome.trajectory.samples.last().unwrap().posture;
+    let mut postures: Vec<crate::model::Posture> =
+        layers.figure.then_some(end).into_iter().collect();
+    if layers.ghosts {
+        let avoidance = panel.outcome.avoidance.as_ref().unwrap();
+        let via = avoidance.via_steps.iter().map(|step| step.posture);
+        let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
+        postures.extend([panel.task.start].into_iter().chain(via).chain(planned));
+    }
+    postures
 }
 
 /// Whether `label` reads as naming `points[i]` (CSS px) and no other point: it lies nearer
@@ -1686,13 +1698,15 @@ fn the_via_points_names_keep_off_the_limbs() {
                     let near = |p: DVec2, pad: f64| {
                         (p.x - at.x).abs() < 10.0 + pad && (p.y - at.y).abs() < 7.0 + pad
                     };
-                    let on_limb = drawn_limbs(&panel).into_iter().any(|[a, b]| {
-                        let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
-                        (0..=60)
-                            .map(|i| a.lerp(b, f64::from(i) / 60.0))
-                            .any(|p| near(p, limb))
-                    });
-                    let on_joint = drawn_joints(&panel)
+                    let on_limb = drawn_limbs(&panel, state.layers())
+                        .into_iter()
+                        .any(|[a, b]| {
+                            let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
+                            (0..=60)
+                                .map(|i| a.lerp(b, f64::from(i) / 60.0))
+                                .any(|p| near(p, limb))
+                        });
+                    let on_joint = drawn_joints(&panel, state.layers())
                         .into_iter()
                         .any(|p| near(panel.view.to_px(p), joint));
                     if on_limb || on_joint {
@@ -1705,15 +1719,11 @@ fn the_via_points_names_keep_off_the_limbs() {
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
-/// The hip, shoulder and elbow of the start, via and target postures, each drawn as a disc.
-fn drawn_joints(panel: &PanelShown) -> Vec<DVec2> {
+/// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc.
+fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<DVec2> {
     let body = &panel.task.body;
-    let end = panel.outcome.trajectory.samples.last().unwrap().posture;
-    let avoidance = panel.outcome.avoidance.as_ref().unwrap();
-    let via = avoidance.via_steps.iter().map(|step| step.posture);
-    [panel.task.start, end]
+    drawn_postures(panel, layers)
         .into_iter()
-        .chain(via)
         .flat_map(|posture| body.joints(&posture).0[..3].to_vec())
         .collect()
 }
