@@ -317,7 +317,7 @@ pub fn drawn_scene(input: &ReachInput) -> (Scene, Layers) {
     drawing.layer(|l| &mut l.obstacles, |s| obstacle_edges(s, task, px));
     drawing.layer(
         |l| &mut l.knowledge,
-        |s| named_hands(s, task, input.weights, px),
+        |s| named_postures(s, task, input.weights, px),
     );
     drawing.layer(
         |l| &mut l.scale,
@@ -472,28 +472,11 @@ fn reaching(scene: &mut Scene, task: &Task) {
 }
 
 /// The stored postures' hand locations (Fig. 4), each dot's area proportional to its weight
-/// in the adopted cycle (Fig. 3) when weights are known; a knowledge base of at most
-/// [`NAMED_POSTURES`] is drawn whole instead, each posture a thin figure, so that Fig. 3's A,
-/// B and C are seen as postures, and its hands go over the target ([`named_hands`]).
+/// in the adopted cycle (Fig. 3) when weights are known, under the figure; a knowledge base of
+/// at most [`NAMED_POSTURES`] is drawn whole, over it ([`named_postures`]).
 fn knowledge(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
     let rotations = task.knowledge.rotations();
-    let whole = rotations.len() <= NAMED_POSTURES;
-    for (i, share) in drawn_postures(rotations.len(), weights) {
-        let joints = task.body.joints_from(&rotations[i]);
-        if whole {
-            scene.figure_at(&joints, FigureStyle::ghost(palette::KNOWLEDGE));
-        } else {
-            hand(scene, task, &joints, share, px);
-        }
-    }
-}
-
-/// The hands of a knowledge base drawn whole (Fig. 3), over the target: the postures that bid
-/// for it lie within a few centimetres of it, under its ring, where their weights (the dots'
-/// sizes) are the figure's point.
-fn named_hands(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
-    let rotations = task.knowledge.rotations();
-    if rotations.len() > NAMED_POSTURES {
+    if rotations.len() <= NAMED_POSTURES {
         return;
     }
     for (i, share) in drawn_postures(rotations.len(), weights) {
@@ -504,6 +487,23 @@ fn named_hands(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64)
             share,
             px,
         );
+    }
+}
+
+/// A knowledge base of at most [`NAMED_POSTURES`] (Fig. 3), each posture a thin figure with its
+/// hand's dot, over the figure and the target, so that A, B and C are seen as postures: the
+/// figure ends on B's limbs where B weighs most, and the hands that bid lie within a few
+/// centimetres of the target, under its ring, where their weights (the dots' sizes) are the
+/// figure's point.
+fn named_postures(scene: &mut Scene, task: &Task, weights: Option<&[f64]>, px: f64) {
+    let rotations = task.knowledge.rotations();
+    if rotations.len() > NAMED_POSTURES {
+        return;
+    }
+    for (i, share) in drawn_postures(rotations.len(), weights) {
+        let joints = task.body.joints_from(&rotations[i]);
+        scene.figure_at(&joints, FigureStyle::ghost(palette::KNOWLEDGE));
+        hand(scene, task, &joints, share, px);
     }
 }
 
@@ -1024,7 +1024,7 @@ mod tests {
     /// Fig. 3's few stored postures are drawn whole, and their hands, the dots sized by weight,
     /// over the target's ring, which lies over A's and B's hands, a few centimetres from it.
     #[test]
-    fn a_few_stored_postures_have_their_hands_drawn_over_the_target() {
+    fn a_few_stored_postures_are_drawn_whole_over_the_figure_and_the_target() {
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig03-task-demands.json"
         ));
@@ -1033,13 +1033,38 @@ mod tests {
             target: true,
             ..Layers::NONE
         };
-        let colours = drawn_colours(&task, &outcome, layers);
-        let last_target = colours.iter().rposition(|&c| c == palette::TARGET).unwrap();
-        let hands = colours[last_target..]
+        // Each posture drawn whole over the figure, which ends on B's limbs, and the target.
+        let with_figure = Layers {
+            figure: true,
+            ..layers
+        };
+        let drawn = scene(&input(&task, &outcome, &view(), with_figure)).primitives;
+        let last_target = drawn
             .iter()
-            .filter(|&&c| c == palette::KNOWLEDGE)
-            .count();
-        assert_eq!(hands, task.knowledge.len(), "every hand over the target");
+            .rposition(|p| p.color == palette::TARGET)
+            .unwrap();
+        for posture in task.knowledge.postures() {
+            let hand = task.body.contact(posture, &task.contact);
+            let over = drawn[last_target..].iter().any(|p| {
+                let at = matches!(p.shape, Shape::Capsule { a, b, .. } if a == b && a.distance(hand) < 1e-9);
+                at && p.color == palette::KNOWLEDGE
+            });
+            assert!(over, "every hand over the target");
+        }
+        let last_limb = drawn.iter().rposition(|p| p.color == LIMB).unwrap();
+        let ghosts = drawn[last_limb..].iter().filter(|p| {
+            let ghost = FigureStyle::ghost(palette::KNOWLEDGE);
+            ghost.limbs.contains(&p.color) && p.outline == 0.0
+        });
+        assert!(
+            ghosts.count() >= 3 * task.knowledge.len(),
+            "three limbs each over it"
+        );
+        assert!(
+            !drawn[..last_limb]
+                .iter()
+                .any(|p| p.color == palette::KNOWLEDGE)
+        );
         // A large knowledge base's dots stay under it, where 600 would hide it.
         let (task, outcome) = solved(include_str!(
             "../../scenarios/figures/fig04-hand-locations.json"

@@ -81,6 +81,9 @@ pub struct Label {
 
 /// How far (CSS px) a name's box may lie from the point it names without a leader line.
 const LEADER_AFTER_PX: f64 = 24.0;
+/// How far (CSS px) a stored posture's name may lie from its hand without one: Fig. 3's hands
+/// lie a few pixels apart, and only the line says which name is whose.
+const POSTURE_LEADER_AFTER_PX: f64 = 6.0;
 
 impl Label {
     /// This label, naming `point`.
@@ -100,7 +103,12 @@ impl Label {
         let starts = matches!(self.kind, LabelKind::Posture | LabelKind::Angle);
         let at = DVec2::from(self.at) + DVec2::new(if starts { half.x } else { 0.0 }, 0.0);
         let end = point.clamp(at - half, at + half);
-        (end.distance(point) > LEADER_AFTER_PX).then_some([point.to_array(), end.to_array()])
+        let after = if self.kind == LabelKind::Posture {
+            POSTURE_LEADER_AFTER_PX
+        } else {
+            LEADER_AFTER_PX
+        };
+        (end.distance(point) > after).then_some([point.to_array(), end.to_array()])
     }
 }
 
@@ -1197,8 +1205,9 @@ pub(crate) fn via_points(
 /// (`width_css`, at `pixel_ratio`): each name, top to bottom, at the place nearest its hand
 /// that is [free](Room::free) (of the stored postures' limbs too), off the target's ring and
 /// ticks and off the names `named` and those placed before, joined to the hand by a leader
-/// line where it lies far from it (A's and B's hands lie within the ring on a phone); else
-/// right of the hand, moved down clear of the names above it.
+/// line 8 px or more long (A's and B's hands lie a few pixels apart, within the target's ring
+/// on a phone: the line says whose is whose); else right of the hand, moved down clear of the
+/// names above it.
 fn named_postures(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
@@ -1248,7 +1257,7 @@ fn named_postures(
         let gap = |c: DVec2| ((c - hand).abs() - half).max(DVec2::ZERO).length();
         let grid = (-15..=15).flat_map(|a| (-15..=15).map(move |b| DVec2::new(a as f64, b as f64)));
         let free = |c: &DVec2| room.free(c.to_array(), half.into()) && !on_ring(*c) && !meets(*c);
-        let places = grid.map(|d| hand + d * 6.0).filter(|&c| gap(c) >= 6.0);
+        let places = grid.map(|d| hand + d * 6.0).filter(|&c| gap(c) >= 8.0);
         let nearest = places
             .filter(free)
             .min_by(|a, b| gap(*a).total_cmp(&gap(*b)));

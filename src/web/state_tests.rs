@@ -1455,7 +1455,7 @@ fn fig_20s_names_keep_off_its_postures() {
 
 /// Fig. 3's names of its stored postures and their weights keep off the target's mark (its
 /// ring and ticks), where A's and B's hands lie on a phone ("B: 0.88" lay on the ring), and
-/// each is joined to its hand by a leader line where it lies far from it.
+/// each is joined to its own hand by a leader line: A's and B's lie a few pixels apart.
 #[test]
 fn fig_3s_weights_keep_off_the_target() {
     for size in [[358, 540], [694, 364], [1000, 700]] {
@@ -1482,6 +1482,18 @@ fn fig_3s_weights_keep_off_the_target() {
                     || target.y + reach <= top
                     || target.y - reach >= bottom;
                 assert!(apart, "{size:?}: {:?} on the target at {target}", name.text);
+                // Joined to its own posture's hand, a few pixels from the others'.
+                let k = usize::from(name.text.as_bytes()[0] - b'A');
+                let posture = panel.task.knowledge.postures()[k];
+                let hand = panel
+                    .view
+                    .to_px(panel.task.body.contact(&posture, &panel.task.contact));
+                let [from, _] = name.leader_line().expect("a leader line");
+                assert!(
+                    DVec2::from(from).distance(hand + corner) < 1e-9,
+                    "{:?}",
+                    name.text
+                );
             }
             assert_eq!(count, 3, "{size:?}: A, B and C named in {:?}", panel.title);
         }
