@@ -641,11 +641,22 @@ fn fig18_reaching_under_an_obstacle() {
     assert_goes_around("fig18-reaching-under", Side::Below);
 }
 
+/// Fig. 19 goes over its circle, and its via point lies clear of the figure's joints where the
+/// reach ends: the first scenario's via point lay 2 cm from the elbow, under its disc.
 #[test]
 fn fig19_reaching_over_a_circular_obstacle() {
     let s = scenario("fig19-reaching-over");
     assert!(matches!(s.obstacles[..], [ObstacleSpec::Circle(_)]));
     assert_goes_around("fig19-reaching-over", Side::Above);
+    let (task, outcome) = solve(&s);
+    let via = outcome.avoidance.as_ref().unwrap().via_steps[0].via.point;
+    let end = outcome.trajectory.samples.last().unwrap().posture;
+    let joints = task.body.joints(&end);
+    let nearest = joints.0[..3]
+        .iter()
+        .map(|j| j.distance(via))
+        .fold(f64::INFINITY, f64::min);
+    assert!(nearest > 8.0, "the via point {nearest:.1} cm from a joint");
 }
 
 #[test]
