@@ -1086,8 +1086,12 @@ fn figure_strokes(panel: &PanelShown, postures: &[Posture], pixel_ratio: f64) ->
 
 /// When the delay search settled the reach (Fig. 14), each movement tried named with its
 /// delay, and the final movement with the delay that worked, each where its path lies farthest
-/// from the others' and 16 px out on that side, or, where a name there would cover an obstacle
-/// or meet a name already placed (`named`: T, V1), at the next farthest point that is clear.
+/// from the others' and out on that side ([`farthest`]), or, where a name there would not be
+/// [free](Room::free) or would meet a via point's diamond or a name already placed (`named`:
+/// T, V1), at the next farthest point that is; else at the [nearest free
+/// place](Room::nearest_free_place) to the farthest point. Each is joined to its path by a
+/// leader line where it lies far from it ("30 %" had covered V1 and the final path where it
+/// passes the obstacle).
 fn delay_labels(
     panel: &PanelShown,
     avoidance: &Avoidance,
@@ -1133,42 +1137,66 @@ fn delay_labels(
         })
         .map(|l| l.at)
         .collect();
-    let free = |at: [f64; 2], taken: &[[f64; 2]]| {
-        room.free(at, [17.0, 8.0]) && !taken.iter().any(|t| overlap(*t, at, [34.0, 16.0]))
+    // Off the via points' diamonds too, which V1 names.
+    let marks: Vec<[f64; 2]> = via_points(avoidance, true).map(|(_, p)| css(p)).collect();
+    let half = [17.0, 8.0];
+    let apart = |at: &[f64; 2], taken: &[[f64; 2]]| {
+        let on_mark = marks
+            .iter()
+            .any(|m| overlap(*m, *at, [half[0] + 6.0, half[1] + 6.0]));
+        !on_mark && !taken.iter().any(|t| overlap(*t, *at, [34.0, 16.0]))
     };
     paths
         .into_iter()
         .filter_map(|(delay, places)| {
-            let at = places
-                .iter()
-                .map(|p| p.to_array())
-                .find(|&p| free(p, &taken));
-            let at = at.unwrap_or(places.first()?.to_array());
-            Some(Label {
+            let &[first, best] = places.first()?;
+            let beside = places.iter().find(|[at, _]| {
+                let at = at.to_array();
+                room.free(at, half) && apart(&at, &taken)
+            });
+            let (at, point) = match beside {
+                Some([at, point]) => (at.to_array(), *point),
+                None => {
+                    let near =
+                        room.nearest_free_place(best.into(), half, &|p| apart(p, &taken), true);
+                    let fallback = || clear_of(first.to_array(), &mut taken.clone(), 34.0);
+                    (near.unwrap_or_else(fallback), best)
+                }
+            };
+            taken.push(at);
+            let label = Label {
                 text: format!("{:.0} %", delay * 100.0),
-                at: clear_of(at, &mut taken, 34.0),
+                at,
                 kind: LabelKind::Point,
                 leader: None,
-            })
+            };
+            Some(label.pointing(point.to_array()))
         })
         .collect()
 }
 
-/// The points of `path` (CSS px), farthest from every point of `others` first, each moved 16 px
-/// further away from the nearest of them: where a name of the path is read as its own, in
-/// order of preference.
-fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<DVec2> {
+/// The points of `path` (CSS px), farthest from every point of `others` first, each moved
+/// away from the nearest of them (16 to 40 px, as far as a delay's name needs to clear the
+/// point), with the point itself: where a name of the path is read as its own, in order of
+/// preference.
+fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<[DVec2; 2]> {
     let nearest = |p: DVec2| {
         others
             .iter()
             .copied()
             .min_by(|a, b| a.distance(p).total_cmp(&b.distance(p)))
     };
-    let mut places: Vec<(f64, DVec2)> = path
+    let mut places: Vec<(f64, [DVec2; 2])> = path
         .iter()
         .filter_map(|&p| {
             let from = nearest(p)?;
-            Some((p.distance(from), p + (p - from).normalize_or_zero() * 16.0))
+            let way = (p - from).normalize_or_zero();
+            // Far enough out that the name's box (17 × 8 px each side of its centre) clears
+            // its own path's point, whichever way the path runs.
+            let out = (20.0 / way.x.abs())
+                .min(11.0 / way.y.abs())
+                .clamp(16.0, 40.0);
+            Some((p.distance(from), [p + way * out, p]))
         })
         .collect();
     places.sort_by(|a, b| b.0.total_cmp(&a.0));
