@@ -288,9 +288,12 @@ pub fn panel_labels(
     let compared = panel.compared.filter(|_| layers.ghosts);
     let stored = panel.task.knowledge.postures();
     let whole = (layers.knowledge && stored.len() <= NAMED_POSTURES).then_some(stored);
+    // Fig. 9's example postures A and B, drawn with the classes.
+    let examples = layers.classes.then(|| annotate::class_examples(panel.task));
     let also: Vec<Posture> = (extremes.iter().map(|(_, c)| c.posture))
         .chain(compared)
         .chain(whole.into_iter().flatten().copied())
+        .chain(examples.flatten().into_iter().flatten())
         .collect();
     let room = Room::of(panel, layers, pixel_ratio, &also);
     let point = point_label;

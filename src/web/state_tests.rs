@@ -1771,6 +1771,23 @@ fn fig_9_names_its_example_postures_a_and_b() {
                 label.text
             );
         }
+        // The JTO line's "above" and "below" keep off A's and B's limbs: by B's upper arm,
+        // "above" read as naming B.
+        let sides = labels
+            .iter()
+            .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+        for side in sides {
+            let at = DVec2::from(side.at);
+            for posture in &examples {
+                for (a, b) in panel.task.body.joints(posture).segments() {
+                    let (a, b) = (panel.view.to_px(a) + corner, panel.view.to_px(b) + corner);
+                    let on = (0..=40)
+                        .map(|i| a.lerp(b, f64::from(i) / 40.0))
+                        .any(|p| (p.x - at.x).abs() < 19.0 && (p.y - at.y).abs() < 10.0);
+                    assert!(!on, "{size:?}: {:?} lies on an example's limb", side.text);
+                }
+            }
+        }
     }
 }
 
