@@ -384,7 +384,9 @@ fn tried_via_points(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
 }
 
 /// The side of a via point's diamond (pixels).
-const VIA_MARK_PX: f64 = 9.0;
+pub const VIA_MARK_PX: f64 = 9.0;
+/// The radius of an obstacle's resize or turn handle (pixels).
+pub const HANDLE_PX: f64 = 4.0;
 
 /// The figure at `posture`, and the contact point where it is not the fingertip.
 fn figure(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
@@ -409,7 +411,7 @@ fn handles_and_focus(scene: &mut Scene, input: &ReachInput, px: f64) {
     for (handle, at) in handles(task) {
         let sized = matches!(handle, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_));
         if sized && input.layers.obstacles {
-            scene.disc(at, 4.0 * px, palette::OBSTACLE_EDGE);
+            scene.disc(at, HANDLE_PX * px, palette::OBSTACLE_EDGE);
         }
     }
 }

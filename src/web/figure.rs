@@ -16,7 +16,7 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::reach::{self, Layers, NAMED_POSTURES, TARGET_REACH_PX, palette};
+use crate::render::reach::{self, Handle, Layers, NAMED_POSTURES, TARGET_REACH_PX, palette};
 use crate::render::scene::{FINGERTIP, SCENERY, Scene};
 use crate::render::{Color, View};
 
@@ -645,6 +645,7 @@ impl<'a> Room<'a> {
     fn of(panel: &'a PanelShown<'a>, layers: Layers, pixel_ratio: f64, also: &[Posture]) -> Self {
         let mut segments = limbs(panel, layers, pixel_ratio);
         segments.extend(figure_strokes(panel, also, pixel_ratio));
+        segments.extend(marks(panel, layers, pixel_ratio));
         Self {
             panel,
             corner: DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])),
@@ -892,10 +893,11 @@ impl<'a> Room<'a> {
                 ways.map(|[dx, dy]| [x + dx * across, y + dy * up])
             })
             .collect();
+        // A line's gap from the names above and below, so that two do not read as one.
         let apart = |p: &[f64; 2]| {
             !taken
                 .iter()
-                .any(|t| overlap(*t, *p, [half[0] + 20.0, 16.0]))
+                .any(|t| overlap(*t, *p, [half[0] + 20.0, half[1] + 12.0]))
         };
         let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
         let off_obstacles =
@@ -1064,6 +1066,31 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
         strokes.extend(path.windows(2).map(|w| stroke((w[0], w[1]), half)));
     }
     strokes
+}
+
+/// The small marks a name must not hide, each as a disc (CSS px): the via points' diamonds
+/// with the via-point construction or the movements tried (Fig. 14's "above" hid V1), and the
+/// obstacles' resize and turn handles (Fig. 17's V1 sat by the square's handle, and read as
+/// naming it). A via point's own name keeps 15 px or more out from it.
+fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
+    let css = panel.css(pixel_ratio);
+    let disc = |p: DVec2, radius_px: f64| Stroke {
+        ends: [DVec2::from(css(p)); 2],
+        half: radius_px / pixel_ratio,
+    };
+    let mut marks = Vec::new();
+    if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
+        let diamond = reach::VIA_MARK_PX * std::f64::consts::FRAC_1_SQRT_2;
+        let points = via_points(avoidance, layers.attempts).map(|(_, p)| disc(p, diamond));
+        marks.extend(points);
+    }
+    if layers.obstacles {
+        let sized = reach::handles(panel.task)
+            .into_iter()
+            .filter(|(h, _)| matches!(h, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_)));
+        marks.extend(sized.map(|(_, at)| disc(at, reach::HANDLE_PX)));
+    }
+    marks
 }
 
 /// The limbs and joint discs of the figure at each of `postures` (CSS px), as wide as they

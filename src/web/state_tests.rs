@@ -1680,6 +1680,50 @@ fn no_name_hides_an_obstacle() {
     assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
 }
 
+/// No name of a point or a side hides a via point's diamond or an obstacle's resize or turn
+/// handle, in any figure, at three sizes: Fig. 14's "above" hid V1 on a phone, and Fig. 17's
+/// V1, beside the square's handle, read as naming it.
+#[test]
+fn no_name_hides_a_via_point_or_a_handle() {
+    let mut hidden = Vec::new();
+    each_figure(
+        &[[358, 440], [358, 560], [694, 364], [1000, 700], [1400, 800]],
+        |state, figure, size| {
+            let labels = state.labels();
+            let layers = state.layers();
+            for panel in state.panels_shown() {
+                let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+                let mut marks: Vec<DVec2> = Vec::new();
+                if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
+                    marks.extend(figure::via_points(avoidance, layers.attempts).map(|(_, p)| p));
+                }
+                if layers.obstacles {
+                    let handles = crate::render::reach::handles(panel.task).into_iter();
+                    let sized = handles.filter(|(h, _)| {
+                        matches!(h, Handle::ObstacleSize(_) | Handle::ObstacleAngle(_))
+                    });
+                    marks.extend(sized.map(|(_, at)| at));
+                }
+                let kinds = [LabelKind::Point, LabelKind::Above, LabelKind::Below];
+                for label in labels.iter().filter(|l| kinds.contains(&l.kind)) {
+                    let half = DVec2::new(3.5 * label.text.chars().count() as f64 + 2.0, 8.0);
+                    let at = DVec2::from(label.at);
+                    for mark in &marks {
+                        let d = (panel.view.to_px(*mark) + corner - at).abs();
+                        if d.x < half.x + 3.0 && d.y < half.y + 3.0 {
+                            hidden.push(format!("Fig. {figure} at {size:?}: {:?}", label.text));
+                        }
+                    }
+                }
+            }
+        },
+    );
+    assert!(
+        hidden.is_empty(),
+        "names over a via point or a handle: {hidden:#?}"
+    );
+}
+
 /// The via points' names (V1, V2, …) keep off the limbs of the start, via and target postures
 /// and the seat as they are drawn, a limb as thick as [`Scene::figure_radii_px`] says and each
 /// joint a disc, wherever a place beside the via point is free (Fig. 12's V1 lay on the via
