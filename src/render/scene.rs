@@ -265,12 +265,15 @@ impl FigureStyle {
     };
 
     /// A faint, thinner copy in `color` (ghost postures, strobes).
+    /// How much thinner than the figure a ghost is drawn.
+    pub const GHOST_SCALE: f64 = 0.6;
+
     pub fn ghost(color: Color) -> Self {
         Self {
             limbs: [color; 3],
             joints: color,
             fingertip: color,
-            scale: 0.6,
+            scale: Self::GHOST_SCALE,
         }
     }
 }

@@ -17,7 +17,7 @@ use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{self, Handle, Layers, NAMED_POSTURES, TARGET_REACH_PX, palette};
-use crate::render::scene::{FINGERTIP, SCENERY, Scene};
+use crate::render::scene::{FINGERTIP, FigureStyle, SCENERY, Scene};
 use crate::render::{Color, View};
 
 /// The height of the title band above the panels, in CSS pixels.
@@ -644,7 +644,7 @@ impl<'a> Room<'a> {
     /// the postures `also` drawn (Fig. 20's A and B).
     fn of(panel: &'a PanelShown<'a>, layers: Layers, pixel_ratio: f64, also: &[Posture]) -> Self {
         let mut segments = limbs(panel, layers, pixel_ratio);
-        segments.extend(figure_strokes(panel, also, pixel_ratio));
+        segments.extend(figure_strokes(panel, also, GHOST_SCALE, pixel_ratio));
         segments.extend(marks(panel, layers, pixel_ratio));
         Self {
             panel,
@@ -691,14 +691,20 @@ impl<'a> Room<'a> {
     }
 
     /// Where a name of half-size `half` goes beside a mark at `at`, `off` CSS px out
-    /// diagonally: up and right, else the first of the other diagonals or the axes
-    /// ([`AROUND`]), then two to five times as far out, that is [free](Self::free) and meets no
-    /// name in `taken`; else up and right.
+    /// diagonally: up and right, else the first of the other diagonals, then one and a half and
+    /// twice as far out; else the first of the diagonals or the axes ([`AROUND`]) one to five
+    /// times as far out; each time the first that is [free](Self::free) and meets no name in
+    /// `taken`; else up and right.
     fn beside(&self, at: [f64; 2], off: f64, half: [f64; 2], taken: &[[f64; 2]]) -> [f64; 2] {
         let place = |[dx, dy]: [f64; 2], out: f64| [at[0] + dx * off * out, at[1] + dy * off * out];
-        [1.0, 2.0, 3.0, 4.0, 5.0]
+        let near = [1.0, 1.5, 2.0]
             .into_iter()
-            .flat_map(|out| AROUND.map(|way| place(way, out)))
+            .flat_map(|out| AROUND[..4].iter().map(move |&way| (way, out)));
+        let far = [1.0, 1.5, 2.0, 3.0, 4.0, 5.0]
+            .into_iter()
+            .flat_map(|out| AROUND.map(|way| (way, out)));
+        near.chain(far)
+            .map(|(way, out)| place(way, out))
             .find(|&p| self.free(p, half) && !taken.iter().any(|t| overlap(*t, p, [22.0, 14.0])))
             .unwrap_or_else(|| place(AROUND[0], 1.0))
     }
@@ -956,8 +962,8 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
 /// from a point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where
 /// both names are [free](Room::free), off the obstacles and off the limbs of the figure in its
 /// start, via or target postures (the arm often lies along the line) and the seat, and meet no
-/// name already placed (`named`: T, the via points), else 60 % of the way and 18 pixels out;
-/// in a view of `px` cm per pixel.
+/// name already placed (`named`: T, the via points), else each side at its own first such
+/// place, else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
 fn side_labels(
     avoidance: &Avoidance,
     px: f64,
@@ -984,8 +990,15 @@ fn side_labels(
             .iter()
             .find_map(|&f| Some([side(f, 1.0)?, side(f, -1.0)?]))
             .unwrap_or_else(|| {
-                let (f, out) = (SIDE_PLACES[0], SIDE_OFFSETS[0]);
-                [at(f, out, 1.0), at(f, out, -1.0)]
+                // Else each side at its own first clear place.
+                let own = |sign: f64| {
+                    let first = || at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
+                    SIDE_PLACES
+                        .iter()
+                        .find_map(|&f| side(f, sign))
+                        .unwrap_or_else(first)
+                };
+                [own(1.0), own(-1.0)]
             });
         labels.push(Label {
             text: "above".to_owned(),
@@ -1020,6 +1033,9 @@ fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
+/// How much thinner than the figure a ghost, a stored posture or a strobe's posture is drawn.
+const GHOST_SCALE: f64 = FigureStyle::GHOST_SCALE;
+
 /// What a panel's names keep off (CSS px), each as wide as it is drawn: the seat, and, with
 /// `layers` on, the limbs and joints of the figure where it ends and of the start, via and
 /// target postures' ghosts, the strobe's postures, the straight move's posture at its contact and the hand path, which
@@ -1036,7 +1052,8 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
         .samples
         .last()
         .map_or(task.start, |s| s.posture);
-    let mut postures: Vec<Posture> = layers.figure.then_some(end).into_iter().collect();
+    let figure: Vec<Posture> = layers.figure.then_some(end).into_iter().collect();
+    let mut postures: Vec<Posture> = Vec::new();
     if layers.ghosts {
         let via = avoidance
             .iter()
@@ -1059,7 +1076,8 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     let [limb, _] = Scene::figure_radii_px(panel.view.scale).map(|r| r / pixel_ratio);
     let [hip, knee, foot] = task.body.scenery();
     let mut strokes = vec![stroke((hip, knee), limb), stroke((knee, foot), limb)];
-    strokes.extend(figure_strokes(panel, &postures, pixel_ratio));
+    strokes.extend(figure_strokes(panel, &figure, 1.0, pixel_ratio));
+    strokes.extend(figure_strokes(panel, &postures, GHOST_SCALE, pixel_ratio));
     if layers.path {
         let path = outcome.trajectory.contact_path();
         let half = reach::PATH_HALF_PX / pixel_ratio;
@@ -1068,10 +1086,14 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     strokes
 }
 
+/// How far (CSS px) a name keeps from a via point's centre: most of its 9 px diamond stays in
+/// view, and its own name may still sit on the first diagonal beside it.
+const VIA_MARK_KEEP_PX: f64 = 3.0;
+
 /// The small marks a name must not hide, each as a disc (CSS px): the via points' diamonds
 /// with the via-point construction or the movements tried (Fig. 14's "above" hid V1), and the
 /// obstacles' resize and turn handles (Fig. 17's V1 sat by the square's handle, and read as
-/// naming it). A via point's own name keeps 15 px or more out from it.
+/// naming it).
 fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     let css = panel.css(pixel_ratio);
     let disc = |p: DVec2, radius_px: f64| Stroke {
@@ -1080,8 +1102,7 @@ fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     };
     let mut marks = Vec::new();
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
-        let diamond = reach::VIA_MARK_PX * std::f64::consts::FRAC_1_SQRT_2;
-        let points = via_points(avoidance, layers.attempts).map(|(_, p)| disc(p, diamond));
+        let points = via_points(avoidance, layers.attempts).map(|(_, p)| disc(p, VIA_MARK_KEEP_PX));
         marks.extend(points);
     }
     if layers.obstacles {
@@ -1094,10 +1115,15 @@ fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
 }
 
 /// The limbs and joint discs of the figure at each of `postures` (CSS px), as wide as they
-/// are drawn.
-fn figure_strokes(panel: &PanelShown, postures: &[Posture], pixel_ratio: f64) -> Vec<Stroke> {
+/// are drawn: `scale` times the figure's width (1 for the figure, [`GHOST_SCALE`] for a ghost).
+fn figure_strokes(
+    panel: &PanelShown,
+    postures: &[Posture],
+    scale: f64,
+    pixel_ratio: f64,
+) -> Vec<Stroke> {
     let css = panel.css(pixel_ratio);
-    let [limb, joint] = Scene::figure_radii_px(panel.view.scale).map(|r| r / pixel_ratio);
+    let [limb, joint] = Scene::figure_radii_px(panel.view.scale).map(|r| r * scale / pixel_ratio);
     let body = &panel.task.body;
     postures
         .iter()

@@ -1341,7 +1341,7 @@ fn the_jto_lines_side_names_lie_off_the_limbs() {
                 for (label, at) in
                     in_panel.filter(|(_, at)| at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h)
                 {
-                    for [a, b] in drawn_limbs(&panel, state.layers()) {
+                    for ([a, b], _) in drawn_limbs(&panel, state.layers()) {
                         let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
                         let covered = (0..=40)
                             .map(|i| a.lerp(b, f64::from(i) / 40.0))
@@ -1358,30 +1358,36 @@ fn the_jto_lines_side_names_lie_off_the_limbs() {
     }
 }
 
-/// The limbs a panel draws with `layers` (world cm): the postures it draws ([`drawn_postures`]) and
-/// the seat.
-fn drawn_limbs(panel: &PanelShown, layers: Layers) -> Vec<[DVec2; 2]> {
+/// The limbs a panel draws with `layers` (world cm), each with how much thinner than the
+/// figure it is drawn: the postures it draws ([`drawn_postures`]) and the seat.
+fn drawn_limbs(panel: &PanelShown, layers: Layers) -> Vec<([DVec2; 2], f64)> {
     let body = &panel.task.body;
     let [hip, knee, foot] = body.scenery();
     drawn_postures(panel, layers)
         .into_iter()
-        .flat_map(|posture| body.joints(&posture).segments())
-        .map(|(a, b)| [a, b])
-        .chain([[hip, knee], [knee, foot]])
+        .flat_map(|(posture, scale)| {
+            body.joints(&posture)
+                .segments()
+                .map(|(a, b)| ([a, b], scale))
+        })
+        .chain([([hip, knee], 1.0), ([knee, foot], 1.0)])
         .collect()
 }
 
-/// The postures a panel draws with `layers`: the figure where the movement ends, and the
-/// ghosts of the start, via and target postures.
-fn drawn_postures(panel: &PanelShown, layers: Layers) -> Vec<crate::model::Posture> {
+/// The postures a panel draws with `layers`, each with how much thinner than the figure it is
+/// drawn: the figure where the movement ends, and the ghosts of the start, via and target
+/// postures.
+fn drawn_postures(panel: &PanelShown, layers: Layers) -> Vec<(crate::model::Posture, f64)> {
     let end = panel.outcome.trajectory.samples.last().unwrap().posture;
-    let mut postures: Vec<crate::model::Posture> =
-        layers.figure.then_some(end).into_iter().collect();
+    let mut postures: Vec<(crate::model::Posture, f64)> =
+        layers.figure.then_some((end, 1.0)).into_iter().collect();
     if layers.ghosts {
+        let ghost = crate::render::scene::FigureStyle::GHOST_SCALE;
         let avoidance = panel.outcome.avoidance.as_ref().unwrap();
         let via = avoidance.via_steps.iter().map(|step| step.posture);
         let planned = panel.outcome.plan.as_ref().map(|p| p.final_cycle().posture);
-        postures.extend([panel.task.start].into_iter().chain(via).chain(planned));
+        let ghosts = [panel.task.start].into_iter().chain(via).chain(planned);
+        postures.extend(ghosts.map(|p| (p, ghost)));
     }
     postures
 }
@@ -1418,18 +1424,23 @@ fn fig_20s_names_keep_off_its_postures() {
         let panel = &panels[0];
         let check = panel.check.expect("the check is drawn in the first panel");
         let extremes = check.extremes.expect("postures A and B");
+        // The figure stands at the start; A, B and TP are ghosts, drawn thinner.
+        let ghost = crate::render::scene::FigureStyle::GHOST_SCALE;
         let postures = [extremes.above, extremes.below]
-            .map(|c| c.unwrap().posture)
+            .map(|c| (c.unwrap().posture, ghost))
             .into_iter()
-            .chain([panel.task.start, panel.compared.expect("TP")]);
+            .chain([
+                (panel.task.start, 1.0),
+                (panel.compared.expect("TP"), ghost),
+            ]);
         let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let mut drawn: Vec<(DVec2, DVec2, f64)> = Vec::new();
-        for posture in postures {
+        for (posture, scale) in postures {
             let joints = panel.task.body.joints(&posture);
             let at = |p: DVec2| panel.view.to_px(p) + corner;
-            drawn.extend(joints.segments().map(|(a, b)| (at(a), at(b), limb)));
-            drawn.extend(joints.0[..3].iter().map(|&j| (at(j), at(j), joint)));
+            drawn.extend(joints.segments().map(|(a, b)| (at(a), at(b), limb * scale)));
+            drawn.extend(joints.0[..3].iter().map(|&j| (at(j), at(j), joint * scale)));
         }
         let names = state.labels().into_iter().filter(|l| {
             l.kind == LabelKind::Point && (l.text.starts_with("TP") || l.text.contains("from T"))
@@ -1754,17 +1765,18 @@ fn the_via_points_names_keep_off_the_limbs() {
                     let near = |p: DVec2, pad: f64| {
                         (p.x - at.x).abs() < 10.0 + pad && (p.y - at.y).abs() < 7.0 + pad
                     };
-                    let on_limb = drawn_limbs(&panel, state.layers())
-                        .into_iter()
-                        .any(|[a, b]| {
-                            let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
-                            (0..=60)
-                                .map(|i| a.lerp(b, f64::from(i) / 60.0))
-                                .any(|p| near(p, limb))
-                        });
+                    let on_limb =
+                        drawn_limbs(&panel, state.layers())
+                            .into_iter()
+                            .any(|([a, b], scale)| {
+                                let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
+                                (0..=60)
+                                    .map(|i| a.lerp(b, f64::from(i) / 60.0))
+                                    .any(|p| near(p, limb * scale))
+                            });
                     let on_joint = drawn_joints(&panel, state.layers())
                         .into_iter()
-                        .any(|p| near(panel.view.to_px(p), joint));
+                        .any(|(p, scale)| near(panel.view.to_px(p), joint * scale));
                     if on_limb || on_joint {
                         on_limbs.push(format!("Fig. {} at {size:?}: {}", figure, name.text));
                     }
@@ -1775,12 +1787,18 @@ fn the_via_points_names_keep_off_the_limbs() {
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
-/// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc.
-fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<DVec2> {
+/// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc, with
+/// how much thinner than the figure's it is drawn.
+fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<(DVec2, f64)> {
     let body = &panel.task.body;
     drawn_postures(panel, layers)
         .into_iter()
-        .flat_map(|posture| body.joints(&posture).0[..3].to_vec())
+        .flat_map(|(posture, scale)| {
+            body.joints(&posture).0[..3]
+                .iter()
+                .map(move |&j| (j, scale))
+                .collect::<Vec<_>>()
+        })
         .collect()
 }
 
