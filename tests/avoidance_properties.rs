@@ -49,10 +49,14 @@ proptest! {
             // The start posture touches one of the random obstacles: an input error.
             return Ok(());
         };
-        if outcome.status != ReachStatus::Reached {
+        if matches!(outcome.status, ReachStatus::Insoluble(_)) {
             prop_assert_eq!(outcome.trajectory.samples.len(), 1, "an insoluble task does not move");
             return Ok(());
         }
+        // A target out of reach, with obstacles no stored posture touches, is not insoluble:
+        // the body moves to the target posture as without them (docs/model.md §7), and must
+        // miss them all the same.
+        let within = outcome.status == ReachStatus::Reached;
         let samples = &outcome.trajectory.samples;
         // The independent check ignores thickness: thickened limbs that miss, miss thin ones too.
         let touch = recheck::movement_touch(&task, &outcome);
@@ -61,7 +65,8 @@ proptest! {
             prop_assert!(task.body.check_posture(&s.posture, "sample").is_ok());
         }
         let end = samples.last().unwrap().contact;
-        prop_assert!(end.distance(task.target) <= task.correction.acceptable_distance + 1e-9);
+        let ends_within = end.distance(task.target) <= task.correction.acceptable_distance + 1e-9;
+        prop_assert_eq!(ends_within, within, "reached exactly when the hand ends within A");
     }
 
     #[test]
