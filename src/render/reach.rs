@@ -870,11 +870,17 @@ mod tests {
         View::fit(DVec2::splat(-130.0), DVec2::splat(130.0), [800, 600], 10.0)
     }
 
+    /// The primitives drawn for `task` and `outcome` with `layers`, in order.
+    fn drawn(task: &Task, outcome: &Outcome, layers: Layers) -> Vec<crate::render::Primitive> {
+        scene(&input(task, outcome, &view(), layers)).primitives
+    }
+
     /// The colours of the primitives drawn for `task` and `outcome` with `layers`, in order.
     fn drawn_colours(task: &Task, outcome: &Outcome, layers: Layers) -> Vec<Color> {
-        let view = view();
-        let drawn = scene(&input(task, outcome, &view, layers));
-        drawn.primitives.iter().map(|p| p.color).collect()
+        drawn(task, outcome, layers)
+            .iter()
+            .map(|p| p.color)
+            .collect()
     }
 
     fn input<'a>(
@@ -992,8 +998,7 @@ mod tests {
             target: true,
             ..Layers::NONE
         };
-        let view = view();
-        let drawn = scene(&input(&task, &outcome, &view, layers)).primitives;
+        let drawn = drawn(&task, &outcome, layers);
         let at = |p: &crate::render::Primitive| match p.shape {
             Shape::Capsule { a, .. } => a,
             Shape::Rect { center, .. } => center,
@@ -1040,7 +1045,7 @@ mod tests {
             figure: true,
             ..layers
         };
-        let drawn = scene(&input(&task, &outcome, &view(), with_figure)).primitives;
+        let drawn = drawn(&task, &outcome, with_figure);
         let last_target = drawn
             .iter()
             .rposition(|p| p.color == palette::TARGET)

@@ -617,6 +617,15 @@ struct Stroke {
 }
 
 impl Stroke {
+    /// The stroke from world point `a` to `b` (a disc where they are one), `half` CSS px wide
+    /// each side, where `css` puts them in the canvas.
+    fn between(css: &dyn Fn(DVec2) -> [f64; 2], a: DVec2, b: DVec2, half: f64) -> Self {
+        Self {
+            ends: [a, b].map(|j| DVec2::from(css(j))),
+            half,
+        }
+    }
+
     /// Whether the stroke touches a name of half-size `half` centred at `at`: its line passes
     /// through the name's box grown by the stroke's half-width (the segment clipped to the box,
     /// an axis at a time).
@@ -644,7 +653,12 @@ impl<'a> Room<'a> {
     /// the postures `also` drawn (Fig. 20's A and B).
     fn of(panel: &'a PanelShown<'a>, layers: Layers, pixel_ratio: f64, also: &[Posture]) -> Self {
         let mut segments = limbs(panel, layers, pixel_ratio);
-        segments.extend(figure_strokes(panel, also, GHOST_SCALE, pixel_ratio));
+        segments.extend(figure_strokes(
+            panel,
+            also,
+            FigureStyle::GHOST_SCALE,
+            pixel_ratio,
+        ));
         segments.extend(marks(panel, layers, pixel_ratio));
         Self {
             panel,
@@ -1033,14 +1047,11 @@ fn overlap(a: [f64; 2], b: [f64; 2], apart: [f64; 2]) -> bool {
     (a[0] - b[0]).abs() < apart[0] && (a[1] - b[1]).abs() < apart[1]
 }
 
-/// How much thinner than the figure a ghost, a stored posture or a strobe's posture is drawn.
-const GHOST_SCALE: f64 = FigureStyle::GHOST_SCALE;
-
 /// What a panel's names keep off (CSS px), each as wide as it is drawn: the seat, and, with
 /// `layers` on, the limbs and joints of the figure where it ends and of the start, via and
-/// target postures' ghosts, the strobe's postures, the straight move's posture at its contact and the hand path, which
-/// the names of the JTO line's sides and of the delays had lain on (Fig. 14, 17, 18, 19). On a
-/// phone the figure is drawn thicker than its scale
+/// target postures' ghosts, the strobe's postures, the straight move's posture at its contact
+/// and the hand path, which the names of the JTO line's sides and of the delays had lain on
+/// (Fig. 14, 17, 18, 19). On a phone the figure is drawn thicker than its scale
 /// ([`Scene::figure_radii_px`]): a name that cleared a limb's line lay on its elbow's disc.
 fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     let (task, outcome) = (panel.task, panel.outcome);
@@ -1069,15 +1080,17 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
         postures.extend(avoidance.and_then(reach::straight_contact_posture));
     }
     let css = panel.css(pixel_ratio);
-    let stroke = |(a, b): (DVec2, DVec2), half: f64| Stroke {
-        ends: [a, b].map(|j| DVec2::from(css(j))),
-        half,
-    };
+    let stroke = |(a, b): (DVec2, DVec2), half: f64| Stroke::between(&css, a, b, half);
     let [limb, _] = Scene::figure_radii_px(panel.view.scale).map(|r| r / pixel_ratio);
     let [hip, knee, foot] = task.body.scenery();
     let mut strokes = vec![stroke((hip, knee), limb), stroke((knee, foot), limb)];
     strokes.extend(figure_strokes(panel, &figure, 1.0, pixel_ratio));
-    strokes.extend(figure_strokes(panel, &postures, GHOST_SCALE, pixel_ratio));
+    strokes.extend(figure_strokes(
+        panel,
+        &postures,
+        FigureStyle::GHOST_SCALE,
+        pixel_ratio,
+    ));
     if layers.path {
         let path = outcome.trajectory.contact_path();
         let half = reach::PATH_HALF_PX / pixel_ratio;
@@ -1096,10 +1109,7 @@ const VIA_MARK_KEEP_PX: f64 = 3.0;
 /// naming it).
 fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
     let css = panel.css(pixel_ratio);
-    let disc = |p: DVec2, radius_px: f64| Stroke {
-        ends: [DVec2::from(css(p)); 2],
-        half: radius_px / pixel_ratio,
-    };
+    let disc = |p: DVec2, radius_px: f64| Stroke::between(&css, p, p, radius_px / pixel_ratio);
     let mut marks = Vec::new();
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let points = via_points(avoidance, layers.attempts).map(|(_, p)| disc(p, VIA_MARK_KEEP_PX));
@@ -1115,7 +1125,7 @@ fn marks(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
 }
 
 /// The limbs and joint discs of the figure at each of `postures` (CSS px), as wide as they
-/// are drawn: `scale` times the figure's width (1 for the figure, [`GHOST_SCALE`] for a ghost).
+/// are drawn: `scale` times the figure's width (1 for the figure, [`FigureStyle::GHOST_SCALE`] for a ghost, a stored posture or a strobe's).
 fn figure_strokes(
     panel: &PanelShown,
     postures: &[Posture],
@@ -1133,10 +1143,7 @@ fn figure_strokes(
             let discs = joints.0[..3].iter().map(move |&j| (j, j, joint));
             limbs.into_iter().chain(discs).collect::<Vec<_>>()
         })
-        .map(|(a, b, half)| Stroke {
-            ends: [a, b].map(|j| DVec2::from(css(j))),
-            half,
-        })
+        .map(|(a, b, half)| Stroke::between(&css, a, b, half))
         .collect()
 }
 
