@@ -17,6 +17,7 @@ use reach::model::scenario::ObstacleSpec;
 use reach::model::task::{Outcome, ReachStatus};
 use reach::model::via::ViaMethod;
 use reach::model::{Body, Posture, Scenario, Task};
+use reach::render::scene::LIMB_RADIUS;
 
 fn scenario(name: &str) -> Scenario {
     let path = format!(
@@ -612,6 +613,29 @@ fn fig17_rectangles_and_circles_are_both_avoided_through_a_via_point() {
         at_risk("fig17-circle"),
         "different body parts are at risk"
     );
+}
+
+/// Fig. 17's figure, drawn where the movement ends, keeps off the obstacle: every limb's gap
+/// from it is at least the drawn limb's half-width. With lines for limbs, the upper arm passed
+/// the square's corner by 0.9 cm and was drawn across it, so the square's reach plans with
+/// limbs 1 cm thick (docs/model.md §8).
+#[test]
+fn fig17s_figure_as_drawn_keeps_off_the_obstacle() {
+    for name in ["fig17-circle", "fig17-rect"] {
+        let (task, outcome) = solve(&scenario(name));
+        let end = outcome.trajectory.samples.last().unwrap().posture;
+        let joints = task.body.joints(&end);
+        for (k, pair) in joints.0[..4].windows(2).enumerate() {
+            let gap = (0..=400)
+                .map(|i| pair[0].lerp(pair[1], f64::from(i) / 400.0))
+                .map(|p| task.obstacles[0].gap(p))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                gap >= LIMB_RADIUS,
+                "{name}: segment {k} is drawn {gap:.2} cm from the obstacle"
+            );
+        }
+    }
 }
 
 /// Checks a reach around the obstacle on `side`: the avoidance side, the via point and the

@@ -168,8 +168,13 @@ fn the_elbow_arc_is_at_the_elbow_and_the_scale_bar_measures_ten_centimetres() {
     let elbow = expected_joints(posture)[2];
     // Worked here: the elbow's angle is measured from the upper arm's direction, θ1 + θ2 =
     // 270° (straight down), and sweeps θ3 = 90° counter-clockwise, to 360° (forward).
+    let arcs = annotate::angle_arcs(
+        &task.body,
+        &reach::model::Posture(posture),
+        1.0 / view.scale,
+    );
     let on_circle = |degrees: f64| {
-        let radius = 20.0 / view.scale;
+        let radius = arcs[2].radius_px / view.scale;
         elbow + radius * DVec2::from_angle(degrees.to_radians())
     };
     let colour = reach::render::reach::palette::JOINT_LINES[2];
@@ -178,7 +183,6 @@ fn the_elbow_arc_is_at_the_elbow_and_the_scale_bar_measures_ten_centimetres() {
         pixel_at(&image, &view, on_circle(135.0)),
         scene::BACKGROUND
     ));
-    let arcs = annotate::angle_arcs(&task.body, &reach::model::Posture(posture));
     assert!((arcs[2].centre - elbow).length() < 1e-9);
 
     let scale = Layers {

@@ -40,12 +40,16 @@ impl AngleArc {
     }
 }
 
-/// The arcs' radii at the hip, shoulder and elbow (pixels).
+/// The arcs' least radii at the hip, shoulder and elbow (pixels).
 const ARC_RADII_PX: [f64; 3] = [34.0, 26.0, 20.0];
+/// The arcs' radii where the figure is drawn large (cm): on a phone's dense screen the least
+/// radii in pixels lay under the joints' discs, and the elbow's arc could not be seen (Fig. 2).
+const ARC_RADII_CM: [f64; 3] = [7.0, 5.5, 4.5];
 
-/// θ1, θ2 and θ3 of `posture` as arcs about the hip, shoulder and elbow (Fig. 2, eq. 1–2): the
-/// direction each is measured from is the sum of the angles before it.
-pub fn angle_arcs(body: &Body, posture: &Posture) -> [AngleArc; 3] {
+/// θ1, θ2 and θ3 of `posture` as arcs about the hip, shoulder and elbow (Fig. 2, eq. 1–2), in
+/// a view of `px` cm per pixel: the direction each is measured from is the sum of the angles
+/// before it; each radius is [`ARC_RADII_CM`], or [`ARC_RADII_PX`] where that is larger.
+pub fn angle_arcs(body: &Body, posture: &Posture, px: f64) -> [AngleArc; 3] {
     let joints = body.joints(posture);
     let mut from = 0.0;
     std::array::from_fn(|k| {
@@ -53,7 +57,7 @@ pub fn angle_arcs(body: &Body, posture: &Posture) -> [AngleArc; 3] {
             centre: joints.0[k],
             from_degrees: from,
             sweep_degrees: posture.0[k],
-            radius_px: ARC_RADII_PX[k],
+            radius_px: ARC_RADII_PX[k].max(ARC_RADII_CM[k] / px),
         };
         from += posture.0[k];
         arc
@@ -63,7 +67,10 @@ pub fn angle_arcs(body: &Body, posture: &Posture) -> [AngleArc; 3] {
 /// Draws the arcs of [`angle_arcs`], each in its joint's colour in the joint-angle plot, with a
 /// dashed line along the direction it is measured from (the segment before, extended).
 pub fn angles(scene: &mut Scene, body: &Body, posture: &Posture, px: f64) {
-    for (arc, colour) in angle_arcs(body, posture).iter().zip(palette::JOINT_LINES) {
+    for (arc, colour) in angle_arcs(body, posture, px)
+        .iter()
+        .zip(palette::JOINT_LINES)
+    {
         let steps = (arc.sweep_degrees.abs() / 4.0).ceil().max(2.0) as usize;
         let points: Vec<DVec2> = (0..=steps)
             .map(|i| {
@@ -236,12 +243,29 @@ mod tests {
     use super::*;
     use crate::model::Scenario;
 
+    /// However large the figure is drawn, each arc runs clear outside its joint's disc, by 10
+    /// pixels at least (at 20 px a cm the elbow's arc of 20 px lay inside its 36 px disc).
+    #[test]
+    fn each_arc_runs_outside_its_joints_disc_at_any_scale() {
+        let (body, posture) = (Body::default(), Posture([100.0, 250.0, 40.0]));
+        for px_per_cm in [1.0, 2.0, 5.0, 7.0, 10.0, 20.0, 40.0] {
+            let [_, joint] = Scene::figure_radii_px(px_per_cm);
+            for arc in angle_arcs(&body, &posture, 1.0 / px_per_cm) {
+                assert!(
+                    arc.radius_px >= joint + 10.0,
+                    "{px_per_cm} px/cm: an arc of {} px about a disc of {joint} px",
+                    arc.radius_px
+                );
+            }
+        }
+    }
+
     #[test]
     fn each_arc_turns_about_its_joint_from_the_segment_before_by_its_angle() {
         let body = Body::default();
         let posture = Posture([100.0, 250.0, 40.0]);
         let joints = body.joints(&posture);
-        let arcs = angle_arcs(&body, &posture);
+        let arcs = angle_arcs(&body, &posture, 1.0);
         for (k, arc) in arcs.iter().enumerate() {
             assert_eq!(arc.centre, joints.0[k], "joint {k}");
             assert_eq!(arc.sweep_degrees, posture.0[k]);

@@ -385,6 +385,8 @@ fn tried_via_points(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
 
 /// The side of a via point's diamond (pixels).
 pub const VIA_MARK_PX: f64 = 9.0;
+/// How wide the rim of the paper's colour around a via point's diamond is (pixels).
+pub const VIA_MARK_RIM_PX: f64 = 1.5;
 /// The radius of an obstacle's resize or turn handle (pixels).
 pub const HANDLE_PX: f64 = 4.0;
 
@@ -588,6 +590,10 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
                 palette::CONSTRUCTION,
             );
         }
+        // On a rim of the paper's colour: the via posture's hand, in the same colour, lies on
+        // the via point, and hid the diamond (Fig. 11).
+        let rim = DVec2::splat((VIA_MARK_PX + 2.0 * VIA_MARK_RIM_PX) * px);
+        scene.rect(via.point, rim, 45.0, 0.0, BACKGROUND);
         let size = DVec2::splat(VIA_MARK_PX * px);
         scene.rect(via.point, size, 45.0, 0.0, palette::CONSTRUCTION);
     }

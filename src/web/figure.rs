@@ -593,7 +593,7 @@ const AROUND: [[f64; 2]; 8] = [
 /// Half the width and height (CSS px) of a point's name: T, V1, "20 %".
 const POINT_HALF: [f64; 2] = [12.0, 8.0];
 /// Half the width and height (CSS px) of "above" or "below".
-const SIDE_HALF: [f64; 2] = [19.0, 10.0];
+const SIDE_HALF: [f64; 2] = [20.0, 10.0];
 
 /// What a panel's names must keep off: its obstacles, which a name would hide (the thesis's
 /// point is often where the figure passes them). Positions are CSS pixels of the canvas.
@@ -972,12 +972,13 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
     at
 }
 
-/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to 90)
-/// from a point on the line from the hip to the obstacle: the first of [`SIDE_PLACES`] where
-/// both names are [free](Room::free), off the obstacles and off the limbs of the figure in its
-/// start, via or target postures (the arm often lies along the line) and the seat, and meet no
-/// name already placed (`named`: T, the via points), else each side at its own first such
-/// place, else 60 % of the way and 18 pixels out; in a view of `px` cm per pixel.
+/// "above" and "below" on either side of each JTO line (Fig. 9), 18 pixels out (else up to
+/// [`SIDE_OFFSETS`]' last) from a point on the line from the hip to the obstacle: the first of
+/// [`SIDE_PLACES`] where both names are [free](Room::free) (off the obstacles, the limbs drawn,
+/// the hand path and the seat), meet neither each other nor a name already placed (`named`: T,
+/// the via points) nor its leader line; else each side at its own first such place; else at
+/// the nearest free place within [`SIDE_FARTHEST_PX`] of the line on its side; else 60 % of
+/// the way and 18 pixels out. In a view of `px` cm per pixel.
 fn side_labels(
     avoidance: &Avoidance,
     px: f64,
@@ -986,34 +987,39 @@ fn side_labels(
     room: &Room,
 ) -> Vec<Label> {
     let mut labels = Vec::new();
+    let leaders: Vec<Stroke> = named
+        .iter()
+        .filter_map(Label::leader_line)
+        .map(|[a, b]| Stroke {
+            ends: [a, b].map(DVec2::from),
+            half: 1.0,
+        })
+        .collect();
+    let clear = |p: &[f64; 2]| {
+        let on_name = named
+            .iter()
+            .filter(|l| l.kind != LabelKind::Title)
+            .any(|l| near(l.at, *p));
+        let on_leader = leaders.iter().any(|l| l.meets(*p, SIDE_HALF));
+        !on_name && !on_leader && room.free(*p, SIDE_HALF)
+    };
+    let apart = |a: &[f64; 2], b: &[f64; 2]| !overlap(*a, *b, SIDE_HALF.map(|h| 2.0 * h + 4.0));
     for (jto, _) in &avoidance.sides {
         // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
         let at = |f: f64, out: f64, sign: f64| {
             css(jto.hip.lerp(jto.center, f) + jto.above_normal() * (sign * out * px))
         };
-        let clear = |p: &[f64; 2]| {
-            let on_name = named
-                .iter()
-                .filter(|l| l.kind != LabelKind::Title)
-                .any(|l| near(l.at, *p));
-            !on_name && room.free(*p, SIDE_HALF)
-        };
-        // Each side's name at the first distance out that is clear, both at the same fraction.
+        // Each side's name at the first distance out that is clear.
         let side = |f: f64, sign: f64| SIDE_OFFSETS.iter().map(|&out| at(f, out, sign)).find(clear);
-        let [above, below] = SIDE_PLACES
-            .iter()
-            .find_map(|&f| Some([side(f, 1.0)?, side(f, -1.0)?]))
-            .unwrap_or_else(|| {
-                // Else each side at its own first clear place.
-                let own = |sign: f64| {
-                    let first = || at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
-                    SIDE_PLACES
-                        .iter()
-                        .find_map(|&f| side(f, sign))
-                        .unwrap_or_else(first)
-                };
-                [own(1.0), own(-1.0)]
-            });
+        let both = SIDE_PLACES.iter().find_map(|&f| {
+            let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
+            apart(&above, &below).then_some([above, below])
+        });
+        let [above, below] = both.unwrap_or_else(|| {
+            let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
+            let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above));
+            [above, below]
+        });
         labels.push(Label {
             text: "above".to_owned(),
             at: above,
@@ -1028,6 +1034,67 @@ fn side_labels(
         });
     }
     labels
+}
+
+/// How far (CSS px) from its JTO line a side's name may lie, at most: farther, it seemed to
+/// name something else (Fig. 9 on a laptop, where "above" lay by posture B's name).
+const SIDE_FARTHEST_PX: f64 = 60.0;
+/// How far a side's name may lie from its line where no place nearer is clear (a crowded
+/// panel on a phone: Fig. 16's large obstacle), rather than on the obstacle or a via point.
+const SIDE_LAST_RESORT_PX: f64 = 100.0;
+/// How far out from the line (CSS px) a side's name is tried last of all, before it is put on
+/// whatever lies 18 px out.
+const SIDE_FAR_OFFSETS: [f64; 2] = [70.0, 90.0];
+
+/// The place of the name of side `sign` (+1 above) of a JTO line (`at`: a point out from the
+/// line; `side`: the first clear one at a fraction of the way), when no fraction fits both
+/// names: its own first clear place along the line, else the nearest place that is clear and
+/// `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`] of the line (else
+/// [`SIDE_LAST_RESORT_PX`]), else [`SIDE_FAR_OFFSETS`] out, else 60 % of the way and 18 pixels
+/// out.
+fn own_side(
+    sign: f64,
+    at: &dyn Fn(f64, f64, f64) -> [f64; 2],
+    side: &dyn Fn(f64, f64) -> Option<[f64; 2]>,
+    clear: &dyn Fn(&[f64; 2]) -> bool,
+    room: &Room,
+    apart: &dyn Fn(&[f64; 2]) -> bool,
+) -> [f64; 2] {
+    let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
+    let along = SIDE_PLACES
+        .iter()
+        .filter_map(|&f| side(f, sign))
+        .find(|p| apart(p));
+    along.unwrap_or_else(|| {
+        // The line's start, and a unit step out on this side, in CSS px.
+        let (hip, out) = (
+            DVec2::from(at(0.0, 0.0, sign)),
+            DVec2::from(at(0.0, 1.0, sign)),
+        );
+        let (hip_to_obstacle, normal) = (DVec2::from(at(1.0, 0.0, sign)) - hip, out - hip);
+        let near_line = |p: &[f64; 2], farthest: f64| {
+            let d = DVec2::from(*p) - hip;
+            let (out, f) = (
+                d.dot(normal) / normal.length_squared(),
+                d.dot(hip_to_obstacle) / hip_to_obstacle.length_squared(),
+            );
+            (10.0..=farthest).contains(&out) && (0.0..=1.3).contains(&f)
+        };
+        [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+            .into_iter()
+            .find_map(|farthest| {
+                let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
+                room.nearest_free_place(first, SIDE_HALF, &fits, true)
+            })
+            .or_else(|| {
+                let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
+                SIDE_PLACES
+                    .iter()
+                    .flat_map(|&f| far(f))
+                    .find(|p| clear(p) && apart(p))
+            })
+            .unwrap_or(first)
+    })
 }
 
 /// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.
@@ -1269,7 +1336,7 @@ fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<[DVec2; 2]> {
 /// Where on the line from the hip to the obstacle the JTO line's side names may go, as
 /// fractions of the way, in order of preference, and how far out from it (CSS px).
 const SIDE_PLACES: [f64; 8] = [0.6, 0.45, 0.75, 0.3, 0.9, 0.15, 1.05, 1.2];
-const SIDE_OFFSETS: [f64; 6] = [18.0, 30.0, 42.0, 54.0, 70.0, 90.0];
+const SIDE_OFFSETS: [f64; 4] = [18.0, 30.0, 42.0, 54.0];
 
 /// The via points drawn, numbered from 1: with the tried movements shown, every via point in
 /// the order it was tried, each clearance tried for an obstacle giving the next (Fig. 15's V1,
@@ -1387,7 +1454,7 @@ fn angle_labels(
     corner: [f64; 2],
     css: &dyn Fn(DVec2) -> [f64; 2],
 ) -> Vec<Label> {
-    let arcs = annotate::angle_arcs(&task.body, posture);
+    let arcs = annotate::angle_arcs(&task.body, posture, px);
     let mut tags: Vec<Label> = Vec::new();
     for (j, arc) in arcs.iter().enumerate() {
         let place = |fraction| css(arc.label_along(fraction, 9.0, px));
@@ -1584,7 +1651,13 @@ fn swatches(layer: &Layer) -> Vec<(Mark, Color)> {
             (Mark::Dots, palette::ABOVE),
             (Mark::Diamond, palette::BELOW),
         ],
-        Mark::Diamond => vec![(Mark::Line, palette::JTO), (Mark::Diamond, layer.colour)],
+        // In the order the layer names them: JTO lines, beams, via-point lines, via points.
+        Mark::Diamond => vec![
+            (Mark::Line, palette::JTO),
+            (Mark::Line, layer.colour),
+            (Mark::Dashed, layer.colour),
+            (Mark::Diamond, layer.colour),
+        ],
         mark => vec![(mark, layer.colour)],
     }
 }
@@ -1803,7 +1876,7 @@ mod tests {
             v.x.abs() > 5.0 && v.y.abs() > 5.0 && v.length() < 35.0,
             "{v}"
         );
-        let arcs = annotate::angle_arcs(&task.body, &task.start);
+        let arcs = annotate::angle_arcs(&task.body, &task.start, 1.0 / view.scale);
         let shoulder = named("θ2") - css(arcs[1].centre);
         let beyond = shoulder.length() - arcs[1].radius_px;
         assert!((beyond - 9.0).abs() < 1e-9, "{shoulder}");

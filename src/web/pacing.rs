@@ -36,6 +36,11 @@ impl<F> Pacing<F> {
         self.waiting = Some(frame);
     }
 
+    /// Keeps `frame` to send unless a newer one is already waiting (a frame sent again).
+    pub fn hold_unless_newer(&mut self, frame: F) {
+        self.waiting.get_or_insert(frame);
+    }
+
     /// The frame to send at `now`, if one waits and the worker is idle and rested.
     pub fn due(&mut self, now: f64) -> Option<F> {
         if self.in_flight == 0 && now >= self.rest_until {
@@ -112,6 +117,24 @@ mod tests {
         pacing.drawn(140.0);
         assert_eq!(pacing.due(219.0), None, "resting until 220");
         assert_eq!(pacing.due(220.0), Some(2));
+    }
+
+    #[test]
+    fn a_frame_sent_again_gives_way_to_a_newer_one() {
+        let mut pacing = Pacing::default();
+        pacing.hold_unless_newer(1);
+        assert_eq!(
+            pacing.take(),
+            Some(1),
+            "nothing newer: the old frame is sent again"
+        );
+        pacing.hold(2);
+        pacing.hold_unless_newer(1);
+        assert_eq!(
+            pacing.take(),
+            Some(2),
+            "the newer frame is sent, not the old"
+        );
     }
 
     #[test]

@@ -1,7 +1,10 @@
 //! The page's side of the drawing worker ([`super::paint_worker`], started from
 //! `web/paint.js`): the page's canvas is handed to the worker, and each drawing is sent to it as
 //! a [`Frame`]'s bytes, paced by [`Pacing`]: while the worker draws one frame only the newest
-//! made meanwhile is kept, and after each it rests twice as long as the frame took.
+//! made meanwhile is kept, and after each it rests twice as long as the frame took. A frame
+//! the worker could not draw (the canvas gave it no texture, as it may just after a resize) is
+//! sent again, up to [`RETRIES`] times, unless a newer one has been made meanwhile: else the
+//! canvas would go on showing an older frame, or one stretched from an older size.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -17,6 +20,9 @@ use crate::render::frame::Frame;
 /// beside web/).
 const WORKER_SCRIPT: &str = "web/paint.js";
 
+/// How many times a frame the worker could not draw is sent again before its problem is shown.
+pub const RETRIES: u8 = 3;
+
 /// What the worker said.
 pub enum Reply {
     /// A frame was drawn (and, if it was the last sent, the canvas shows it).
@@ -26,8 +32,10 @@ pub enum Reply {
         id: u32,
         bitmap: Result<ImageBitmap, String>,
     },
-    /// A frame could not be drawn, and why.
+    /// A frame could not be drawn, even sent again [`RETRIES`] times, and why.
     Problem(String),
+    /// A frame could not be drawn and waits to be sent again (at the next [`Painter::flush`]).
+    Retrying,
     /// The worker panicked, with the message to show.
     Panic(String),
 }
@@ -42,6 +50,10 @@ pub struct Painter {
     /// The frames (their bytes) on their way to the worker.
     pacing: Pacing<Vec<u8>>,
     next_id: u32,
+    /// The newest frame sent (its bytes), to send again if it could not be drawn.
+    last: Option<Vec<u8>>,
+    /// How many times in a row a frame could not be drawn.
+    failures: u8,
 }
 
 impl Painter {
@@ -64,6 +76,8 @@ impl Painter {
                         srgb_target: field(&answer, "srgb").is_truthy(),
                         pacing: Pacing::default(),
                         next_id: 0,
+                        last: None,
+                        failures: 0,
                     });
                 }
                 _ => {
@@ -109,6 +123,7 @@ impl Painter {
     pub fn flush(&mut self) {
         if let Some(bytes) = self.pacing.due(dom::now()) {
             self.post(&bytes, false);
+            self.last = Some(bytes);
         }
     }
 
@@ -128,6 +143,7 @@ impl Painter {
         match text("kind").as_str() {
             "drawn" => {
                 self.pacing.drawn(dom::now());
+                self.failures = 0;
                 Reply::Drawn
             }
             "image" => Reply::Image {
@@ -141,7 +157,14 @@ impl Painter {
                 // A frame that could not be drawn is done with all the same: counting it keeps
                 // the next frame from waiting for an answer that will not come.
                 self.pacing.drawn(dom::now());
-                Reply::Problem(text("problem"))
+                self.failures = self.failures.saturating_add(1);
+                match self.last.clone() {
+                    Some(last) if self.failures <= RETRIES => {
+                        self.pacing.hold_unless_newer(last);
+                        Reply::Retrying
+                    }
+                    _ => Reply::Problem(text("problem")),
+                }
             }
         }
     }

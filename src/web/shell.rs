@@ -369,7 +369,12 @@ impl Shell {
                     self.inbox.send(Msg::Failed(problem));
                 }
             }
-            Reply::Problem(problem) => show(&page.status, &problem, true),
+            Reply::Problem(problem) => {
+                page.publish_painted();
+                show(&page.status, &problem, true);
+            }
+            // The frame is sent again with the next tick's flush.
+            Reply::Retrying => {}
             Reply::Panic(message) => show(
                 &page.status,
                 &format!(

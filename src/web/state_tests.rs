@@ -998,7 +998,12 @@ fn the_beams_figures_are_framed_on_the_obstacle() {
     for index in [10, 16] {
         open_preset(&mut state, index, 0);
         for panel in state.panels_shown() {
-            assert!(panel.view.scale > 2.0 * whole, "Fig. {}", index + 1);
+            assert!(
+                panel.view.scale > 2.0 * whole,
+                "Fig. {}: {}",
+                index + 1,
+                panel.view.scale / whole
+            );
             let via = &panel.outcome.avoidance.as_ref().unwrap().via_steps[0].via;
             let construction = via.touching.unwrap().into_iter();
             for point in construction.chain([via.point, via.intersection.unwrap()]) {
@@ -1689,6 +1694,66 @@ fn no_name_hides_an_obstacle() {
         },
     );
     assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
+}
+
+/// The JTO line's side names lie by their line, each on its own side, and apart: in every
+/// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
+/// laptop of 1024 × 768 (a short canvas) and larger screens. On that laptop Fig. 9's "above"
+/// lay 110 px from the line, by another posture's name, and on the phone Fig. 17's "above" and
+/// "below" overlapped.
+#[test]
+fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
+    let mut wrong = Vec::new();
+    let sizes = [
+        ([358, 440], 2.0),
+        ([358, 485], 2.0),
+        ([694, 240], 1.0),
+        ([694, 290], 1.0),
+        ([1000, 700], 1.0),
+        ([1400, 800], 1.0),
+    ];
+    for (css_size, ratio) in sizes {
+        for index in 0..presets().len() {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size: css_size.map(|v| (f64::from(v) * ratio) as u32),
+                pixel_ratio: ratio,
+            });
+            open_preset(&mut state, index, 0);
+            let labels = state.labels();
+            let at = format!("Fig. {} at {css_size:?}", index + 1);
+            for panel in state.panels_shown() {
+                let Some(avoidance) = &panel.outcome.avoidance else {
+                    continue;
+                };
+                let [x, y, w, h] = panel.rect.map(|v| f64::from(v) / ratio);
+                let inside = |l: &&Label| {
+                    l.at[0] >= x && l.at[0] <= x + w && l.at[1] >= y && l.at[1] <= y + h
+                };
+                let side = |kind| labels.iter().filter(inside).find(|l| l.kind == kind);
+                let (Some(above), Some(below)) = (side(LabelKind::Above), side(LabelKind::Below))
+                else {
+                    continue;
+                };
+                let (jto, _) = &avoidance.sides[0];
+                let css = |p: DVec2| panel.view.to_px(p) / ratio + DVec2::new(x, y);
+                let (hip, normal) = (
+                    css(jto.hip),
+                    css(jto.hip + jto.above_normal()) - css(jto.hip),
+                );
+                let out = |l: &Label| (DVec2::from(l.at) - hip).dot(normal.normalize());
+                let (up, down) = (out(above), out(below));
+                if !(up > 0.0 && down < 0.0 && up.max(-down) <= 101.0) {
+                    wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
+                }
+                let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
+                if d.x < 40.0 && d.y < 20.0 {
+                    wrong.push(format!("{at}: the names overlap ({d})"));
+                }
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:#?}");
 }
 
 /// No name of a point or a side hides a via point's diamond or an obstacle's resize or turn

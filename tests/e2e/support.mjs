@@ -262,9 +262,21 @@ export function decodePng(buffer) {
   };
 }
 
-/** Waits until the movement has played to its end, so that the figure shows the target posture. */
+/**
+ * Waits until the movement has played to its end, so that the figure shows the target posture:
+ * asked of the page's state (nothing planned under way, nothing playing), since the play
+ * button's label is brought up to date only at the next drawn frame and still reads 'Play'
+ * from the movement before just after a new plan starts one.
+ */
 export async function waitForStill(page) {
-  await page.waitForFunction(() => document.getElementById('play')?.textContent === 'Play', null, { timeout: 30_000 });
+  await page.waitForFunction(
+    () => {
+      const shown = window.reach && JSON.parse(window.reach.shown());
+      return shown && !shown.pending && !shown.playing && document.getElementById('play')?.textContent === 'Play';
+    },
+    null,
+    { timeout: 30_000 },
+  );
 }
 
 /** The current result, as `reach plan` prints it, from the page's handle (src/web/shell.rs). */

@@ -4,7 +4,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour, result, fillField, canvasShot } from './support.mjs';
+import { REPO, shareBrowser, openPage, waitForFrames, decodePng, sameColour, result, fillField, canvasShot, waitForStill } from './support.mjs';
 
 const shared = shareBrowser();
 
@@ -165,7 +165,7 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     const { page } = await open();
     await page.selectOption('#preset', '7');
     await page.waitForFunction(() => document.getElementById('scene').dataset.space !== 'null');
-    await page.waitForFunction(() => document.getElementById('play').textContent === 'Play');
+    await waitForStill(page);
     const space = JSON.parse(await page.getAttribute('#scene', 'data-space'));
     const image = decodePng(await canvasShot(page));
     const [x0, y0, w, h] = space.rect;
