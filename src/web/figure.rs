@@ -351,7 +351,14 @@ pub fn panel_labels(
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
         let corner = [x / pixel_ratio, y / pixel_ratio];
-        labels.extend(angle_labels(panel.task, &posture, px, corner, &css));
+        labels.extend(angle_labels(
+            panel.task,
+            &posture,
+            (px, pixel_ratio),
+            corner,
+            &css,
+            &room,
+        ));
     }
     let named = truth_labels(panel, &extremes, &css, &room, &labels);
     labels.extend(named);
@@ -1441,23 +1448,32 @@ fn named_postures(
 /// preference.
 const TAG_PLACES: [f64; 5] = [0.5, 0.25, 0.75, 0.1, 0.9];
 
-/// θ1, θ2 and θ3 of `posture` (Fig. 2): each name just outside its arc, at the middle or the
-/// first of [`TAG_PLACES`] clear of the names before it and of the other arcs, and nearer its
-/// own joint than theirs (θ1 at the hip and θ3 at the elbow lie close when the upper arm
-/// hangs), in a view of `px` cm per pixel, and the values one under the other from the panel's
-/// top-left corner `corner` (CSS pixels), where they crowd neither the figure nor each other
-/// however close the joints are.
+/// How far out from its arc an angle's name is centred (CSS px), nearest first: at 9 px, the
+/// name's box lay over the arc, which on a phone is drawn at its least radius.
+const TAG_OUT_PX: [f64; 3] = [12.0, 20.0, 28.0];
+/// Half the width and height (CSS px) of an angle's name (θ1).
+const TAG_HALF: [f64; 2] = [10.0, 8.0];
+
+/// θ1, θ2 and θ3 of `posture` (Fig. 2): each name outside its arc, at the middle or the first
+/// of [`TAG_PLACES`], as near as [`TAG_OUT_PX`] allows, that is clear of the names before it
+/// and of the other arcs, nearer its own joint than theirs (θ1 at the hip and θ3 at the elbow
+/// lie close when the upper arm hangs) and, where there is such a place, off the limbs drawn
+/// (`room`; θ3 lay on the forearm on a phone). In a view of `px` cm per pixel, at `pixel_ratio`
+/// pixels a CSS pixel; the values one under the other from the panel's top-left corner
+/// `corner` (CSS pixels), where they crowd neither the figure nor each other however close the
+/// joints are.
 fn angle_labels(
     task: &Task,
     posture: &Posture,
-    px: f64,
+    (px, pixel_ratio): (f64, f64),
     corner: [f64; 2],
     css: &dyn Fn(DVec2) -> [f64; 2],
+    room: &Room,
 ) -> Vec<Label> {
     let arcs = annotate::angle_arcs(&task.body, posture, px);
     let mut tags: Vec<Label> = Vec::new();
     for (j, arc) in arcs.iter().enumerate() {
-        let place = |fraction| css(arc.label_along(fraction, 9.0, px));
+        let place = |fraction, out: f64| css(arc.label_along(fraction, out * pixel_ratio, px));
         let clear = |at: &[f64; 2]| {
             let apart = |other: &[f64; 2]| !overlap(*other, *at, [20.0, 14.0]);
             let from = |other: &annotate::AngleArc| {
@@ -1467,7 +1483,7 @@ fn angle_labels(
             let own = from(arc);
             let off_arc = |other: &annotate::AngleArc| {
                 let d = from(other);
-                d > other.radius_px + 8.0 && d > own
+                d > other.radius_px / pixel_ratio + 8.0 && d > own
             };
             tags.iter().all(|t| apart(&t.at))
                 && arcs
@@ -1475,11 +1491,16 @@ fn angle_labels(
                     .enumerate()
                     .all(|(k, other)| k == j || off_arc(other))
         };
-        let at = TAG_PLACES
-            .into_iter()
-            .map(place)
-            .find(clear)
-            .unwrap_or_else(|| place(TAG_PLACES[0]));
+        let places = || {
+            TAG_OUT_PX
+                .into_iter()
+                .flat_map(|out| TAG_PLACES.into_iter().map(move |f| (f, out)))
+                .map(|(f, out)| place(f, out))
+        };
+        let at = places()
+            .find(|p| clear(p) && room.free(*p, TAG_HALF))
+            .or_else(|| places().find(clear))
+            .unwrap_or_else(|| place(TAG_PLACES[0], TAG_OUT_PX[0]));
         tags.push(Label {
             text: format!("θ{}", j + 1),
             at,
@@ -1878,13 +1899,14 @@ mod tests {
         );
         let arcs = annotate::angle_arcs(&task.body, &task.start, 1.0 / view.scale);
         let shoulder = named("θ2") - css(arcs[1].centre);
+        let out = |beyond: f64| TAG_OUT_PX.iter().any(|o| (beyond - o).abs() < 1e-9);
         let beyond = shoulder.length() - arcs[1].radius_px;
-        assert!((beyond - 9.0).abs() < 1e-9, "{shoulder}");
+        assert!(out(beyond), "{shoulder}");
         // θ3 at the elbow, 17 cm above the hip, would cover θ1 there: it moves along its arc.
         let (hip, elbow) = (named("θ1"), named("θ3"));
         assert!((hip.x - elbow.x).abs() >= 20.0 || (hip.y - elbow.y).abs() >= 14.0);
         let beyond = (elbow - css(arcs[2].centre)).length() - arcs[2].radius_px;
-        assert!((beyond - 9.0).abs() < 1e-9, "{elbow}");
+        assert!(out(beyond), "{elbow}");
         let value = named(&format!("θ3 = {:.0}°", task.start.0[2]));
         assert_eq!(
             value,

@@ -1696,6 +1696,55 @@ fn no_name_hides_an_obstacle() {
     assert!(hidden.is_empty(), "names on an obstacle: {hidden:#?}");
 }
 
+/// Fig. 2's angle names lie outside their arcs and off the figure's limbs as drawn, on a phone
+/// (a pixel ratio of 2, the figure drawn thicker than its scale) and a laptop: on the phone
+/// "θ3" lay over the elbow's arc and the forearm, and the arc under the elbow's disc.
+#[test]
+fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
+    for (css_size, ratio) in [([358, 485], 2.0), ([390, 520], 3.0), ([1000, 700], 1.0)] {
+        let mut state = sized("", still);
+        state.update(Msg::Resize {
+            size: css_size.map(|v| (f64::from(v) * ratio) as u32),
+            pixel_ratio: ratio,
+        });
+        open_preset(&mut state, 1, 0);
+        let panel = &state.panels_shown()[0];
+        let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])) / ratio;
+        let css = |p: DVec2| panel.view.to_px(p) / ratio + corner;
+        let px = 1.0 / panel.view.scale;
+        let time = state.playback().time_ms;
+        let shown = panel.outcome.trajectory.sample_at(time);
+        let end = shown.map_or(panel.task.start, |s| s.posture);
+        let arcs = crate::render::annotate::angle_arcs(&panel.task.body, &end, px);
+        let joints = panel.task.body.joints(&end);
+        let [limb, disc] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
+        for (k, arc) in arcs.iter().enumerate() {
+            assert!(
+                arc.radius_px >= disc + 10.0,
+                "{css_size:?}: the arc {k} under its joint's disc"
+            );
+            let name = format!("θ{}", k + 1);
+            let tag = state.labels().into_iter().find(|l| l.text == name).unwrap();
+            let at = DVec2::from(tag.at);
+            let out = at.distance(css(arc.centre)) - arc.radius_px / ratio;
+            assert!(
+                out >= 11.9,
+                "{css_size:?}: {name} {out:.1} px out from its arc"
+            );
+            for (a, b) in joints.segments() {
+                let (a, b) = (css(a), css(b));
+                let t = ((at - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
+                let d = (a.lerp(b, t) - at).abs();
+                let reach = limb / ratio;
+                assert!(
+                    d.x > 10.0 + reach || d.y > 8.0 + reach,
+                    "{css_size:?}: {name} on a limb ({d})"
+                );
+            }
+        }
+    }
+}
+
 /// The JTO line's side names lie by their line, each on its own side, and apart: in every
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
 /// laptop of 1024 × 768 (a short canvas) and larger screens. On that laptop Fig. 9's "above"
