@@ -1022,22 +1022,25 @@ fn side_labels(
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
             apart(&above, &below).then_some([above, below])
         });
-        let [above, below] = both.unwrap_or_else(|| {
-            let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
-            let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above));
-            [above, below]
-        });
+        let [above, below] = both.map_or_else(
+            || {
+                let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
+                let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above.0));
+                [above, below]
+            },
+            |[above, below]| [(above, None), (below, None)],
+        );
         labels.push(Label {
             text: "above".to_owned(),
-            at: above,
+            at: above.0,
             kind: LabelKind::Above,
-            leader: None,
+            leader: above.1,
         });
         labels.push(Label {
             text: "below".to_owned(),
-            at: below,
+            at: below.0,
             kind: LabelKind::Below,
-            leader: None,
+            leader: below.1,
         });
     }
     labels
@@ -1051,14 +1054,18 @@ const SIDE_FARTHEST_PX: f64 = 60.0;
 const SIDE_LAST_RESORT_PX: f64 = 100.0;
 /// How far out from the line (CSS px) a side's name is tried last of all, before it is put on
 /// whatever lies 18 px out.
-const SIDE_FAR_OFFSETS: [f64; 2] = [70.0, 90.0];
+const SIDE_FAR_OFFSETS: [f64; 4] = [70.0, 90.0, 110.0, 130.0];
+/// How far out from its JTO line (CSS px) the leader line of a side's name placed far from the
+/// line ends.
+const SIDE_LEADER_END_PX: f64 = 6.0;
 
 /// The place of the name of side `sign` (+1 above) of a JTO line (`at`: a point out from the
 /// line; `side`: the first clear one at a fraction of the way), when no fraction fits both
 /// names: its own first clear place along the line, else the nearest place that is clear and
 /// `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`] of the line (else
 /// [`SIDE_LAST_RESORT_PX`]), else [`SIDE_FAR_OFFSETS`] out, else 60 % of the way and 18 pixels
-/// out.
+/// out; with the point its leader line names where it lies farther than [`SIDE_FARTHEST_PX`]
+/// (a crowded panel on a phone: Fig. 16's strobe around the large obstacle).
 fn own_side(
     sign: f64,
     at: &dyn Fn(f64, f64, f64) -> [f64; 2],
@@ -1066,42 +1073,53 @@ fn own_side(
     clear: &dyn Fn(&[f64; 2]) -> bool,
     room: &Room,
     apart: &dyn Fn(&[f64; 2]) -> bool,
-) -> [f64; 2] {
+) -> ([f64; 2], Option<[f64; 2]>) {
     let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
     let along = SIDE_PLACES
         .iter()
         .filter_map(|&f| side(f, sign))
         .find(|p| apart(p));
-    along.unwrap_or_else(|| {
-        // The line's start, and a unit step out on this side, in CSS px.
-        let (hip, out) = (
-            DVec2::from(at(0.0, 0.0, sign)),
-            DVec2::from(at(0.0, 1.0, sign)),
-        );
-        let (hip_to_obstacle, normal) = (DVec2::from(at(1.0, 0.0, sign)) - hip, out - hip);
-        let near_line = |p: &[f64; 2], farthest: f64| {
-            let d = DVec2::from(*p) - hip;
-            let (out, f) = (
-                d.dot(normal) / normal.length_squared(),
-                d.dot(hip_to_obstacle) / hip_to_obstacle.length_squared(),
-            );
-            (10.0..=farthest).contains(&out) && (0.0..=1.3).contains(&f)
-        };
-        [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
-            .into_iter()
-            .find_map(|farthest| {
-                let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
-                room.nearest_free_place(first, SIDE_HALF, &fits, true)
-            })
-            .or_else(|| {
-                let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
-                SIDE_PLACES
-                    .iter()
-                    .flat_map(|&f| far(f))
-                    .find(|p| clear(p) && apart(p))
-            })
-            .unwrap_or(first)
-    })
+    if let Some(place) = along {
+        return (place, None);
+    }
+    // The line's start, and a unit step out on this side, in CSS px.
+    let (hip, out) = (
+        DVec2::from(at(0.0, 0.0, sign)),
+        DVec2::from(at(0.0, 1.0, sign)),
+    );
+    let (hip_to_obstacle, normal) = (DVec2::from(at(1.0, 0.0, sign)) - hip, out - hip);
+    // How far out from the line `p` lies, and at what fraction of the way.
+    let measure = |p: &[f64; 2]| {
+        let d = DVec2::from(*p) - hip;
+        (
+            d.dot(normal) / normal.length_squared(),
+            d.dot(hip_to_obstacle) / hip_to_obstacle.length_squared(),
+        )
+    };
+    let near_line = |p: &[f64; 2], farthest: f64| {
+        let (out, f) = measure(p);
+        (10.0..=farthest).contains(&out) && (0.0..=1.3).contains(&f)
+    };
+    let place = [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+        .into_iter()
+        .find_map(|farthest| {
+            let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
+            room.nearest_free_place(first, SIDE_HALF, &fits, true)
+        })
+        .or_else(|| {
+            let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
+            SIDE_PLACES
+                .iter()
+                .flat_map(|&f| far(f))
+                .find(|p| clear(p) && apart(p))
+        });
+    let Some(place) = place else {
+        return (first, None);
+    };
+    // Far from the line, a leader joins the name to a point just off it on its side.
+    let (out, f) = measure(&place);
+    let foot = hip + hip_to_obstacle * f + normal * SIDE_LEADER_END_PX;
+    (place, (out > SIDE_FARTHEST_PX).then_some(foot.to_array()))
 }
 
 /// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.

@@ -1747,9 +1747,9 @@ fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
 
 /// The JTO line's side names lie by their line, each on its own side, and apart: in every
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
-/// laptop of 1024 × 768 (a short canvas) and larger screens. On that laptop Fig. 9's "above"
-/// lay 110 px from the line, by another posture's name, and on the phone Fig. 17's "above" and
-/// "below" overlapped.
+/// laptop of 1024 × 768 (a short canvas) and larger screens; one farther than 60 px out has a
+/// leader line. On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
+/// name, and on the phone Fig. 17's "above" and "below" overlapped.
 #[test]
 fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
     let mut wrong = Vec::new();
@@ -1792,8 +1792,13 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                 );
                 let out = |l: &Label| (DVec2::from(l.at) - hip).dot(normal.normalize());
                 let (up, down) = (out(above), out(below));
-                if !(up > 0.0 && down < 0.0 && up.max(-down) <= 101.0) {
+                if !(up > 0.0 && down < 0.0 && up.max(-down) <= 131.0) {
                     wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
+                }
+                for (name, out) in [(above, up), (below, -down)] {
+                    if out > 61.0 && name.leader.is_none() {
+                        wrong.push(format!("{at}: {} {out:.0} px out, no leader", name.text));
+                    }
                 }
                 let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
                 if d.x < 40.0 && d.y < 20.0 {
