@@ -141,10 +141,14 @@ build_site() {
     --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
     --enable-reference-types --enable-multivalue \
     dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm
-  say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped; minifying the generated JavaScript (terser)"
+  say "after wasm-opt: $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped; minifying the JavaScript (terser)"
   tools/node_modules/.bin/terser dist/pkg/reach.js --module --compress --mangle -o dist/pkg/reach.js
   cp index.html bench.html dist/
   cp -r web dist/web
+  # The page's own scripts, minified as the generated one is (their comments are for readers).
+  for script in dist/web/*.js; do
+    tools/node_modules/.bin/terser "$script" --module --compress --mangle -o "$script"
+  done
   say "compressing the files the page loads (zopfli)"
   find dist -type f \( -name '*.wasm' -o -name '*.js' -o -name '*.css' -o -name '*.html' \) \
     -exec zopfli {} \;

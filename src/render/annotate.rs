@@ -119,22 +119,43 @@ pub fn draw_classes(scene: &mut Scene, task: &Task, px: f64) {
     }
 }
 
+/// How far from the obstacle (cm) Fig. 9's posture B's upper arm should cross the JTO line, so
+/// that the crossing is seen: a forearm crossing by the obstacle lay under its disc, the beams
+/// and the hand path.
+const EXAMPLE_CROSSING_GAP_CM: f64 = 8.0;
+
 /// Fig. 9's two examples among the stored postures: A, above the first obstacle's JTO line as
 /// its shoulder is, and B, below it although its shoulder lies above the line (an arm segment
-/// crossing the line flips the class: the thesis's posture B). Each is the stored posture of
-/// its kind whose hand lies nearest the target; `None` without an obstacle, or where the
-/// knowledge base has no posture of one kind.
+/// crossing the line flips the class: the thesis's posture B), preferably one whose upper arm
+/// crosses the line [`EXAMPLE_CROSSING_GAP_CM`] or more from the obstacle. Each is the stored
+/// posture of its kind whose hand lies nearest the target; `None` without an obstacle, or where
+/// the knowledge base has no posture of one kind.
 pub fn class_examples(task: &Task) -> Option<[Posture; 2]> {
     let jto = task.jto(0)?;
-    let nearest = |side: Side| {
+    let obstacle = task.obstacles.first()?;
+    // Whether the upper arm (shoulder to elbow) crosses the line from the hip to the obstacle
+    // that far from it.
+    let crosses_clear = |shoulder: DVec2, elbow: DVec2| {
+        let (from, to) = (jto.offset(shoulder), jto.offset(elbow));
+        if from < 0.0 || to >= 0.0 {
+            return false;
+        }
+        let crossing = shoulder.lerp(elbow, from / (from - to));
+        let way = jto.center - jto.hip;
+        let along = (crossing - jto.hip).dot(way) / way.length_squared();
+        (0.0..=1.0).contains(&along) && obstacle.gap(crossing) >= EXAMPLE_CROSSING_GAP_CM
+    };
+    let nearest = |side: Side, crossing_seen: bool| {
         let of_kind = task.knowledge.postures().iter().filter(|p| {
             let joints = task.body.joints(p);
-            jto.offset(joints.0[1]) >= 0.0 && task.class_of(&jto, &joints) == side
+            let seen = !crossing_seen || crosses_clear(joints.0[1], joints.0[2]);
+            jto.offset(joints.0[1]) >= 0.0 && task.class_of(&jto, &joints) == side && seen
         });
         let gap = |p: &&Posture| task.body.contact(p, &task.contact).distance(task.target);
         of_kind.min_by(|a, b| gap(a).total_cmp(&gap(b))).copied()
     };
-    Some([nearest(Side::Above)?, nearest(Side::Below)?])
+    let below = nearest(Side::Below, true).or_else(|| nearest(Side::Below, false));
+    Some([nearest(Side::Above, false)?, below?])
 }
 
 /// The outline of each obstacle's part within reach, dashed, when the obstacle reaches beyond
@@ -329,8 +350,8 @@ mod tests {
     }
 
     /// Fig. 9's examples: A is classed above as its shoulder lies; B is classed below although
-    /// its shoulder lies above the line, an arm segment across it flipping its class; both are
-    /// stored postures.
+    /// its shoulder lies above the line, its upper arm crossing the line well clear of the
+    /// obstacle and flipping its class; both are stored postures.
     #[test]
     fn fig_9s_example_b_is_below_though_its_shoulder_is_above() {
         let json = include_str!("../../scenarios/figures/fig09-partitioning.json");
@@ -343,6 +364,17 @@ mod tests {
             assert_eq!(task.class_of(&jto, &joints), side);
             assert!(task.knowledge.postures().contains(&posture));
         }
+        // B's upper arm crosses the line, where it is seen: well clear of the obstacle.
+        let joints = task.body.joints(&b);
+        let (shoulder, elbow) = (joints.0[1], joints.0[2]);
+        let (from, to) = (jto.offset(shoulder), jto.offset(elbow));
+        assert!(to < 0.0, "B's elbow lies below the line");
+        let crossing = shoulder.lerp(elbow, from / (from - to));
+        let gap = task.obstacles[0].gap(crossing);
+        assert!(
+            gap >= EXAMPLE_CROSSING_GAP_CM,
+            "B crosses {gap:.1} cm from it"
+        );
         let none = Scenario::from_json(r#"{"target": [77.3, 18.1]}"#).unwrap();
         assert_eq!(class_examples(&none.to_task().unwrap()), None);
     }

@@ -52,7 +52,13 @@ impl SpaceMap {
         } = uniform_pipeline(
             device,
             "reach configuration space",
-            wgpu::include_wgsl!("../../shaders/cspace.wgsl"),
+            wgpu::ShaderModuleDescriptor {
+                label: Some("shaders/cspace.wgsl"),
+                // build.rs: the shader without its comments.
+                source: wgpu::ShaderSource::Wgsl(
+                    include_str!(concat!(env!("OUT_DIR"), "/cspace.wgsl")).into(),
+                ),
+            },
             bytemuck::bytes_of(&MapUniforms::zeroed()),
             &[],
             format,

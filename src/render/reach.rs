@@ -425,9 +425,14 @@ const DOTTED: [f64; 2] = [1.0, 5.0];
 /// How far (pixels) the target's mark reaches from its centre: the ends of its ticks.
 pub const TARGET_REACH_PX: f64 = 20.0;
 
-/// The target: a ring with a dot in it and four ticks around it, a mark no path has.
+/// The target: a ring with a dot in it and four ticks around it, a mark no path has; the
+/// ring and the dot on rims of the paper's colour, since the fingertip's disc under them is
+/// drawn in the target's colour (on a phone and in the close-ups it is larger than the ring,
+/// and the ring was lost on it).
 fn target(scene: &mut Scene, at: DVec2, px: f64) {
+    scene.ring(at, 12.0 * px, 5.0 * px, BACKGROUND);
     scene.ring(at, 12.0 * px, 2.5 * px, palette::TARGET);
+    scene.disc(at, 4.0 * px, BACKGROUND);
     scene.disc(at, 2.5 * px, palette::TARGET);
     for d in [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y] {
         scene.line(

@@ -29,7 +29,13 @@ impl Renderer {
         } = uniform_pipeline(
             device,
             "reach primitives",
-            wgpu::include_wgsl!("../../shaders/capsule.wgsl"),
+            wgpu::ShaderModuleDescriptor {
+                label: Some("shaders/capsule.wgsl"),
+                // build.rs: the shader without its comments.
+                source: wgpu::ShaderSource::Wgsl(
+                    include_str!(concat!(env!("OUT_DIR"), "/capsule.wgsl")).into(),
+                ),
+            },
             bytemuck::bytes_of(&Globals::zeroed()),
             &[Some(wgpu::VertexBufferLayout {
                 array_stride: size_of::<Instance>() as wgpu::BufferAddress,

@@ -30,6 +30,9 @@ pub enum LabelKind {
     Title,
     /// A point of the reach: the target T, a via point V1, V2, ….
     Point,
+    /// A movement's delay (Fig. 14), "20 %": joined to its path by a leader line wherever it
+    /// lies off it, as a posture's name is, since the paths tried lie a few pixels apart.
+    Delay,
     /// A stored posture with its weight (Fig. 3).
     Posture,
     /// "above" on a JTO line (Fig. 9), on the side of the stored postures drawn as discs.
@@ -55,6 +58,7 @@ impl LabelKind {
         match self {
             Self::Title => "title",
             Self::Point => "point",
+            Self::Delay => "delay",
             Self::Posture => "posture",
             Self::Above => "above",
             Self::Below => "below",
@@ -81,8 +85,9 @@ pub struct Label {
 
 /// How far (CSS px) a name's box may lie from the point it names without a leader line.
 const LEADER_AFTER_PX: f64 = 24.0;
-/// How far (CSS px) a stored posture's name may lie from its hand without one: Fig. 3's hands
-/// lie a few pixels apart, and only the line says which name is whose.
+/// How far (CSS px) a stored posture's name may lie from its hand without one, or a delay's
+/// from its path: Fig. 3's hands, and Fig. 14's paths, lie a few pixels apart, and only the
+/// line says which name is whose.
 const POSTURE_LEADER_AFTER_PX: f64 = 6.0;
 
 impl Label {
@@ -103,7 +108,7 @@ impl Label {
         let starts = matches!(self.kind, LabelKind::Posture | LabelKind::Angle);
         let at = DVec2::from(self.at) + DVec2::new(if starts { half.x } else { 0.0 }, 0.0);
         let end = point.clamp(at - half, at + half);
-        let after = if self.kind == LabelKind::Posture {
+        let after = if matches!(self.kind, LabelKind::Posture | LabelKind::Delay) {
             POSTURE_LEADER_AFTER_PX
         } else {
             LEADER_AFTER_PX
@@ -296,6 +301,18 @@ pub fn panel_labels(
         .chain(examples.flatten().into_iter().flatten())
         .collect();
     let room = Room::of(panel, layers, pixel_ratio, &also);
+    // The scale bar's length first, where the bar stands: the names placed after keep off it
+    // (Fig. 17's "upper arm would hit" ran into "10 cm").
+    if layers.scale {
+        let [a, b] = annotate::scale_bar(&panel.view, panel.task, panel.outcome);
+        let [x, y] = css(a.lerp(b, 0.5));
+        labels.push(Label {
+            text: format!("{SCALE_BAR_CM:.0} cm"),
+            at: [x, y - 8.0 / pixel_ratio - 8.0],
+            kind: LabelKind::Scale,
+            leader: None,
+        });
+    }
     let point = point_label;
     if layers.target {
         // Between two of the ring's ticks, just outside the ring (12 px), off the obstacles.
@@ -306,6 +323,11 @@ pub fn panel_labels(
             &[],
         );
         labels.push(point("T".to_owned(), at));
+    }
+    // Fig. 9's example postures before the JTO line's sides, which then keep off their names
+    // and leader lines ("above" by B's shoulder had pushed B's name out across it).
+    if layers.classes {
+        labels.extend(class_example_labels(panel, &css, &room, &labels));
     }
     if let (true, Some(avoidance)) = (layers.construction, &panel.outcome.avoidance) {
         let points: Vec<[f64; 2]> = via_points(avoidance, layers.attempts)
@@ -344,9 +366,6 @@ pub fn panel_labels(
         let names = named_postures(panel, &css, (w / pixel_ratio, pixel_ratio), &room, &labels);
         labels.extend(names);
     }
-    if layers.classes {
-        labels.extend(class_example_labels(panel, &css, &room, &labels));
-    }
     if layers.angles {
         let sample = panel.outcome.trajectory.sample_at(time_ms);
         let posture = sample.map_or(panel.task.start, |s| s.posture);
@@ -362,16 +381,6 @@ pub fn panel_labels(
     }
     let named = truth_labels(panel, &extremes, &css, &room, &labels);
     labels.extend(named);
-    if layers.scale {
-        let [a, b] = annotate::scale_bar(&panel.view, panel.task, panel.outcome);
-        let [x, y] = css(a.lerp(b, 0.5));
-        labels.push(Label {
-            text: format!("{SCALE_BAR_CM:.0} cm"),
-            at: [x, y - 8.0 / pixel_ratio - 8.0],
-            kind: LabelKind::Scale,
-            leader: None,
-        });
-    }
     // Only what lies in the panel is named: framed on its obstacle (Fig. 11, 17), a JTO line's
     // "above" and "below" may lie beyond its edge, over the panel beside.
     let [left, top, right, bottom] = [x, y, x + w, y + h].map(|v| v / pixel_ratio);
@@ -420,6 +429,35 @@ fn half_width(text: &str) -> f64 {
     3.5 * longest as f64
 }
 
+/// A name already placed, as the wide names placed after it keep off it: its centre and half
+/// its width (CSS px).
+#[derive(Clone, Copy)]
+struct Taken {
+    at: [f64; 2],
+    half_width: f64,
+}
+
+impl Taken {
+    /// The name `text` centred at `at`.
+    fn name(at: [f64; 2], text: &str) -> Self {
+        Self {
+            at,
+            half_width: half_width(text),
+        }
+    }
+
+    /// `label`, by its centre (a posture's or an angle's name starts at its `at`).
+    fn of(label: &Label) -> Self {
+        let half_width = half_width(&label.text);
+        let starts = matches!(label.kind, LabelKind::Posture | LabelKind::Angle);
+        let shift = if starts { half_width } else { 0.0 };
+        Self {
+            at: [label.at[0] + shift, label.at[1]],
+            half_width,
+        }
+    }
+}
+
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
 /// the obstacle, named so, when the check found no path.
 fn extreme_postures(check: &Check) -> Vec<(&'static str, Closest)> {
@@ -446,7 +484,7 @@ fn truth_labels(
     let same = |posture: &Posture| {
         planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
     };
-    let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let mut taken: Vec<Taken> = named.iter().map(Taken::of).collect();
     extremes
         .iter()
         .map(|&(name, Closest { posture, error, .. })| {
@@ -459,7 +497,7 @@ fn truth_labels(
             };
             let elbow = css(panel.task.body.joints(&posture).0[2]);
             let at = room.name_beside(elbow, &text, &taken);
-            taken.push(at);
+            taken.push(Taken::name(at, &text));
             point_label(text, at).pointing(elbow)
         })
         .collect()
@@ -501,7 +539,7 @@ fn compared_label(
     let (task, posture) = (panel.task, panel.compared?);
     let joints = task.body.joints(&posture);
     let Some(hit) = task.hit(&posture) else {
-        let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+        let taken: Vec<Taken> = named.iter().map(Taken::of).collect();
         let at = room.name_beside(css(joints.fingertip()), "TP", &taken);
         return Some(point_label("TP".to_owned(), at));
     };
@@ -524,7 +562,7 @@ fn hit_label(
     let touching = (0..=20)
         .map(|i| a.lerp(b, f64::from(i) / 20.0))
         .min_by(|p, q| obstacle.gap(*p).total_cmp(&obstacle.gap(*q)))?;
-    let taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let taken: Vec<Taken> = named.iter().map(Taken::of).collect();
     let at = room.name_beside(css(touching), &text, &taken);
     Some(point_label(text, at).pointing(css(touching)))
 }
@@ -554,7 +592,7 @@ fn class_example_labels(
     let Some(examples) = annotate::class_examples(panel.task) else {
         return Vec::new();
     };
-    let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
+    let mut taken: Vec<Taken> = named.iter().map(Taken::of).collect();
     let names = [
         ("A: above", LabelKind::ExampleAbove),
         ("B: below (arm crosses)", LabelKind::ExampleBelow),
@@ -568,7 +606,7 @@ fn class_example_labels(
             let at = room
                 .name_away(shoulder, other, text, &taken)
                 .unwrap_or_else(|| room.name_beside(shoulder.to_array(), text, &taken));
-            taken.push(at);
+            taken.push(Taken::name(at, text));
             Label {
                 text: text.to_owned(),
                 at,
@@ -867,13 +905,7 @@ impl<'a> Room<'a> {
     /// another point it could be read as naming: out from `at` on the side away from `from`,
     /// straight away first and then up to 90° either side, near and then further out; the
     /// first place [free](Self::free) that meets no name in `taken`, `None` if none is.
-    fn name_away(
-        &self,
-        at: DVec2,
-        from: DVec2,
-        text: &str,
-        taken: &[[f64; 2]],
-    ) -> Option<[f64; 2]> {
+    fn name_away(&self, at: DVec2, from: DVec2, text: &str, taken: &[Taken]) -> Option<[f64; 2]> {
         let half = name_half(text);
         let away = (at - from).try_normalize()?;
         let turns = [0.0_f64, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0];
@@ -886,7 +918,7 @@ impl<'a> Room<'a> {
         let apart = |p: &DVec2| {
             !taken
                 .iter()
-                .any(|t| overlap(*t, p.to_array(), [half[0] + 20.0, 16.0]))
+                .any(|t| overlap(t.at, p.to_array(), [half[0] + t.half_width + 8.0, 16.0]))
         };
         places
             .filter(|p| p.distance(at) < p.distance(from))
@@ -900,7 +932,7 @@ impl<'a> Room<'a> {
     /// first place [free](Self::free) that meets no name in `taken`, else the [nearest free
     /// place](Self::nearest_free_place) within [`FREE_WITHIN_PX`], else the first place beside
     /// it off the obstacles, else the nearest place in the panel off them.
-    fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[[f64; 2]]) -> [f64; 2] {
+    fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[Taken]) -> [f64; 2] {
         let half = name_half(text);
         let out = half[0] + 10.0;
         let ways = [
@@ -920,11 +952,11 @@ impl<'a> Room<'a> {
                 ways.map(|[dx, dy]| [x + dx * across, y + dy * up])
             })
             .collect();
-        // A line's gap from the names above and below, so that two do not read as one.
+        // A gap from the names beside, above and below, so that two do not read as one.
         let apart = |p: &[f64; 2]| {
             !taken
                 .iter()
-                .any(|t| overlap(*t, *p, [half[0] + 20.0, half[1] + 12.0]))
+                .any(|t| overlap(t.at, *p, [half[0] + t.half_width + 8.0, half[1] + 12.0]))
         };
         let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
         let off_obstacles =
@@ -1322,7 +1354,7 @@ fn delay_labels(
             let label = Label {
                 text: format!("{:.0} %", delay * 100.0),
                 at,
-                kind: LabelKind::Point,
+                kind: LabelKind::Delay,
                 leader: None,
             };
             Some(label.pointing(point.to_array()))

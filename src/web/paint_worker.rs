@@ -88,7 +88,13 @@ impl Painting {
         let texture = match self.gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(texture)
             | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => texture,
-            other => return Err(format!("the canvas gave no frame to draw into ({other:?})")),
+            // Named here rather than printed with `Debug`, whose code for the texture a
+            // success holds cost the page's wasm more than these words.
+            wgpu::CurrentSurfaceTexture::Timeout => return Err(NO_FRAME_TIMEOUT.to_owned()),
+            wgpu::CurrentSurfaceTexture::Occluded => return Err(NO_FRAME_OCCLUDED.to_owned()),
+            wgpu::CurrentSurfaceTexture::Outdated => return Err(NO_FRAME_OUTDATED.to_owned()),
+            wgpu::CurrentSurfaceTexture::Lost => return Err(NO_FRAME_LOST.to_owned()),
+            wgpu::CurrentSurfaceTexture::Validation => return Err(NO_FRAME_INVALID.to_owned()),
         };
         let target = texture
             .texture
@@ -139,6 +145,13 @@ impl Painting {
         });
     }
 }
+
+/// Why the canvas gave no texture to draw a frame into, as the status line says it.
+const NO_FRAME_TIMEOUT: &str = "the canvas gave no frame to draw into (it timed out)";
+const NO_FRAME_OCCLUDED: &str = "the canvas gave no frame to draw into (it is hidden)";
+const NO_FRAME_OUTDATED: &str = "the canvas gave no frame to draw into (its size changed)";
+const NO_FRAME_LOST: &str = "the canvas gave no frame to draw into (it was lost)";
+const NO_FRAME_INVALID: &str = "the canvas gave no frame to draw into (a validation error)";
 
 fn scope() -> DedicatedWorkerGlobalScope {
     js_sys::global().unchecked_into()

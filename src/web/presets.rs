@@ -161,8 +161,9 @@ pub const SCENARIOS: [(&str, &str); 30] = scenario_files![
     "fig20-without-the-obstacle",
 ];
 
-/// The figures' words, as the page is built with them.
-pub const FIGURES_JSON: &str = include_str!("figures.json");
+/// The figures' words, as the page is built with them: `src/web/figures.json` without its
+/// indentation (build.rs).
+pub const FIGURES_JSON: &str = include_str!(concat!(env!("OUT_DIR"), "/figures.json"));
 
 impl Figures {
     /// Reads the figures from `json`: each panel's file must be one of [`SCENARIOS`] and each

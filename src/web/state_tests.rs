@@ -1327,7 +1327,10 @@ fn the_jto_lines_side_names_lie_off_the_limbs() {
                 .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below))
                 .collect();
             assert!(!sides.is_empty(), "Fig. {figure} names the sides");
-            for point in labels.iter().filter(|l| l.kind == LabelKind::Point) {
+            let points = labels
+                .iter()
+                .filter(|l| matches!(l.kind, LabelKind::Point | LabelKind::Delay));
+            for point in points {
                 for side in &sides {
                     let apart = DVec2::from(point.at) - DVec2::from(side.at);
                     assert!(
@@ -1562,8 +1565,10 @@ fn fig_2_names_its_angles_apart() {
     }
 }
 
-/// Fig. 14 names each movement tried with its delay beside its path (within 40 px), and the
-/// final movement with the delay that worked.
+/// Fig. 14 names each movement tried with its delay beside its path (within 40 px), joined to
+/// it by a leader line unless it touches it (the paths of 10 % and 20 % lie a few pixels
+/// apart, and their names could not be told apart), and the final movement with the delay
+/// that worked.
 #[test]
 fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
     let mut state = sized("", still);
@@ -1595,6 +1600,28 @@ fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
             .map(|&p| (panel.view.to_px(p) + corner).distance(at))
             .fold(f64::INFINITY, f64::min);
         assert!(off < 40.0, "{} lies {off} px from its path", label.text);
+        assert_eq!(label.kind, LabelKind::Delay);
+        // Joined to its own path: a leader line ending on it, or its box (about 7 px a
+        // character, 16 px tall) within 6 px of it.
+        let on_path = |p: DVec2| {
+            attempt
+                .path
+                .iter()
+                .any(|&q| (panel.view.to_px(q) + corner).distance(p) < 1.0)
+        };
+        let half = DVec2::new(3.5 * label.text.chars().count() as f64, 8.0);
+        let touches = attempt.path.iter().any(|&q| {
+            let d = ((panel.view.to_px(q) + corner) - at).abs() - half;
+            d.max(DVec2::ZERO).length() <= 6.0
+        });
+        let joined = label
+            .leader_line()
+            .is_some_and(|[named, _]| on_path(DVec2::from(named)));
+        assert!(
+            joined || touches,
+            "{} is not joined to its path",
+            label.text
+        );
     }
     let last = avoidance.via_steps.last().unwrap();
     assert_eq!(
@@ -1662,6 +1689,7 @@ fn no_name_hides_an_obstacle() {
         |state, figure, size| {
             let kinds = [
                 LabelKind::Point,
+                LabelKind::Delay,
                 LabelKind::Above,
                 LabelKind::Below,
                 LabelKind::ExampleAbove,
@@ -1834,7 +1862,12 @@ fn no_name_hides_a_via_point_or_a_handle() {
                     });
                     marks.extend(sized.map(|(_, at)| at));
                 }
-                let kinds = [LabelKind::Point, LabelKind::Above, LabelKind::Below];
+                let kinds = [
+                    LabelKind::Point,
+                    LabelKind::Delay,
+                    LabelKind::Above,
+                    LabelKind::Below,
+                ];
                 for label in labels.iter().filter(|l| kinds.contains(&l.kind)) {
                     let half = DVec2::new(3.5 * label.text.chars().count() as f64 + 2.0, 8.0);
                     let at = DVec2::from(label.at);
@@ -1945,7 +1978,14 @@ fn fig_9_names_its_example_postures_a_and_b() {
                 "{size:?}: {} nearer the other shoulder",
                 label.text
             );
-            let reach = 3.5 * label.text.chars().count() as f64 + 60.0;
+            // Beside its shoulder, or, where the limbs crowd it (B's upper arm crosses the
+            // line among the figure's), joined to it by a leader line.
+            let beside = 3.5 * label.text.chars().count() as f64 + 60.0;
+            let reach = if label.leader_line().is_some() {
+                200.0
+            } else {
+                beside
+            };
             assert!(
                 own < reach,
                 "{size:?}: {} lies {own} px from its shoulder",
@@ -2014,6 +2054,7 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
                 let (start, end) = match label.kind {
                     LabelKind::Posture => (lx, lx + width),
                     LabelKind::Point
+                    | LabelKind::Delay
                     | LabelKind::Above
                     | LabelKind::Below
                     | LabelKind::ExampleAbove

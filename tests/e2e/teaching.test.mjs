@@ -78,17 +78,22 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     await page.waitForFunction(() => JSON.parse(window.reach.shown()).status === 'reached' && !JSON.parse(window.reach.shown()).pending);
     const legend = await page.$$eval('#legend li', (rows) => rows.map((r) => r.dataset.item));
     // Fig. 11 draws its obstacles with their handles, the construction with "above" and
-    // "below" underlined, the start, via and target postures, the path, the target, the figure
-    // on its seat and the scale bar; its obstacles lie within reach, so no part-within-reach
-    // outline.
-    assert.deepEqual(legend, ['obstacles', 'handles', 'construction', 'sides', 'start', 'via', 'goal', 'path', 'target', 'figure', 'seat', 'scale']);
+    // "below" underlined, the start, via and target postures, the target, the figure on its
+    // seat and the scale bar, and not the hand path, which would lie along the beams; its
+    // obstacles lie within reach, so no part-within-reach outline.
+    assert.deepEqual(legend, ['obstacles', 'handles', 'construction', 'sides', 'start', 'via', 'goal', 'target', 'figure', 'seat', 'scale']);
     const layers = await page.$$eval('#legend li[data-layer]', (rows) => [...new Set(rows.map((r) => r.dataset.layer))]);
-    assert.deepEqual(layers, ['obstacles', 'construction', 'ghosts', 'path', 'target', 'figure', 'scale']);
+    assert.deepEqual(layers, ['obstacles', 'construction', 'ghosts', 'target', 'figure', 'scale']);
     for (const name of layers) assert.equal(await page.$eval(`#layer-${name}`, (e) => e.checked), true, `${name} is on`);
     const ghosts = await page.$$eval('#legend li[data-layer="ghosts"] .mark', (ms) => ms.map((m) => getComputedStyle(m).getPropertyValue('--mark').trim()));
     assert.equal(new Set(ghosts).size, 3, `the start, via and target postures each in its colour: ${ghosts}`);
-    const swatches = await page.$$eval('#legend li[data-layer="path"] .mark', (ms) => ms.map((m) => getComputedStyle(m).getPropertyValue('--mark').trim()));
-    assert.deepEqual(swatches, ['#0072b2'], 'the hand path in its colour');
+    // The construction's swatches in the order its name lists them: the JTO lines in grey, the
+    // beams, the via-point lines (dashed) and the via points in the construction's colour.
+    const swatches = await page.$$eval('#legend li[data-layer="construction"] .mark', (ms) => ms.map((m) => [m.className, getComputedStyle(m).getPropertyValue('--mark').trim()]));
+    assert.deepEqual(swatches.map(([c]) => c), ['mark mark-line', 'mark mark-line', 'mark mark-dashed', 'mark mark-diamond']);
+    const [jto, ...construction] = swatches.map(([, colour]) => colour);
+    assert.equal(new Set(construction).size, 1, `the beams, via-point lines and via points in one colour: ${construction}`);
+    assert.notEqual(jto, construction[0], 'the JTO lines in another');
 
     await page.click('#layer-straight');
     await page.waitForFunction(() => document.querySelector('#legend li[data-layer="straight"]'));
