@@ -1274,8 +1274,8 @@ fn figure_strokes(
 /// When the delay search settled the reach (Fig. 14), each movement tried named with its
 /// delay, and the final movement with the delay that worked, each where its path lies farthest
 /// from the others' and out on that side ([`farthest`]), or, where a name there would not be
-/// [free](Room::free) or would meet a via point's diamond or a name already placed (`named`:
-/// T, V1), at the next farthest point that is; else at the [nearest free
+/// [free](Room::free) or would meet a via point's diamond, a path tried or a name already
+/// placed (`named`: T, V1), at the next farthest point that is; else at the [nearest free
 /// place](Room::nearest_free_place) to the farthest point. Each is joined to its path by a
 /// leader line where it lies far from it ("30 %" had covered V1 and the final path where it
 /// passes the obstacle).
@@ -1324,14 +1324,24 @@ fn delay_labels(
         })
         .map(|l| l.at)
         .collect();
-    // Off the via points' diamonds too, which V1 names.
+    // Off the via points' diamonds too, which V1 names, and off every path tried: a delay's
+    // name on a neighbour's path, 10 px from its own, read as that one's ("20 %" on 10 %'s).
     let marks: Vec<[f64; 2]> = via_points(avoidance, true).map(|(_, p)| css(p)).collect();
+    let lines: Vec<Stroke> = tried
+        .iter()
+        .flat_map(|(_, path)| path.windows(2))
+        .map(|pair| Stroke {
+            ends: [pair[0], pair[1]],
+            half: 1.0,
+        })
+        .collect();
     let half = [17.0, 8.0];
     let apart = |at: &[f64; 2], taken: &[[f64; 2]]| {
         let on_mark = marks
             .iter()
             .any(|m| overlap(*m, *at, [half[0] + 6.0, half[1] + 6.0]));
-        !on_mark && !taken.iter().any(|t| overlap(*t, *at, [34.0, 16.0]))
+        let on_path = lines.iter().any(|l| l.meets(*at, half));
+        !on_mark && !on_path && !taken.iter().any(|t| overlap(*t, *at, [34.0, 16.0]))
     };
     paths
         .into_iter()

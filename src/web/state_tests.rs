@@ -1565,8 +1565,8 @@ fn fig_2_names_its_angles_apart() {
     }
 }
 
-/// Fig. 14 names each movement tried with its delay beside its path (within 40 px), joined to
-/// it by a leader line unless it touches it (the paths of 10 % and 20 % lie a few pixels
+/// Fig. 14 names each movement tried with its delay beside its path (within 40 px, or 80 px
+/// with a leader line), off every path tried, joined to it by a leader line unless it touches it (the paths of 10 % and 20 % lie a few pixels
 /// apart, and their names could not be told apart), and the final movement with the delay
 /// that worked.
 #[test]
@@ -1599,7 +1599,13 @@ fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
             .iter()
             .map(|&p| (panel.view.to_px(p) + corner).distance(at))
             .fold(f64::INFINITY, f64::min);
-        assert!(off < 40.0, "{} lies {off} px from its path", label.text);
+        // Within 40 px, or 80 px where a leader line joins them (off the paths beside).
+        let near = if label.leader_line().is_some() {
+            80.0
+        } else {
+            40.0
+        };
+        assert!(off < near, "{} lies {off} px from its path", label.text);
         assert_eq!(label.kind, LabelKind::Delay);
         // Joined to its own path: a leader line ending on it, or its box (about 7 px a
         // character, 16 px tall) within 6 px of it.

@@ -89,7 +89,7 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     assert.equal(new Set(ghosts).size, 3, `the start, via and target postures each in its colour: ${ghosts}`);
     // The construction's swatches in the order its name lists them: the JTO lines in grey, the
     // beams, the via-point lines (dashed) and the via points in the construction's colour.
-    const swatches = await page.$$eval('#legend li[data-layer="construction"] .mark', (ms) => ms.map((m) => [m.className, getComputedStyle(m).getPropertyValue('--mark').trim()]));
+    const swatches = await page.$$eval('#legend li[data-item="construction"] .mark', (ms) => ms.map((m) => [m.className, getComputedStyle(m).getPropertyValue('--mark').trim()]));
     assert.deepEqual(swatches.map(([c]) => c), ['mark mark-line', 'mark mark-line', 'mark mark-dashed', 'mark mark-diamond']);
     const [jto, ...construction] = swatches.map(([, colour]) => colour);
     assert.equal(new Set(construction).size, 1, `the beams, via-point lines and via points in one colour: ${construction}`);
@@ -171,6 +171,10 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
     await page.selectOption('#preset', '7');
     await page.waitForFunction(() => document.getElementById('scene').dataset.space !== 'null');
     await waitForStill(page);
+    // At the start posture's hip angle, where the obstacle blocks a wide region.
+    await page.uncheck('#space-follow');
+    await page.$eval('#space-hip', (el) => { el.value = '90'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+    await page.waitForFunction(() => JSON.parse(document.getElementById('scene').dataset.space).hip === 90);
     const space = JSON.parse(await page.getAttribute('#scene', 'data-space'));
     const image = decodePng(await canvasShot(page));
     const [x0, y0, w, h] = space.rect;
@@ -184,7 +188,6 @@ describe('the teaching layer', { timeout: 240_000 }, () => {
       }
     }
     assert.ok(blocked > 50 && free > blocked, `blocked ${blocked}, free ${free}`);
-    await page.uncheck('#space-follow');
     await page.$eval('#space-hip', (el) => { el.value = '40'; el.dispatchEvent(new Event('input', { bubbles: true })); });
     await page.waitForFunction(() => JSON.parse(document.getElementById('scene').dataset.space).hip === 40);
     await page.click('#toggle-cspace');
