@@ -105,7 +105,7 @@ fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
         _ => ("", 12.0),
     };
     c.set_font(&format!("{weight}{}px {FONT}", size * scale));
-    let starts_at_point = matches!(label.kind, LabelKind::Posture | LabelKind::Angle);
+    let starts_at_point = label.kind.starts_at_point();
     c.set_text_align(if starts_at_point { "left" } else { "center" });
     c.set_text_baseline("middle");
     let [x, centre] = label.at.map(|v| v * scale);

@@ -70,6 +70,12 @@ impl LabelKind {
             Self::Axis => "axis",
         }
     }
+
+    /// Whether a name of this kind starts at its `at` (web/style.css: a posture's weight, an
+    /// angle's value); the others are centred on it.
+    pub fn starts_at_point(self) -> bool {
+        matches!(self, Self::Posture | Self::Angle)
+    }
 }
 
 /// A text drawn over the canvas at `at` (CSS pixels from the canvas's top-left corner).
@@ -99,14 +105,23 @@ impl Label {
         }
     }
 
+    /// The centre of its box (CSS px): `at`, or half its width right of it for a name that
+    /// starts there.
+    pub fn centre(&self) -> [f64; 2] {
+        let shift = if self.kind.starts_at_point() {
+            half_width(&self.text)
+        } else {
+            0.0
+        };
+        [self.at[0] + shift, self.at[1]]
+    }
+
     /// The leader line from the point it names to the nearest point of its box, where the box
     /// lies more than [`LEADER_AFTER_PX`] from the point (a crowded corner: Fig. 20's names).
     pub fn leader_line(&self) -> Option<[[f64; 2]; 2]> {
         let point = DVec2::from(self.leader?);
         let half = DVec2::from(name_half(&self.text));
-        // A posture's name starts at `at` (web/style.css); the others are centred on it.
-        let starts = matches!(self.kind, LabelKind::Posture | LabelKind::Angle);
-        let at = DVec2::from(self.at) + DVec2::new(if starts { half.x } else { 0.0 }, 0.0);
+        let at = DVec2::from(self.centre());
         let end = point.clamp(at - half, at + half);
         let after = if matches!(self.kind, LabelKind::Posture | LabelKind::Delay) {
             POSTURE_LEADER_AFTER_PX
@@ -446,15 +461,9 @@ impl Taken {
         }
     }
 
-    /// `label`, by its centre (a posture's or an angle's name starts at its `at`).
+    /// `label`, by its centre.
     fn of(label: &Label) -> Self {
-        let half_width = half_width(&label.text);
-        let starts = matches!(label.kind, LabelKind::Posture | LabelKind::Angle);
-        let shift = if starts { half_width } else { 0.0 };
-        Self {
-            at: [label.at[0] + shift, label.at[1]],
-            half_width,
-        }
+        Self::name(label.centre(), &label.text)
     }
 }
 
