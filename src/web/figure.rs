@@ -662,6 +662,9 @@ pub(crate) struct Room<'a> {
     limbs: Vec<Stroke>,
 }
 
+/// How far apart (CSS px) the points of a path are that a name keeps off ([`Stroke::along`]).
+const STROKE_STEP_PX: f64 = 3.0;
+
 /// A drawn line a name must keep off: its ends (CSS px; one point for a joint's disc) and how
 /// far out from the line it is drawn.
 #[derive(Clone, Copy)]
@@ -678,6 +681,38 @@ impl Stroke {
             ends: [a, b].map(|j| DVec2::from(css(j))),
             half,
         }
+    }
+
+    /// The strokes along `points` (CSS px), `half` wide each side, one from each point kept to
+    /// the next: a point is kept [`STROKE_STEP_PX`] or more from the one kept before it (and the
+    /// last always), and each stroke is wider by as far as the points it passes over lie from
+    /// it, so that a name that met the line through the points still meets the strokes. A hand
+    /// path has a sample a millisecond, under a pixel apart, and a stroke per sample cost each
+    /// place a name was tried hundreds of tests (Fig. 14, in every frame of the movement).
+    fn along(points: &[DVec2], half: f64) -> Vec<Self> {
+        let mut kept: Vec<usize> = Vec::new();
+        for (i, p) in points.iter().enumerate() {
+            let last = kept.last().map(|&k| points[k]);
+            if last.is_none_or(|l| l.distance(*p) >= STROKE_STEP_PX) {
+                kept.push(i);
+            }
+        }
+        if kept.last().is_some_and(|&k| k + 1 < points.len()) {
+            kept.push(points.len() - 1);
+        }
+        kept.windows(2)
+            .map(|pair| {
+                let ends = [points[pair[0]], points[pair[1]]];
+                let off = points[pair[0]..pair[1]]
+                    .iter()
+                    .map(|&p| distance_to_segment(p, ends[0], ends[1]))
+                    .fold(0.0, f64::max);
+                Self {
+                    ends,
+                    half: half + off,
+                }
+            })
+            .collect()
     }
 
     /// Whether the stroke touches a name of half-size `half` centred at `at`: its line passes
@@ -1225,9 +1260,13 @@ fn limbs(panel: &PanelShown, layers: Layers, pixel_ratio: f64) -> Vec<Stroke> {
         pixel_ratio,
     ));
     if layers.path {
-        let path = outcome.trajectory.contact_path();
-        let half = reach::PATH_HALF_PX / pixel_ratio;
-        strokes.extend(path.windows(2).map(|w| stroke((w[0], w[1]), half)));
+        let path: Vec<DVec2> = outcome
+            .trajectory
+            .contact_path()
+            .into_iter()
+            .map(|p| css(p).into())
+            .collect();
+        strokes.extend(Stroke::along(&path, reach::PATH_HALF_PX / pixel_ratio));
     }
     strokes
 }
@@ -1338,11 +1377,7 @@ fn delay_labels(
     let marks: Vec<[f64; 2]> = via_points(avoidance, true).map(|(_, p)| css(p)).collect();
     let lines: Vec<Stroke> = tried
         .iter()
-        .flat_map(|(_, path)| path.windows(2))
-        .map(|pair| Stroke {
-            ends: [pair[0], pair[1]],
-            half: 1.0,
-        })
+        .flat_map(|(_, path)| Stroke::along(path, 1.0))
         .collect();
     let half = [17.0, 8.0];
     let apart = |at: &[f64; 2], taken: &[[f64; 2]]| {
