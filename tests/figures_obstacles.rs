@@ -273,6 +273,10 @@ fn fig12_anticipating_the_second_movement_changes_the_via_posture() {
     );
     let (_, not_sequential) = solve(&scenario("fig12-no-anticipation"));
     let other = &not_sequential.avoidance.as_ref().unwrap().via_steps[0];
+    assert!(
+        other.via.point.distance(step.via.point) < 1e-9,
+        "both panels pass through the same via point, V1: only the via posture differs"
+    );
     let alone_there = alone
         .plan(other.via.point, &task.correction)
         .unwrap()

@@ -355,8 +355,9 @@ impl Drawing {
 /// ([`tried_via_points`]).
 fn attempts(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for attempt in &avoidance.attempts {
-        scene.dashed_path(
+        scene.dashed_path_from_ends(
             &attempt.path,
+            attempt.via.point,
             1.0 * px,
             DOTTED.map(|d| d * px),
             palette::ATTEMPT,

@@ -223,6 +223,32 @@ impl Scene {
         }
     }
 
+    /// Adds a dashed path as [`Scene::dashed_path`] does, but with the dashes counted from
+    /// both ends towards the point of the path nearest `corner`: paths that share their
+    /// start or their end then share their dashes there. Fig. 15's movements through one via
+    /// point, whose delays differ, run together from the start towards the via point and
+    /// from near it to the target; with dashes counted from the start alone their dots fell
+    /// in between each other's and read as one solid line.
+    pub fn dashed_path_from_ends(
+        &mut self,
+        points: &[DVec2],
+        corner: DVec2,
+        radius: f64,
+        pattern: [f64; 2],
+        color: Color,
+    ) {
+        let Some(cut) = (0..points.len()).min_by(|&a, &b| {
+            points[a]
+                .distance(corner)
+                .total_cmp(&points[b].distance(corner))
+        }) else {
+            return;
+        };
+        let back: Vec<DVec2> = points[cut..].iter().rev().copied().collect();
+        self.dashed_path(&points[..=cut], radius, pattern, color);
+        self.dashed_path(&back, radius, pattern, color);
+    }
+
     /// Adds a cross (×) of arms `size` long centred on `at`: the mark of a collision.
     pub fn cross(&mut self, at: DVec2, size: f64, radius: f64, color: Color) {
         for d in [DVec2::new(1.0, 1.0), DVec2::new(1.0, -1.0)] {
@@ -332,6 +358,65 @@ mod tests {
                 b: fingertip,
                 radius
             }
+        );
+    }
+
+    /// Fig. 15's bundles: two paths that share their first and last legs but not the length
+    /// between share their dashes on both legs when the dashes are counted from the ends, and
+    /// not on the last leg when they are counted from the start alone.
+    #[test]
+    fn dashes_counted_from_the_ends_coincide_where_paths_share_an_end() {
+        let v = |x: f64, y: f64| DVec2::new(x, y);
+        let short = [v(0.0, 0.0), v(0.0, 10.0), v(10.0, 10.0), v(10.0, 20.0)];
+        let long = [
+            v(0.0, 0.0),
+            v(0.0, 10.0),
+            v(5.0, 12.0),
+            v(10.0, 10.0),
+            v(10.0, 20.0),
+        ];
+        let on_leg = |scene: Scene, x: f64, ys: std::ops::Range<f64>| -> Vec<(DVec2, DVec2)> {
+            let mut dashes: Vec<(DVec2, DVec2)> = scene
+                .primitives
+                .iter()
+                .filter_map(|p| match p.shape {
+                    Shape::Capsule { a, b, .. } => Some((a.min(b), a.max(b))),
+                    Shape::Rect { .. } => None,
+                })
+                .filter(|(a, b)| a.x == x && b.x == x && ys.contains(&a.y) && b.y <= ys.end)
+                .collect();
+            dashes.sort_by(|p, q| p.0.y.total_cmp(&q.0.y));
+            dashes
+        };
+        let drawn = |points: &[DVec2], from_ends: bool| {
+            let mut scene = Scene::new(BACKGROUND);
+            if from_ends {
+                scene.dashed_path_from_ends(points, v(4.0, 11.0), 0.1, [1.0, 2.0], LIMB);
+            } else {
+                scene.dashed_path(points, 0.1, [1.0, 2.0], LIMB);
+            }
+            scene
+        };
+        let near = |a: &[(DVec2, DVec2)], b: &[(DVec2, DVec2)]| {
+            a.len() == b.len()
+                && a.iter()
+                    .zip(b)
+                    .all(|(p, q)| p.0.distance(q.0) < 1e-9 && p.1.distance(q.1) < 1e-9)
+        };
+        for (x, ys) in [(0.0, 0.0..10.0), (10.0, 10.0..20.0)] {
+            let (a, b) = (
+                on_leg(drawn(&short, true), x, ys.clone()),
+                on_leg(drawn(&long, true), x, ys),
+            );
+            assert!(a.len() >= 3 && near(&a, &b), "{a:?} {b:?}");
+        }
+        let (a, b) = (
+            on_leg(drawn(&short, false), 10.0, 10.0..20.0),
+            on_leg(drawn(&long, false), 10.0, 10.0..20.0),
+        );
+        assert!(
+            !near(&a, &b),
+            "counted from the start, the last legs' dashes differ"
         );
     }
 

@@ -481,7 +481,9 @@ fn extreme_postures(check: &Check) -> Vec<(&'static str, Closest)> {
 
 /// Fig. 20's postures A and B (`extremes`), each named with how far it leaves the hand from T,
 /// beside its elbow (where the two differ most), off the obstacle, the limbs drawn (theirs too)
-/// and the names `named` ([`Room::name_beside`]).
+/// and the names `named`: nearer its own elbow than the nearest other posture's drawn there
+/// (TP's, the other extreme's, the start's: [`Room::name_away`]; A's name lay by TP's elbow),
+/// else just beside it ([`Room::name_beside`]).
 fn truth_labels(
     panel: &PanelShown,
     extremes: &[(&str, Closest)],
@@ -494,6 +496,13 @@ fn truth_labels(
         planned.is_some_and(|p| (0..3).all(|k| (p.0[k] - posture.0[k]).abs() < 3.0))
     };
     let mut taken: Vec<Taken> = named.iter().map(Taken::of).collect();
+    let elbow_of = |posture: &Posture| css(panel.task.body.joints(posture).0[2]);
+    let drawn = extremes.iter().map(|(_, c)| c.posture);
+    let elbows: Vec<[f64; 2]> = drawn
+        .chain(panel.compared)
+        .chain([panel.task.start])
+        .map(|p| elbow_of(&p))
+        .collect();
     extremes
         .iter()
         .map(|&(name, Closest { posture, error, .. })| {
@@ -504,8 +513,13 @@ fn truth_labels(
             } else {
                 format!("{name}: {error:.2} cm from T")
             };
-            let elbow = css(panel.task.body.joints(&posture).0[2]);
-            let at = room.name_beside(elbow, &text, &taken);
+            let elbow = elbow_of(&posture);
+            let d = |p: &&[f64; 2]| DVec2::from(**p).distance(DVec2::from(elbow));
+            let others = elbows.iter().filter(|p| d(p) > 1.0);
+            let nearest = others.min_by(|p, q| d(p).total_cmp(&d(q)));
+            let away =
+                nearest.and_then(|&from| room.name_away(elbow.into(), from.into(), &text, &taken));
+            let at = away.unwrap_or_else(|| room.name_beside(elbow, &text, &taken));
             taken.push(Taken::name(at, &text));
             point_label(text, at).pointing(elbow)
         })
