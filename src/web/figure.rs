@@ -444,12 +444,13 @@ fn half_width(text: &str) -> f64 {
     3.5 * longest as f64
 }
 
-/// A name already placed, as the wide names placed after it keep off it: its centre and half
-/// its width (CSS px).
+/// A name already placed, as the wide names placed after it keep off it: its centre, half
+/// its width (CSS px) and its leader line, if it has one (Fig. 20's "A" lay across TP's).
 #[derive(Clone, Copy)]
 struct Taken {
     at: [f64; 2],
     half_width: f64,
+    leader: Option<Stroke>,
 }
 
 impl Taken {
@@ -458,12 +459,23 @@ impl Taken {
         Self {
             at,
             half_width: half_width(text),
+            leader: None,
         }
     }
 
-    /// `label`, by its centre.
+    /// `label`, by its centre, and its leader line.
     fn of(label: &Label) -> Self {
-        Self::name(label.centre(), &label.text)
+        Self {
+            leader: Stroke::leader_of(label),
+            ..Self::name(label.centre(), &label.text)
+        }
+    }
+
+    /// Whether a name of half-size `half` at `p` lies within `gap` (across, up) of this one,
+    /// or on its leader line.
+    fn meets(&self, p: [f64; 2], half: [f64; 2], gap: [f64; 2]) -> bool {
+        let reach = [half[0] + self.half_width + gap[0], gap[1]];
+        overlap(self.at, p, reach) || self.leader.is_some_and(|l| l.meets(p, half))
     }
 }
 
@@ -688,6 +700,15 @@ struct Stroke {
 }
 
 impl Stroke {
+    /// The leader line of `label`, if it has one, 1 px wide each side.
+    fn leader_of(label: &Label) -> Option<Self> {
+        let [a, b] = label.leader_line()?;
+        Some(Self {
+            ends: [a, b].map(DVec2::from),
+            half: 1.0,
+        })
+    }
+
     /// The stroke from world point `a` to `b` (a disc where they are one), `half` CSS px wide
     /// each side, where `css` puts them in the canvas.
     fn between(css: &dyn Fn(DVec2) -> [f64; 2], a: DVec2, b: DVec2, half: f64) -> Self {
@@ -976,7 +997,7 @@ impl<'a> Room<'a> {
         let apart = |p: &DVec2| {
             !taken
                 .iter()
-                .any(|t| overlap(t.at, p.to_array(), [half[0] + t.half_width + 8.0, 16.0]))
+                .any(|t| t.meets(p.to_array(), half, [8.0, 16.0]))
         };
         places
             .filter(|p| p.distance(at) < p.distance(from))
@@ -1014,7 +1035,7 @@ impl<'a> Room<'a> {
         let apart = |p: &[f64; 2]| {
             !taken
                 .iter()
-                .any(|t| overlap(t.at, *p, [half[0] + t.half_width + 8.0, half[1] + 12.0]))
+                .any(|t| t.meets(*p, half, [8.0, half[1] + 12.0]))
         };
         let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
         let off_obstacles =
@@ -1084,14 +1105,7 @@ fn side_labels(
     room: &Room,
 ) -> Vec<Label> {
     let mut labels = Vec::new();
-    let leaders: Vec<Stroke> = named
-        .iter()
-        .filter_map(Label::leader_line)
-        .map(|[a, b]| Stroke {
-            ends: [a, b].map(DVec2::from),
-            half: 1.0,
-        })
-        .collect();
+    let leaders: Vec<Stroke> = named.iter().filter_map(Stroke::leader_of).collect();
     let clear = |p: &[f64; 2]| {
         let on_name = named
             .iter()

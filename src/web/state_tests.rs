@@ -1423,10 +1423,13 @@ fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
 
 /// Fig. 20's names, of TP's limb that would hit and of the check's postures A and B, keep off
 /// the limbs drawn in its first panel, as thick as they are drawn: the start posture's, TP's, A's
-/// and B's, which crowd the corner by the target; on a phone TP's name lay on B's elbow.
+/// and B's, which crowd the corner by the target; on a phone TP's name lay on B's elbow. A's
+/// and B's lie nearer their own elbow than any other posture's (A's lay by TP's), or are
+/// joined to it by a leader line, and off the other names' leader lines (at 1024 × 768 A's
+/// lay across TP's).
 #[test]
 fn fig_20s_names_keep_off_its_postures() {
-    for size in [[358, 540], [694, 364], [1000, 700]] {
+    for size in [[358, 540], [694, 364], [1000, 700], [1016, 512]] {
         let state = fig_20_checked(size);
         let panels = state.panels_shown();
         let panel = &panels[0];
@@ -1450,7 +1453,17 @@ fn fig_20s_names_keep_off_its_postures() {
             drawn.extend(joints.segments().map(|(a, b)| (at(a), at(b), limb * scale)));
             drawn.extend(joints.0[..3].iter().map(|&j| (at(j), at(j), joint * scale)));
         }
-        let names = state.labels().into_iter().filter(|l| {
+        let elbow = |posture: &crate::model::body::Posture| {
+            panel.view.to_px(panel.task.body.joints(posture).0[2]) + corner
+        };
+        let elbows = [extremes.above, extremes.below]
+            .map(|c| c.unwrap().posture)
+            .into_iter()
+            .chain([panel.task.start, panel.compared.unwrap()])
+            .map(|p| elbow(&p))
+            .collect::<Vec<_>>();
+        let labels = state.labels();
+        let names = labels.iter().filter(|l| {
             l.kind == LabelKind::Point && (l.text.starts_with("TP") || l.text.contains("from T"))
         });
         let mut count = 0;
@@ -1460,6 +1473,29 @@ fn fig_20s_names_keep_off_its_postures() {
             let longest = lines.clone().map(|l| l.chars().count()).max().unwrap();
             let half = DVec2::new(3.5 * longest as f64, 8.0 * lines.count() as f64);
             let at = DVec2::from(label.at);
+            let leaders = labels.iter().filter(|l| l.text != label.text);
+            let crossed = leaders.filter_map(Label::leader_line).any(|[a, b]| {
+                let [a, b] = [a, b].map(DVec2::from);
+                (0..=40).any(|i| {
+                    let d = (a.lerp(b, f64::from(i) / 40.0) - at).abs();
+                    d.x < half.x && d.y < half.y
+                })
+            });
+            assert!(!crossed, "{size:?}: a leader line crosses {:?}", label.text);
+            // How far a point lies from the name's box, as the leader line measures it.
+            let to_box = |p: DVec2| p.distance(p.clamp(at - half, at + half));
+            if let (true, Some(own)) = (label.text.contains("from T"), label.leader) {
+                let own = DVec2::from(own);
+                let nearest = elbows
+                    .iter()
+                    .min_by(|p, q| to_box(**p).total_cmp(&to_box(**q)));
+                let joined = label.leader_line().is_some();
+                assert!(
+                    joined || nearest.is_some_and(|n| n.distance(own) < 1e-9),
+                    "{size:?}: {:?} lies nearer another posture's elbow, with no leader line",
+                    label.text
+                );
+            }
             let on = drawn.iter().any(|&(a, b, pad)| {
                 (0..=40).map(|i| a.lerp(b, f64::from(i) / 40.0)).any(|p| {
                     let d = (p - at).abs();
