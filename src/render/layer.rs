@@ -104,7 +104,7 @@ pub const LAYERS: [Layer; 17] = [
     layer!(attempts, "every movement tried", palette::ATTEMPT, Dotted),
     layer!(
         straight,
-        "straight move and its collision",
+        "straight move and its collision (×)",
         palette::STRAIGHT,
         Dashed
     ),

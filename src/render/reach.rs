@@ -8,7 +8,9 @@ use crate::model::Joints;
 use glam::DVec2;
 
 use super::annotate;
-use super::scene::{BACKGROUND, FINGERTIP, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene};
+use super::scene::{
+    BACKGROUND, FINGERTIP, FINGERTIP_RADIUS, FigureStyle, JOINT, LIMB, LIMB_RADIUS, Scene,
+};
 use super::{Color, View};
 use crate::model::avoidance::Avoidance;
 use crate::model::check::{Check, postures_reaching};
@@ -423,22 +425,40 @@ fn handles_and_focus(scene: &mut Scene, input: &ReachInput, px: f64) {
 const DASHED: [f64; 2] = [9.0, 5.0];
 const DOTTED: [f64; 2] = [1.0, 5.0];
 
-/// How far (pixels) the target's mark reaches from its centre: the ends of its ticks.
+/// How far (pixels) the target's mark reaches from its centre, the ends of its ticks, where
+/// the fingertip's disc is smaller than its ring ([`target_reach_px`]).
 pub const TARGET_REACH_PX: f64 = 20.0;
+/// The radius of the target's ring (pixels), where the fingertip's disc is smaller.
+const TARGET_RING_PX: f64 = 12.0;
+
+/// How far (pixels) the target's ring, and its ticks with it, lie further out where the
+/// fingertip's disc, `px_per_cm` pixels a centimetre, would reach past it: in the close-ups on
+/// a phone the hand's disc was over twice the ring's size and hid it.
+pub fn target_growth_px(px_per_cm: f64) -> f64 {
+    let [limb, _] = Scene::figure_radii_px(px_per_cm);
+    let fingertip = limb * FINGERTIP_RADIUS / LIMB_RADIUS;
+    (fingertip + 4.0 - TARGET_RING_PX).max(0.0)
+}
+
+/// How far (pixels) the target's mark reaches from its centre at `px_per_cm`.
+pub fn target_reach_px(px_per_cm: f64) -> f64 {
+    TARGET_REACH_PX + target_growth_px(px_per_cm)
+}
 
 /// The target: a ring with a dot in it and four ticks around it, a mark no path has; the
 /// ring and the dot on rims of the paper's colour, since the fingertip's disc under them is
 /// drawn in the target's colour (on a phone and in the close-ups it is larger than the ring,
 /// and the ring was lost on it).
 fn target(scene: &mut Scene, at: DVec2, px: f64) {
-    scene.ring(at, 12.0 * px, 5.0 * px, BACKGROUND);
-    scene.ring(at, 12.0 * px, 2.5 * px, palette::TARGET);
+    let ring = TARGET_RING_PX + target_growth_px(1.0 / px);
+    scene.ring(at, ring * px, 5.0 * px, BACKGROUND);
+    scene.ring(at, ring * px, 2.5 * px, palette::TARGET);
     scene.disc(at, 4.0 * px, BACKGROUND);
     scene.disc(at, 2.5 * px, palette::TARGET);
     for d in [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y] {
         scene.line(
-            at + d * 14.0 * px,
-            at + d * TARGET_REACH_PX * px,
+            at + d * (ring + 2.0) * px,
+            at + d * target_reach_px(1.0 / px) * px,
             1.25 * px,
             palette::TARGET,
         );
@@ -770,6 +790,46 @@ mod tests {
         let task = Scenario::from_json(text).unwrap().to_task().unwrap();
         let outcome = task.plan(true).unwrap();
         (task, outcome)
+    }
+
+    /// The target's ring lies outside the fingertip's disc at every scale, so that a hand on
+    /// the target never hides it (Fig. 10 and 14 on a phone: a disc 27 px across on a ring of
+    /// 12), and keeps its size where the disc is small.
+    #[test]
+    fn the_targets_ring_lies_outside_the_fingertips_disc_at_any_scale() {
+        let (task, outcome) = solved(r#"{"target": [53.1, 55.6]}"#);
+        let layers = Layers {
+            figure: true,
+            target: true,
+            ..Layers::NONE
+        };
+        for (half_width_cm, grown) in [(200.0, false), (60.0, false), (10.0, true), (4.0, true)] {
+            let centre = task.target;
+            let reach = DVec2::splat(half_width_cm);
+            let view = View::fit(centre - reach, centre + reach, [400, 400], 0.0);
+            let primitives = scene(&input(&task, &outcome, &view, layers)).primitives;
+            let radius = |colour: Color, outline: bool| {
+                primitives
+                    .iter()
+                    .filter(|p| p.color == colour && (p.outline > 0.0) == outline)
+                    .filter_map(|p| match p.shape {
+                        Shape::Capsule { a, b, radius } if a == b => Some(radius),
+                        _ => None,
+                    })
+                    .fold(0.0, f64::max)
+                    * view.scale
+            };
+            let (ring, fingertip) = (radius(palette::TARGET, true), radius(FINGERTIP, false));
+            assert!(
+                ring >= fingertip + 4.0 - 1e-9,
+                "{ring} px ring, {fingertip} px disc"
+            );
+            assert_eq!(
+                ring > TARGET_RING_PX + 1e-9,
+                grown,
+                "{ring} px at {half_width_cm}"
+            );
+        }
     }
 
     #[test]

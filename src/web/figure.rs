@@ -16,7 +16,7 @@ use crate::model::task::Outcome;
 use crate::model::{Body, Joints, Posture, Task};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
-use crate::render::reach::{self, Handle, Layers, NAMED_POSTURES, TARGET_REACH_PX, palette};
+use crate::render::reach::{self, Handle, Layers, NAMED_POSTURES, palette};
 use crate::render::scene::{FINGERTIP, FigureStyle, SCENERY, Scene};
 use crate::render::{Color, View};
 
@@ -333,7 +333,7 @@ pub fn panel_labels(
         // Between two of the ring's ticks, just outside the ring (12 px), off the obstacles.
         let at = room.beside(
             css(panel.task.target),
-            14.0 / pixel_ratio + 6.0,
+            (14.0 + reach::target_growth_px(panel.view.scale)) / pixel_ratio + 6.0,
             POINT_HALF,
             &[],
         );
@@ -1535,7 +1535,7 @@ fn named_postures(
         .map(|p| DVec2::from(css(panel.task.body.contact(p, &panel.task.contact))))
         .collect();
     let target = DVec2::from(css(panel.task.target));
-    let ring = TARGET_REACH_PX / pixel_ratio + 2.0;
+    let ring = reach::target_reach_px(panel.view.scale) / pixel_ratio + 2.0;
     let mut taken: Vec<[f64; 2]> = named.iter().map(|l| l.at).collect();
     let mut fallback = Vec::new();
     let mut labels: Vec<Option<Label>> = vec![None; hands.len()];

@@ -1519,7 +1519,7 @@ fn fig_3s_weights_keep_off_the_target() {
         for panel in state.panels_shown() {
             let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
             let target = panel.view.to_px(panel.task.target) + corner;
-            let reach = crate::render::reach::TARGET_REACH_PX;
+            let reach = crate::render::reach::target_reach_px(panel.view.scale);
             let [x, y, w, h] = panel.rect.map(f64::from);
             let names = labels.iter().filter(|l| {
                 let at = DVec2::from(l.at);
