@@ -872,7 +872,7 @@ impl CheckRun {
                 .into_iter()
                 .filter(|c| !self.setting.collides(&c.posture))
                 .collect();
-            free.sort_by(|a, b| a.error.total_cmp(&b.error));
+            math::sort_by_number(&mut free, |c| c.error);
             swept.free.push(free);
         }
         if swept.free.len() == self.hips.len() {
@@ -1018,7 +1018,7 @@ impl CheckRun {
             order.select_nth_unstable_by(LAYER_TRIES, |a, b| a.0.total_cmp(&b.0));
             order.truncate(LAYER_TRIES);
         }
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        math::sort_by_number(&mut order, |o| o.0);
         let classes = if self.setting.jto.is_some() { 2 } else { 1 };
         let mut best: [Option<Closest>; 2] = [None, None];
         for (_, n) in order {
@@ -1037,7 +1037,7 @@ impl CheckRun {
     fn best_seeds(&self) -> Vec<Closest> {
         let s = &self.setting;
         let mut seeds = self.seeds.clone();
-        seeds.sort_by(|a, b| a.error.total_cmp(&b.error));
+        math::sort_by_number(&mut seeds, |c| c.error);
         (0..2)
             .flat_map(|class| {
                 seeds

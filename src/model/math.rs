@@ -55,9 +55,25 @@ pub fn rotation(angle: f64) -> Rotation {
     Rotation::from_cos_sin_unchecked(cos(angle), sin(angle))
 }
 
+/// Sorts `items` by the number `key` gives each, smallest first, items with equal numbers
+/// keeping their order (the standard library's stable sort). Every `sort_by` with a closure of
+/// its own compiles its own copy of that sort into the page; through a plain function for the
+/// key, there is one copy per type sorted (README.md, "Page size and speed").
+pub fn sort_by_number<T>(items: &mut [T], key: fn(&T) -> f64) {
+    items.sort_by(|a, b| key(a).total_cmp(&key(b)));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sort_by_number_puts_the_smallest_first_and_keeps_ties_in_order() {
+        let mut items = [(2.0, 'a'), (-1.0, 'b'), (2.0, 'c'), (0.5, 'd'), (-1.0, 'e')];
+        sort_by_number(&mut items, |i| i.0);
+        let order: String = items.iter().map(|i| i.1).collect();
+        assert_eq!(order, "bedac");
+    }
 
     #[test]
     fn the_functions_agree_with_the_platform_to_within_an_ulp_or_two() {

@@ -735,7 +735,7 @@ impl<'a> Planner<'a> {
             .filter(|(_, (_, s))| **s)
             .map(|(i, (l, _))| (l.distance(target), i))
             .collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        math::sort_by_number(&mut order, |o| o.0);
         let postures = self.knowledge.postures();
         order
             .into_iter()

@@ -13,7 +13,7 @@ use crate::model::avoidance::{Avoidance, Stage};
 use crate::model::check::{Check, Closest};
 use crate::model::obstacle::{Collider, Hit, distance_to_segment};
 use crate::model::task::Outcome;
-use crate::model::{Body, Joints, Posture, Task};
+use crate::model::{Body, Joints, Posture, Task, math};
 use crate::render::annotate::{self, SCALE_BAR_CM};
 use crate::render::layer::{LAYERS, Layer, Mark};
 use crate::render::reach::{self, Handle, Layers, NAMED_POSTURES, palette};
@@ -1468,7 +1468,8 @@ fn farthest(path: &[DVec2], others: &[DVec2]) -> Vec<[DVec2; 2]> {
             Some((p.distance(from), [p + way * out, p]))
         })
         .collect();
-    places.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // Farthest first.
+    math::sort_by_number(&mut places, |p| -p.0);
     places.into_iter().map(|(_, at)| at).collect()
 }
 
