@@ -1726,7 +1726,7 @@ pub fn legend(drawn: Layers, panels: &[PanelShown], labels: &[Label]) -> Vec<Leg
                     entries.push(part("goal", "target posture", ghost(palette::GOAL)));
                 }
                 if panels.iter().any(|p| p.compared.is_some()) {
-                    let label = "TP: the target posture without the obstacle";
+                    let label = "TP: the target posture without the obstacle (×: would hit)";
                     entries.push(part("compared", label, ghost(palette::STRAIGHT)));
                 }
             }
