@@ -450,7 +450,8 @@ pub fn target_reach_px(px_per_cm: f64) -> f64 {
 /// drawn in the target's colour (on a phone and in the close-ups it is larger than the ring,
 /// and the ring was lost on it).
 fn target(scene: &mut Scene, at: DVec2, px: f64) {
-    let ring = TARGET_RING_PX + target_growth_px(1.0 / px);
+    let growth = target_growth_px(1.0 / px);
+    let ring = TARGET_RING_PX + growth;
     scene.ring(at, ring * px, 5.0 * px, BACKGROUND);
     scene.ring(at, ring * px, 2.5 * px, palette::TARGET);
     scene.disc(at, 4.0 * px, BACKGROUND);
@@ -458,7 +459,7 @@ fn target(scene: &mut Scene, at: DVec2, px: f64) {
     for d in [DVec2::X, DVec2::Y, DVec2::NEG_X, DVec2::NEG_Y] {
         scene.line(
             at + d * (ring + 2.0) * px,
-            at + d * target_reach_px(1.0 / px) * px,
+            at + d * (TARGET_REACH_PX + growth) * px,
             1.25 * px,
             palette::TARGET,
         );

@@ -471,8 +471,9 @@ impl Taken {
         }
     }
 
-    /// Whether a name of half-size `half` at `p` lies within `gap` (across, up) of this one,
-    /// or on its leader line.
+    /// Whether a name of half-size `half` at `p` meets this one, or its leader line: within
+    /// `gap[0]` beyond both names' half widths across and within `gap[1]` of its centre up
+    /// or down (the callers' gaps count the names' heights themselves).
     fn meets(&self, p: [f64; 2], half: [f64; 2], gap: [f64; 2]) -> bool {
         let reach = [half[0] + self.half_width + gap[0], gap[1]];
         overlap(self.at, p, reach) || self.leader.is_some_and(|l| l.meets(p, half))
