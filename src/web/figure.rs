@@ -1504,9 +1504,10 @@ pub(crate) fn via_points(
 /// (`width_css`, at `pixel_ratio`): each name, top to bottom, at the place nearest its hand
 /// that is [free](Room::free) (of the stored postures' limbs too), off the target's ring and
 /// ticks and off the names `named` and those placed before, joined to the hand by a leader
-/// line 8 px or more long (A's and B's hands lie a few pixels apart, within the target's ring
-/// on a phone: the line says whose is whose); else right of the hand, moved down clear of the
-/// names above it.
+/// line 8 px or more long that [leaves away](leaves_away) from the other hands near it and
+/// [off the ticks](leaves_off_ticks) (A's and B's hands lie a few pixels apart, within the
+/// target's ring on a phone: the line says whose is whose); else right of the hand, moved down
+/// clear of the names above it.
 fn named_postures(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
@@ -1555,7 +1556,12 @@ fn named_postures(
         };
         let gap = |c: DVec2| ((c - hand).abs() - half).max(DVec2::ZERO).length();
         let grid = (-15..=15).flat_map(|a| (-15..=15).map(move |b| DVec2::new(a as f64, b as f64)));
-        let free = |c: &DVec2| room.free(c.to_array(), half.into()) && !on_ring(*c) && !meets(*c);
+        let pointed = |c: DVec2| {
+            leaves_away(hand, c, half, &hands) && leaves_off_ticks(hand, c, half, target, ring)
+        };
+        let free = |c: &DVec2| {
+            room.free(c.to_array(), half.into()) && !on_ring(*c) && !meets(*c) && pointed(*c)
+        };
         let places = grid.map(|d| hand + d * 6.0).filter(|&c| gap(c) >= 8.0);
         let nearest = places
             .filter(free)
@@ -1576,6 +1582,33 @@ fn named_postures(
     }
     // Listed A, B, C, as a screen reader reads them.
     labels.into_iter().flatten().collect()
+}
+
+/// Whether a name centred at `centre` (half size `half`, CSS px) lies on the far side of
+/// `hand` from every other hand of `hands` within [`CROWDED_HANDS_PX`]: its leader then leaves
+/// the hand away from the others and crosses none of them (at a laptop's size Fig. 3's A,
+/// whose hand lies under B's, was named above both, and read as B's name).
+fn leaves_away(hand: DVec2, centre: DVec2, half: DVec2, hands: &[DVec2]) -> bool {
+    let end = hand.clamp(centre - half, centre + half);
+    hands.iter().all(|&other| {
+        let apart = hand.distance(other);
+        apart < 0.5 || apart > CROWDED_HANDS_PX || (end - hand).dot(hand - other) > 0.0
+    })
+}
+
+/// Hands closer than this (CSS px) are told apart by the side their names lie on.
+const CROWDED_HANDS_PX: f64 = 40.0;
+
+/// Whether the leader from `hand` to a name centred at `centre` (half size `half`) leaves,
+/// where the hand lies within the target's mark (`ring`, its reach in CSS px, about
+/// `target`), at 20° or more off the mark's horizontal and vertical ticks: one along a tick
+/// read as a longer tick, not a pointer (Fig. 3's A at a laptop's size).
+fn leaves_off_ticks(hand: DVec2, centre: DVec2, half: DVec2, target: DVec2, ring: f64) -> bool {
+    if hand.distance(target) > ring {
+        return true;
+    }
+    let d = (hand.clamp(centre - half, centre + half) - hand).abs();
+    d.min_element() >= 20f64.to_radians().tan() * d.max_element()
 }
 
 /// Where along its arc an angle's name may go, as fractions of the sweep, in order of

@@ -1510,7 +1510,9 @@ fn fig_20s_names_keep_off_its_postures() {
 
 /// Fig. 3's names of its stored postures and their weights keep off the target's mark (its
 /// ring and ticks), where A's and B's hands lie on a phone ("B: 0.88" lay on the ring), and
-/// each is joined to its own hand by a leader line: A's and B's lie a few pixels apart.
+/// each is joined to its own hand by a leader line: A's and B's lie a few pixels apart. The
+/// line leaves its hand away from the other's (at a laptop's size A, whose hand lies under
+/// B's, was named above both) and off the target's ticks (one along a tick read as a tick).
 #[test]
 fn fig_3s_weights_keep_off_the_target() {
     for size in [[358, 540], [694, 364], [1000, 700]] {
@@ -1543,12 +1545,27 @@ fn fig_3s_weights_keep_off_the_target() {
                 let hand = panel
                     .view
                     .to_px(panel.task.body.contact(&posture, &panel.task.contact));
-                let [from, _] = name.leader_line().expect("a leader line");
+                let [from, to] = name.leader_line().expect("a leader line");
                 assert!(
                     DVec2::from(from).distance(hand + corner) < 1e-9,
                     "{:?}",
                     name.text
                 );
+                // It leaves the hand away from the other hands near it, and, from within the
+                // target's mark, 20° or more off its ticks.
+                let out = DVec2::from(to) - DVec2::from(from);
+                for (j, other) in panel.task.knowledge.postures().iter().enumerate() {
+                    let other = panel
+                        .view
+                        .to_px(panel.task.body.contact(other, &panel.task.contact));
+                    if j != k && other.distance(hand) < 40.0 {
+                        assert!(out.dot(hand - other) > 0.0, "{size:?}: {:?}", name.text);
+                    }
+                }
+                if (hand + corner).distance(target) <= reach {
+                    let slope = out.abs().min_element() / out.abs().max_element();
+                    assert!(slope >= 0.36, "{size:?}: {:?} along a tick", name.text);
+                }
             }
             assert_eq!(count, 3, "{size:?}: A, B and C named in {:?}", panel.title);
         }
