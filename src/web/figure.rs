@@ -1592,7 +1592,7 @@ fn leaves_away(hand: DVec2, centre: DVec2, half: DVec2, hands: &[DVec2]) -> bool
     let end = hand.clamp(centre - half, centre + half);
     hands.iter().all(|&other| {
         let apart = hand.distance(other);
-        apart < 0.5 || apart > CROWDED_HANDS_PX || (end - hand).dot(hand - other) > 0.0
+        !(0.5..=CROWDED_HANDS_PX).contains(&apart) || (end - hand).dot(hand - other) > 0.0
     })
 }
 
