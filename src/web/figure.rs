@@ -374,8 +374,13 @@ pub fn panel_labels(
     if let (true, Some(avoidance)) = (layers.straight, &panel.outcome.avoidance) {
         labels.extend(collision_label(panel, avoidance, &css, &room, &labels));
     }
+    // Fig. 20's A and B before TP, which then keeps off their names and leader lines: named
+    // after it, B's name was pushed out across TP's or onto a limb.
+    let named = truth_labels(panel, &extremes, &css, &room, &labels);
+    labels.extend(named);
     if layers.ghosts {
-        labels.extend(compared_label(panel, &css, &room, &labels));
+        let width_css = w / pixel_ratio;
+        labels.extend(compared_label(panel, &css, (&room, width_css), &labels));
     }
     if layers.knowledge {
         let names = named_postures(panel, &css, (w / pixel_ratio, pixel_ratio), &room, &labels);
@@ -394,8 +399,6 @@ pub fn panel_labels(
             &room,
         ));
     }
-    let named = truth_labels(panel, &extremes, &css, &room, &labels);
-    labels.extend(named);
     // Only what lies in the panel is named: framed on its obstacle (Fig. 11, 17), a JTO line's
     // "above" and "below" may lie beyond its edge, over the panel beside.
     let [left, top, right, bottom] = [x, y, x + w, y + h].map(|v| v / pixel_ratio);
@@ -445,11 +448,12 @@ fn half_width(text: &str) -> f64 {
 }
 
 /// A name already placed, as the wide names placed after it keep off it: its centre, half
-/// its width (CSS px) and its leader line, if it has one (Fig. 20's "A" lay across TP's).
+/// its size (CSS px, [`name_half`]) and its leader line, if it has one (Fig. 20's "A" lay
+/// across TP's).
 #[derive(Clone, Copy)]
 struct Taken {
     at: [f64; 2],
-    half_width: f64,
+    half: [f64; 2],
     leader: Option<Stroke>,
 }
 
@@ -458,7 +462,7 @@ impl Taken {
     fn name(at: [f64; 2], text: &str) -> Self {
         Self {
             at,
-            half_width: half_width(text),
+            half: name_half(text),
             leader: None,
         }
     }
@@ -471,11 +475,14 @@ impl Taken {
         }
     }
 
-    /// Whether a name of half-size `half` at `p` meets this one, or its leader line: within
-    /// `gap[0]` beyond both names' half widths across and within `gap[1]` of its centre up
-    /// or down (the callers' gaps count the names' heights themselves).
+    /// Whether a name of half-size `half` at `p` meets this one, or its leader line: their
+    /// boxes closer than `gap` across and up or down (a two-line name is twice as tall: Fig.
+    /// 20's "B = target posture" lay 4 px under TP's name, and the two read as one).
     fn meets(&self, p: [f64; 2], half: [f64; 2], gap: [f64; 2]) -> bool {
-        let reach = [half[0] + self.half_width + gap[0], gap[1]];
+        let reach = [
+            half[0] + self.half[0] + gap[0],
+            half[1] + self.half[1] + gap[1],
+        ];
         overlap(self.at, p, reach) || self.leader.is_some_and(|l| l.meets(p, half))
     }
 }
@@ -564,12 +571,14 @@ fn collision_label(
 }
 
 /// Fig. 20's TP, the posture of the panel this one compares with (the target without the
-/// obstacle), named at the limb that would hit the obstacle here, "TP: forearm would hit", or
-/// at its hand if none would.
+/// obstacle), named at the limb that would hit the obstacle here, "TP: forearm would hit" (on
+/// two lines in a panel under [`NARROW_PANEL_CSS_PX`] wide, `width_css`: on a phone the one
+/// line found no place by the target's crowded corner off the other names and their leader
+/// lines), or at its hand if none would.
 fn compared_label(
     panel: &PanelShown,
     css: &dyn Fn(DVec2) -> [f64; 2],
-    room: &Room,
+    (room, width_css): (&Room, f64),
     named: &[Label],
 ) -> Option<Label> {
     let (task, posture) = (panel.task, panel.compared?);
@@ -579,9 +588,17 @@ fn compared_label(
         let at = room.name_beside(css(joints.fingertip()), "TP", &taken);
         return Some(point_label("TP".to_owned(), at));
     };
-    let text = format!("TP: {} would hit", hit.segment_name());
+    let break_at = if width_css < NARROW_PANEL_CSS_PX {
+        "\n"
+    } else {
+        " "
+    };
+    let text = format!("TP: {}{break_at}would hit", hit.segment_name());
     hit_label(panel, (&joints, &hit), text, (css, room), named)
 }
+
+/// A panel narrower than this (CSS px), a phone's, sets its long names on two lines.
+const NARROW_PANEL_CSS_PX: f64 = 420.0;
 
 /// `text` beside the point of the limb `hit` names (of the figure at `joints`) nearest the
 /// obstacle it hits, off the names `named`.
@@ -708,6 +725,16 @@ impl Stroke {
             ends: [a, b].map(DVec2::from),
             half: 1.0,
         })
+    }
+
+    /// The leader line from `point` to the nearest point of a name of half-size `half`
+    /// centred at `centre`, as [`Label::leader_line`] draws it, 1 px wide each side.
+    fn leader(point: DVec2, centre: DVec2, half: [f64; 2]) -> Self {
+        let half_size = DVec2::from(half);
+        Self {
+            ends: [point, point.clamp(centre - half_size, centre + half_size)],
+            half: 1.0,
+        }
     }
 
     /// The stroke from world point `a` to `b` (a disc where they are one), `half` CSS px wide
@@ -995,10 +1022,12 @@ impl<'a> Room<'a> {
                 at + way * DVec2::new(half[0] + 8.0, half[1] + 8.0) * out
             })
         });
+        // Off the other names, and its leader line across none of them.
         let apart = |p: &DVec2| {
+            let leader = Stroke::leader(at, *p, half);
             !taken
                 .iter()
-                .any(|t| t.meets(p.to_array(), half, [8.0, 16.0]))
+                .any(|t| t.meets(p.to_array(), half, [8.0, 6.0]) || leader.meets(t.at, t.half))
         };
         places
             .filter(|p| p.distance(at) < p.distance(from))
@@ -1032,17 +1061,23 @@ impl<'a> Room<'a> {
                 ways.map(|[dx, dy]| [x + dx * across, y + dy * up])
             })
             .collect();
-        // A gap from the names beside, above and below, so that two do not read as one.
-        let apart = |p: &[f64; 2]| {
-            !taken
-                .iter()
-                .any(|t| t.meets(*p, half, [8.0, half[1] + 12.0]))
+        // A gap from the names beside, above and below, so that two do not read as one, and,
+        // where there is such a place, a wider gap up and down (Fig. 20's TP and A, one over
+        // the other 4 px apart, read as one name) and the leader line across none of them.
+        let apart_by = |p: &[f64; 2], up: f64| !taken.iter().any(|t| t.meets(*p, half, [8.0, up]));
+        let apart = |p: &[f64; 2]| apart_by(p, 4.0);
+        let uncrossed = |p: &[f64; 2], up: f64| {
+            let leader = Stroke::leader(DVec2::new(x, y), DVec2::from(*p), half);
+            apart_by(p, up) && !taken.iter().any(|t| leader.meets(t.at, t.half))
         };
-        let clear = |p: &&[f64; 2]| self.free(**p, half) && apart(p);
+        let clear = |up: f64| {
+            let free = |p: &&[f64; 2]| self.free(**p, half) && uncrossed(p, up);
+            places.iter().find(free).copied()
+        };
         let off_obstacles =
             |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
-        let near_and_free = || self.nearest_free_place([x, y], half, &apart, true);
-        let at = places.iter().find(clear).copied().or_else(near_and_free);
+        let near_and_free = || self.nearest_free_place([x, y], half, &|p| uncrossed(p, 4.0), true);
+        let at = clear(10.0).or_else(|| clear(4.0)).or_else(near_and_free);
         at.or_else(|| places.iter().find(off_obstacles).copied())
             .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
             .unwrap_or(places[0])

@@ -1426,10 +1426,17 @@ fn names_its_own(label: &Label, points: &[DVec2], i: usize) -> bool {
 /// and B's, which crowd the corner by the target; on a phone TP's name lay on B's elbow. A's
 /// and B's lie nearer their own elbow than any other posture's (A's lay by TP's), or are
 /// joined to it by a leader line, and off the other names' leader lines (at 1024 × 768 A's
-/// lay across TP's).
+/// lay across TP's; on a phone B's crossed TP's name) and apart from the other names.
 #[test]
 fn fig_20s_names_keep_off_its_postures() {
-    for size in [[358, 540], [694, 364], [1000, 700], [1016, 512]] {
+    for size in [
+        [358, 540],
+        [375, 523],
+        [694, 294],
+        [694, 364],
+        [1000, 700],
+        [1016, 512],
+    ] {
         let state = fig_20_checked(size);
         let panels = state.panels_shown();
         let panel = &panels[0];
@@ -1466,12 +1473,30 @@ fn fig_20s_names_keep_off_its_postures() {
         let names = labels.iter().filter(|l| {
             l.kind == LabelKind::Point && (l.text.starts_with("TP") || l.text.contains("from T"))
         });
+        let half_of = |label: &Label| {
+            let lines = label.text.lines();
+            let longest = lines.clone().map(|l| l.chars().count()).max().unwrap();
+            DVec2::new(3.5 * longest as f64, 8.0 * lines.count() as f64)
+        };
+        // Apart, so that two do not read as one name: on a phone "B = target posture" lay
+        // 4 px under TP's name.
+        let boxes: Vec<(DVec2, DVec2)> = names
+            .clone()
+            .map(|l| (DVec2::from(l.at), half_of(l)))
+            .collect();
+        for (i, (a, half_a)) in boxes.iter().enumerate() {
+            for (b, half_b) in &boxes[..i] {
+                let gap = (*a - *b).abs() - (*half_a + *half_b);
+                assert!(
+                    gap.x >= 8.0 || gap.y >= 4.0,
+                    "{size:?}: two names {gap} apart"
+                );
+            }
+        }
         let mut count = 0;
         for label in names {
             count += 1;
-            let lines = label.text.lines();
-            let longest = lines.clone().map(|l| l.chars().count()).max().unwrap();
-            let half = DVec2::new(3.5 * longest as f64, 8.0 * lines.count() as f64);
+            let half = half_of(label);
             let at = DVec2::from(label.at);
             let leaders = labels.iter().filter(|l| l.text != label.text);
             let crossed = leaders.filter_map(Label::leader_line).any(|[a, b]| {
@@ -2109,7 +2134,8 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
                 if !(x..x + w).contains(&lx) || !(y..y + h).contains(&ly) {
                     continue;
                 }
-                let width = 7.0 * label.text.chars().count() as f64;
+                let longest = label.text.lines().map(|l| l.chars().count()).max();
+                let width = 7.0 * longest.unwrap_or(0) as f64;
                 let (start, end) = match label.kind {
                     LabelKind::Posture => (lx, lx + width),
                     LabelKind::Point
