@@ -167,6 +167,23 @@ impl Obstacle {
         }
     }
 
+    /// Where the segment from `a` to `b` meets the obstacle, or comes nearest it: the middle
+    /// of its points (at twentieths of the way) that lie nearest, so the middle of the part
+    /// inside where it enters. Fig. 10's and 20's limb that would hit is crossed and named
+    /// there, on the obstacle, rather than at its middle, which may lie well outside.
+    pub fn touching_point(&self, a: DVec2, b: DVec2) -> DVec2 {
+        let points: Vec<DVec2> = (0..=20).map(|i| a.lerp(b, f64::from(i) / 20.0)).collect();
+        let least = points
+            .iter()
+            .map(|&p| self.gap(p))
+            .fold(f64::INFINITY, f64::min);
+        let nearest: Vec<DVec2> = points
+            .into_iter()
+            .filter(|&p| self.gap(p) <= least + 1e-9)
+            .collect();
+        nearest[nearest.len() / 2]
+    }
+
     /// `point` in a rectangle's own frame (its centre at the origin, its sides along the
     /// axes); a circle's frame is the world's, moved to its centre.
     fn local(&self, point: DVec2) -> DVec2 {
@@ -332,6 +349,20 @@ pub fn segment_count(contact: &ContactPoint) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A limb through a circle is touched in the middle of its part inside; one that passes
+    /// by, at its point nearest the circle (Fig. 10's and 20's cross).
+    #[test]
+    fn a_segment_touches_an_obstacle_in_the_middle_of_its_part_inside() {
+        let circle = Obstacle::Circle {
+            center: DVec2::new(30.0, 0.0),
+            radius: 5.0,
+        };
+        let through = circle.touching_point(DVec2::new(0.0, 0.0), DVec2::new(40.0, 0.0));
+        assert!(through.distance(DVec2::new(30.0, 0.0)) < 2.1, "{through}");
+        let past = circle.touching_point(DVec2::new(0.0, 8.0), DVec2::new(40.0, 8.0));
+        assert!(past.distance(DVec2::new(30.0, 8.0)) < 1e-9, "{past}");
+    }
 
     fn circle(x: f64, y: f64, r: f64) -> Obstacle {
         Obstacle::Circle {

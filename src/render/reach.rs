@@ -15,7 +15,7 @@ use super::{Color, View};
 use crate::model::avoidance::Avoidance;
 use crate::model::check::{Check, postures_reaching};
 use crate::model::movement::Trajectory;
-use crate::model::obstacle::{Collider, Obstacle};
+use crate::model::obstacle::{Collider, Hit, Obstacle};
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
 use crate::model::{Posture, Task};
@@ -578,13 +578,20 @@ fn obstacle_edges(scene: &mut Scene, task: &Task, px: f64) {
     }
 }
 
-/// The JTO lines with a mark on each obstacle's avoidance side, the beams from the start and
+/// How far the JTO line is drawn, as a fraction of the way from the hip to the obstacle's
+/// centre: on past the obstacle, as the line that parts the postures runs on, so that the
+/// names of its sides, which may lie beside it up to this far, lie beside the line drawn
+/// (stopped at the centre, "above" and "below" past the obstacle read as naming its sides).
+pub const JTO_DRAWN_TO: f64 = 1.35;
+
+/// The JTO lines, drawn [on past](JTO_DRAWN_TO) the obstacle, with a mark on each obstacle's avoidance side, the beams from the start and
 /// target hands through their touching points to where they meet, each touching point ringed,
 /// the via-point line dashed from there through the via point, and the via points (Fig. 9,
 /// 11).
 fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     for (jto, side) in &avoidance.sides {
-        scene.line(jto.hip, jto.center, 0.75 * px, palette::JTO);
+        let end = jto.hip.lerp(jto.center, JTO_DRAWN_TO);
+        scene.line(jto.hip, end, 0.75 * px, palette::JTO);
         let normal = jto.above_normal()
             * match side {
                 Side::Above => 1.0,
@@ -640,9 +647,9 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
     let segments = Collider::segments(&task.body, &sample.joints, &task.contact);
     collision_figure(
         scene,
-        &sample.joints,
-        &segments,
-        Some(collision.hit.segment),
+        task,
+        (&sample.joints, &segments),
+        Some(collision.hit),
         px,
     );
 }
@@ -653,32 +660,42 @@ fn straight(scene: &mut Scene, task: &Task, avoidance: &Avoidance, px: f64) {
 fn compared(scene: &mut Scene, task: &Task, posture: &Posture, px: f64) {
     let joints = task.body.joints(posture);
     let segments = Collider::segments(&task.body, &joints, &task.contact);
-    let hit = task.hit(posture).map(|h| h.segment);
-    collision_figure(scene, &joints, &segments, hit, px);
+    collision_figure(scene, task, (&joints, &segments), task.hit(posture), px);
 }
 
-/// A faint mauve figure with its limb `hit` (of `segments`) dark red and crossed: the straight
-/// move's posture at its contact (Fig. 10), Fig. 20's TP.
+/// A faint mauve figure (at `joints`, its `segments`) with the limb `hit` dark red and
+/// crossed where it meets the obstacle ([`Obstacle::touching_point`]): the straight move's
+/// posture at its contact (Fig. 10), Fig. 20's TP. The cross, of the limb's colour, is drawn
+/// on a rim of the paper's: on the limb alone it showed only its tips, and at the limb's
+/// middle it lay well outside the obstacle.
 fn collision_figure(
     scene: &mut Scene,
-    joints: &Joints,
-    segments: &[(DVec2, DVec2)],
-    hit: Option<usize>,
+    task: &Task,
+    (joints, segments): (&Joints, &[(DVec2, DVec2)]),
+    hit: Option<Hit>,
     px: f64,
 ) {
     let mut style = FigureStyle::ghost(palette::STRAIGHT);
-    if let Some(color) = hit.and_then(|k| style.limbs.get_mut(k)) {
+    if let Some(color) = hit.and_then(|h| style.limbs.get_mut(h.segment)) {
         *color = palette::COLLISION;
     }
     scene.figure_at(joints, style);
-    if let Some(&(a, b)) = hit.and_then(|k| segments.get(k)) {
+    let Some(hit) = hit else {
+        return;
+    };
+    if let Some(&(a, b)) = segments.get(hit.segment) {
         scene.line(
             a,
             b,
             LIMB_RADIUS * 0.8 * scene.figure_scale,
             palette::COLLISION,
         );
-        scene.cross(a.lerp(b, 0.5), 9.0 * px, 1.5 * px, palette::COLLISION);
+        let at = task
+            .obstacles
+            .get(hit.obstacle)
+            .map_or(a.lerp(b, 0.5), |o| o.touching_point(a, b));
+        scene.cross(at, 9.0 * px, 3.0 * px, BACKGROUND);
+        scene.cross(at, 9.0 * px, 1.5 * px, palette::COLLISION);
     }
 }
 

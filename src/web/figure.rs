@@ -611,10 +611,7 @@ fn hit_label(
 ) -> Option<Label> {
     let segments = Collider::segments(&panel.task.body, joints, &panel.task.contact);
     let &(a, b) = segments.get(hit.segment)?;
-    let obstacle = panel.task.obstacles.get(hit.obstacle)?;
-    let touching = (0..=20)
-        .map(|i| a.lerp(b, f64::from(i) / 20.0))
-        .min_by(|p, q| obstacle.gap(*p).total_cmp(&obstacle.gap(*q)))?;
+    let touching = panel.task.obstacles.get(hit.obstacle)?.touching_point(a, b);
     let taken: Vec<Taken> = named.iter().map(Taken::of).collect();
     let at = room.name_beside(css(touching), &text, &taken);
     Some(point_label(text, at).pointing(css(touching)))
@@ -1146,7 +1143,7 @@ fn side_labels(
         let on_name = named
             .iter()
             .filter(|l| l.kind != LabelKind::Title)
-            .any(|l| near(l.at, *p));
+            .any(|l| near(l, *p));
         let on_leader = leaders.iter().any(|l| l.meets(*p, SIDE_HALF));
         !on_name && !on_leader && room.free(*p, SIDE_HALF)
     };
@@ -1238,7 +1235,7 @@ fn own_side(
     };
     let near_line = |p: &[f64; 2], farthest: f64| {
         let (out, f) = measure(p);
-        (10.0..=farthest).contains(&out) && (0.0..=1.3).contains(&f)
+        (10.0..=farthest).contains(&out) && (0.0..=reach::JTO_DRAWN_TO).contains(&f)
     };
     let place = [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
         .into_iter()
@@ -1262,9 +1259,16 @@ fn own_side(
     (place, (out > SIDE_FARTHEST_PX).then_some(foot.to_array()))
 }
 
-/// Whether a side name centred at `at` would touch a short name (T, V1) centred at `name`.
-fn near(name: [f64; 2], at: [f64; 2]) -> bool {
-    overlap(name, at, [30.0, 16.0])
+/// Whether a side name centred at `at` would lie within 10 px across or 4 px up or down of
+/// `name`, as wide as it is: Fig. 9's "above", 10 px before "B: below (arm crosses)" on one
+/// line, read as one name with it.
+fn near(name: &Label, at: [f64; 2]) -> bool {
+    let across = half_width(&name.text) + SIDE_HALF[0] + 10.0;
+    overlap(
+        name.centre(),
+        at,
+        [across, 8.0 * name.text.lines().count() as f64 + 14.0],
+    )
 }
 
 /// Whether the segments `[a, b]` and `[c, d]` cross.
@@ -1585,8 +1589,10 @@ fn named_postures(
         let (text, hand) = (text(i, weights[i]), hands[i]);
         let half = DVec2::from(name_half(&text));
         let on_ring = |c: DVec2| overlap(c.to_array(), target.to_array(), (half + ring).into());
+        // 6 px between one-line names up and down: at 15 px between centres, T's name lay
+        // 3 px under B's, and the two read as one.
         let meets = |c: DVec2| {
-            let apart = [half.x + 12.0, 15.0];
+            let apart = [half.x + 12.0, half.y + 14.0];
             taken.iter().any(|t| overlap(*t, c.to_array(), apart))
         };
         let gap = |c: DVec2| ((c - hand).abs() - half).max(DVec2::ZERO).length();

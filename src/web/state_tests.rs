@@ -1564,6 +1564,17 @@ fn fig_3s_weights_keep_off_the_target() {
                     || target.y + reach <= top
                     || target.y - reach >= bottom;
                 assert!(apart, "{size:?}: {:?} on the target at {target}", name.text);
+                // Apart from T's name (3 px under B's, the two read as one).
+                let t = labels.iter().find(|l| {
+                    l.text == "T" && {
+                        let d = DVec2::from(l.at) - target;
+                        d.length() < 60.0
+                    }
+                });
+                let t = t.expect("T named").at;
+                let across = (t[0] - 3.5 - right).max(left - t[0] - 3.5);
+                let up = (t[1] - name.at[1]).abs() - 16.0;
+                assert!(across >= 8.0 || up >= 5.0, "{size:?}: {:?} by T", name.text);
                 // Joined to its own posture's hand, a few pixels from the others'.
                 let k = usize::from(name.text.as_bytes()[0] - b'A');
                 let posture = panel.task.knowledge.postures()[k];
@@ -1861,7 +1872,8 @@ fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
 /// laptop of 1024 × 768 (a short canvas) and larger screens; one farther than 60 px out has a
 /// leader line. On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
-/// name, and on the phone Fig. 17's "above" and "below" overlapped.
+/// name, and on the phone Fig. 17's "above" and "below" overlapped. Each lies beside the line
+/// as it is drawn, not past its end.
 #[test]
 fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
     let mut wrong = Vec::new();
@@ -1904,6 +1916,15 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                 );
                 let out = |l: &Label| (DVec2::from(l.at) - hip).dot(normal.normalize());
                 let (up, down) = (out(above), out(below));
+                // Beside the line as it is drawn, on past the obstacle, not beyond its end.
+                let way = css(jto.center) - hip;
+                for name in [above, below] {
+                    let along = (DVec2::from(name.at) - hip).dot(way) / way.length_squared();
+                    let drawn = crate::render::reach::JTO_DRAWN_TO;
+                    if !(0.0..=drawn).contains(&along) {
+                        wrong.push(format!("{at}: {} at {along:.2} of the way", name.text));
+                    }
+                }
                 if !(up > 0.0 && down < 0.0 && up.max(-down) <= 131.0) {
                     wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
                 }
