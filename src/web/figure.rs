@@ -487,6 +487,13 @@ impl Taken {
     }
 }
 
+/// Whether the leader line from `point` to a name of half-size `half` centred at `centre`
+/// ([`Stroke::leader`]) crosses any of the names `taken` (on a phone B's crossed TP's).
+fn leader_crosses(taken: &[Taken], point: DVec2, centre: DVec2, half: [f64; 2]) -> bool {
+    let leader = Stroke::leader(point, centre, half);
+    taken.iter().any(|t| leader.meets(t.at, t.half))
+}
+
 /// Fig. 20's postures A and B, the check's closest collision-free postures above and below
 /// the obstacle, named so, when the check found no path.
 fn extreme_postures(check: &Check) -> Vec<(&'static str, Closest)> {
@@ -1021,10 +1028,8 @@ impl<'a> Room<'a> {
         });
         // Off the other names, and its leader line across none of them.
         let apart = |p: &DVec2| {
-            let leader = Stroke::leader(at, *p, half);
-            !taken
-                .iter()
-                .any(|t| t.meets(p.to_array(), half, [8.0, 6.0]) || leader.meets(t.at, t.half))
+            let meets = |t: &Taken| t.meets(p.to_array(), half, [8.0, 6.0]);
+            !taken.iter().any(meets) && !leader_crosses(taken, at, *p, half)
         };
         places
             .filter(|p| p.distance(at) < p.distance(from))
@@ -1064,8 +1069,7 @@ impl<'a> Room<'a> {
         let apart_by = |p: &[f64; 2], up: f64| !taken.iter().any(|t| t.meets(*p, half, [8.0, up]));
         let apart = |p: &[f64; 2]| apart_by(p, 4.0);
         let uncrossed = |p: &[f64; 2], up: f64| {
-            let leader = Stroke::leader(DVec2::new(x, y), DVec2::from(*p), half);
-            apart_by(p, up) && !taken.iter().any(|t| leader.meets(t.at, t.half))
+            apart_by(p, up) && !leader_crosses(taken, DVec2::new(x, y), DVec2::from(*p), half)
         };
         let clear = |up: f64| {
             let free = |p: &&[f64; 2]| self.free(**p, half) && uncrossed(p, up);
