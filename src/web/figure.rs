@@ -123,10 +123,11 @@ impl Label {
         let half = DVec2::from(name_half(&self.text));
         let at = DVec2::from(self.centre());
         let end = point.clamp(at - half, at + half);
-        let after = if matches!(self.kind, LabelKind::Posture | LabelKind::Delay) {
-            POSTURE_LEADER_AFTER_PX
-        } else {
-            LEADER_AFTER_PX
+        let after = match self.kind {
+            LabelKind::Posture | LabelKind::Delay => POSTURE_LEADER_AFTER_PX,
+            // Placed with a leader only where it needs one (`side_leader`).
+            LabelKind::Above | LabelKind::Below => 0.0,
+            _ => LEADER_AFTER_PX,
         };
         (end.distance(point) > after).then_some([point.to_array(), end.to_array()])
     }
@@ -1133,7 +1134,8 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
 /// the hand path and the seat), meet neither each other nor a name already placed (`named`: T,
 /// the via points) nor its leader line; else each side at its own first such place; else at
 /// the nearest free place within [`SIDE_FARTHEST_PX`] of the line on its side; else 60 % of
-/// the way and 18 pixels out. In a view of `px` cm per pixel.
+/// the way and 18 pixels out; each with a leader line to its line where it lies off it
+/// ([`side_leader`]). In a view of `px` cm per pixel.
 fn side_labels(
     avoidance: &Avoidance,
     px: f64,
@@ -1163,26 +1165,22 @@ fn side_labels(
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
             apart(&above, &below).then_some([above, below])
         });
-        let [above, below] = both.map_or_else(
-            || {
-                let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
-                let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above.0));
-                [above, below]
-            },
-            |[above, below]| [(above, None), (below, None)],
-        );
-        labels.push(Label {
-            text: "above".to_owned(),
-            at: above.0,
-            kind: LabelKind::Above,
-            leader: above.1,
+        let [above, below] = both.unwrap_or_else(|| {
+            let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
+            let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above));
+            [above, below]
         });
-        labels.push(Label {
-            text: "below".to_owned(),
-            at: below.0,
-            kind: LabelKind::Below,
-            leader: below.1,
-        });
+        for (place, sign, text, kind) in [
+            (above, 1.0, "above", LabelKind::Above),
+            (below, -1.0, "below", LabelKind::Below),
+        ] {
+            labels.push(Label {
+                text: text.to_owned(),
+                at: place,
+                kind,
+                leader: side_leader(&at, sign, place, room),
+            });
+        }
     }
     labels
 }
@@ -1196,17 +1194,17 @@ const SIDE_LAST_RESORT_PX: f64 = 100.0;
 /// How far out from the line (CSS px) a side's name is tried last of all, before it is put on
 /// whatever lies 18 px out.
 const SIDE_FAR_OFFSETS: [f64; 4] = [70.0, 90.0, 110.0, 130.0];
-/// How far out from its JTO line (CSS px) the leader line of a side's name placed far from the
-/// line ends.
+/// How far out from its JTO line (CSS px) the leader line of a side's name ends.
 const SIDE_LEADER_END_PX: f64 = 6.0;
+/// How far (CSS px) a side's box may lie from its JTO line without a leader line.
+const SIDE_NEAR_PX: f64 = 14.0;
 
 /// The place of the name of side `sign` (+1 above) of a JTO line (`at`: a point out from the
 /// line; `side`: the first clear one at a fraction of the way), when no fraction fits both
 /// names: its own first clear place along the line, else the nearest place that is clear and
 /// `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`] of the line (else
-/// [`SIDE_LAST_RESORT_PX`]), else [`SIDE_FAR_OFFSETS`] out, else 60 % of the way and 18 pixels
-/// out; with the point its leader line names where it lies farther than [`SIDE_FARTHEST_PX`]
-/// (a crowded panel on a phone: Fig. 16's strobe around the large obstacle).
+/// [`SIDE_LAST_RESORT_PX`]: a crowded panel on a phone, Fig. 16's strobe around the large
+/// obstacle), else [`SIDE_FAR_OFFSETS`] out, else 60 % of the way and 18 pixels out.
 fn own_side(
     sign: f64,
     at: &dyn Fn(f64, f64, f64) -> [f64; 2],
@@ -1214,34 +1212,20 @@ fn own_side(
     clear: &dyn Fn(&[f64; 2]) -> bool,
     room: &Room,
     apart: &dyn Fn(&[f64; 2]) -> bool,
-) -> ([f64; 2], Option<[f64; 2]>) {
+) -> [f64; 2] {
     let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
     let along = SIDE_PLACES
         .iter()
         .filter_map(|&f| side(f, sign))
         .find(|p| apart(p));
     if let Some(place) = along {
-        return (place, None);
+        return place;
     }
-    // The line's start, and a unit step out on this side, in CSS px.
-    let (hip, out) = (
-        DVec2::from(at(0.0, 0.0, sign)),
-        DVec2::from(at(0.0, 1.0, sign)),
-    );
-    let (hip_to_obstacle, normal) = (DVec2::from(at(1.0, 0.0, sign)) - hip, out - hip);
-    // How far out from the line `p` lies, and at what fraction of the way.
-    let measure = |p: &[f64; 2]| {
-        let d = DVec2::from(*p) - hip;
-        (
-            d.dot(normal) / normal.length_squared(),
-            d.dot(hip_to_obstacle) / hip_to_obstacle.length_squared(),
-        )
-    };
     let near_line = |p: &[f64; 2], farthest: f64| {
-        let (out, f) = measure(p);
+        let (out, f, _) = side_measure(at, sign, *p);
         (10.0..=farthest).contains(&out) && (0.0..=reach::JTO_DRAWN_TO).contains(&f)
     };
-    let place = [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+    [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
         .into_iter()
         .find_map(|farthest| {
             let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
@@ -1253,14 +1237,51 @@ fn own_side(
                 .iter()
                 .flat_map(|&f| far(f))
                 .find(|p| clear(p) && apart(p))
-        });
-    let Some(place) = place else {
-        return (first, None);
-    };
-    // Far from the line, a leader joins the name to a point just off it on its side.
-    let (out, f) = measure(&place);
-    let foot = hip + hip_to_obstacle * f + normal * SIDE_LEADER_END_PX;
-    (place, (out > SIDE_FARTHEST_PX).then_some(foot.to_array()))
+        })
+        .unwrap_or(first)
+}
+
+/// How far out (CSS px) from a JTO line (`at`, as [`own_side`] takes it) on side `sign` a
+/// side's name centred at `place` lies, at what fraction of the way, and how far its box's
+/// nearest corner lies from the line.
+fn side_measure(
+    at: &dyn Fn(f64, f64, f64) -> [f64; 2],
+    sign: f64,
+    place: [f64; 2],
+) -> (f64, f64, f64) {
+    let hip = DVec2::from(at(0.0, 0.0, sign));
+    let normal = DVec2::from(at(0.0, 1.0, sign)) - hip;
+    let way = DVec2::from(at(1.0, 0.0, sign)) - hip;
+    let d = DVec2::from(place) - hip;
+    let out = d.dot(normal) / normal.length_squared();
+    let [w, h] = name_half("above");
+    let unit = normal.normalize_or_zero();
+    (
+        out,
+        d.dot(way) / way.length_squared(),
+        out - w * unit.x.abs() - h * unit.y.abs(),
+    )
+}
+
+/// The point just off its JTO line (`at`, side `sign`) that the leader line of the side's
+/// name at `place` names, where its box lies more than [`SIDE_NEAR_PX`] from the line or a
+/// limb, the seat, the hand path or an obstacle lies between it and the line: a name 35 to
+/// 65 px out with a limb between read as naming the limb (Figs 9, 12, 16 to 19).
+fn side_leader(
+    at: &dyn Fn(f64, f64, f64) -> [f64; 2],
+    sign: f64,
+    place: [f64; 2],
+    room: &Room,
+) -> Option<[f64; 2]> {
+    let (out, f, gap) = side_measure(at, sign, place);
+    let foot = DVec2::from(at(f, SIDE_LEADER_END_PX.min(out), sign));
+    let [_, end] = Stroke::leader(foot, DVec2::from(place), name_half("above")).ends;
+    let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
+    let between = (1..steps as usize).any(|i| {
+        let p = foot.lerp(end, i as f64 / steps);
+        !room.free(p.to_array(), [0.5, 0.5])
+    });
+    (gap > SIDE_NEAR_PX || between).then_some(foot.to_array())
 }
 
 /// Whether a side name centred at `at` would lie within 10 px across or 4 px up or down of

@@ -1870,8 +1870,9 @@ fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
 
 /// The JTO line's side names lie by their line, each on its own side, and apart: in every
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
-/// laptop of 1024 × 768 (a short canvas) and larger screens; one farther than 60 px out has a
-/// leader line. On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
+/// laptop of 1024 × 768 (a short canvas) and larger screens; one whose box lies more than 20
+/// px off the line has a leader line to it (35 to 65 px out, with a limb between, one read as
+/// naming the limb). On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
 /// name, and on the phone Fig. 17's "above" and "below" overlapped. Each lies beside the line
 /// as it is drawn, not past its end.
 #[test]
@@ -1928,9 +1929,31 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                 if !(up > 0.0 && down < 0.0 && up.max(-down) <= 131.0) {
                     wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
                 }
-                for (name, out) in [(above, up), (below, -down)] {
-                    if out > 61.0 && name.leader.is_none() {
-                        wrong.push(format!("{at}: {} {out:.0} px out, no leader", name.text));
+                // Its box's nearest corner, and its leader line's end, as far out.
+                let unit = normal.normalize();
+                let reach = |l: &Label| {
+                    let [w, h] = [17.5, 8.0];
+                    (
+                        out(l).abs() - w * unit.x.abs() - h * unit.y.abs(),
+                        l.leader_line(),
+                    )
+                };
+                for (name, (gap, leader)) in [(above, reach(above)), (below, reach(below))] {
+                    match leader {
+                        None if gap > 20.0 => {
+                            wrong.push(format!("{at}: {} {gap:.0} px off, no leader", name.text));
+                        }
+                        Some([foot, _])
+                            if out(&Label {
+                                at: foot,
+                                ..name.clone()
+                            })
+                            .abs()
+                                > 7.0 =>
+                        {
+                            wrong.push(format!("{at}: {}'s leader ends off its line", name.text));
+                        }
+                        _ => {}
                     }
                 }
                 let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
