@@ -109,7 +109,7 @@ fn draw_label(c: &CanvasRenderingContext2d, label: &Label, scale: f64) {
     c.set_text_align(if starts_at_point { "left" } else { "center" });
     c.set_text_baseline("middle");
     let [x, centre] = label.at.map(|v| v * scale);
-    let (pad, height) = (2.0 * scale, 1.2 * size * scale);
+    let (pad, height) = (2.0 * scale, 1.05 * size * scale);
     let count = label.text.lines().count().max(1);
     for (k, line) in label.text.lines().enumerate() {
         let y = centre + height * (k as f64 - (count - 1) as f64 / 2.0);

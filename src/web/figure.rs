@@ -1194,8 +1194,7 @@ const SIDE_LAST_RESORT_PX: f64 = 100.0;
 /// How far out from the line (CSS px) a side's name is tried last of all, before it is put on
 /// whatever lies 18 px out.
 const SIDE_FAR_OFFSETS: [f64; 4] = [70.0, 90.0, 110.0, 130.0];
-/// How far out from its JTO line (CSS px) the leader line of a side's name ends.
-const SIDE_LEADER_END_PX: f64 = 6.0;
+
 /// How far (CSS px) a side's box may lie from its JTO line without a leader line.
 const SIDE_NEAR_PX: f64 = 14.0;
 
@@ -1263,8 +1262,8 @@ fn side_measure(
     )
 }
 
-/// The point just off its JTO line (`at`, side `sign`) that the leader line of the side's
-/// name at `place` names, where its box lies more than [`SIDE_NEAR_PX`] from the line or a
+/// The point on its JTO line (`at`, side `sign`) that the leader line of the side's name at
+/// `place` names (web/style.css draws a dot there), where its box lies more than [`SIDE_NEAR_PX`] from the line or a
 /// limb, the seat, the hand path or an obstacle lies between it and the line: a name 35 to
 /// 65 px out with a limb between read as naming the limb (Figs 9, 12, 16 to 19).
 fn side_leader(
@@ -1273,8 +1272,8 @@ fn side_leader(
     place: [f64; 2],
     room: &Room,
 ) -> Option<[f64; 2]> {
-    let (out, f, gap) = side_measure(at, sign, place);
-    let foot = DVec2::from(at(f, SIDE_LEADER_END_PX.min(out), sign));
+    let (_, f, gap) = side_measure(at, sign, place);
+    let foot = DVec2::from(at(f, 0.0, sign));
     let [_, end] = Stroke::leader(foot, DVec2::from(place), name_half("above")).ends;
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let between = (1..steps as usize).any(|i| {

@@ -241,8 +241,57 @@ const CLAIMS = {
     const without = decodePng(await canvasShot(page));
     await page.check('#layer-truth');
     assert.ok(pixelsDiffering(withTruth, without) > 100, 'the extreme postures A and B are drawn');
+    await namesApartOnALaptop(page);
   },
 };
+
+/**
+ * Fig. 20's names of TP, A and B on a laptop of 1024 × 768, where TP's and B's take two lines
+ * each and lie one over the other: the space between two names is three quarters of a line or
+ * more, so that they do not read as one name of four lines (set 1.2 lines apart, their lines
+ * 2 px more apart than the space between them, they did).
+ */
+async function namesApartOnALaptop(page) {
+  const frames = Number(await page.getAttribute('#scene', 'data-frames'));
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await waitForFrames(page, frames + 1);
+  // Narrower than 420 CSS px, the panel sets TP's name on two lines.
+  await page.waitForFunction(() => [...document.querySelectorAll('#labels .label')].some((l) => /^TP.*\n/.test(l.textContent)));
+  const boxes = await page.$$eval('#labels .label', (labels) => labels
+    .filter((l) => /^TP|from T/.test(l.textContent))
+    .map((l) => {
+      const r = l.getBoundingClientRect();
+      return { text: l.textContent, r: [r.left, r.top, r.right, r.bottom], line: parseFloat(getComputedStyle(l).lineHeight) };
+    }));
+  await page.setViewportSize({ width: 1280, height: 800 });
+  assert.equal(boxes.length, 3, `TP, A and B named: ${boxes.map((b) => b.text)}`);
+  for (const [i, a] of boxes.entries()) {
+    for (const b of boxes.slice(0, i)) {
+      const across = Math.max(a.r[0] - b.r[2], b.r[0] - a.r[2]);
+      const up = Math.max(a.r[1] - b.r[3], b.r[1] - a.r[3]);
+      assert.ok(across >= 8 || up >= 0.75 * a.line, `"${a.text}" and "${b.text}" ${across.toFixed(1)} px across, ${up.toFixed(1)} px up apart`);
+    }
+  }
+}
+
+/**
+ * The leader lines of figure `n`'s "above" and "below" (src/web/figure.rs, side_leader): each
+ * starts at a dot and is drawn in its side's colour, as the name is underlined, not in the ink
+ * of the other leaders. Returns how many there are.
+ */
+async function sideLeadersStartOnTheirLine(page, n) {
+  const leaders = await page.$$eval('#labels .leader', (all) => all
+    .filter((l) => /label-(above|below)/.test(l.nextElementSibling?.className))
+    .map((l) => {
+      const dot = getComputedStyle(l, '::before');
+      return { round: dot.borderRadius, colour: dot.backgroundColor, underline: getComputedStyle(l.nextElementSibling).borderBottomColor };
+    }));
+  for (const l of leaders) {
+    assert.equal(l.round, '50%', `Fig. ${n}: a side's leader starts at a dot`);
+    assert.equal(l.colour, l.underline, `Fig. ${n}: a side's leader is drawn in its underline's colour`);
+  }
+  return leaders.length;
+}
 
 /** How many of every third pixel differ between two pictures of the same size. */
 function pixelsDiffering(a, b) {
@@ -278,12 +327,15 @@ describe('the twenty figures', { timeout: 600_000 }, () => {
   test('each figure shows its claim on every panel, and no two show the same picture', async () => {
     const { page, problems } = await open();
     const pictures = [];
+    let sideLeaders = 0;
     for (let n = 1; n <= 20; n++) {
       const results = await openFigure(page, n);
       assert.equal(results.length, (await page.locator('#labels .label-title').count()) || 1, `Fig. ${n}: a result per panel`);
       await CLAIMS[n](results, page);
+      sideLeaders += await sideLeadersStartOnTheirLine(page, n);
       pictures.push(decodePng(await canvasShot(page, '.canvas-wrap')));
     }
+    assert.ok(sideLeaders > 0, 'some side names are joined to their line');
     for (let i = 0; i < pictures.length; i++) {
       for (let j = i + 1; j < pictures.length; j++) {
         const [a, b] = [pictures[i], pictures[j]];
