@@ -89,8 +89,9 @@ pub struct Label {
     pub leader: Option<[f64; 2]>,
 }
 
-/// How far (CSS px) a name's box may lie from the point it names without a leader line.
-const LEADER_AFTER_PX: f64 = 24.0;
+/// How far (CSS px) a name's box may lie from the point it names without a leader line (24 px
+/// left Fig. 16's V1 30 px under its diamond, by the hip, with nothing to say whose it was).
+const LEADER_AFTER_PX: f64 = 12.0;
 /// How far (CSS px) a stored posture's name may lie from its hand without one, or a delay's
 /// from its path: Fig. 3's hands, and Fig. 14's paths, lie a few pixels apart, and only the
 /// line says which name is whose.
