@@ -137,7 +137,9 @@ build_site() {
   say "optimising the wasm for size (wasm-opt -Oz): $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped before"
   # --low-memory-unused: Rust's wasm places no data in the first kilobyte (the stack sits below
   # 1 MiB and grows down toward it, the data above), so loads and stores may fold their offsets.
-  tools/node_modules/.bin/wasm-opt -Oz --converge --low-memory-unused --enable-bulk-memory \
+  # --gufa-optimizing: Binaryen's whole-program flow analysis, about 1.3 kB less as sent for a
+  # tenth more time in wasm-opt (the page's 1 MB budget: README, "Page size and speed").
+  tools/node_modules/.bin/wasm-opt -Oz --gufa-optimizing --converge --low-memory-unused --enable-bulk-memory \
     --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
     --enable-reference-types --enable-multivalue \
     dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm

@@ -366,7 +366,7 @@ pub fn panel_labels(
             );
             labels.push(point(format!("V{}", i + 1), at).pointing(p));
         }
-        let sides = side_labels(avoidance, px, &css, &labels, &room);
+        let sides = side_labels(avoidance, px * pixel_ratio, &css, &labels, &room);
         labels.extend(sides);
     }
     if let (true, Some(avoidance)) = (layers.attempts, &panel.outcome.avoidance) {
@@ -1136,7 +1136,8 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
 /// the via points) nor its leader line; else each side at its own first such place; else at
 /// the nearest free place within [`SIDE_FARTHEST_PX`] of the line on its side; else 60 % of
 /// the way and 18 pixels out; each with a leader line to its line where it lies off it
-/// ([`side_leader`]). In a view of `px` cm per pixel.
+/// ([`side_leader`]). In a view of `px` cm per CSS pixel (per physical pixel, the
+/// offsets on a phone were half as far, and its names lay on their lines).
 fn side_labels(
     avoidance: &Avoidance,
     px: f64,
@@ -1160,15 +1161,25 @@ fn side_labels(
         let at = |f: f64, out: f64, sign: f64| {
             css(jto.hip.lerp(jto.center, f) + jto.above_normal() * (sign * out * px))
         };
+        // Out by as much more as a tilted line comes nearer a name's box's corner than a level
+        // one: 18 px out from a steep line, "above" lay across it (Figs 10, 11, 15 on a phone).
+        let support = -side_measure(&at, 1.0, at(0.0, 0.0, 1.0)).2;
+        let lean = (support - name_half("above")[1]).max(0.0);
+        let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
         // Each side's name at the first distance out that is clear.
-        let side = |f: f64, sign: f64| SIDE_OFFSETS.iter().map(|&out| at(f, out, sign)).find(clear);
+        let side = |f: f64, sign: f64| {
+            SIDE_OFFSETS
+                .iter()
+                .map(|&out| away(f, out, sign))
+                .find(clear)
+        };
         let both = SIDE_PLACES.iter().find_map(|&f| {
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
             apart(&above, &below).then_some([above, below])
         });
         let [above, below] = both.unwrap_or_else(|| {
-            let above = own_side(1.0, &at, &side, &clear, room, &|_| true);
-            let below = own_side(-1.0, &at, &side, &clear, room, &|p| apart(p, &above));
+            let above = own_side(1.0, &away, &side, &clear, room, &|_| true);
+            let below = own_side(-1.0, &away, &side, &clear, room, &|p| apart(p, &above));
             [above, below]
         });
         for (place, sign, text, kind) in [
@@ -1264,7 +1275,8 @@ fn side_measure(
 }
 
 /// The point on its JTO line (`at`, side `sign`) that the leader line of the side's name at
-/// `place` names (web/style.css draws a dot there), where its box lies more than [`SIDE_NEAR_PX`] from the line or a
+/// `place` names (web/style.css draws a dot there), off everything else drawn where it can be,
+/// where its box lies more than [`SIDE_NEAR_PX`] from the line or a
 /// limb, the seat, the hand path or an obstacle lies between it and the line: a name 35 to
 /// 65 px out with a limb between read as naming the limb (Figs 9, 12, 16 to 19).
 fn side_leader(
@@ -1274,7 +1286,14 @@ fn side_leader(
     room: &Room,
 ) -> Option<[f64; 2]> {
     let (_, f, gap) = side_measure(at, sign, place);
-    let foot = DVec2::from(at(f, 0.0, sign));
+    // The nearest point of the line within a fifth of the way where nothing else is drawn: a
+    // dot on the obstacle, the hip or the hand path read as naming that (Figs 16, 17, 18).
+    let on_line = |g: f64| DVec2::from(at(g.clamp(0.05, reach::JTO_DRAWN_TO), 0.0, sign));
+    let foot = [0.0, 0.05, -0.05, 0.1, -0.1, 0.15, -0.15, 0.2, -0.2]
+        .map(|d| on_line(f + d))
+        .into_iter()
+        .find(|p| room.free(p.to_array(), [3.0, 3.0]))
+        .unwrap_or(on_line(f));
     let [_, end] = Stroke::leader(foot, DVec2::from(place), name_half("above")).ends;
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let between = (1..steps as usize).any(|i| {

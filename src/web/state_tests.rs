@@ -1926,9 +1926,6 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                         wrong.push(format!("{at}: {} at {along:.2} of the way", name.text));
                     }
                 }
-                if !(up > 0.0 && down < 0.0 && up.max(-down) <= 131.0) {
-                    wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
-                }
                 // Its box's nearest corner, and its leader line's end, as far out.
                 let unit = normal.normalize();
                 let reach = |l: &Label| {
@@ -1938,6 +1935,16 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                         l.leader_line(),
                     )
                 };
+                let gaps = [reach(above).0, reach(below).0];
+                if !(up > 0.0 && down < 0.0 && gaps[0].max(gaps[1]) <= 123.0) {
+                    wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
+                }
+                // Its box clear of the line: 18 px out from a steep line, "above" lay across it.
+                if gaps[0].min(gaps[1]) < 1.0 {
+                    wrong.push(format!(
+                        "{at}: a name's box {gaps:.0?} px off, across its line"
+                    ));
+                }
                 for (name, (gap, leader)) in [(above, reach(above)), (below, reach(below))] {
                     match leader {
                         None if gap > 20.0 => {
