@@ -1286,14 +1286,22 @@ fn side_leader(
     room: &Room,
 ) -> Option<[f64; 2]> {
     let (_, f, gap) = side_measure(at, sign, place);
-    // The nearest point of the line within a fifth of the way where nothing else is drawn: a
-    // dot on the obstacle, the hip or the hand path read as naming that (Figs 16, 17, 18).
-    let on_line = |g: f64| DVec2::from(at(g.clamp(0.05, reach::JTO_DRAWN_TO), 0.0, sign));
-    let foot = [0.0, 0.05, -0.05, 0.1, -0.1, 0.15, -0.15, 0.2, -0.2]
-        .map(|d| on_line(f + d))
-        .into_iter()
-        .find(|p| room.free(p.to_array(), [3.0, 3.0]))
-        .unwrap_or(on_line(f));
+    // The nearest point of the line where nothing else is drawn, else off the obstacles: a dot
+    // on the obstacle, the hip or the hand path read as naming that (Figs 16, 17, 18).
+    let on_line = |g: f64| at(g.clamp(0.05, reach::JTO_DRAWN_TO), 0.0, sign);
+    let points: Vec<[f64; 2]> = (0..56)
+        .map(|k| on_line(f + f64::from((k + 1) / 2) * if k % 2 == 0 { 0.05 } else { -0.05 }))
+        .collect();
+    let foot = DVec2::from(
+        (points.iter().find(|p| room.free(**p, [3.0, 3.0])))
+            .or_else(|| {
+                points
+                    .iter()
+                    .find(|p| !room.covers_obstacle(**p, [3.0, 3.0]))
+            })
+            .copied()
+            .unwrap_or(points[0]),
+    );
     let [_, end] = Stroke::leader(foot, DVec2::from(place), name_half("above")).ends;
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let between = (1..steps as usize).any(|i| {

@@ -1960,6 +1960,16 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                         {
                             wrong.push(format!("{at}: {}'s leader ends off its line", name.text));
                         }
+                        // Its dot off the obstacle: there it read as naming the obstacle.
+                        Some([foot, _])
+                            if panel.task.obstacles.iter().any(|o| {
+                                let css = (DVec2::from(foot) - DVec2::new(x, y)) * ratio;
+                                o.gap(panel.view.to_world(css)) <= 0.0
+                            }) =>
+                        {
+                            wrong
+                                .push(format!("{at}: {}'s leader ends on the obstacle", name.text));
+                        }
                         _ => {}
                     }
                 }
