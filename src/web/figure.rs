@@ -374,7 +374,14 @@ pub fn panel_labels(
         labels.extend(delays);
     }
     if let (true, Some(avoidance)) = (layers.straight, &panel.outcome.avoidance) {
-        labels.extend(collision_label(panel, avoidance, &css, &room, &labels));
+        let width_css = w / pixel_ratio;
+        labels.extend(collision_label(
+            panel,
+            avoidance,
+            &css,
+            (&room, width_css),
+            &labels,
+        ));
     }
     // Fig. 20's A and B before TP, which then keeps off their names and leader lines: named
     // after it, B's name was pushed out across TP's or onto a limb.
@@ -557,19 +564,26 @@ fn truth_labels(
 
 /// The straight move's first contact named at the segment it would hit, "forearm would hit"
 /// (Fig. 10, 17: which body part is at risk), beside the segment's point nearest the obstacle
-/// (in the panel even when it is framed close on the obstacle; [`Room::name_beside`]).
+/// (in the panel even when it is framed close on the obstacle; [`Room::name_beside`]), on two
+/// lines in a panel under [`NARROW_PANEL_CSS_PX`] wide (`width_css`): on a phone the one line
+/// was nearly as wide as the panel, found no place clear of the figure, and lay on "below"
+/// (Fig. 17).
 fn collision_label(
     panel: &PanelShown,
     avoidance: &Avoidance,
     css: &dyn Fn(DVec2) -> [f64; 2],
-    room: &Room,
+    (room, width_css): (&Room, f64),
     named: &[Label],
 ) -> Option<Label> {
     let (trajectory, Some(collision)) = avoidance.straight.as_ref()? else {
         return None;
     };
     let sample = trajectory.samples.get(collision.sample)?;
-    let text = format!("{} would hit", collision.hit.segment_name());
+    let text = format!(
+        "{}{}would hit",
+        collision.hit.segment_name(),
+        line_break(width_css)
+    );
     hit_label(
         panel,
         (&sample.joints, &collision.hit),
@@ -597,17 +611,26 @@ fn compared_label(
         let at = room.name_beside(css(joints.fingertip()), "TP", &taken);
         return Some(point_label("TP".to_owned(), at));
     };
-    let break_at = if width_css < NARROW_PANEL_CSS_PX {
-        "\n"
-    } else {
-        " "
-    };
-    let text = format!("TP: {}{break_at}would hit", hit.segment_name());
+    let text = format!(
+        "TP: {}{}would hit",
+        hit.segment_name(),
+        line_break(width_css)
+    );
     hit_label(panel, (&joints, &hit), text, (css, room), named)
 }
 
 /// A panel narrower than this (CSS px), a phone's, sets its long names on two lines.
 const NARROW_PANEL_CSS_PX: f64 = 420.0;
+
+/// What parts a long name's two halves in a panel `width_css` wide: a new line in a panel
+/// under [`NARROW_PANEL_CSS_PX`], else a space.
+fn line_break(width_css: f64) -> &'static str {
+    if width_css < NARROW_PANEL_CSS_PX {
+        "\n"
+    } else {
+        " "
+    }
+}
 
 /// `text` beside the point of the limb `hit` names (of the figure at `joints`) nearest the
 /// obstacle it hits, off the names `named`.
@@ -677,6 +700,11 @@ fn class_example_labels(
         .collect()
 }
 
+/// How far (CSS px) a name of a posture or a body part keeps off the limbs beyond its box
+/// where it can: Fig. 17's "upper arm would hit", 4 px under the final figure's shoulder,
+/// read as naming that figure's arm.
+const NAME_KEEP_PX: f64 = 6.0;
+
 /// How far (CSS px) a name of a posture or a body part may go from its point, joined to it by
 /// a leader line, to keep off the limbs, before it is placed on them.
 const FREE_WITHIN_PX: f64 = 100.0;
@@ -710,6 +738,13 @@ pub(crate) struct Room<'a> {
     /// of the start, via and target postures and the seat, and, where their layers are on, the
     /// hand path, the strobe's postures and the straight move's posture at its contact.
     limbs: Vec<Stroke>,
+    /// The JTO lines as drawn, with the via-point construction: a name across one read as
+    /// ending it (Fig. 10's "forearm would hit"), and one on it left no place on the line
+    /// for the dot of a side's leader but under that name (Fig. 16's V1 on a phone).
+    lines: Vec<Stroke>,
+    /// The target's mark, with its layer, as a disc (CSS px) out to its ring: a side's leader
+    /// line through it read as naming the target (Fig. 10's "above").
+    target: Option<(DVec2, f64)>,
 }
 
 /// How far apart (CSS px) the points of a path are that a name keeps off ([`Stroke::along`]).
@@ -818,17 +853,43 @@ impl<'a> Room<'a> {
             pixel_ratio,
         ));
         segments.extend(marks(panel, layers, pixel_ratio));
+        let css = panel.css(pixel_ratio);
+        let sides = (panel.outcome.avoidance.as_ref())
+            .filter(|_| layers.construction)
+            .map_or(&[][..], |a| &a.sides[..]);
+        let lines = sides.iter().map(|(jto, _)| {
+            let end = jto.hip.lerp(jto.center, reach::JTO_DRAWN_TO);
+            Stroke::between(&css, jto.hip, end, 1.0)
+        });
         Self {
             panel,
             corner: DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])),
             pixel_ratio,
             limbs: segments,
+            lines: lines.collect(),
+            target: layers.target.then(|| {
+                let ring = reach::target_reach_px(panel.view.scale) - TARGET_TICK_PX;
+                (DVec2::from(css(panel.task.target)), ring / pixel_ratio)
+            }),
         }
     }
 
+    /// Whether the line from `a` to `b` (CSS px) passes over the target's mark.
+    fn crosses_target(&self, a: DVec2, b: DVec2) -> bool {
+        (self.target).is_some_and(|(at, ring)| distance_to_segment(at, a, b) < ring + 2.0)
+    }
+
     /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
-    /// obstacles and off the limbs of the start, via and target postures and the seat.
+    /// obstacles, the limbs of the start, via and target postures, the seat ([`Self::open`])
+    /// and the JTO lines.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        self.open(at, half) && !self.lines.iter().any(|line| line.meets(at, half))
+    }
+
+    /// Whether a name (or a leader's dot) of half-size `half` centred at `at` lies inside the
+    /// panel, off the obstacles, the limbs, the seat and, with their layers, the hand path
+    /// and the marks, wherever it lies on a JTO line.
+    fn open(&self, at: [f64; 2], half: [f64; 2]) -> bool {
         let on_limb = |stroke: &Stroke| stroke.meets(at, half);
         !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb) && self.inside(at, half)
     }
@@ -1042,9 +1103,10 @@ impl<'a> Room<'a> {
     /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:
     /// its near end 10 px right of the point, else left of it, 18 px above or below it or on a
     /// diagonal, near and then a step further out (three times: 20 px across, 14 px up each); the
-    /// first place [free](Self::free) that meets no name in `taken`, else the [nearest free
-    /// place](Self::nearest_free_place) within [`FREE_WITHIN_PX`], else the first place beside
-    /// it off the obstacles, else the nearest place in the panel off them.
+    /// first place [free](Self::free) by [`NAME_KEEP_PX`] more, else free, that meets no name
+    /// in `taken`, else the [nearest free place](Self::nearest_free_place) within
+    /// [`FREE_WITHIN_PX`], else the first place beside it off the obstacles whose leader line
+    /// crosses no name, else the first off them, else the nearest place in the panel off them.
     fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[Taken]) -> [f64; 2] {
         let half = name_half(text);
         let out = half[0] + 10.0;
@@ -1073,17 +1135,32 @@ impl<'a> Room<'a> {
         let uncrossed = |p: &[f64; 2], up: f64| {
             apart_by(p, up) && !leader_crosses(taken, DVec2::new(x, y), DVec2::from(*p), half)
         };
-        let clear = |up: f64| {
-            let free = |p: &&[f64; 2]| self.free(**p, half) && uncrossed(p, up);
+        let clear = |up: f64, keep: f64| {
+            let kept = half.map(|h| h + keep);
+            let free = |p: &&[f64; 2]| self.free(**p, kept) && uncrossed(p, up);
             places.iter().find(free).copied()
         };
         let off_obstacles =
             |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
         let near_and_free = || self.nearest_free_place([x, y], half, &|p| uncrossed(p, 4.0), true);
-        let at = clear(10.0).or_else(|| clear(4.0)).or_else(near_and_free);
-        at.or_else(|| places.iter().find(off_obstacles).copied())
-            .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
-            .unwrap_or(places[0])
+        let at = [
+            (10.0, NAME_KEEP_PX),
+            (4.0, NAME_KEEP_PX),
+            (10.0, 0.0),
+            (4.0, 0.0),
+        ]
+        .into_iter()
+        .find_map(|(up, keep)| clear(up, keep))
+        .or_else(near_and_free);
+        at.or_else(|| {
+            places
+                .iter()
+                .find(|p| off_obstacles(p) && uncrossed(p, 4.0))
+                .copied()
+        })
+        .or_else(|| places.iter().find(off_obstacles).copied())
+        .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
+        .unwrap_or(places[0])
     }
 
     /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
@@ -1098,6 +1175,19 @@ impl<'a> Room<'a> {
         apart: &dyn Fn(&[f64; 2]) -> bool,
         off_limbs: bool,
     ) -> Option<[f64; 2]> {
+        self.free_places(at, half, apart, off_limbs)
+            .first()
+            .copied()
+    }
+
+    /// The places [`Self::nearest_free_place`] takes the nearest of, nearest first.
+    fn free_places(
+        &self,
+        at: [f64; 2],
+        half: [f64; 2],
+        apart: &dyn Fn(&[f64; 2]) -> bool,
+        off_limbs: bool,
+    ) -> Vec<[f64; 2]> {
         let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
         let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
         let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
@@ -1111,9 +1201,12 @@ impl<'a> Room<'a> {
             let clear = self.inside(*p, half) && apart(p) && !self.covers_obstacle(*p, half);
             clear && (!off_limbs || self.free(*p, half))
         };
-        grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
+        let mut places: Vec<[f64; 2]> = grid
+            .map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
             .filter(|p| d(p) <= within && room(p))
-            .min_by(|p, q| d(p).total_cmp(&d(q)))
+            .collect();
+        places.sort_by(|p, q| d(p).total_cmp(&d(q)));
+        places
     }
 }
 
@@ -1153,9 +1246,13 @@ fn side_labels(
             .filter(|l| l.kind != LabelKind::Title)
             .any(|l| near(l, *p));
         let on_leader = leaders.iter().any(|l| l.meets(*p, SIDE_HALF));
-        !on_name && !on_leader && room.free(*p, SIDE_HALF)
+        !on_name && !on_leader && room.free(*p, SIDE_HALF.map(|h| h + SIDE_KEEP_PX))
     };
     let apart = |a: &[f64; 2], b: &[f64; 2]| !overlap(*a, *b, SIDE_HALF.map(|h| 2.0 * h + 4.0));
+    let mut taken: Vec<Taken> = (named.iter())
+        .filter(|l| l.kind != LabelKind::Title)
+        .map(Taken::of)
+        .collect();
     for (jto, _) in &avoidance.sides {
         // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
         let at = |f: f64, out: f64, sign: f64| {
@@ -1166,32 +1263,52 @@ fn side_labels(
         let support = -side_measure(&at, 1.0, at(0.0, 0.0, 1.0)).2;
         let lean = (support - name_half("above")[1]).max(0.0);
         let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
-        // Each side's name at the first distance out that is clear.
+        // Whether the leader line of a side's name at `p`, if it needs one, keeps off the
+        // names `taken` and the target (Fig. 10's "above" cut the target's ring).
+        let leads = |sign: f64, p: &[f64; 2], taken: &[Taken]| {
+            side_leader(&at, sign, *p, (room, taken)).clear
+        };
+        // Each side's name at the first distance out that is clear, its leader line too.
         let side = |f: f64, sign: f64| {
             SIDE_OFFSETS
                 .iter()
                 .map(|&out| away(f, out, sign))
-                .find(clear)
+                .find(|p| clear(p) && leads(sign, p, &taken))
         };
         let both = SIDE_PLACES.iter().find_map(|&f| {
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
             apart(&above, &below).then_some([above, below])
         });
+        // Where no fraction fits both, each side's name on its own ("below"'s leader line
+        // off "above" too).
         let [above, below] = both.unwrap_or_else(|| {
-            let above = own_side(1.0, &away, &side, &clear, room, &|_| true);
-            let below = own_side(-1.0, &away, &side, &clear, room, &|p| apart(p, &above));
+            let above = own_side(1.0, (&away, &side, &clear), room, &|_| true, &|p| {
+                leads(1.0, p, &taken)
+            });
+            let with_above: Vec<Taken> = (taken.iter().copied())
+                .chain([Taken::name(above, "above")])
+                .collect();
+            let below = own_side(
+                -1.0,
+                (&away, &side, &clear),
+                room,
+                &|p| apart(p, &above),
+                &|p| leads(-1.0, p, &with_above),
+            );
             [above, below]
         });
         for (place, sign, text, kind) in [
             (above, 1.0, "above", LabelKind::Above),
             (below, -1.0, "below", LabelKind::Below),
         ] {
-            labels.push(Label {
+            let label = Label {
                 text: text.to_owned(),
                 at: place,
                 kind,
-                leader: side_leader(&at, sign, place, room),
-            });
+                leader: side_leader(&at, sign, place, (room, &taken)).foot,
+            };
+            taken.push(Taken::of(&label));
+            labels.push(label);
         }
     }
     labels
@@ -1207,50 +1324,72 @@ const SIDE_LAST_RESORT_PX: f64 = 100.0;
 /// whatever lies 18 px out.
 const SIDE_FAR_OFFSETS: [f64; 4] = [70.0, 90.0, 110.0, 130.0];
 
+/// How far (CSS px) a side's name keeps off the limbs, the seat, the hand path and the
+/// obstacles, beyond its box: Fig. 9's "above", 3 px from the winning figure's shoulder, read
+/// as naming that figure (the "below" posture).
+const SIDE_KEEP_PX: f64 = 4.0;
+
 /// How far (CSS px) a side's box may lie from its JTO line without a leader line.
 const SIDE_NEAR_PX: f64 = 14.0;
 
 /// The place of the name of side `sign` (+1 above) of a JTO line (`at`: a point out from the
-/// line; `side`: the first clear one at a fraction of the way), when no fraction fits both
-/// names: its own first clear place along the line, else the nearest place that is clear and
-/// `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`] of the line (else
-/// [`SIDE_LAST_RESORT_PX`]: a crowded panel on a phone, Fig. 16's strobe around the large
-/// obstacle), else [`SIDE_FAR_OFFSETS`] out, else 60 % of the way and 18 pixels out.
+/// line; `side`: the first clear one at a fraction of the way, its leader line too), when no
+/// fraction fits both names: its own first clear place along the line, else the nearest place
+/// that is clear and `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`]
+/// of the line (else [`SIDE_LAST_RESORT_PX`]: a crowded panel on a phone, Fig. 16's strobe
+/// around the large obstacle), else [`SIDE_FAR_OFFSETS`] out: each first where its leader
+/// line `leads` off the other names and the target (of the [`SIDE_TRIED`] nearest), then
+/// wherever; else 60 % of the way and 18 pixels out.
 fn own_side(
     sign: f64,
-    at: &dyn Fn(f64, f64, f64) -> [f64; 2],
-    side: &dyn Fn(f64, f64) -> Option<[f64; 2]>,
-    clear: &dyn Fn(&[f64; 2]) -> bool,
+    (at, side, clear): Placing,
     room: &Room,
     apart: &dyn Fn(&[f64; 2]) -> bool,
+    leads: &dyn Fn(&[f64; 2]) -> bool,
 ) -> [f64; 2] {
     let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
-    let along = SIDE_PLACES
-        .iter()
+    let along = (SIDE_PLACES.iter())
         .filter_map(|&f| side(f, sign))
         .find(|p| apart(p));
-    if let Some(place) = along {
-        return place;
-    }
     let near_line = |p: &[f64; 2], farthest: f64| {
         let (out, f, _) = side_measure(at, sign, *p);
         (10.0..=farthest).contains(&out) && (0.0..=reach::JTO_DRAWN_TO).contains(&f)
     };
-    [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
-        .into_iter()
-        .find_map(|farthest| {
-            let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
-            room.nearest_free_place(first, SIDE_HALF, &fits, true)
-        })
-        .or_else(|| {
-            let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
-            SIDE_PLACES
-                .iter()
-                .flat_map(|&f| far(f))
-                .find(|p| clear(p) && apart(p))
-        })
+    let nearby = |good: &dyn Fn(&[f64; 2]) -> bool| {
+        [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+            .into_iter()
+            .find_map(|farthest| {
+                let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
+                let places = room.free_places(first, SIDE_HALF, &fits, true);
+                places.into_iter().take(SIDE_TRIED).find(|p| good(p))
+            })
+    };
+    let far = |good: &dyn Fn(&[f64; 2]) -> bool| {
+        let out = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
+        (SIDE_PLACES.iter())
+            .flat_map(|&f| out(f))
+            .find(|p| clear(p) && apart(p) && good(p))
+    };
+    along
+        .or_else(|| nearby(leads))
+        .or_else(|| far(leads))
+        .or_else(|| nearby(&|_| true))
+        .or_else(|| far(&|_| true))
         .unwrap_or(first)
 }
+
+/// How a side's name is placed ([`own_side`]): the point `out` px from the JTO line at a
+/// fraction of the way on a side, the first clear place out from a fraction of the way, and
+/// whether a place is clear.
+type Placing<'a> = (
+    &'a dyn Fn(f64, f64, f64) -> [f64; 2],
+    &'a dyn Fn(f64, f64) -> Option<[f64; 2]>,
+    &'a dyn Fn(&[f64; 2]) -> bool,
+);
+
+/// How many of the nearest free places a side's name tries for one whose leader line keeps
+/// off the other names, before it takes the nearest.
+const SIDE_TRIED: usize = 40;
 
 /// How far out (CSS px) from a JTO line (`at`, as [`own_side`] takes it) on side `sign` a
 /// side's name centred at `place` lies, at what fraction of the way, and how far its box's
@@ -1283,17 +1422,27 @@ fn side_leader(
     at: &dyn Fn(f64, f64, f64) -> [f64; 2],
     sign: f64,
     place: [f64; 2],
-    room: &Room,
-) -> Option<[f64; 2]> {
+    (room, taken): (&Room, &[Taken]),
+) -> SideLeader {
     let (_, f, gap) = side_measure(at, sign, place);
-    // The nearest point of the line where nothing else is drawn, else off the obstacles: a dot
-    // on the obstacle, the hip or the hand path read as naming that (Figs 16, 17, 18).
+    // The nearest point of the line where nothing else is drawn and no name lies near, whose
+    // leader line crosses no name (a leader through "V2" to a dot by "V1" read as naming V2,
+    // Fig. 16 on a phone); else where nothing else is drawn; else off the obstacles: a dot on
+    // the obstacle, the hip or the hand path read as naming that (Figs 16, 17, 18).
     let on_line = |g: f64| at(g.clamp(0.05, reach::JTO_DRAWN_TO), 0.0, sign);
     let points: Vec<[f64; 2]> = (0..56)
         .map(|k| on_line(f + f64::from((k + 1) / 2) * if k % 2 == 0 { 0.05 } else { -0.05 }))
         .collect();
+    let half = name_half("above");
+    let apart = |p: &[f64; 2]| {
+        let meets = |t: &Taken| t.meets(*p, [3.0, 3.0], [FOOT_APART_PX, FOOT_APART_PX]);
+        let leader = Stroke::leader(DVec2::from(*p), DVec2::from(place), half);
+        let crosses = |t: &Taken| leader.meets(t.at, t.half.map(|h| h + LEADER_APART_PX));
+        !taken.iter().any(|t| meets(t) || crosses(t))
+    };
+    let kept = (points.iter()).find(|p| room.open(**p, [3.0, 3.0]) && apart(p));
     let foot = DVec2::from(
-        (points.iter().find(|p| room.free(**p, [3.0, 3.0])))
+        kept.or_else(|| points.iter().find(|p| room.open(**p, [3.0, 3.0])))
             .or_else(|| {
                 points
                     .iter()
@@ -1306,16 +1455,38 @@ fn side_leader(
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let between = (1..steps as usize).any(|i| {
         let p = foot.lerp(end, i as f64 / steps);
-        !room.free(p.to_array(), [0.5, 0.5])
+        !room.open(p.to_array(), [0.5, 0.5])
     });
-    (gap > SIDE_NEAR_PX || between).then_some(foot.to_array())
+    let clear = kept.is_some() && !room.crosses_target(foot, end);
+    let foot = (gap > SIDE_NEAR_PX || between).then_some(foot.to_array());
+    SideLeader {
+        foot,
+        clear: foot.is_none() || clear,
+    }
 }
 
-/// Whether a side name centred at `at` would lie within 10 px across or 4 px up or down of
+/// The leader line of a side's name ([`side_leader`]): the point of the JTO line it names,
+/// if the name has one, and whether it keeps off the other names (its dot not by one, its
+/// line across none).
+struct SideLeader {
+    foot: Option<[f64; 2]>,
+    clear: bool,
+}
+
+/// How far (pixels of the view) the target's ticks reach out past its ring.
+const TARGET_TICK_PX: f64 = 8.0;
+
+/// How far (CSS px) the dot at a side's leader's foot keeps from the other names.
+const FOOT_APART_PX: f64 = 8.0;
+/// How far (CSS px) a side's leader line passes from the other names at the least: 2 px
+/// beside "V2" it read as running through it (Fig. 16 on a phone).
+const LEADER_APART_PX: f64 = 5.0;
+
+/// Whether a side name centred at `at` would lie within 16 px across or 4 px up or down of
 /// `name`, as wide as it is: Fig. 9's "above", 10 px before "B: below (arm crosses)" on one
-/// line, read as one name with it.
+/// line, read as one name with it, and Fig. 16's "above", 15 px before "V2", as "above V2".
 fn near(name: &Label, at: [f64; 2]) -> bool {
-    let across = half_width(&name.text) + SIDE_HALF[0] + 10.0;
+    let across = half_width(&name.text) + SIDE_HALF[0] + 16.0;
     overlap(
         name.centre(),
         at,

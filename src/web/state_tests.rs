@@ -4,7 +4,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::*;
-use crate::model::obstacle::Collider;
+use crate::model::obstacle::{Collider, distance_to_segment};
 use crate::render::layer::LAYERS;
 
 /// A clock that never moves: stepped work always finishes within the message.
@@ -1976,6 +1976,87 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
                 let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
                 if d.x < 40.0 && d.y < 20.0 {
                     wrong.push(format!("{at}: the names overlap ({d})"));
+                }
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+/// A side's leader line names its JTO line and nothing else, in every figure at five sizes
+/// (not yet on a 375 px phone's 358 × 440 canvas, where Fig. 16's large-obstacle panel is
+/// 179 px wide and "above"'s leader passes by "V2"):
+/// its dot lies 4 px or more from every other name's box, its line passes through no other
+/// name's box nor over the target's ring (Fig. 16 on a phone: "above"'s leader ran through
+/// "V2" to a dot on "V1"; Fig. 10 on a laptop: through the target). The boxes are measured
+/// here from the text, about 7 CSS px a character and 16 px a line.
+#[test]
+fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
+    let mut wrong = Vec::new();
+    let sizes = [
+        ([375, 523], 2.0),
+        ([694, 290], 1.0),
+        ([694, 345], 1.0),
+        ([1000, 700], 1.0),
+        ([1016, 507], 1.0),
+    ];
+    for (css_size, ratio) in sizes {
+        for index in 0..presets().len() {
+            let mut state = sized("", still);
+            state.update(Msg::Resize {
+                size: css_size.map(|v| (f64::from(v) * ratio) as u32),
+                pixel_ratio: ratio,
+            });
+            open_preset(&mut state, index, 0);
+            let labels = state.labels();
+            let at = format!("Fig. {} at {css_size:?}", index + 1);
+            let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
+                .filter(|l| l.kind != LabelKind::Title)
+                .map(|l| {
+                    let lines = l.text.lines().count().max(1) as f64;
+                    let longest = l.text.lines().map(|t| t.chars().count()).max();
+                    let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 8.0 * lines);
+                    (l, DVec2::from(l.centre()), half)
+                })
+                .collect();
+            // Each target's centre and its ring's radius (CSS px), 8 px in from its ticks' ends.
+            let targets: Vec<(DVec2, f64)> = (state.panels_shown().iter())
+                .map(|panel| {
+                    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+                    let ring = crate::render::reach::target_reach_px(panel.view.scale) - 8.0;
+                    (
+                        (panel.view.to_px(panel.task.target) + corner) / ratio,
+                        ring / ratio,
+                    )
+                })
+                .collect();
+            let sides = labels
+                .iter()
+                .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+            for side in sides {
+                let Some([foot, end]) = side.leader_line().map(|l| l.map(DVec2::from)) else {
+                    continue;
+                };
+                for (other, centre, half) in &boxes {
+                    if std::ptr::eq(*other, side) {
+                        continue;
+                    }
+                    let gap = ((foot - *centre).abs() - *half).max(DVec2::ZERO).length();
+                    let steps = (foot.distance(end) / 0.5).ceil().max(1.0) as u32;
+                    let through = (0..=steps).any(|k| {
+                        let p = foot.lerp(end, f64::from(k) / f64::from(steps));
+                        let d = (p - *centre).abs();
+                        d.x < half.x && d.y < half.y
+                    });
+                    if gap < 4.0 || through {
+                        wrong.push(format!(
+                            "{at}: {}'s leader by \"{}\" (dot {gap:.1} px off)",
+                            side.text, other.text
+                        ));
+                    }
+                }
+                if (targets.iter()).any(|(t, ring)| distance_to_segment(*t, foot, end) < *ring) {
+                    wrong.push(format!("{at}: {}'s leader over the target", side.text));
                 }
             }
         }
