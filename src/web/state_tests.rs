@@ -2297,6 +2297,43 @@ fn every_name_lies_inside_its_panel_on_a_phone() {
     assert!(outside.is_empty(), "cut at the panel's edge: {outside:#?}");
 }
 
+/// On a phone Fig. 17 names the body part at risk on two lines, and its leader line from the
+/// contact crosses no other name: on one line the name was nearly as wide as the panel, found
+/// no place off the figure, and its leader ran through "below".
+#[test]
+fn fig_17s_hit_names_fit_a_phones_panel() {
+    let mut state = sized("", still);
+    state.update(Msg::Resize {
+        size: [750, 1046],
+        pixel_ratio: 2.0,
+    });
+    open_preset(&mut state, 16, 0);
+    let labels = state.labels();
+    let hits: Vec<&Label> = (labels.iter())
+        .filter(|l| l.text.ends_with("would hit"))
+        .collect();
+    assert_eq!(hits.len(), 2, "one in each panel");
+    for hit in hits {
+        assert_eq!(hit.text.lines().count(), 2, "{:?} on two lines", hit.text);
+        let [from, to] = hit
+            .leader_line()
+            .expect("joined to its contact")
+            .map(DVec2::from);
+        for other in labels.iter().filter(|l| l.kind != LabelKind::Title) {
+            if std::ptr::eq(other, hit) {
+                continue;
+            }
+            let half = DVec2::new(3.5 * other.text.chars().count() as f64, 8.0);
+            let centre = DVec2::from(other.centre());
+            let through = (0..=100).any(|k| {
+                let d = (from.lerp(to, f64::from(k) / 100.0) - centre).abs();
+                d.x < half.x && d.y < half.y
+            });
+            assert!(!through, "{:?}'s leader through {:?}", hit.text, other.text);
+        }
+    }
+}
+
 /// Fig. 17 names the body part each straight move would hit, a different one in each panel,
 /// beside the segment's middle: which part is at risk is read in the picture, not only in the
 /// answer.
