@@ -700,11 +700,6 @@ fn class_example_labels(
         .collect()
 }
 
-/// How far (CSS px) a name of a posture or a body part keeps off the limbs beyond its box
-/// where it can: Fig. 17's "upper arm would hit", 4 px under the final figure's shoulder,
-/// read as naming that figure's arm.
-const NAME_KEEP_PX: f64 = 6.0;
-
 /// How far (CSS px) a name of a posture or a body part may go from its point, joined to it by
 /// a leader line, to keep off the limbs, before it is placed on them.
 const FREE_WITHIN_PX: f64 = 100.0;
@@ -738,9 +733,10 @@ pub(crate) struct Room<'a> {
     /// of the start, via and target postures and the seat, and, where their layers are on, the
     /// hand path, the strobe's postures and the straight move's posture at its contact.
     limbs: Vec<Stroke>,
-    /// The JTO lines as drawn, with the via-point construction: a name across one read as
-    /// ending it (Fig. 10's "forearm would hit"), and one on it left no place on the line
-    /// for the dot of a side's leader but under that name (Fig. 16's V1 on a phone).
+    /// The JTO lines as drawn, with the via-point construction, where there are at most
+    /// [`CAREFUL_LINES`]: a name across one read as ending it (Fig. 10's "forearm would
+    /// hit"), and one on it left no place on the line for the dot of a side's leader but
+    /// under that name (Fig. 16's V1 on a phone).
     lines: Vec<Stroke>,
     /// The target's mark, with its layer, as a disc (CSS px) out to its ring: a side's leader
     /// line through it read as naming the target (Fig. 10's "above").
@@ -855,7 +851,7 @@ impl<'a> Room<'a> {
         segments.extend(marks(panel, layers, pixel_ratio));
         let css = panel.css(pixel_ratio);
         let sides = (panel.outcome.avoidance.as_ref())
-            .filter(|_| layers.construction)
+            .filter(|a| layers.construction && a.sides.len() <= CAREFUL_LINES)
             .map_or(&[][..], |a| &a.sides[..]);
         let lines = sides.iter().map(|(jto, _)| {
             let end = jto.hip.lerp(jto.center, reach::JTO_DRAWN_TO);
@@ -891,7 +887,7 @@ impl<'a> Room<'a> {
     /// and the marks, wherever it lies on a JTO line.
     fn open(&self, at: [f64; 2], half: [f64; 2]) -> bool {
         let on_limb = |stroke: &Stroke| stroke.meets(at, half);
-        !self.covers_obstacle(at, half) && !self.limbs.iter().any(on_limb) && self.inside(at, half)
+        self.inside(at, half) && !self.limbs.iter().any(on_limb) && !self.covers_obstacle(at, half)
     }
 
     /// Whether a name of half-size `half` centred at `at` lies wholly inside the panel.
@@ -1103,10 +1099,9 @@ impl<'a> Room<'a> {
     /// Where a name `text` (of a posture or a body part: wide) goes beside a point at `at`:
     /// its near end 10 px right of the point, else left of it, 18 px above or below it or on a
     /// diagonal, near and then a step further out (three times: 20 px across, 14 px up each); the
-    /// first place [free](Self::free) by [`NAME_KEEP_PX`] more, else free, that meets no name
-    /// in `taken`, else the [nearest free place](Self::nearest_free_place) within
-    /// [`FREE_WITHIN_PX`], else the first place beside it off the obstacles whose leader line
-    /// crosses no name, else the first off them, else the nearest place in the panel off them.
+    /// first place [free](Self::free) that meets no name in `taken`, else the [nearest free
+    /// place](Self::nearest_free_place) within [`FREE_WITHIN_PX`], else the first place beside
+    /// it off the obstacles, else the nearest place in the panel off them.
     fn name_beside(&self, [x, y]: [f64; 2], text: &str, taken: &[Taken]) -> [f64; 2] {
         let half = name_half(text);
         let out = half[0] + 10.0;
@@ -1135,32 +1130,17 @@ impl<'a> Room<'a> {
         let uncrossed = |p: &[f64; 2], up: f64| {
             apart_by(p, up) && !leader_crosses(taken, DVec2::new(x, y), DVec2::from(*p), half)
         };
-        let clear = |up: f64, keep: f64| {
-            let kept = half.map(|h| h + keep);
-            let free = |p: &&[f64; 2]| self.free(**p, kept) && uncrossed(p, up);
+        let clear = |up: f64| {
+            let free = |p: &&[f64; 2]| self.free(**p, half) && uncrossed(p, up);
             places.iter().find(free).copied()
         };
         let off_obstacles =
             |p: &&[f64; 2]| !self.covers_obstacle(**p, half) && self.inside(**p, half) && apart(p);
         let near_and_free = || self.nearest_free_place([x, y], half, &|p| uncrossed(p, 4.0), true);
-        let at = [
-            (10.0, NAME_KEEP_PX),
-            (4.0, NAME_KEEP_PX),
-            (10.0, 0.0),
-            (4.0, 0.0),
-        ]
-        .into_iter()
-        .find_map(|(up, keep)| clear(up, keep))
-        .or_else(near_and_free);
-        at.or_else(|| {
-            places
-                .iter()
-                .find(|p| off_obstacles(p) && uncrossed(p, 4.0))
-                .copied()
-        })
-        .or_else(|| places.iter().find(off_obstacles).copied())
-        .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
-        .unwrap_or(places[0])
+        let at = clear(10.0).or_else(|| clear(4.0)).or_else(near_and_free);
+        at.or_else(|| places.iter().find(off_obstacles).copied())
+            .or_else(|| self.nearest_free_place([x, y], half, &apart, false))
+            .unwrap_or(places[0])
     }
 
     /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
@@ -1175,19 +1155,6 @@ impl<'a> Room<'a> {
         apart: &dyn Fn(&[f64; 2]) -> bool,
         off_limbs: bool,
     ) -> Option<[f64; 2]> {
-        self.free_places(at, half, apart, off_limbs)
-            .first()
-            .copied()
-    }
-
-    /// The places [`Self::nearest_free_place`] takes the nearest of, nearest first.
-    fn free_places(
-        &self,
-        at: [f64; 2],
-        half: [f64; 2],
-        apart: &dyn Fn(&[f64; 2]) -> bool,
-        off_limbs: bool,
-    ) -> Vec<[f64; 2]> {
         let [x, y, w, h] = self.panel.rect.map(|v| f64::from(v) / self.pixel_ratio);
         let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
         let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
@@ -1201,12 +1168,9 @@ impl<'a> Room<'a> {
             let clear = self.inside(*p, half) && apart(p) && !self.covers_obstacle(*p, half);
             clear && (!off_limbs || self.free(*p, half))
         };
-        let mut places: Vec<[f64; 2]> = grid
-            .map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
+        grid.map(|(i, j)| [x + 10.0 * f64::from(i), y + 10.0 * f64::from(j)])
             .filter(|p| d(p) <= within && room(p))
-            .collect();
-        places.sort_by(|p, q| d(p).total_cmp(&d(q)));
-        places
+            .min_by(|p, q| d(p).total_cmp(&d(q)))
     }
 }
 
@@ -1239,21 +1203,21 @@ fn side_labels(
     room: &Room,
 ) -> Vec<Label> {
     let mut labels = Vec::new();
-    let leaders: Vec<Stroke> = named.iter().filter_map(Stroke::leader_of).collect();
-    let clear = |p: &[f64; 2]| {
-        let on_name = named
-            .iter()
-            .filter(|l| l.kind != LabelKind::Title)
-            .any(|l| near(l, *p));
-        let on_leader = leaders.iter().any(|l| l.meets(*p, SIDE_HALF));
-        !on_name && !on_leader && room.free(*p, SIDE_HALF.map(|h| h + SIDE_KEEP_PX))
-    };
     let apart = |a: &[f64; 2], b: &[f64; 2]| !overlap(*a, *b, SIDE_HALF.map(|h| 2.0 * h + 4.0));
     let mut taken: Vec<Taken> = (named.iter())
         .filter(|l| l.kind != LabelKind::Title)
         .map(Taken::of)
         .collect();
+    let careful = avoidance.sides.len() <= CAREFUL_LINES;
     for (jto, _) in &avoidance.sides {
+        // Off the names placed and their leader lines, 16 px across and 4 px up or down from
+        // a name (Fig. 9's "above", 10 px before "B: below (arm crosses)" on one line, read as
+        // one name with it, and Fig. 16's "above", 15 px before "V2", as "above V2"), and
+        // off what is drawn by 4 px more.
+        let clear = |p: &[f64; 2]| {
+            let on_name = taken.iter().any(|t| t.meets(*p, SIDE_HALF, [16.0, 4.0]));
+            !on_name && room.free(*p, SIDE_HALF.map(|h| h + SIDE_KEEP_PX))
+        };
         // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
         let at = |f: f64, out: f64, sign: f64| {
             css(jto.hip.lerp(jto.center, f) + jto.above_normal() * (sign * out * px))
@@ -1266,7 +1230,7 @@ fn side_labels(
         // Whether the leader line of a side's name at `p`, if it needs one, keeps off the
         // names `taken` and the target (Fig. 10's "above" cut the target's ring).
         let leads = |sign: f64, p: &[f64; 2], taken: &[Taken]| {
-            side_leader(&at, sign, *p, (room, taken)).clear
+            !careful || side_leader(&at, sign, *p, (room, taken)).clear
         };
         // Each side's name at the first distance out that is clear, its leader line too.
         let side = |f: f64, sign: f64| {
@@ -1279,21 +1243,17 @@ fn side_labels(
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
             apart(&above, &below).then_some([above, below])
         });
-        // Where no fraction fits both, each side's name on its own ("below"'s leader line
-        // off "above" too).
+        // Where no fraction fits both, each side's name on its own.
         let [above, below] = both.unwrap_or_else(|| {
             let above = own_side(1.0, (&away, &side, &clear), room, &|_| true, &|p| {
                 leads(1.0, p, &taken)
             });
-            let with_above: Vec<Taken> = (taken.iter().copied())
-                .chain([Taken::name(above, "above")])
-                .collect();
             let below = own_side(
                 -1.0,
                 (&away, &side, &clear),
                 room,
                 &|p| apart(p, &above),
-                &|p| leads(-1.0, p, &with_above),
+                &|p| leads(-1.0, p, &taken),
             );
             [above, below]
         });
@@ -1338,8 +1298,8 @@ const SIDE_NEAR_PX: f64 = 14.0;
 /// that is clear and `apart` from the other name, on its side and within [`SIDE_FARTHEST_PX`]
 /// of the line (else [`SIDE_LAST_RESORT_PX`]: a crowded panel on a phone, Fig. 16's strobe
 /// around the large obstacle), else [`SIDE_FAR_OFFSETS`] out: each first where its leader
-/// line `leads` off the other names and the target (of the [`SIDE_TRIED`] nearest), then
-/// wherever; else 60 % of the way and 18 pixels out.
+/// line `leads` off the other names and the target, then wherever; else 60 % of the way and
+/// 18 pixels out.
 fn own_side(
     sign: f64,
     (at, side, clear): Placing,
@@ -1355,27 +1315,25 @@ fn own_side(
         let (out, f, _) = side_measure(at, sign, *p);
         (10.0..=farthest).contains(&out) && (0.0..=reach::JTO_DRAWN_TO).contains(&f)
     };
-    let nearby = |good: &dyn Fn(&[f64; 2]) -> bool| {
+    // Each first where its leader line `leads` off the other names, then wherever.
+    let always = |_: &[f64; 2]| true;
+    let goods: [Test; 2] = [leads, &always];
+    let placed = goods.into_iter().find_map(|good| {
+        let fits =
+            |p: &[f64; 2], farthest: f64| near_line(p, farthest) && apart(p) && clear(p) && good(p);
+        let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
         [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
             .into_iter()
             .find_map(|farthest| {
-                let fits = |p: &[f64; 2]| near_line(p, farthest) && clear(p) && apart(p);
-                let places = room.free_places(first, SIDE_HALF, &fits, true);
-                places.into_iter().take(SIDE_TRIED).find(|p| good(p))
+                room.nearest_free_place(first, SIDE_HALF, &|p| fits(p, farthest), true)
             })
-    };
-    let far = |good: &dyn Fn(&[f64; 2]) -> bool| {
-        let out = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
-        (SIDE_PLACES.iter())
-            .flat_map(|&f| out(f))
-            .find(|p| clear(p) && apart(p) && good(p))
-    };
-    along
-        .or_else(|| nearby(leads))
-        .or_else(|| far(leads))
-        .or_else(|| nearby(&|_| true))
-        .or_else(|| far(&|_| true))
-        .unwrap_or(first)
+            .or_else(|| {
+                (SIDE_PLACES.iter())
+                    .flat_map(|&f| far(f))
+                    .find(|p| clear(p) && apart(p) && good(p))
+            })
+    });
+    along.or(placed).unwrap_or(first)
 }
 
 /// How a side's name is placed ([`own_side`]): the point `out` px from the JTO line at a
@@ -1384,12 +1342,11 @@ fn own_side(
 type Placing<'a> = (
     &'a dyn Fn(f64, f64, f64) -> [f64; 2],
     &'a dyn Fn(f64, f64) -> Option<[f64; 2]>,
-    &'a dyn Fn(&[f64; 2]) -> bool,
+    Test<'a>,
 );
 
-/// How many of the nearest free places a side's name tries for one whose leader line keeps
-/// off the other names, before it takes the nearest.
-const SIDE_TRIED: usize = 40;
+/// Whether a place (CSS px) will do.
+type Test<'a> = &'a dyn Fn(&[f64; 2]) -> bool;
 
 /// How far out (CSS px) from a JTO line (`at`, as [`own_side`] takes it) on side `sign` a
 /// side's name centred at `place` lies, at what fraction of the way, and how far its box's
@@ -1440,25 +1397,33 @@ fn side_leader(
         let crosses = |t: &Taken| leader.meets(t.at, t.half.map(|h| h + LEADER_APART_PX));
         !taken.iter().any(|t| meets(t) || crosses(t))
     };
-    let kept = (points.iter()).find(|p| room.open(**p, [3.0, 3.0]) && apart(p));
-    let foot = DVec2::from(
-        kept.or_else(|| points.iter().find(|p| room.open(**p, [3.0, 3.0])))
-            .or_else(|| {
-                points
-                    .iter()
-                    .find(|p| !room.covers_obstacle(**p, [3.0, 3.0]))
-            })
-            .copied()
-            .unwrap_or(points[0]),
-    );
-    let [_, end] = Stroke::leader(foot, DVec2::from(place), name_half("above")).ends;
+    // Each point ranked: apart and off everything drawn (3), else off it (2), else off the
+    // obstacles (1); the first of the best.
+    let dot = [3.0, 3.0];
+    let rank = |p: &[f64; 2]| {
+        if room.open(*p, dot) {
+            2 + u8::from(apart(p))
+        } else {
+            u8::from(!room.covers_obstacle(*p, dot))
+        }
+    };
+    let mut best = (0, points[0]);
+    for p in &points {
+        let r = rank(p);
+        if r > best.0 {
+            best = (r, *p);
+        }
+        if r == 3 {
+            break;
+        }
+    }
+    let foot = DVec2::from(best.1);
+    let [_, end] = Stroke::leader(foot, DVec2::from(place), half).ends;
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
-    let between = (1..steps as usize).any(|i| {
-        let p = foot.lerp(end, i as f64 / steps);
-        !room.open(p.to_array(), [0.5, 0.5])
-    });
-    let clear = kept.is_some() && !room.crosses_target(foot, end);
-    let foot = (gap > SIDE_NEAR_PX || between).then_some(foot.to_array());
+    let blocked = (1..steps as usize)
+        .any(|i| !room.open(foot.lerp(end, i as f64 / steps).to_array(), [0.5; 2]));
+    let clear = best.0 == 3 && !room.crosses_target(foot, end);
+    let foot = (gap > SIDE_NEAR_PX || blocked).then_some(foot.to_array());
     SideLeader {
         foot,
         clear: foot.is_none() || clear,
@@ -1473,6 +1438,12 @@ struct SideLeader {
     clear: bool,
 }
 
+/// The most JTO lines a panel's names keep off, and for which its side names are placed
+/// with their leader lines tried at each place (off the other names and the target): the
+/// figures have one to three; with 32 obstacles the lines and the trials, each against
+/// every name placed, held the page 4 s.
+const CAREFUL_LINES: usize = 4;
+
 /// How far (pixels of the view) the target's ticks reach out past its ring.
 const TARGET_TICK_PX: f64 = 8.0;
 
@@ -1481,18 +1452,6 @@ const FOOT_APART_PX: f64 = 8.0;
 /// How far (CSS px) a side's leader line passes from the other names at the least: 2 px
 /// beside "V2" it read as running through it (Fig. 16 on a phone).
 const LEADER_APART_PX: f64 = 5.0;
-
-/// Whether a side name centred at `at` would lie within 16 px across or 4 px up or down of
-/// `name`, as wide as it is: Fig. 9's "above", 10 px before "B: below (arm crosses)" on one
-/// line, read as one name with it, and Fig. 16's "above", 15 px before "V2", as "above V2".
-fn near(name: &Label, at: [f64; 2]) -> bool {
-    let across = half_width(&name.text) + SIDE_HALF[0] + 16.0;
-    overlap(
-        name.centre(),
-        at,
-        [across, 8.0 * name.text.lines().count() as f64 + 14.0],
-    )
-}
 
 /// Whether the segments `[a, b]` and `[c, d]` cross.
 fn segments_cross([a, b]: [DVec2; 2], [c, d]: [DVec2; 2]) -> bool {
