@@ -1209,13 +1209,19 @@ fn side_labels(
         .map(Taken::of)
         .collect();
     let careful = avoidance.sides.len() <= CAREFUL_LINES;
+    // With more lines than that, the names of the sides keep off the names placed before
+    // them only: each tried against every side's name too, they held the page (32 obstacles).
+    let before = taken.len();
     for (jto, _) in &avoidance.sides {
+        let seen = if careful { taken.len() } else { before };
         // Off the names placed and their leader lines, 16 px across and 4 px up or down from
         // a name (Fig. 9's "above", 10 px before "B: below (arm crosses)" on one line, read as
         // one name with it, and Fig. 16's "above", 15 px before "V2", as "above V2"), and
         // off what is drawn by 4 px more.
         let clear = |p: &[f64; 2]| {
-            let on_name = taken.iter().any(|t| t.meets(*p, SIDE_HALF, [16.0, 4.0]));
+            let on_name = taken[..seen]
+                .iter()
+                .any(|t| t.meets(*p, SIDE_HALF, [16.0, 4.0]));
             !on_name && room.free(*p, SIDE_HALF.map(|h| h + SIDE_KEEP_PX))
         };
         // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
@@ -1245,15 +1251,19 @@ fn side_labels(
         });
         // Where no fraction fits both, each side's name on its own.
         let [above, below] = both.unwrap_or_else(|| {
-            let above = own_side(1.0, (&away, &side, &clear), room, &|_| true, &|p| {
-                leads(1.0, p, &taken)
-            });
+            let (up, down) = (
+                |p: &[f64; 2]| leads(1.0, p, &taken),
+                |p: &[f64; 2]| leads(-1.0, p, &taken),
+            );
+            let (up, down): (Test, Test) = (&up, &down);
+            let placing = (&away as _, &side as _, &clear as _);
+            let above = own_side(1.0, placing, room, &|_| true, careful.then_some(up));
             let below = own_side(
                 -1.0,
-                (&away, &side, &clear),
+                placing,
                 room,
                 &|p| apart(p, &above),
-                &|p| leads(-1.0, p, &taken),
+                careful.then_some(down),
             );
             [above, below]
         });
@@ -1305,7 +1315,7 @@ fn own_side(
     (at, side, clear): Placing,
     room: &Room,
     apart: &dyn Fn(&[f64; 2]) -> bool,
-    leads: &dyn Fn(&[f64; 2]) -> bool,
+    leads: Option<Test>,
 ) -> [f64; 2] {
     let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
     let along = (SIDE_PLACES.iter())
@@ -1317,23 +1327,28 @@ fn own_side(
     };
     // Each first where its leader line `leads` off the other names, then wherever.
     let always = |_: &[f64; 2]| true;
-    let goods: [Test; 2] = [leads, &always];
-    let placed = goods.into_iter().find_map(|good| {
-        let fits =
-            |p: &[f64; 2], farthest: f64| near_line(p, farthest) && apart(p) && clear(p) && good(p);
-        let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
-        [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
-            .into_iter()
-            .find_map(|farthest| {
-                room.nearest_free_place(first, SIDE_HALF, &|p| fits(p, farthest), true)
+    let goods: [Test; 2] = [leads.unwrap_or(&always), &always];
+    let placed = || {
+        goods[usize::from(leads.is_none())..]
+            .iter()
+            .find_map(|good| {
+                let fits = |p: &[f64; 2], farthest: f64| {
+                    near_line(p, farthest) && apart(p) && clear(p) && good(p)
+                };
+                let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
+                [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+                    .into_iter()
+                    .find_map(|farthest| {
+                        room.nearest_free_place(first, SIDE_HALF, &|p| fits(p, farthest), true)
+                    })
+                    .or_else(|| {
+                        (SIDE_PLACES.iter())
+                            .flat_map(|&f| far(f))
+                            .find(|p| clear(p) && apart(p) && good(p))
+                    })
             })
-            .or_else(|| {
-                (SIDE_PLACES.iter())
-                    .flat_map(|&f| far(f))
-                    .find(|p| clear(p) && apart(p) && good(p))
-            })
-    });
-    along.or(placed).unwrap_or(first)
+    };
+    along.or_else(placed).unwrap_or(first)
 }
 
 /// How a side's name is placed ([`own_side`]): the point `out` px from the JTO line at a
@@ -1397,32 +1412,20 @@ fn side_leader(
         let crosses = |t: &Taken| leader.meets(t.at, t.half.map(|h| h + LEADER_APART_PX));
         !taken.iter().any(|t| meets(t) || crosses(t))
     };
-    // Each point ranked: apart and off everything drawn (3), else off it (2), else off the
-    // obstacles (1); the first of the best.
+    // The first point apart and off everything drawn, else off it, else off the obstacles.
     let dot = [3.0, 3.0];
-    let rank = |p: &[f64; 2]| {
-        if room.open(*p, dot) {
-            2 + u8::from(apart(p))
-        } else {
-            u8::from(!room.covers_obstacle(*p, dot))
-        }
-    };
-    let mut best = (0, points[0]);
-    for p in &points {
-        let r = rank(p);
-        if r > best.0 {
-            best = (r, *p);
-        }
-        if r == 3 {
-            break;
-        }
-    }
-    let foot = DVec2::from(best.1);
+    let open = |p: &&[f64; 2]| room.open(**p, dot);
+    let kept = points.iter().find(|p| apart(p) && open(p));
+    let foot = DVec2::from(
+        *(kept.or_else(|| points.iter().find(open)))
+            .or_else(|| points.iter().find(|p| !room.covers_obstacle(**p, dot)))
+            .unwrap_or(&points[0]),
+    );
     let [_, end] = Stroke::leader(foot, DVec2::from(place), half).ends;
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let blocked = (1..steps as usize)
         .any(|i| !room.open(foot.lerp(end, i as f64 / steps).to_array(), [0.5; 2]));
-    let clear = best.0 == 3 && !room.crosses_target(foot, end);
+    let clear = kept.is_some() && !room.crosses_target(foot, end);
     let foot = (gap > SIDE_NEAR_PX || blocked).then_some(foot.to_array());
     SideLeader {
         foot,

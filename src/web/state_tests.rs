@@ -1761,6 +1761,32 @@ fn figure_at(index: usize, size: [u32; 2]) -> State {
     state
 }
 
+/// Figure `index` opened on a canvas `css_size` CSS px at `ratio` device pixels each.
+fn figure_on(index: usize, css_size: [u32; 2], ratio: f64) -> State {
+    let mut state = sized("", still);
+    state.update(Msg::Resize {
+        size: css_size.map(|v| (f64::from(v) * ratio) as u32),
+        pixel_ratio: ratio,
+    });
+    open_preset(&mut state, index, 0);
+    state
+}
+
+/// Opens every figure at each of `sizes` (CSS px and device pixels each), and has `visit` look
+/// at the state, where it was opened ("Fig. 9 at [694, 290]") and the pixel ratio.
+fn each_figure_on(sizes: &[([u32; 2], f64)], mut visit: impl FnMut(&State, &str, f64)) {
+    for &(css_size, ratio) in sizes {
+        for index in 0..presets().len() {
+            let state = figure_on(index, css_size, ratio);
+            visit(
+                &state,
+                &format!("Fig. {} at {css_size:?}", index + 1),
+                ratio,
+            );
+        }
+    }
+}
+
 /// Opens every figure at each of `sizes` (CSS px, pixel ratio 1), and has `visit` look at the
 /// state, the figure's number and the size.
 fn each_figure(sizes: &[[u32; 2]], mut visit: impl FnMut(&State, usize, [u32; 2])) {
@@ -1825,12 +1851,7 @@ fn no_name_hides_an_obstacle() {
 #[test]
 fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
     for (css_size, ratio) in [([358, 485], 2.0), ([390, 520], 3.0), ([1000, 700], 1.0)] {
-        let mut state = sized("", still);
-        state.update(Msg::Resize {
-            size: css_size.map(|v| (f64::from(v) * ratio) as u32),
-            pixel_ratio: ratio,
-        });
-        open_preset(&mut state, 1, 0);
+        let state = figure_on(1, css_size, ratio);
         let panel = &state.panels_shown()[0];
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])) / ratio;
         let css = |p: DVec2| panel.view.to_px(p) / ratio + corner;
@@ -1886,100 +1907,89 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
         ([1000, 700], 1.0),
         ([1400, 800], 1.0),
     ];
-    for (css_size, ratio) in sizes {
-        for index in 0..presets().len() {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size: css_size.map(|v| (f64::from(v) * ratio) as u32),
-                pixel_ratio: ratio,
-            });
-            open_preset(&mut state, index, 0);
-            let labels = state.labels();
-            let at = format!("Fig. {} at {css_size:?}", index + 1);
-            for panel in state.panels_shown() {
-                let Some(avoidance) = &panel.outcome.avoidance else {
-                    continue;
-                };
-                let [x, y, w, h] = panel.rect.map(|v| f64::from(v) / ratio);
-                let inside = |l: &&Label| {
-                    l.at[0] >= x && l.at[0] <= x + w && l.at[1] >= y && l.at[1] <= y + h
-                };
-                let side = |kind| labels.iter().filter(inside).find(|l| l.kind == kind);
-                let (Some(above), Some(below)) = (side(LabelKind::Above), side(LabelKind::Below))
-                else {
-                    continue;
-                };
-                let (jto, _) = &avoidance.sides[0];
-                let css = |p: DVec2| panel.view.to_px(p) / ratio + DVec2::new(x, y);
-                let (hip, normal) = (
-                    css(jto.hip),
-                    css(jto.hip + jto.above_normal()) - css(jto.hip),
-                );
-                let out = |l: &Label| (DVec2::from(l.at) - hip).dot(normal.normalize());
-                let (up, down) = (out(above), out(below));
-                // Beside the line as it is drawn, on past the obstacle, not beyond its end.
-                let way = css(jto.center) - hip;
-                for name in [above, below] {
-                    let along = (DVec2::from(name.at) - hip).dot(way) / way.length_squared();
-                    let drawn = crate::render::reach::JTO_DRAWN_TO;
-                    if !(0.0..=drawn).contains(&along) {
-                        wrong.push(format!("{at}: {} at {along:.2} of the way", name.text));
-                    }
-                }
-                // Its box's nearest corner, and its leader line's end, as far out.
-                let unit = normal.normalize();
-                let reach = |l: &Label| {
-                    let [w, h] = [17.5, 8.0];
-                    (
-                        out(l).abs() - w * unit.x.abs() - h * unit.y.abs(),
-                        l.leader_line(),
-                    )
-                };
-                let gaps = [reach(above).0, reach(below).0];
-                if !(up > 0.0 && down < 0.0 && gaps[0].max(gaps[1]) <= 123.0) {
-                    wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
-                }
-                // Its box clear of the line: 18 px out from a steep line, "above" lay across it.
-                if gaps[0].min(gaps[1]) < 1.0 {
-                    wrong.push(format!(
-                        "{at}: a name's box {gaps:.0?} px off, across its line"
-                    ));
-                }
-                for (name, (gap, leader)) in [(above, reach(above)), (below, reach(below))] {
-                    match leader {
-                        None if gap > 20.0 => {
-                            wrong.push(format!("{at}: {} {gap:.0} px off, no leader", name.text));
-                        }
-                        Some([foot, _])
-                            if out(&Label {
-                                at: foot,
-                                ..name.clone()
-                            })
-                            .abs()
-                                > 7.0 =>
-                        {
-                            wrong.push(format!("{at}: {}'s leader ends off its line", name.text));
-                        }
-                        // Its dot off the obstacle: there it read as naming the obstacle.
-                        Some([foot, _])
-                            if panel.task.obstacles.iter().any(|o| {
-                                let css = (DVec2::from(foot) - DVec2::new(x, y)) * ratio;
-                                o.gap(panel.view.to_world(css)) <= 0.0
-                            }) =>
-                        {
-                            wrong
-                                .push(format!("{at}: {}'s leader ends on the obstacle", name.text));
-                        }
-                        _ => {}
-                    }
-                }
-                let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
-                if d.x < 40.0 && d.y < 20.0 {
-                    wrong.push(format!("{at}: the names overlap ({d})"));
+    each_figure_on(&sizes, |state, at, ratio| {
+        let labels = state.labels();
+        for panel in state.panels_shown() {
+            let Some(avoidance) = &panel.outcome.avoidance else {
+                continue;
+            };
+            let [x, y, w, h] = panel.rect.map(|v| f64::from(v) / ratio);
+            let inside =
+                |l: &&Label| l.at[0] >= x && l.at[0] <= x + w && l.at[1] >= y && l.at[1] <= y + h;
+            let side = |kind| labels.iter().filter(inside).find(|l| l.kind == kind);
+            let (Some(above), Some(below)) = (side(LabelKind::Above), side(LabelKind::Below))
+            else {
+                continue;
+            };
+            let (jto, _) = &avoidance.sides[0];
+            let css = |p: DVec2| panel.view.to_px(p) / ratio + DVec2::new(x, y);
+            let (hip, normal) = (
+                css(jto.hip),
+                css(jto.hip + jto.above_normal()) - css(jto.hip),
+            );
+            let out = |l: &Label| (DVec2::from(l.at) - hip).dot(normal.normalize());
+            let (up, down) = (out(above), out(below));
+            // Beside the line as it is drawn, on past the obstacle, not beyond its end.
+            let way = css(jto.center) - hip;
+            for name in [above, below] {
+                let along = (DVec2::from(name.at) - hip).dot(way) / way.length_squared();
+                let drawn = crate::render::reach::JTO_DRAWN_TO;
+                if !(0.0..=drawn).contains(&along) {
+                    wrong.push(format!("{at}: {} at {along:.2} of the way", name.text));
                 }
             }
+            // Its box's nearest corner, and its leader line's end, as far out.
+            let unit = normal.normalize();
+            let reach = |l: &Label| {
+                let [w, h] = [17.5, 8.0];
+                (
+                    out(l).abs() - w * unit.x.abs() - h * unit.y.abs(),
+                    l.leader_line(),
+                )
+            };
+            let gaps = [reach(above).0, reach(below).0];
+            if !(up > 0.0 && down < 0.0 && gaps[0].max(gaps[1]) <= 123.0) {
+                wrong.push(format!("{at}: {up:.0} and {down:.0} px out"));
+            }
+            // Its box clear of the line: 18 px out from a steep line, "above" lay across it.
+            if gaps[0].min(gaps[1]) < 1.0 {
+                wrong.push(format!(
+                    "{at}: a name's box {gaps:.0?} px off, across its line"
+                ));
+            }
+            for (name, (gap, leader)) in [(above, reach(above)), (below, reach(below))] {
+                match leader {
+                    None if gap > 20.0 => {
+                        wrong.push(format!("{at}: {} {gap:.0} px off, no leader", name.text));
+                    }
+                    Some([foot, _])
+                        if out(&Label {
+                            at: foot,
+                            ..name.clone()
+                        })
+                        .abs()
+                            > 7.0 =>
+                    {
+                        wrong.push(format!("{at}: {}'s leader ends off its line", name.text));
+                    }
+                    // Its dot off the obstacle: there it read as naming the obstacle.
+                    Some([foot, _])
+                        if panel.task.obstacles.iter().any(|o| {
+                            let css = (DVec2::from(foot) - DVec2::new(x, y)) * ratio;
+                            o.gap(panel.view.to_world(css)) <= 0.0
+                        }) =>
+                    {
+                        wrong.push(format!("{at}: {}'s leader ends on the obstacle", name.text));
+                    }
+                    _ => {}
+                }
+            }
+            let d = (DVec2::from(above.at) - DVec2::from(below.at)).abs();
+            if d.x < 40.0 && d.y < 20.0 {
+                wrong.push(format!("{at}: the names overlap ({d})"));
+            }
         }
-    }
+    });
     assert!(wrong.is_empty(), "{wrong:#?}");
 }
 
@@ -2000,67 +2010,58 @@ fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
         ([1000, 700], 1.0),
         ([1016, 507], 1.0),
     ];
-    for (css_size, ratio) in sizes {
-        for index in 0..presets().len() {
-            let mut state = sized("", still);
-            state.update(Msg::Resize {
-                size: css_size.map(|v| (f64::from(v) * ratio) as u32),
-                pixel_ratio: ratio,
-            });
-            open_preset(&mut state, index, 0);
-            let labels = state.labels();
-            let at = format!("Fig. {} at {css_size:?}", index + 1);
-            let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
-                .filter(|l| l.kind != LabelKind::Title)
-                .map(|l| {
-                    let lines = l.text.lines().count().max(1) as f64;
-                    let longest = l.text.lines().map(|t| t.chars().count()).max();
-                    let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 8.0 * lines);
-                    (l, DVec2::from(l.centre()), half)
-                })
-                .collect();
-            // Each target's centre and its ring's radius (CSS px), 8 px in from its ticks' ends.
-            let targets: Vec<(DVec2, f64)> = (state.panels_shown().iter())
-                .map(|panel| {
-                    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
-                    let ring = crate::render::reach::target_reach_px(panel.view.scale) - 8.0;
-                    (
-                        (panel.view.to_px(panel.task.target) + corner) / ratio,
-                        ring / ratio,
-                    )
-                })
-                .collect();
-            let sides = labels
-                .iter()
-                .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
-            for side in sides {
-                let Some([foot, end]) = side.leader_line().map(|l| l.map(DVec2::from)) else {
+    each_figure_on(&sizes, |state, at, ratio| {
+        let labels = state.labels();
+        let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
+            .filter(|l| l.kind != LabelKind::Title)
+            .map(|l| {
+                let lines = l.text.lines().count().max(1) as f64;
+                let longest = l.text.lines().map(|t| t.chars().count()).max();
+                let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 8.0 * lines);
+                (l, DVec2::from(l.centre()), half)
+            })
+            .collect();
+        // Each target's centre and its ring's radius (CSS px), 8 px in from its ticks' ends.
+        let targets: Vec<(DVec2, f64)> = (state.panels_shown().iter())
+            .map(|panel| {
+                let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+                let ring = crate::render::reach::target_reach_px(panel.view.scale) - 8.0;
+                (
+                    (panel.view.to_px(panel.task.target) + corner) / ratio,
+                    ring / ratio,
+                )
+            })
+            .collect();
+        let sides = labels
+            .iter()
+            .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+        for side in sides {
+            let Some([foot, end]) = side.leader_line().map(|l| l.map(DVec2::from)) else {
+                continue;
+            };
+            for (other, centre, half) in &boxes {
+                if std::ptr::eq(*other, side) {
                     continue;
-                };
-                for (other, centre, half) in &boxes {
-                    if std::ptr::eq(*other, side) {
-                        continue;
-                    }
-                    let gap = ((foot - *centre).abs() - *half).max(DVec2::ZERO).length();
-                    let steps = (foot.distance(end) / 0.5).ceil().max(1.0) as u32;
-                    let through = (0..=steps).any(|k| {
-                        let p = foot.lerp(end, f64::from(k) / f64::from(steps));
-                        let d = (p - *centre).abs();
-                        d.x < half.x && d.y < half.y
-                    });
-                    if gap < 4.0 || through {
-                        wrong.push(format!(
-                            "{at}: {}'s leader by \"{}\" (dot {gap:.1} px off)",
-                            side.text, other.text
-                        ));
-                    }
                 }
-                if (targets.iter()).any(|(t, ring)| distance_to_segment(*t, foot, end) < *ring) {
-                    wrong.push(format!("{at}: {}'s leader over the target", side.text));
+                let gap = ((foot - *centre).abs() - *half).max(DVec2::ZERO).length();
+                let steps = (foot.distance(end) / 0.5).ceil().max(1.0) as u32;
+                let through = (0..=steps).any(|k| {
+                    let p = foot.lerp(end, f64::from(k) / f64::from(steps));
+                    let d = (p - *centre).abs();
+                    d.x < half.x && d.y < half.y
+                });
+                if gap < 4.0 || through {
+                    wrong.push(format!(
+                        "{at}: {}'s leader by \"{}\" (dot {gap:.1} px off)",
+                        side.text, other.text
+                    ));
                 }
             }
+            if (targets.iter()).any(|(t, ring)| distance_to_segment(*t, foot, end) < *ring) {
+                wrong.push(format!("{at}: {}'s leader over the target", side.text));
+            }
         }
-    }
+    });
     assert!(wrong.is_empty(), "{wrong:#?}");
 }
 
