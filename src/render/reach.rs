@@ -440,6 +440,11 @@ pub fn target_growth_px(px_per_cm: f64) -> f64 {
     (fingertip + 4.0 - TARGET_RING_PX).max(0.0)
 }
 
+/// The radius (pixels) of the target's ring at `px_per_cm`.
+pub fn target_ring_px(px_per_cm: f64) -> f64 {
+    TARGET_RING_PX + target_growth_px(px_per_cm)
+}
+
 /// How far (pixels) the target's mark reaches from its centre at `px_per_cm`.
 pub fn target_reach_px(px_per_cm: f64) -> f64 {
     TARGET_REACH_PX + target_growth_px(px_per_cm)
@@ -451,7 +456,7 @@ pub fn target_reach_px(px_per_cm: f64) -> f64 {
 /// and the ring was lost on it).
 fn target(scene: &mut Scene, at: DVec2, px: f64) {
     let growth = target_growth_px(1.0 / px);
-    let ring = TARGET_RING_PX + growth;
+    let ring = target_ring_px(1.0 / px);
     scene.ring(at, ring * px, 5.0 * px, BACKGROUND);
     scene.ring(at, ring * px, 2.5 * px, palette::TARGET);
     scene.disc(at, 4.0 * px, BACKGROUND);

@@ -864,7 +864,7 @@ impl<'a> Room<'a> {
             limbs: segments,
             lines: lines.collect(),
             target: layers.target.then(|| {
-                let ring = reach::target_reach_px(panel.view.scale) - TARGET_TICK_PX;
+                let ring = reach::target_ring_px(panel.view.scale);
                 (DVec2::from(css(panel.task.target)), ring / pixel_ratio)
             }),
         }
@@ -1446,9 +1446,6 @@ struct SideLeader {
 /// figures have one to three; with 32 obstacles the lines and the trials, each against
 /// every name placed, held the page 4 s.
 const CAREFUL_LINES: usize = 4;
-
-/// How far (pixels of the view) the target's ticks reach out past its ring.
-const TARGET_TICK_PX: f64 = 8.0;
 
 /// How far (CSS px) the dot at a side's leader's foot keeps from the other names.
 const FOOT_APART_PX: f64 = 8.0;
