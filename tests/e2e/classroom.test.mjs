@@ -111,7 +111,10 @@ describe('the page in every classroom', { timeout: 300_000 }, () => {
       }
       await page.selectOption('#preset', '15');
       await page.waitForFunction(() => document.querySelectorAll('.label-title').length === 3);
-      const titles = await page.$$eval('.label-title', (spans) => spans.map((s) => {
+      await waitForStill(page);
+      // One evaluation: `$$eval` queries and measures in two, and a frame between them may
+      // rebuild the labels, leaving it to measure detached spans.
+      const titles = await page.evaluate(() => [...document.querySelectorAll('.label-title')].map((s) => {
         const r = s.getBoundingClientRect();
         const c = document.getElementById('scene').getBoundingClientRect();
         return { text: s.textContent, left: r.left - c.left, right: r.right - c.left, top: r.top - c.top, bottom: r.bottom - c.top, width: c.width };

@@ -257,7 +257,7 @@ async function namesApartOnALaptop(page) {
   await waitForFrames(page, frames + 1);
   // Narrower than 420 CSS px, the panel sets TP's name on two lines.
   await page.waitForFunction(() => [...document.querySelectorAll('#labels .label')].some((l) => /^TP.*\n/.test(l.textContent)));
-  const boxes = await page.$$eval('#labels .label', (labels) => labels
+  const boxes = await page.evaluate(() => [...document.querySelectorAll('#labels .label')]
     .filter((l) => /^TP|from T/.test(l.textContent))
     .map((l) => {
       const r = l.getBoundingClientRect();
@@ -280,7 +280,7 @@ async function namesApartOnALaptop(page) {
  * of the other leaders. Returns how many there are.
  */
 async function sideLeadersStartOnTheirLine(page, n) {
-  const leaders = await page.$$eval('#labels .leader', (all) => all
+  const leaders = await page.evaluate(() => [...document.querySelectorAll('#labels .leader')]
     .filter((l) => /label-(above|below)/.test(l.nextElementSibling?.className))
     .map((l) => {
       const dot = getComputedStyle(l, '::before');
