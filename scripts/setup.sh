@@ -139,7 +139,10 @@ build_site() {
   # 1 MiB and grows down toward it, the data above), so loads and stores may fold their offsets.
   # --gufa-optimizing: Binaryen's whole-program flow analysis, about 1.3 kB less as sent for a
   # tenth more time in wasm-opt (the page's 1 MB budget: README, "Page size and speed").
-  tools/node_modules/.bin/wasm-opt -Oz --gufa-optimizing --converge --low-memory-unused --enable-bulk-memory \
+  # --strip-producers --strip-target-features: the two custom sections only tools read
+  # (which compiler built it, which features it uses: the flags here say), 0.2 kB as sent.
+  tools/node_modules/.bin/wasm-opt -Oz --gufa-optimizing --converge --low-memory-unused \
+    --strip-producers --strip-target-features --enable-bulk-memory \
     --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
     --enable-reference-types --enable-multivalue \
     dist/pkg/reach_bg.wasm -o dist/pkg/reach_bg.wasm

@@ -741,6 +741,10 @@ pub(crate) struct Room<'a> {
     /// The target's mark, with its layer, as a disc (CSS px) out to its ring: a side's leader
     /// line through it read as naming the target (Fig. 10's "above").
     target: Option<(DVec2, f64)>,
+    /// The target's ticks, as the cross they lie on (CSS px): a name by one read as the
+    /// target's (Fig. 10's V1), and a side's leader dot past one as on its line (Fig. 12's
+    /// "below").
+    ticks: Vec<Stroke>,
 }
 
 /// How far apart (CSS px) the points of a path are that a name keeps off ([`Stroke::along`]).
@@ -850,6 +854,15 @@ impl<'a> Room<'a> {
         ));
         segments.extend(marks(panel, layers, pixel_ratio));
         let css = panel.css(pixel_ratio);
+        let target = layers.target.then(|| {
+            let ring = reach::target_ring_px(panel.view.scale);
+            (DVec2::from(css(panel.task.target)), ring / pixel_ratio)
+        });
+        let reach = reach::target_reach_px(panel.view.scale) / pixel_ratio;
+        let ticks = target.map_or_else(Vec::new, |(at, _)| {
+            let cross = [DVec2::X, DVec2::Y].map(|d| [at - d * reach, at + d * reach]);
+            cross.map(|ends| Stroke { ends, half: 1.0 }).to_vec()
+        });
         let sides = (panel.outcome.avoidance.as_ref())
             .filter(|a| layers.construction && a.sides.len() <= CAREFUL_LINES)
             .map_or(&[][..], |a| &a.sides[..]);
@@ -863,10 +876,8 @@ impl<'a> Room<'a> {
             pixel_ratio,
             limbs: segments,
             lines: lines.collect(),
-            target: layers.target.then(|| {
-                let ring = reach::target_ring_px(panel.view.scale);
-                (DVec2::from(css(panel.task.target)), ring / pixel_ratio)
-            }),
+            ticks,
+            target,
         }
     }
 
@@ -876,10 +887,16 @@ impl<'a> Room<'a> {
     }
 
     /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
-    /// obstacles, the limbs of the start, via and target postures, the seat ([`Self::open`])
-    /// and the JTO lines.
+    /// obstacles, the limbs of the start, via and target postures, the seat ([`Self::open`]),
+    /// the JTO lines and the target's ticks.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
-        self.open(at, half) && !self.lines.iter().any(|line| line.meets(at, half))
+        let meets = |line: &Stroke| line.meets(at, half);
+        self.open(at, half) && !self.lines.iter().any(meets) && !self.by_ticks(at, half)
+    }
+
+    /// Whether a name of half-size `half` centred at `at` meets the target's ticks.
+    fn by_ticks(&self, at: [f64; 2], half: [f64; 2]) -> bool {
+        self.ticks.iter().any(|tick| tick.meets(at, half))
     }
 
     /// Whether a name (or a leader's dot) of half-size `half` centred at `at` lies inside the
@@ -1145,8 +1162,8 @@ impl<'a> Room<'a> {
 
     /// The place nearest `at`, on a 10 px grid over the panel, where a name of half-size
     /// `half` lies inside the panel, off the obstacles (and, `off_limbs`, [free](Self::free)
-    /// and within [`FREE_WITHIN_PX`] of `at`),
-    /// and is `apart` from the other names: for a name that no place beside its point can hold
+    /// and within [`FREE_WITHIN_PX`] and half its width of `at`), and is `apart` from the
+    /// other names: for a name that no place beside its point can hold
     /// (crowded limbs by the target: Fig. 20's TP; an obstacle filling a close-up).
     fn nearest_free_place(
         &self,
@@ -1159,8 +1176,10 @@ impl<'a> Room<'a> {
         let (columns, rows) = ((w / 10.0) as u32, (h / 10.0) as u32);
         let grid = (0..=columns).flat_map(|i| (0..=rows).map(move |j| (i, j)));
         let d = |p: &[f64; 2]| (p[0] - at[0]).hypot(p[1] - at[1]);
+        // Measured to the name's centre, so as far again as half a wide name: Fig. 17's "upper
+        // arm would hit" found no place within 100 px clear of the figure, and lay on the torso.
         let within = if off_limbs {
-            FREE_WITHIN_PX
+            FREE_WITHIN_PX + half[0]
         } else {
             f64::INFINITY
         };
@@ -1214,14 +1233,14 @@ fn side_labels(
     let before = taken.len();
     for (jto, _) in &avoidance.sides {
         let seen = if careful { taken.len() } else { before };
-        // Off the names placed and their leader lines, 16 px across and 4 px up or down from
+        // Off the names placed and their leader lines, 24 px across and 4 px up or down from
         // a name (Fig. 9's "above", 10 px before "B: below (arm crosses)" on one line, read as
-        // one name with it, and Fig. 16's "above", 15 px before "V2", as "above V2"), and
+        // one name with it, and Fig. 16's "above", 16 px before "V2", as "above V2"), and
         // off what is drawn by 4 px more.
         let clear = |p: &[f64; 2]| {
             let on_name = taken[..seen]
                 .iter()
-                .any(|t| t.meets(*p, SIDE_HALF, [16.0, 4.0]));
+                .any(|t| t.meets(*p, SIDE_HALF, [24.0, 4.0]));
             !on_name && room.free(*p, SIDE_HALF.map(|h| h + SIDE_KEEP_PX))
         };
         // The point `out` px from the line at fraction `f` of the way, on side `sign` (+1 above).
@@ -1414,7 +1433,8 @@ fn side_leader(
     };
     // The first point apart and off everything drawn, else off it, else off the obstacles.
     let dot = [3.0, 3.0];
-    let open = |p: &&[f64; 2]| room.open(**p, dot);
+    let by_ticks = |p: &[f64; 2]| room.by_ticks(*p, dot.map(|h| h + FOOT_APART_PX));
+    let open = |p: &&[f64; 2]| room.open(**p, dot) && !by_ticks(p);
     let kept = points.iter().find(|p| apart(p) && open(p));
     let foot = DVec2::from(
         *(kept.or_else(|| points.iter().find(open)))

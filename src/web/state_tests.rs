@@ -1132,7 +1132,9 @@ fn the_named_postures_labels_do_not_cover_each_other() {
 fn the_via_points_figure_is_framed_on_its_obstacle() {
     let mut state = sized("", still);
     open_preset(&mut state, 14, 0);
+    let _ = state.labels();
     let panel = &state.panels_shown()[0];
+    eprintln!("corner {:?}", panel.rect);
     let [_, _, w, h] = panel.rect;
     let (min, max) = Scene::workspace(&panel.task.body);
     let whole = View::fit(min, max, [w, h], MARGIN_CSS_PX);
@@ -1156,7 +1158,9 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
 fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
     for size in [[358, 340], [694, 364]] {
         let state = figure_at(14, size);
+        let _ = state.labels();
         let panel = &state.panels_shown()[0];
+        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let avoidance = panel.outcome.avoidance.as_ref().unwrap();
         let points: Vec<DVec2> = figure::via_points(avoidance, true)
@@ -1265,7 +1269,9 @@ fn fig_20_names_the_checks_postures_a_and_b() {
     let state = fig_20_checked([1000, 700]);
     let (check, _) = state.checked().expect("the check is over");
     let extremes = check.extremes.expect("postures A and B");
+    let _ = state.labels();
     let panel = &state.panels_shown()[0];
+    eprintln!("corner {:?}", panel.rect);
     let planned = panel.outcome.plan.as_ref().unwrap().final_cycle().posture;
     for (name, closest) in [("A", extremes.above), ("B", extremes.below)] {
         let closest = closest.unwrap();
@@ -1623,7 +1629,9 @@ fn fig_2_names_its_angles_apart() {
         assert_eq!(tags.len(), 3, "{size:?}");
         // Each name lies nearer its own joint than the others: θ1 the hip, θ2 the shoulder, θ3
         // the elbow.
+        let _ = state.labels();
         let panel = &state.panels_shown()[0];
+        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let joints = panel.task.body.joints(&panel.task.start).0;
         let joint_px = |k: usize| panel.view.to_px(joints[k]) + corner;
@@ -1662,7 +1670,9 @@ fn fig_2_names_its_angles_apart() {
 fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
     let mut state = sized("", still);
     open_preset(&mut state, 13, 0);
+    let _ = state.labels();
     let panel = &state.panels_shown()[0];
+    eprintln!("corner {:?}", panel.rect);
     let avoidance = panel.outcome.avoidance.as_ref().unwrap();
     let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
     let named: Vec<Label> = state
@@ -1852,7 +1862,9 @@ fn no_name_hides_an_obstacle() {
 fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
     for (css_size, ratio) in [([358, 485], 2.0), ([390, 520], 3.0), ([1000, 700], 1.0)] {
         let state = figure_on(1, css_size, ratio);
+        let _ = state.labels();
         let panel = &state.panels_shown()[0];
+        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])) / ratio;
         let css = |p: DVec2| panel.view.to_px(p) / ratio + corner;
         let px = 1.0 / panel.view.scale;
@@ -2065,6 +2077,102 @@ fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
     assert!(wrong.is_empty(), "{wrong:#?}");
 }
 
+/// A side's name on a row with another name keeps 20 px or more from it, in every figure on a
+/// phone, a laptop and a large screen: Fig. 16's "above", 16 px before "V2" and level with
+/// it, read as "above V2".
+#[test]
+fn a_sides_name_stands_apart_from_a_name_on_its_row() {
+    let mut wrong = Vec::new();
+    let sizes = [
+        ([375, 523], 2.0),
+        ([694, 345], 1.0),
+        ([694, 365], 1.0),
+        ([1016, 507], 1.0),
+    ];
+    each_figure_on(&sizes, |state, at, _| {
+        let labels = state.labels();
+        let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
+            .filter(|l| l.kind != LabelKind::Title)
+            .map(|l| {
+                let lines = l.text.lines().count().max(1) as f64;
+                let longest = l.text.lines().map(|t| t.chars().count()).max();
+                let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * lines);
+                (l, DVec2::from(l.centre()), half)
+            })
+            .collect();
+        let sides =
+            (boxes.iter()).filter(|(l, ..)| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+        for (side, c, half) in sides {
+            for (other, d, other_half) in &boxes {
+                let [across, up] = ((*c - *d).abs() - *half - *other_half).to_array();
+                if !std::ptr::eq(*side, *other) && up < 0.0 && across < 20.0 {
+                    wrong.push(format!(
+                        "{at}: \"{}\" {across:.1} px from \"{}\"",
+                        side.text, other.text
+                    ));
+                }
+            }
+        }
+    });
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+/// No name lies on or by the target's ticks (5 px or more from the cross they lie on), in
+/// any figure, on a phone, a laptop and a large screen: Fig. 10's V1, 3 px from the left tick,
+/// read as the target's name; nor does a side's leader start by them (Fig. 12's "below", its
+/// dot just past a tick and in line with it).
+#[test]
+fn names_and_leaders_keep_off_the_targets_ticks() {
+    let mut wrong = Vec::new();
+    let sizes = [
+        ([375, 523], 2.0),
+        ([694, 345], 1.0),
+        ([694, 365], 1.0),
+        ([1016, 507], 1.0),
+        ([1016, 513], 1.0),
+    ];
+    each_figure_on(&sizes, |state, at, ratio| {
+        let crosses: Vec<[[DVec2; 2]; 2]> = (state.panels_shown().iter())
+            .map(|panel| {
+                let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+                let centre = (panel.view.to_px(panel.task.target) + corner) / ratio;
+                let reach = crate::render::reach::target_reach_px(panel.view.scale) / ratio;
+                [DVec2::X, DVec2::Y].map(|d| [centre - d * reach, centre + d * reach])
+            })
+            .collect();
+        let near = |p: DVec2, half: DVec2| {
+            let steps = 200;
+            crosses.iter().flatten().any(|[a, b]| {
+                (0..=steps).any(|k| {
+                    let q = a.lerp(*b, f64::from(k) / f64::from(steps));
+                    let d = (q - p).abs() - half;
+                    d.x < 5.0 && d.y < 5.0
+                })
+            })
+        };
+        for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
+            let lines = label.text.lines().count().max(1) as f64;
+            let longest = label.text.lines().map(|t| t.chars().count()).max();
+            let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * lines);
+            if near(DVec2::from(label.centre()), half) {
+                wrong.push(format!("{at}: \"{}\" by the target's ticks", label.text));
+            }
+            let side = matches!(label.kind, LabelKind::Above | LabelKind::Below);
+            let foot = label.leader_line().map(|[foot, _]| DVec2::from(foot));
+            if let Some(foot) = foot
+                .filter(|_| side)
+                .filter(|f| near(*f, DVec2::splat(3.0)))
+            {
+                wrong.push(format!(
+                    "{at}: {}'s leader starts at {foot} by the ticks",
+                    label.text
+                ));
+            }
+        }
+    });
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
 /// No name of a point or a side hides a via point's diamond or an obstacle's resize or turn
 /// handle, in any figure, at three sizes: Fig. 14's "above" hid V1 on a phone, and Fig. 17's
 /// V1, beside the square's handle, read as naming it.
@@ -2166,6 +2274,52 @@ fn the_via_points_names_keep_off_the_limbs() {
     assert!(on_limbs.is_empty(), "via names on a limb: {on_limbs:#?}");
 }
 
+/// The names of the body part a straight move would hit ("upper arm would hit", Figs 10, 17
+/// and 20) keep 3 px or more off the limbs and joints drawn, on laptops and large screens:
+/// Fig. 17's found no place near clear of the figure and lay on the torso, under the shoulder.
+#[test]
+fn the_hit_names_keep_off_the_limbs() {
+    let mut near = Vec::new();
+    each_figure(
+        &[[694, 365], [1000, 700], [1016, 507], [1400, 800]],
+        |state, figure, size| {
+            let labels = state.labels();
+            for panel in state.panels_shown() {
+                let [x, y, w, h] = panel.rect.map(f64::from);
+                let corner = DVec2::new(x, y);
+                let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
+                let names = labels.iter().filter(|l| {
+                    let at = DVec2::from(l.centre()) - corner;
+                    let inside = at.x >= 0.0 && at.y >= 0.0 && at.x <= w && at.y <= h;
+                    inside && l.text.ends_with("would hit")
+                });
+                for name in names {
+                    let at = DVec2::from(name.centre()) - corner;
+                    let longest = name.text.lines().map(|t| t.chars().count()).max();
+                    let lines = name.text.lines().count() as f64;
+                    let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.3 * lines);
+                    let by = |p: DVec2, pad: f64| {
+                        let d = (p - at).abs() - half - DVec2::splat(pad + 3.0);
+                        d.x < 0.0 && d.y < 0.0
+                    };
+                    let layers = state.layers();
+                    let on_limb =
+                        (drawn_limbs(&panel, layers).into_iter()).any(|([a, b], scale)| {
+                            let (a, b) = (panel.view.to_px(a), panel.view.to_px(b));
+                            (0..=60).any(|i| by(a.lerp(b, f64::from(i) / 60.0), limb * scale))
+                        });
+                    let on_joint = (drawn_joints(&panel, layers).into_iter())
+                        .any(|(p, scale)| by(panel.view.to_px(p), joint * scale));
+                    if on_limb || on_joint {
+                        near.push(format!("Fig. {figure} at {size:?}: {:?}", name.text));
+                    }
+                }
+            }
+        },
+    );
+    assert!(near.is_empty(), "hit names by a limb: {near:#?}");
+}
+
 /// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc, with
 /// how much thinner than the figure's it is drawn.
 fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<(DVec2, f64)> {
@@ -2188,7 +2342,9 @@ fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<(DVec2, f64)> {
 fn fig_9_names_its_example_postures_a_and_b() {
     for size in [[694, 350]] {
         let state = figure_at(8, size);
+        let _ = state.labels();
         let panel = &state.panels_shown()[0];
+        eprintln!("corner {:?}", panel.rect);
         let examples = crate::render::annotate::class_examples(panel.task).unwrap();
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let shoulders =
