@@ -130,9 +130,16 @@ build_site() {
   ensure_build_tools
   say "building the release wasm bundle"
   rm -rf dist
+  # The crates' source paths in the panic messages, from the crate's name on rather than from
+  # the registry's folder on this machine: 171 of them, 0.6 kB as sent. Fetched first, so that
+  # on a fresh machine the folder is there to name.
+  cargo fetch --locked --quiet
+  local registry="${CARGO_HOME:-$HOME/.cargo}/registry/src"
+  local remap
+  remap=$(for index in "$registry"/*/; do printf '"--remap-path-prefix=%s=",' "$index"; done)
   wasm-pack --quiet build --release --target web --no-typescript --no-pack --out-dir dist/pkg \
     -- --no-default-features --features render \
-    --config 'profile.release.opt-level="z"' >/dev/null
+    --config 'profile.release.opt-level="z"' --config "build.rustflags=[${remap%,}]" >/dev/null
   rm -f dist/pkg/.gitignore
   say "optimising the wasm for size (wasm-opt -Oz): $(gzipped_size dist/pkg/reach_bg.wasm) bytes gzipped before"
   # --low-memory-unused: Rust's wasm places no data in the first kilobyte (the stack sits below
