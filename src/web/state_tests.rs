@@ -1132,9 +1132,7 @@ fn the_named_postures_labels_do_not_cover_each_other() {
 fn the_via_points_figure_is_framed_on_its_obstacle() {
     let mut state = sized("", still);
     open_preset(&mut state, 14, 0);
-    let _ = state.labels();
     let panel = &state.panels_shown()[0];
-    eprintln!("corner {:?}", panel.rect);
     let [_, _, w, h] = panel.rect;
     let (min, max) = Scene::workspace(&panel.task.body);
     let whole = View::fit(min, max, [w, h], MARGIN_CSS_PX);
@@ -1158,9 +1156,7 @@ fn the_via_points_figure_is_framed_on_its_obstacle() {
 fn fig_15s_via_points_are_drawn_far_enough_apart_to_name_each() {
     for size in [[358, 340], [694, 364]] {
         let state = figure_at(14, size);
-        let _ = state.labels();
         let panel = &state.panels_shown()[0];
-        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let avoidance = panel.outcome.avoidance.as_ref().unwrap();
         let points: Vec<DVec2> = figure::via_points(avoidance, true)
@@ -1269,9 +1265,7 @@ fn fig_20_names_the_checks_postures_a_and_b() {
     let state = fig_20_checked([1000, 700]);
     let (check, _) = state.checked().expect("the check is over");
     let extremes = check.extremes.expect("postures A and B");
-    let _ = state.labels();
     let panel = &state.panels_shown()[0];
-    eprintln!("corner {:?}", panel.rect);
     let planned = panel.outcome.plan.as_ref().unwrap().final_cycle().posture;
     for (name, closest) in [("A", extremes.above), ("B", extremes.below)] {
         let closest = closest.unwrap();
@@ -1629,9 +1623,7 @@ fn fig_2_names_its_angles_apart() {
         assert_eq!(tags.len(), 3, "{size:?}");
         // Each name lies nearer its own joint than the others: θ1 the hip, θ2 the shoulder, θ3
         // the elbow.
-        let _ = state.labels();
         let panel = &state.panels_shown()[0];
-        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let joints = panel.task.body.joints(&panel.task.start).0;
         let joint_px = |k: usize| panel.view.to_px(joints[k]) + corner;
@@ -1670,9 +1662,7 @@ fn fig_2_names_its_angles_apart() {
 fn fig_14_names_the_delays_tried_and_the_one_that_worked() {
     let mut state = sized("", still);
     open_preset(&mut state, 13, 0);
-    let _ = state.labels();
     let panel = &state.panels_shown()[0];
-    eprintln!("corner {:?}", panel.rect);
     let avoidance = panel.outcome.avoidance.as_ref().unwrap();
     let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
     let named: Vec<Label> = state
@@ -1862,9 +1852,7 @@ fn no_name_hides_an_obstacle() {
 fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
     for (css_size, ratio) in [([358, 485], 2.0), ([390, 520], 3.0), ([1000, 700], 1.0)] {
         let state = figure_on(1, css_size, ratio);
-        let _ = state.labels();
         let panel = &state.panels_shown()[0];
-        eprintln!("corner {:?}", panel.rect);
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])) / ratio;
         let css = |p: DVec2| panel.view.to_px(p) / ratio + corner;
         let px = 1.0 / panel.view.scale;
@@ -2117,6 +2105,54 @@ fn a_sides_name_stands_apart_from_a_name_on_its_row() {
     assert!(wrong.is_empty(), "{wrong:#?}");
 }
 
+/// No name lies across a beam or a via-point line (Fig. 11), in any figure on a phone, a
+/// projector and a large screen: V1 lay across its via-point line in Figs 13, 15, 17 and 18,
+/// and a name across a line reads as ending it. Fig. 16 on a phone is left out: in its
+/// crowded third panel every place near the JTO line lies on the strobe or a beam, and
+/// "below" takes one across a beam.
+#[test]
+fn names_keep_off_the_beams_and_the_via_point_lines() {
+    let mut wrong = Vec::new();
+    let sizes = [
+        ([375, 523], 2.0),
+        ([694, 365], 1.0),
+        ([1016, 507], 1.0),
+        ([1016, 513], 1.0),
+    ];
+    each_figure_on(&sizes, |state, at, ratio| {
+        let mut lines: Vec<[DVec2; 2]> = Vec::new();
+        for panel in state.panels_shown() {
+            let Some(avoidance) = panel.outcome.avoidance.as_ref() else {
+                continue;
+            };
+            let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+            let css = |p: DVec2| (panel.view.to_px(p) + corner) / ratio;
+            let built = (avoidance.via_steps.iter())
+                .filter_map(|step| {
+                    crate::render::reach::via_construction(&step.via, 1.0 / panel.view.scale)
+                })
+                .flat_map(|([a, b], line)| [a, b, line]);
+            lines.extend(built.map(|ends| ends.map(css)));
+        }
+        for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
+            let rows = label.text.lines().count().max(1) as f64;
+            let longest = label.text.lines().map(|t| t.chars().count()).max();
+            let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * rows);
+            let centre = DVec2::from(label.centre());
+            let across = lines.iter().any(|[a, b]| {
+                (0..=400).any(|k| {
+                    let d = (a.lerp(*b, f64::from(k) / 400.0) - centre).abs();
+                    d.x < half.x && d.y < half.y
+                })
+            });
+            if across && at != "Fig. 16 at [375, 523]" {
+                wrong.push(format!("{at}: \"{}\" across a beam", label.text));
+            }
+        }
+    });
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
 /// No name lies on or by the target's ticks (5 px or more from the cross they lie on), in
 /// any figure, on a phone, a laptop and a large screen: Fig. 10's V1, 3 px from the left tick,
 /// read as the target's name; nor does a side's leader start by them (Fig. 12's "below", its
@@ -2320,6 +2356,81 @@ fn the_hit_names_keep_off_the_limbs() {
     assert!(near.is_empty(), "hit names by a limb: {near:#?}");
 }
 
+/// Where the places tried for both names of a JTO line's sides have some whose leaders cross
+/// nothing drawn, the names go there: in Figs 13 to 15 on a projector and a large screen the
+/// leaders of "above" and "below" cross no limb, joint, obstacle or hand path (Fig. 13's ran
+/// across the hand path and the beam to the line, when a place beside it needed none). In
+/// Figs 9 to 12 and 16 to 19 no such place is among those tried, and the leaders cross a limb
+/// or the seat.
+#[test]
+fn fig_13_to_15s_side_leaders_cross_nothing_drawn() {
+    let mut crossing = Vec::new();
+    each_figure(
+        &[[694, 345], [694, 365], [1016, 507], [1016, 513]],
+        |state, figure, size| {
+            if !(13..=15).contains(&figure) {
+                return;
+            }
+            let labels = state.labels();
+            for panel in state.panels_shown() {
+                if panel.outcome.avoidance.is_none() {
+                    continue;
+                }
+                let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+                let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
+                let layers = state.layers();
+                let limbs = drawn_limbs(&panel, layers);
+                let joints = drawn_joints(&panel, layers);
+                let contact = panel.outcome.trajectory.contact_path();
+                let path: Vec<DVec2> = contact.iter().map(|p| panel.view.to_px(*p)).collect();
+                let on = |p: DVec2| {
+                    let world = panel.view.to_world(p);
+                    let on_limb = limbs.iter().any(|([a, b], scale)| {
+                        let (a, b) = (panel.view.to_px(*a), panel.view.to_px(*b));
+                        distance_to_segment(p, a, b) < limb * scale
+                    });
+                    let on_joint = (joints.iter())
+                        .any(|(j, scale)| panel.view.to_px(*j).distance(p) < joint * scale);
+                    let on_obstacle = panel.task.obstacles.iter().any(|o| o.gap(world) < 0.0);
+                    let on_path = (path.windows(2)).any(|w| {
+                        distance_to_segment(p, w[0], w[1]) < crate::render::reach::PATH_HALF_PX
+                    });
+                    on_limb || on_joint || on_obstacle || on_path
+                };
+                let sides = labels
+                    .iter()
+                    .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+                for side in sides {
+                    let Some([foot, end]) = side.leader_line() else {
+                        continue;
+                    };
+                    let [foot, end] = [foot, end].map(|p| DVec2::from(p) - corner);
+                    let inside = |p: DVec2| {
+                        let [_, _, w, h] = panel.rect.map(f64::from);
+                        p.x >= 0.0 && p.y >= 0.0 && p.x <= w && p.y <= h
+                    };
+                    if !inside(foot) {
+                        continue;
+                    }
+                    let length = foot.distance(end);
+                    let steps = (length / 0.5).ceil() as u32;
+                    let crosses = (0..=steps)
+                        .map(|k| foot.lerp(end, f64::from(k) / f64::from(steps)))
+                        .filter(|p| p.distance(foot) > 4.0 && p.distance(end) > 2.0)
+                        .any(on);
+                    if crosses {
+                        crossing.push(format!("Fig. {figure} at {size:?}: {}", side.text));
+                    }
+                }
+            }
+        },
+    );
+    assert!(
+        crossing.is_empty(),
+        "side leaders across what is drawn: {crossing:#?}"
+    );
+}
+
 /// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc, with
 /// how much thinner than the figure's it is drawn.
 fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<(DVec2, f64)> {
@@ -2342,9 +2453,7 @@ fn drawn_joints(panel: &PanelShown, layers: Layers) -> Vec<(DVec2, f64)> {
 fn fig_9_names_its_example_postures_a_and_b() {
     for size in [[694, 350]] {
         let state = figure_at(8, size);
-        let _ = state.labels();
         let panel = &state.panels_shown()[0];
-        eprintln!("corner {:?}", panel.rect);
         let examples = crate::render::annotate::class_examples(panel.task).unwrap();
         let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
         let shoulders =
