@@ -18,7 +18,6 @@ use crate::model::movement::Trajectory;
 use crate::model::obstacle::{Collider, Hit, Obstacle};
 use crate::model::partition::Side;
 use crate::model::task::Outcome;
-use crate::model::via::ViaPoint;
 use crate::model::{Posture, Task};
 
 /// Colours of the layers (sRGB), shared with the page's legend: Okabe and Ito's palette for
@@ -590,27 +589,6 @@ fn obstacle_edges(scene: &mut Scene, task: &Task, px: f64) {
 /// (stopped at the centre, "above" and "below" past the obstacle read as naming its sides).
 pub const JTO_DRAWN_TO: f64 = 1.35;
 
-/// The lines that construct `via` (Fig. 11), where the search found its beams: each beam from
-/// a hand through its touching point to where the two meet (or to the touching point, where
-/// that lies farther), and the via-point line from there on 12 pixels (`px` world units each)
-/// past the via point.
-pub fn via_construction(via: &ViaPoint, px: f64) -> Option<([[DVec2; 2]; 2], [DVec2; 2])> {
-    let (touching, x) = (via.touching?, via.intersection?);
-    let beam = |i: usize| {
-        let (hand, touch) = (via.hands[i], touching[i]);
-        let far = if hand.distance(x) > hand.distance(touch) {
-            x
-        } else {
-            touch
-        };
-        [hand, far]
-    };
-    Some((
-        [beam(0), beam(1)],
-        [x, via.point + via.direction * 12.0 * px],
-    ))
-}
-
 /// The JTO lines, drawn [on past](JTO_DRAWN_TO) the obstacle, with a mark on each obstacle's avoidance side, the beams from the start and
 /// target hands through their touching points to where they meet, each touching point ringed,
 /// the via-point line dashed from there through the via point, and the via points (Fig. 9,
@@ -634,15 +612,18 @@ fn construction(scene: &mut Scene, avoidance: &Avoidance, px: f64) {
     }
     for step in &avoidance.via_steps {
         let via = &step.via;
-        if let Some((beams, [x, end])) = via_construction(via, px) {
-            for [hand, far] in beams {
+        if let (Some(touching), Some(x)) = (via.touching, via.intersection) {
+            for (hand, touch) in via.hands.into_iter().zip(touching) {
+                let far = if hand.distance(x) > hand.distance(touch) {
+                    x
+                } else {
+                    touch
+                };
                 scene.line(hand, far, 1.5 * px, palette::CONSTRUCTION);
-            }
-            for touch in via.touching.into_iter().flatten() {
                 scene.ring(touch, 5.0 * px, 1.5 * px, palette::CONSTRUCTION);
             }
             scene.dashed_path(
-                &[x, end],
+                &[x, via.point + via.direction * 12.0 * px],
                 1.5 * px,
                 DASHED.map(|d| d * px),
                 palette::CONSTRUCTION,

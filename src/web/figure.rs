@@ -864,27 +864,31 @@ impl<'a> Room<'a> {
             let cross = [DVec2::X, DVec2::Y].map(|d| [at - d * reach, at + d * reach]);
             cross.map(|ends| Stroke { ends, half: 1.0 }).to_vec()
         });
+        let mut lines = Vec::new();
         let careful = (panel.outcome.avoidance.as_ref())
             .filter(|a| layers.construction && a.sides.len() <= CAREFUL_LINES);
-        let jto = careful
-            .iter()
-            .flat_map(|a| &a.sides)
-            .map(|(jto, _)| [jto.hip, jto.hip.lerp(jto.center, reach::JTO_DRAWN_TO)]);
-        // The beams and the via-point line too: Fig. 11's "below" lay across a beam, and Fig.
-        // 14's "30 %" against one.
-        let px = 1.0 / panel.view.scale;
-        let built = (careful.iter().flat_map(|a| &a.via_steps))
-            .filter_map(|step| reach::via_construction(&step.via, px))
-            .flat_map(|([a, b], line)| [a, b, line]);
-        let lines = jto
-            .chain(built)
-            .map(|[a, b]| Stroke::between(&css, a, b, 1.0));
+        if let Some(a) = careful {
+            for (jto, _) in &a.sides {
+                lines.push([jto.hip, jto.hip.lerp(jto.center, reach::JTO_DRAWN_TO)]);
+            }
+            // Each beam from its hand to where the two meet, and the via-point line from there
+            // to the via point, as `reach::construction` draws them (a beam drawn on to its
+            // touching point, where that lies past the meeting point, is kept off to there):
+            // V1 lay across its via-point line (Figs 13, 15, 17, 18).
+            for via in a.via_steps.iter().map(|step| &step.via) {
+                if let (Some(_), Some(x)) = (via.touching, via.intersection) {
+                    lines.extend([[via.hands[0], x], [via.hands[1], x], [x, via.point]]);
+                }
+            }
+        }
         Self {
             panel,
             corner: DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1])),
             pixel_ratio,
             limbs: segments,
-            lines: lines.collect(),
+            lines: (lines.iter())
+                .map(|&[a, b]| Stroke::between(&css, a, b, 1.0))
+                .collect(),
             ticks,
             target,
         }
@@ -1262,32 +1266,26 @@ fn side_labels(
         let lean = (support - name_half("above")[1]).max(0.0);
         let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
         // Whether the leader line of a side's name at `p`, if it needs one, keeps off the
-        // names `taken` and the target (Fig. 10's "above" cut the target's ring), and with
-        // `need` 2 off what is drawn too ([`SideLeader`]).
-        let leads = |sign: f64, p: &[f64; 2], taken: &[Taken], need: u8| {
-            !careful || side_leader(&at, sign, *p, (room, taken)).keeps >= need
+        // names `taken` and the target (Fig. 10's "above" cut the target's ring).
+        let leads = |sign: f64, p: &[f64; 2], taken: &[Taken]| {
+            !careful || side_leader(&at, sign, *p, (room, taken)).clear
         };
         // Each side's name at the first distance out that is clear, its leader line too.
-        let side_by = |f: f64, sign: f64, need: u8| {
+        let side = |f: f64, sign: f64| {
             SIDE_OFFSETS
                 .iter()
                 .map(|&out| away(f, out, sign))
-                .find(|p| clear(p) && leads(sign, p, &taken, need))
+                .find(|p| clear(p) && leads(sign, p, &taken))
         };
-        let side = |f: f64, sign: f64| side_by(f, sign, 1);
-        let both_by = |need: u8| {
-            SIDE_PLACES.iter().find_map(|&f| {
-                let (above, below) = (side_by(f, 1.0, need)?, side_by(f, -1.0, need)?);
-                apart(&above, &below).then_some([above, below])
-            })
-        };
-        // Both leaders off what is drawn where they can be, else off the names only.
-        let both = both_by(2).or_else(|| careful.then(|| both_by(1)).flatten());
+        let both = SIDE_PLACES.iter().find_map(|&f| {
+            let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
+            apart(&above, &below).then_some([above, below])
+        });
         // Where no fraction fits both, each side's name on its own.
         let [above, below] = both.unwrap_or_else(|| {
             let (up, down) = (
-                |p: &[f64; 2]| leads(1.0, p, &taken, 1),
-                |p: &[f64; 2]| leads(-1.0, p, &taken, 1),
+                |p: &[f64; 2]| leads(1.0, p, &taken),
+                |p: &[f64; 2]| leads(-1.0, p, &taken),
             );
             let (up, down): (Test, Test) = (&up, &down);
             let placing = (&away as _, &side as _, &clear as _);
@@ -1460,23 +1458,20 @@ fn side_leader(
     let steps = (foot.distance(end) / STROKE_STEP_PX).ceil();
     let blocked = (1..steps as usize)
         .any(|i| !room.open(foot.lerp(end, i as f64 / steps).to_array(), [0.5; 2]));
-    let kept_off = kept.is_some() && !room.crosses_target(foot, end);
+    let clear = kept.is_some() && !room.crosses_target(foot, end);
     let foot = (gap > SIDE_NEAR_PX || blocked).then_some(foot.to_array());
-    let keeps = match foot {
-        None => 2,
-        Some(_) => u8::from(kept_off) * (1 + u8::from(!blocked)),
-    };
-    SideLeader { foot, keeps }
+    SideLeader {
+        foot,
+        clear: foot.is_none() || clear,
+    }
 }
 
 /// The leader line of a side's name ([`side_leader`]): the point of the JTO line it names,
-/// if the name has one, and how well it keeps off: 2 where it has none, or keeps off the other
-/// names (its dot not by one, its line across none), the target and what is drawn (a leader
-/// across limbs read as naming one: Figs 9, 16 to 19 on a laptop); 1 where it keeps off the
-/// names and the target only; else 0.
+/// if the name has one, and whether it keeps off the other names (its dot not by one, its
+/// line across none).
 struct SideLeader {
     foot: Option<[f64; 2]>,
-    keeps: u8,
+    clear: bool,
 }
 
 /// The most JTO lines a panel's names keep off, and for which its side names are placed

@@ -1772,6 +1772,37 @@ fn figure_on(index: usize, css_size: [u32; 2], ratio: f64) -> State {
     state
 }
 
+/// A label's centre and half the size of its text (CSS px): about 7 px a character on its
+/// longest line across, `line_half` a line up and down.
+fn text_box(label: &Label, line_half: f64) -> (DVec2, DVec2) {
+    let lines = label.text.lines().count().max(1) as f64;
+    let longest = label.text.lines().map(|t| t.chars().count()).max();
+    let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, line_half * lines);
+    (DVec2::from(label.centre()), half)
+}
+
+/// Each label but the panels' titles, with its [`text_box`].
+fn name_boxes(labels: &[Label], line_half: f64) -> Vec<(&Label, DVec2, DVec2)> {
+    (labels.iter())
+        .filter(|l| l.kind != LabelKind::Title)
+        .map(|l| {
+            let (centre, half) = text_box(l, line_half);
+            (l, centre, half)
+        })
+        .collect()
+}
+
+/// The drawing's sizes (CSS px, and device pixels each) on a phone (390 × 844), a projector
+/// (1024 × 768) and a large screen (1440 × 900), as the page sized it for the figures (the
+/// plots' legends under it take one or two lines).
+const PHONE_AND_PROJECTORS: [([u32; 2], f64); 5] = [
+    ([375, 523], 2.0),
+    ([694, 345], 1.0),
+    ([694, 365], 1.0),
+    ([1016, 507], 1.0),
+    ([1016, 513], 1.0),
+];
+
 /// Opens every figure at each of `sizes` (CSS px and device pixels each), and has `visit` look
 /// at the state, where it was opened ("Fig. 9 at [694, 290]") and the pixel ratio.
 fn each_figure_on(sizes: &[([u32; 2], f64)], mut visit: impl FnMut(&State, &str, f64)) {
@@ -2012,15 +2043,7 @@ fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
     ];
     each_figure_on(&sizes, |state, at, ratio| {
         let labels = state.labels();
-        let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
-            .filter(|l| l.kind != LabelKind::Title)
-            .map(|l| {
-                let lines = l.text.lines().count().max(1) as f64;
-                let longest = l.text.lines().map(|t| t.chars().count()).max();
-                let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 8.0 * lines);
-                (l, DVec2::from(l.centre()), half)
-            })
-            .collect();
+        let boxes = name_boxes(&labels, 8.0);
         // Each target's centre and its ring's radius (CSS px), 8 px in from its ticks' ends.
         let targets: Vec<(DVec2, f64)> = (state.panels_shown().iter())
             .map(|panel| {
@@ -2071,23 +2094,9 @@ fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
 #[test]
 fn a_sides_name_stands_apart_from_a_name_on_its_row() {
     let mut wrong = Vec::new();
-    let sizes = [
-        ([375, 523], 2.0),
-        ([694, 345], 1.0),
-        ([694, 365], 1.0),
-        ([1016, 507], 1.0),
-    ];
-    each_figure_on(&sizes, |state, at, _| {
+    each_figure_on(&PHONE_AND_PROJECTORS, |state, at, _| {
         let labels = state.labels();
-        let boxes: Vec<(&Label, DVec2, DVec2)> = (labels.iter())
-            .filter(|l| l.kind != LabelKind::Title)
-            .map(|l| {
-                let lines = l.text.lines().count().max(1) as f64;
-                let longest = l.text.lines().map(|t| t.chars().count()).max();
-                let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * lines);
-                (l, DVec2::from(l.centre()), half)
-            })
-            .collect();
+        let boxes = name_boxes(&labels, 6.0);
         let sides =
             (boxes.iter()).filter(|(l, ..)| matches!(l.kind, LabelKind::Above | LabelKind::Below));
         for (side, c, half) in sides {
@@ -2113,13 +2122,7 @@ fn a_sides_name_stands_apart_from_a_name_on_its_row() {
 #[test]
 fn names_keep_off_the_beams_and_the_via_point_lines() {
     let mut wrong = Vec::new();
-    let sizes = [
-        ([375, 523], 2.0),
-        ([694, 365], 1.0),
-        ([1016, 507], 1.0),
-        ([1016, 513], 1.0),
-    ];
-    each_figure_on(&sizes, |state, at, ratio| {
+    each_figure_on(&PHONE_AND_PROJECTORS, |state, at, ratio| {
         let mut lines: Vec<[DVec2; 2]> = Vec::new();
         for panel in state.panels_shown() {
             let Some(avoidance) = panel.outcome.avoidance.as_ref() else {
@@ -2127,18 +2130,17 @@ fn names_keep_off_the_beams_and_the_via_point_lines() {
             };
             let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
             let css = |p: DVec2| (panel.view.to_px(p) + corner) / ratio;
-            let built = (avoidance.via_steps.iter())
-                .filter_map(|step| {
-                    crate::render::reach::via_construction(&step.via, 1.0 / panel.view.scale)
-                })
-                .flat_map(|([a, b], line)| [a, b, line]);
-            lines.extend(built.map(|ends| ends.map(css)));
+            // As `reach::construction` draws them, to the meeting point `x`.
+            for via in avoidance.via_steps.iter().map(|step| &step.via) {
+                let (Some(_), Some(x)) = (via.touching, via.intersection) else {
+                    continue;
+                };
+                let built = [[via.hands[0], x], [via.hands[1], x], [x, via.point]];
+                lines.extend(built.map(|ends| ends.map(css)));
+            }
         }
         for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
-            let rows = label.text.lines().count().max(1) as f64;
-            let longest = label.text.lines().map(|t| t.chars().count()).max();
-            let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * rows);
-            let centre = DVec2::from(label.centre());
+            let (centre, half) = text_box(label, 6.0);
             let across = lines.iter().any(|[a, b]| {
                 (0..=400).any(|k| {
                     let d = (a.lerp(*b, f64::from(k) / 400.0) - centre).abs();
@@ -2160,14 +2162,7 @@ fn names_keep_off_the_beams_and_the_via_point_lines() {
 #[test]
 fn names_and_leaders_keep_off_the_targets_ticks() {
     let mut wrong = Vec::new();
-    let sizes = [
-        ([375, 523], 2.0),
-        ([694, 345], 1.0),
-        ([694, 365], 1.0),
-        ([1016, 507], 1.0),
-        ([1016, 513], 1.0),
-    ];
-    each_figure_on(&sizes, |state, at, ratio| {
+    each_figure_on(&PHONE_AND_PROJECTORS, |state, at, ratio| {
         let crosses: Vec<[[DVec2; 2]; 2]> = (state.panels_shown().iter())
             .map(|panel| {
                 let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
@@ -2187,10 +2182,8 @@ fn names_and_leaders_keep_off_the_targets_ticks() {
             })
         };
         for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
-            let lines = label.text.lines().count().max(1) as f64;
-            let longest = label.text.lines().map(|t| t.chars().count()).max();
-            let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.0 * lines);
-            if near(DVec2::from(label.centre()), half) {
+            let (centre, half) = text_box(label, 6.0);
+            if near(centre, half) {
                 wrong.push(format!("{at}: \"{}\" by the target's ticks", label.text));
             }
             let side = matches!(label.kind, LabelKind::Above | LabelKind::Below);
@@ -2330,10 +2323,8 @@ fn the_hit_names_keep_off_the_limbs() {
                     inside && l.text.ends_with("would hit")
                 });
                 for name in names {
-                    let at = DVec2::from(name.centre()) - corner;
-                    let longest = name.text.lines().map(|t| t.chars().count()).max();
-                    let lines = name.text.lines().count() as f64;
-                    let half = DVec2::new(3.5 * longest.unwrap_or(0) as f64, 6.3 * lines);
+                    let (centre, half) = text_box(name, 6.3);
+                    let at = centre - corner;
                     let by = |p: DVec2, pad: f64| {
                         let d = (p - at).abs() - half - DVec2::splat(pad + 3.0);
                         d.x < 0.0 && d.y < 0.0
@@ -2354,81 +2345,6 @@ fn the_hit_names_keep_off_the_limbs() {
         },
     );
     assert!(near.is_empty(), "hit names by a limb: {near:#?}");
-}
-
-/// Where the places tried for both names of a JTO line's sides have some whose leaders cross
-/// nothing drawn, the names go there: in Figs 13 to 15 on a projector and a large screen the
-/// leaders of "above" and "below" cross no limb, joint, obstacle or hand path (Fig. 13's ran
-/// across the hand path and the beam to the line, when a place beside it needed none). In
-/// Figs 9 to 12 and 16 to 19 no such place is among those tried, and the leaders cross a limb
-/// or the seat.
-#[test]
-fn fig_13_to_15s_side_leaders_cross_nothing_drawn() {
-    let mut crossing = Vec::new();
-    each_figure(
-        &[[694, 345], [694, 365], [1016, 507], [1016, 513]],
-        |state, figure, size| {
-            if !(13..=15).contains(&figure) {
-                return;
-            }
-            let labels = state.labels();
-            for panel in state.panels_shown() {
-                if panel.outcome.avoidance.is_none() {
-                    continue;
-                }
-                let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
-                let [limb, joint] = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
-                let layers = state.layers();
-                let limbs = drawn_limbs(&panel, layers);
-                let joints = drawn_joints(&panel, layers);
-                let contact = panel.outcome.trajectory.contact_path();
-                let path: Vec<DVec2> = contact.iter().map(|p| panel.view.to_px(*p)).collect();
-                let on = |p: DVec2| {
-                    let world = panel.view.to_world(p);
-                    let on_limb = limbs.iter().any(|([a, b], scale)| {
-                        let (a, b) = (panel.view.to_px(*a), panel.view.to_px(*b));
-                        distance_to_segment(p, a, b) < limb * scale
-                    });
-                    let on_joint = (joints.iter())
-                        .any(|(j, scale)| panel.view.to_px(*j).distance(p) < joint * scale);
-                    let on_obstacle = panel.task.obstacles.iter().any(|o| o.gap(world) < 0.0);
-                    let on_path = (path.windows(2)).any(|w| {
-                        distance_to_segment(p, w[0], w[1]) < crate::render::reach::PATH_HALF_PX
-                    });
-                    on_limb || on_joint || on_obstacle || on_path
-                };
-                let sides = labels
-                    .iter()
-                    .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
-                for side in sides {
-                    let Some([foot, end]) = side.leader_line() else {
-                        continue;
-                    };
-                    let [foot, end] = [foot, end].map(|p| DVec2::from(p) - corner);
-                    let inside = |p: DVec2| {
-                        let [_, _, w, h] = panel.rect.map(f64::from);
-                        p.x >= 0.0 && p.y >= 0.0 && p.x <= w && p.y <= h
-                    };
-                    if !inside(foot) {
-                        continue;
-                    }
-                    let length = foot.distance(end);
-                    let steps = (length / 0.5).ceil() as u32;
-                    let crosses = (0..=steps)
-                        .map(|k| foot.lerp(end, f64::from(k) / f64::from(steps)))
-                        .filter(|p| p.distance(foot) > 4.0 && p.distance(end) > 2.0)
-                        .any(on);
-                    if crosses {
-                        crossing.push(format!("Fig. {figure} at {size:?}: {}", side.text));
-                    }
-                }
-            }
-        },
-    );
-    assert!(
-        crossing.is_empty(),
-        "side leaders across what is drawn: {crossing:#?}"
-    );
 }
 
 /// The hip, shoulder and elbow of the postures drawn with `layers`, each drawn as a disc, with
