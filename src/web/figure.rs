@@ -901,7 +901,7 @@ impl<'a> Room<'a> {
 
     /// Whether a name of half-size `half` centred at `at` lies inside the panel, off the
     /// obstacles, the limbs of the start, via and target postures, the seat ([`Self::open`]),
-    /// the JTO lines and the target's ticks.
+    /// the JTO lines, the beams and the via-point lines, and the target's ticks.
     fn free(&self, at: [f64; 2], half: [f64; 2]) -> bool {
         let meets = |line: &Stroke| line.meets(at, half);
         self.open(at, half) && !self.lines.iter().any(meets) && !self.by_ticks(at, half)

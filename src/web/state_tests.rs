@@ -1781,6 +1781,16 @@ fn text_box(label: &Label, line_half: f64) -> (DVec2, DVec2) {
     (DVec2::from(label.centre()), half)
 }
 
+/// Whether the segment `[a, b]` passes within the box of half-size `half` centred at
+/// `centre` (CSS px), tried every fifth of a pixel along it.
+fn segment_meets_box([a, b]: [DVec2; 2], centre: DVec2, half: DVec2) -> bool {
+    let steps = (a.distance(b) / 0.2).ceil().max(1.0) as u32;
+    (0..=steps).any(|k| {
+        let d = (a.lerp(b, f64::from(k) / f64::from(steps)) - centre).abs();
+        d.x < half.x && d.y < half.y
+    })
+}
+
 /// Each label but the panels' titles, with its [`text_box`].
 fn name_boxes(labels: &[Label], line_half: f64) -> Vec<(&Label, DVec2, DVec2)> {
     (labels.iter())
@@ -2067,12 +2077,7 @@ fn the_side_names_leaders_keep_off_the_other_names_and_the_target() {
                     continue;
                 }
                 let gap = ((foot - *centre).abs() - *half).max(DVec2::ZERO).length();
-                let steps = (foot.distance(end) / 0.5).ceil().max(1.0) as u32;
-                let through = (0..=steps).any(|k| {
-                    let p = foot.lerp(end, f64::from(k) / f64::from(steps));
-                    let d = (p - *centre).abs();
-                    d.x < half.x && d.y < half.y
-                });
+                let through = segment_meets_box([foot, end], *centre, *half);
                 if gap < 4.0 || through {
                     wrong.push(format!(
                         "{at}: {}'s leader by \"{}\" (dot {gap:.1} px off)",
@@ -2141,12 +2146,9 @@ fn names_keep_off_the_beams_and_the_via_point_lines() {
         }
         for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
             let (centre, half) = text_box(label, 6.0);
-            let across = lines.iter().any(|[a, b]| {
-                (0..=400).any(|k| {
-                    let d = (a.lerp(*b, f64::from(k) / 400.0) - centre).abs();
-                    d.x < half.x && d.y < half.y
-                })
-            });
+            let across = lines
+                .iter()
+                .any(|&line| segment_meets_box(line, centre, half));
             if across && at != "Fig. 16 at [375, 523]" {
                 wrong.push(format!("{at}: \"{}\" across a beam", label.text));
             }
@@ -2172,14 +2174,8 @@ fn names_and_leaders_keep_off_the_targets_ticks() {
             })
             .collect();
         let near = |p: DVec2, half: DVec2| {
-            let steps = 200;
-            crosses.iter().flatten().any(|[a, b]| {
-                (0..=steps).any(|k| {
-                    let q = a.lerp(*b, f64::from(k) / f64::from(steps));
-                    let d = (q - p).abs() - half;
-                    d.x < 5.0 && d.y < 5.0
-                })
-            })
+            let grown = half + DVec2::splat(5.0);
+            (crosses.iter().flatten()).any(|&tick| segment_meets_box(tick, p, grown))
         };
         for label in state.labels().iter().filter(|l| l.kind != LabelKind::Title) {
             let (centre, half) = text_box(label, 6.0);
