@@ -1155,7 +1155,7 @@ impl<'a> Room<'a> {
         // A gap from the names beside, above and below, so that two do not read as one, and,
         // where there is such a place, a wider gap up and down (Fig. 20's TP and A, one over
         // the other 4 px apart, read as one name) and the leader line across none of them.
-        let apart_by = |p: &[f64; 2], up: f64| !taken.iter().any(|t| t.meets(*p, half, [8.0, up]));
+        let apart_by = |p: &[f64; 2], up: f64| !taken.iter().any(|t| t.meets(*p, half, [24.0, up]));
         let apart = |p: &[f64; 2]| apart_by(p, 4.0);
         let uncrossed = |p: &[f64; 2], up: f64| {
             apart_by(p, up) && !leader_crosses(taken, DVec2::new(x, y), DVec2::from(*p), half)
@@ -1265,17 +1265,17 @@ fn side_labels(
         let support = -side_measure(&at, 1.0, at(0.0, 0.0, 1.0)).2;
         let lean = (support - name_half("above")[1]).max(0.0);
         let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
-        // Whether the leader line of a side's name at `p`, if it needs one, keeps off the
-        // names `taken` and the target (Fig. 10's "above" cut the target's ring).
-        let leads = |sign: f64, p: &[f64; 2], taken: &[Taken]| {
-            !careful || side_leader(&at, sign, *p, (room, taken)).clear
+        // Whether the leader line of a side's name at `p`, if it needs one, has no fault
+        // worse than `most` ([`SideLeader::fault`]).
+        let leads = |sign: f64, p: &[f64; 2], taken: &[Taken], most: u8| {
+            !careful || side_leader(&at, sign, *p, (room, taken)).fault <= most
         };
         // Each side's name at the first distance out that is clear, its leader line too.
         let side = |f: f64, sign: f64| {
             SIDE_OFFSETS
                 .iter()
                 .map(|&out| away(f, out, sign))
-                .find(|p| clear(p) && leads(sign, p, &taken))
+                .find(|p| clear(p) && leads(sign, p, &taken, 0))
         };
         let both = SIDE_PLACES.iter().find_map(|&f| {
             let (above, below) = (side(f, 1.0)?, side(f, -1.0)?);
@@ -1284,10 +1284,10 @@ fn side_labels(
         // Where no fraction fits both, each side's name on its own.
         let [above, below] = both.unwrap_or_else(|| {
             let (up, down) = (
-                |p: &[f64; 2]| leads(1.0, p, &taken),
-                |p: &[f64; 2]| leads(-1.0, p, &taken),
+                |p: &[f64; 2], most: u8| leads(1.0, p, &taken, most),
+                |p: &[f64; 2], most: u8| leads(-1.0, p, &taken, most),
             );
-            let (up, down): (Test, Test) = (&up, &down);
+            let (up, down): (Leads, Leads) = (&up, &down);
             let placing = (&away as _, &side as _, &clear as _);
             let above = own_side(1.0, placing, room, &|_| true, careful.then_some(up));
             let below = own_side(
@@ -1347,7 +1347,7 @@ fn own_side(
     (at, side, clear): Placing,
     room: &Room,
     apart: &dyn Fn(&[f64; 2]) -> bool,
-    leads: Option<Test>,
+    leads: Option<Leads>,
 ) -> [f64; 2] {
     let first = at(SIDE_PLACES[0], SIDE_OFFSETS[0], sign);
     let along = (SIDE_PLACES.iter())
@@ -1357,28 +1357,27 @@ fn own_side(
         let (out, f, _) = side_measure(at, sign, *p);
         (10.0..=farthest).contains(&out) && (0.0..=reach::JTO_DRAWN_TO).contains(&f)
     };
-    // Each first where its leader line `leads` off the other names, then wherever.
-    let always = |_: &[f64; 2]| true;
-    let goods: [Test; 2] = [leads.unwrap_or(&always), &always];
+    // Each first where its leader line crosses nothing, then where it keeps off the other
+    // names and the target, then wherever.
+    let faults: &[u8] = if leads.is_some() { &[0, 1, 3] } else { &[3] };
     let placed = || {
-        goods[usize::from(leads.is_none())..]
-            .iter()
-            .find_map(|good| {
-                let fits = |p: &[f64; 2], farthest: f64| {
-                    near_line(p, farthest) && apart(p) && clear(p) && good(p)
-                };
-                let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
-                [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
-                    .into_iter()
-                    .find_map(|farthest| {
-                        room.nearest_free_place(first, SIDE_HALF, &|p| fits(p, farthest), true)
-                    })
-                    .or_else(|| {
-                        (SIDE_PLACES.iter())
-                            .flat_map(|&f| far(f))
-                            .find(|p| clear(p) && apart(p) && good(p))
-                    })
-            })
+        (faults.iter()).find_map(|&most| {
+            let good = |p: &[f64; 2]| leads.is_none_or(|leads| leads(p, most));
+            let fits = |p: &[f64; 2], farthest: f64| {
+                near_line(p, farthest) && apart(p) && clear(p) && good(p)
+            };
+            let far = |f: f64| SIDE_FAR_OFFSETS.iter().map(move |&out| at(f, out, sign));
+            [SIDE_FARTHEST_PX, SIDE_LAST_RESORT_PX]
+                .into_iter()
+                .find_map(|farthest| {
+                    room.nearest_free_place(first, SIDE_HALF, &|p| fits(p, farthest), true)
+                })
+                .or_else(|| {
+                    (SIDE_PLACES.iter())
+                        .flat_map(|&f| far(f))
+                        .find(|p| clear(p) && apart(p) && good(p))
+                })
+        })
     };
     along.or_else(placed).unwrap_or(first)
 }
@@ -1394,6 +1393,10 @@ type Placing<'a> = (
 
 /// Whether a place (CSS px) will do.
 type Test<'a> = &'a dyn Fn(&[f64; 2]) -> bool;
+
+/// Whether the leader line of a side's name at a place (CSS px) has no fault worse than the
+/// one given ([`SideLeader::fault`]).
+type Leads<'a> = &'a dyn Fn(&[f64; 2], u8) -> bool;
 
 /// How far out (CSS px) from a JTO line (`at`, as [`own_side`] takes it) on side `sign` a
 /// side's name centred at `place` lies, at what fraction of the way, and how far its box's
@@ -1462,16 +1465,22 @@ fn side_leader(
     let foot = (gap > SIDE_NEAR_PX || blocked).then_some(foot.to_array());
     SideLeader {
         foot,
-        clear: foot.is_none() || clear,
+        fault: if foot.is_some() {
+            u8::from(blocked) + 2 * u8::from(!clear)
+        } else {
+            0
+        },
     }
 }
 
 /// The leader line of a side's name ([`side_leader`]): the point of the JTO line it names,
-/// if the name has one, and whether it keeps off the other names (its dot not by one, its
-/// line across none).
+/// if the name has one, and its fault: 0 for none; 1 where it crosses something drawn (a limb,
+/// the seat, the hand path: a leader across two forearms, or the strobe, read as naming what
+/// it crossed, Figs 9, 10, 12, 16 to 19); 2 where its dot lies by a name, or it runs across
+/// a name or the target; 3 for both.
 struct SideLeader {
     foot: Option<[f64; 2]>,
-    clear: bool,
+    fault: u8,
 }
 
 /// The most JTO lines a panel's names keep off, and for which its side names are placed
