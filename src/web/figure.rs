@@ -1222,10 +1222,10 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
 /// [`SIDE_OFFSETS`]' last) from a point on the line from the hip to the obstacle: the first of
 /// [`SIDE_PLACES`] where both names are [free](Room::free) (off the obstacles, the limbs drawn,
 /// the hand path and the seat), meet neither each other nor a name already placed (`named`: T,
-/// the via points) nor its leader line; else each side at its own first such place; else at
-/// the nearest free place within [`SIDE_FARTHEST_PX`] of the line on its side; else 60 % of
-/// the way and 18 pixels out; each with a leader line to its line where it lies off it
-/// ([`side_leader`]). In a view of `px` cm per CSS pixel (per physical pixel, the
+/// the via points) nor its leader line, and whose leader lines cross nothing drawn; else each
+/// side at its own first such place; else at the nearest free place within
+/// [`SIDE_FARTHEST_PX`] of the line on its side ([`own_side`]); else 60 % of the way and 18
+/// pixels out; each with a leader line to a dot on its line ([`side_leader`]). In a view of `px` cm per CSS pixel (per physical pixel, the
 /// offsets on a phone were half as far, and its names lay on their lines).
 fn side_labels(
     avoidance: &Avoidance,
@@ -1265,7 +1265,7 @@ fn side_labels(
         let support = -side_measure(&at, 1.0, at(0.0, 0.0, 1.0)).2;
         let lean = (support - name_half("above")[1]).max(0.0);
         let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
-        // Whether the leader line of a side's name at `p`, if it needs one, has no fault
+        // Whether the leader line of a side's name at `p` has no fault
         // worse than `most` ([`SideLeader::fault`]).
         let leads = |sign: f64, p: &[f64; 2], taken: &[Taken], most: u8| {
             !careful || side_leader(&at, sign, *p, (room, taken)).fault <= most
@@ -1330,9 +1330,6 @@ const SIDE_FAR_OFFSETS: [f64; 4] = [70.0, 90.0, 110.0, 130.0];
 /// obstacles, beyond its box: Fig. 9's "above", 3 px from the winning figure's shoulder, read
 /// as naming that figure (the "below" posture).
 const SIDE_KEEP_PX: f64 = 4.0;
-
-/// How far (CSS px) a side's box may lie from its JTO line without a leader line.
-const SIDE_NEAR_PX: f64 = 14.0;
 
 /// The place of the name of side `sign` (+1 above) of a JTO line (`at`: a point out from the
 /// line; `side`: the first clear one at a fraction of the way, its leader line too), when no
@@ -1421,17 +1418,17 @@ fn side_measure(
 }
 
 /// The point on its JTO line (`at`, side `sign`) that the leader line of the side's name at
-/// `place` names (web/style.css draws a dot there), off everything else drawn where it can be,
-/// where its box lies more than [`SIDE_NEAR_PX`] from the line or a
-/// limb, the seat, the hand path or an obstacle lies between it and the line: a name 35 to
-/// 65 px out with a limb between read as naming the limb (Figs 9, 12, 16 to 19).
+/// `place` names (web/style.css draws a dot there), off everything else drawn where it can be.
+/// Every side's name has one: a name 35 to 65 px out with a limb between read as naming the
+/// limb (Figs 9, 12, 16 to 19), and one 20 px under an elbow with no leader, as naming the
+/// elbow (Figs 11, 13, 17).
 fn side_leader(
     at: &dyn Fn(f64, f64, f64) -> [f64; 2],
     sign: f64,
     place: [f64; 2],
     (room, taken): (&Room, &[Taken]),
 ) -> SideLeader {
-    let (_, f, gap) = side_measure(at, sign, place);
+    let (_, f, _) = side_measure(at, sign, place);
     // The nearest point of the line where nothing else is drawn and no name lies near, whose
     // leader line crosses no name (a leader through "V2" to a dot by "V1" read as naming V2,
     // Fig. 16 on a phone); else where nothing else is drawn; else off the obstacles: a dot on
@@ -1462,14 +1459,9 @@ fn side_leader(
     let blocked = (1..steps as usize)
         .any(|i| !room.open(foot.lerp(end, i as f64 / steps).to_array(), [0.5; 2]));
     let clear = kept.is_some() && !room.crosses_target(foot, end);
-    let foot = (gap > SIDE_NEAR_PX || blocked).then_some(foot.to_array());
     SideLeader {
-        foot,
-        fault: if foot.is_some() {
-            u8::from(blocked) + 2 * u8::from(!clear)
-        } else {
-            0
-        },
+        foot: Some(foot.to_array()),
+        fault: u8::from(blocked) + 2 * u8::from(!clear),
     }
 }
 
