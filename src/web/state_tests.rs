@@ -1932,9 +1932,9 @@ fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
 
 /// The JTO line's side names lie by their line, each on its own side, and apart: in every
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
-/// laptop of 1024 × 768 (a short canvas) and larger screens; one whose box lies more than 20
-/// px off the line has a leader line to it (35 to 65 px out, with a limb between, one read as
-/// naming the limb). On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
+/// laptop of 1024 × 768 (a short canvas) and larger screens; each has a leader line to a dot on
+/// its line (35 to 65 px out, with a limb between, one read as naming the limb, and one 20 px
+/// under an elbow with no leader, as naming the elbow: Figs 11, 13, 17). On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
 /// name, and on the phone Fig. 17's "above" and "below" overlapped. Each lies beside the line
 /// as it is drawn, not past its end.
 #[test]
@@ -2000,7 +2000,7 @@ fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
             }
             for (name, (gap, leader)) in [(above, reach(above)), (below, reach(below))] {
                 match leader {
-                    None if gap > 20.0 => {
+                    None => {
                         wrong.push(format!("{at}: {} {gap:.0} px off, no leader", name.text));
                     }
                     Some([foot, _])
@@ -2574,5 +2574,134 @@ fn fig_3_names_its_postures_in_short_on_a_phone() {
     assert!(
         short.contains(&format!("B: {:.2}", weights[1])),
         "{short:?}"
+    );
+}
+
+/// What the segment `[foot, end]` (CSS px; a side's leader line) crosses in `panel`, one entry
+/// per thing drawn ("strobe 3: forearm+elbow", "seat", "path"): the limbs and joint discs of
+/// the figure, the ghosts, the strobe, the straight move's posture and Fig. 9's A and B, as
+/// wide as they are drawn, the seat and the hand path.
+fn crossed_by(
+    state: &State,
+    panel: &PanelShown,
+    ratio: f64,
+    [foot, end]: [DVec2; 2],
+) -> Vec<String> {
+    let layers = state.layers();
+    let corner = DVec2::new(f64::from(panel.rect[0]), f64::from(panel.rect[1]));
+    let css = |p: DVec2| (panel.view.to_px(p) + corner) / ratio;
+    let radii = crate::render::scene::Scene::figure_radii_px(panel.view.scale);
+    let [limb, joint] = radii.map(|r| r / ratio);
+    let ghost = crate::render::scene::FigureStyle::GHOST_SCALE;
+    let named = |name: &'static str, postures: Vec<crate::model::Posture>| {
+        let named = postures.into_iter().enumerate();
+        named.map(move |(i, p)| (format!("{name} {i}"), p, ghost))
+    };
+    let mut postures: Vec<(String, crate::model::Posture, f64)> = drawn_postures(panel, layers)
+        .into_iter()
+        .enumerate()
+        .map(|(i, (p, scale))| (format!("posture {i}"), p, scale))
+        .collect();
+    let avoidance = panel.outcome.avoidance.as_ref();
+    let straight = avoidance.and_then(crate::render::reach::straight_contact_posture);
+    let examples = crate::render::annotate::class_examples(panel.task);
+    let strobe = crate::render::reach::strobe_postures(&panel.outcome.trajectory);
+    postures.extend(named("strobe", if layers.strobe { strobe } else { vec![] }));
+    postures.extend(named(
+        "straight",
+        layers
+            .straight
+            .then_some(straight)
+            .flatten()
+            .into_iter()
+            .collect(),
+    ));
+    postures.extend(named(
+        "example",
+        layers
+            .classes
+            .then_some(examples)
+            .flatten()
+            .into_iter()
+            .flatten()
+            .collect(),
+    ));
+    // Whether the segment passes within `half` of the segment `[a, b]`, tried every half pixel
+    // along it, its two ends left out (the dot lies on the JTO line, the other end at the name).
+    let near = |a: DVec2, b: DVec2, half: f64| {
+        let steps = (foot.distance(end) / 0.5).ceil().max(1.0) as u32;
+        (1..steps).any(|k| {
+            let p = foot.lerp(end, f64::from(k) / f64::from(steps));
+            distance_to_segment(p, a, b) < half
+        })
+    };
+    let body = &panel.task.body;
+    let mut crossed = Vec::new();
+    for (name, posture, scale) in postures {
+        let joints = body.joints(&posture);
+        let limbs = joints
+            .segments()
+            .into_iter()
+            .zip(["torso", "upper arm", "forearm", "hand"]);
+        let discs = joints.0[..3].iter().zip(["hip", "shoulder", "elbow"]);
+        let parts: Vec<&str> = (limbs.filter(|((a, b), _)| near(css(*a), css(*b), limb * scale)))
+            .map(|(_, part)| part)
+            .chain(
+                discs
+                    .filter(|(j, _)| near(css(**j), css(**j), joint * scale))
+                    .map(|(_, part)| part),
+            )
+            .collect();
+        if !parts.is_empty() {
+            crossed.push(format!("{name}: {}", parts.join("+")));
+        }
+    }
+    let [hip, knee, ankle] = body.scenery();
+    if near(css(hip), css(knee), limb) || near(css(knee), css(ankle), limb) {
+        crossed.push("seat".to_owned());
+    }
+    let path = panel.outcome.trajectory.contact_path();
+    let half = crate::render::reach::PATH_HALF_PX / ratio;
+    if layers.path && path.windows(2).any(|w| near(css(w[0]), css(w[1]), half)) {
+        crossed.push("path".to_owned());
+    }
+    crossed
+}
+
+/// Few side leaders cross what is drawn: of the side names of every figure on a phone, two
+/// projectors and two large screens, at most a quarter have a leader line across a limb, a
+/// joint, the seat or the hand path. Each name is placed first where its leader crosses
+/// nothing; a leader across two forearms, or through the strobe, read as naming what it
+/// crossed (Figs 9, 10, 12, 16 to 19). Placed off the names and the target only, 99 of the
+/// 199 with leaders did (25 had none); now 48 of 224 do, where the arm sweeps the line's side it goes around (the strobe of Figs 16,
+/// 18 and 19) or a leader must cross the thigh (Figs 9, 12, 16).
+#[test]
+fn few_side_leaders_cross_what_is_drawn() {
+    let mut sizes = PHONE_AND_PROJECTORS.to_vec();
+    sizes.extend([([1000, 700], 1.0), ([1400, 800], 1.0)]);
+    let (mut sides, mut crossing) = (0, Vec::new());
+    each_figure_on(&sizes, |state, at, ratio| {
+        let labels = state.labels();
+        let named = labels
+            .iter()
+            .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+        for (side, line) in named.filter_map(|l| Some((l, l.leader_line()?.map(DVec2::from)))) {
+            sides += 1;
+            let shown = state.panels_shown();
+            let panel = shown.iter().find(|p| {
+                let [x, y, w, h] = p.rect.map(|v| f64::from(v) / ratio);
+                (x..x + w).contains(&line[0].x) && (y..y + h).contains(&line[0].y)
+            });
+            let crossed = panel.map_or_else(Vec::new, |p| crossed_by(state, p, ratio, line));
+            if !crossed.is_empty() {
+                crossing.push(format!("{at}: {} across {}", side.text, crossed.join(", ")));
+            }
+        }
+    });
+    assert!(sides >= 200, "{sides} side names with leaders");
+    assert!(
+        crossing.len() * 4 <= sides,
+        "{} of {sides}: {crossing:#?}",
+        crossing.len()
     );
 }
