@@ -2673,8 +2673,9 @@ fn crossed_by(
 /// joint, the seat or the hand path. Each name is placed first where its leader crosses
 /// nothing; a leader across two forearms, or through the strobe, read as naming what it
 /// crossed (Figs 9, 10, 12, 16 to 19). Placed off the names and the target only, 99 of the
-/// 199 with leaders did (25 had none); now 48 of 224 do, where the arm sweeps the line's side it goes around (the strobe of Figs 16,
-/// 18 and 19) or a leader must cross the thigh (Figs 9, 12, 16).
+/// 199 with leaders did (25 had none); now 48 of 224 do, where the arm sweeps the side of the
+/// line it goes around (the strobe of Figs 16, 18 and 19), a leader must cross the thigh
+/// (Figs 9, 12, 16), or the straight move's forearm lies along the line (Fig. 10).
 #[test]
 fn few_side_leaders_cross_what_is_drawn() {
     let mut sizes = PHONE_AND_PROJECTORS.to_vec();
