@@ -126,7 +126,7 @@ impl Label {
         let end = point.clamp(at - half, at + half);
         let after = match self.kind {
             LabelKind::Posture | LabelKind::Delay => POSTURE_LEADER_AFTER_PX,
-            // Placed with a leader only where it needs one (`side_leader`).
+            // Always joined to its line (`side_leader`).
             LabelKind::Above | LabelKind::Below => 0.0,
             _ => LEADER_AFTER_PX,
         };
@@ -1225,8 +1225,8 @@ fn clear_of(mut at: [f64; 2], taken: &mut Vec<[f64; 2]>, width: f64) -> [f64; 2]
 /// the via points) nor its leader line, and whose leader lines cross nothing drawn; else each
 /// side at its own first such place; else at the nearest free place within
 /// [`SIDE_FARTHEST_PX`] of the line on its side ([`own_side`]); else 60 % of the way and 18
-/// pixels out; each with a leader line to a dot on its line ([`side_leader`]). In a view of `px` cm per CSS pixel (per physical pixel, the
-/// offsets on a phone were half as far, and its names lay on their lines).
+/// pixels out; each with a leader line to a dot on its line ([`side_leader`]). In a view of
+/// `px` cm per CSS pixel (per physical pixel, the offsets on a phone were half as far).
 fn side_labels(
     avoidance: &Avoidance,
     px: f64,
@@ -1265,8 +1265,8 @@ fn side_labels(
         let support = -side_measure(&at, 1.0, at(0.0, 0.0, 1.0)).2;
         let lean = (support - name_half("above")[1]).max(0.0);
         let away = |f: f64, out: f64, sign: f64| at(f, out + lean, sign);
-        // Whether the leader line of a side's name at `p` has no fault
-        // worse than `most` ([`SideLeader::fault`]).
+        // Whether the leader line of a side's name at `p` has no fault worse than `most`
+        // ([`SideLeader::fault`]).
         let leads = |sign: f64, p: &[f64; 2], taken: &[Taken], most: u8| {
             !careful || side_leader(&at, sign, *p, (room, taken)).fault <= most
         };
@@ -1465,11 +1465,11 @@ fn side_leader(
     }
 }
 
-/// The leader line of a side's name ([`side_leader`]): the point of the JTO line it names,
-/// if the name has one, and its fault: 0 for none; 1 where it crosses something drawn (a limb,
-/// the seat, the hand path: a leader across two forearms, or the strobe, read as naming what
-/// it crossed, Figs 9, 10, 12, 16 to 19); 2 where its dot lies by a name, or it runs across
-/// a name or the target; 3 for both.
+/// The leader line of a side's name ([`side_leader`]): the point of the JTO line it names
+/// (always there: `Some`, as a label's leader is), and its fault: 0 for none; 1 where it
+/// crosses something drawn (a limb, the seat, the hand path: a leader across two forearms, or
+/// the strobe, read as naming what it crossed, Figs 9, 10, 12, 16 to 19); 2 where its dot lies
+/// by a name, or it runs across a name or the target; 3 for both.
 struct SideLeader {
     foot: Option<[f64; 2]>,
     fault: u8,
