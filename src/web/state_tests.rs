@@ -1934,9 +1934,9 @@ fn fig_2s_angle_names_lie_outside_their_arcs_and_off_the_limbs() {
 /// figure that draws the line, at the drawing's sizes on a phone (at a pixel ratio of 2), a
 /// laptop of 1024 × 768 (a short canvas) and larger screens; each has a leader line to a dot on
 /// its line (35 to 65 px out, with a limb between, one read as naming the limb, and one 20 px
-/// under an elbow with no leader, as naming the elbow: Figs 11, 13, 17). On that laptop Fig. 9's "above" lay 110 px from the line, by another posture's
-/// name, and on the phone Fig. 17's "above" and "below" overlapped. Each lies beside the line
-/// as it is drawn, not past its end.
+/// under an elbow with no leader, as naming the elbow: Figs 11, 13, 17). On that laptop Fig.
+/// 9's "above" lay 110 px from the line, by another posture's name, and on the phone Fig. 17's
+/// "above" and "below" overlapped. Each lies beside the line as it is drawn, not past its end.
 #[test]
 fn the_side_names_lie_by_their_line_on_their_sides_and_apart() {
     let mut wrong = Vec::new();
@@ -2609,23 +2609,10 @@ fn crossed_by(
     postures.extend(named("strobe", if layers.strobe { strobe } else { vec![] }));
     postures.extend(named(
         "straight",
-        layers
-            .straight
-            .then_some(straight)
-            .flatten()
-            .into_iter()
-            .collect(),
+        straight.filter(|_| layers.straight).into_iter().collect(),
     ));
-    postures.extend(named(
-        "example",
-        layers
-            .classes
-            .then_some(examples)
-            .flatten()
-            .into_iter()
-            .flatten()
-            .collect(),
-    ));
+    let examples = examples.filter(|_| layers.classes).into_iter().flatten();
+    postures.extend(named("example", examples.collect()));
     // Whether the segment passes within `half` of the segment `[a, b]`, tried every half pixel
     // along it, its two ends left out (the dot lies on the JTO line, the other end at the name).
     let near = |a: DVec2, b: DVec2, half: f64| {
@@ -2686,9 +2673,9 @@ fn few_side_leaders_cross_what_is_drawn() {
         let named = labels
             .iter()
             .filter(|l| matches!(l.kind, LabelKind::Above | LabelKind::Below));
+        let shown = state.panels_shown();
         for (side, line) in named.filter_map(|l| Some((l, l.leader_line()?.map(DVec2::from)))) {
             sides += 1;
-            let shown = state.panels_shown();
             let panel = shown.iter().find(|p| {
                 let [x, y, w, h] = p.rect.map(|v| f64::from(v) / ratio);
                 (x..x + w).contains(&line[0].x) && (y..y + h).contains(&line[0].y)
